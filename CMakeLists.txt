@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.16)
+project(nanfsmc VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Adaptive neural fuzzy sliding-mode control (header-only C++17)")
+
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(NANFSMC_TOP_LEVEL ON)
+else()
+  set(NANFSMC_TOP_LEVEL OFF)
+endif()
+
+option(NANFSMC_BUILD_TESTS "Build the GoogleTest suite" ${NANFSMC_TOP_LEVEL})
+option(NANFSMC_BUILD_EXAMPLES "Build the example programs" ${NANFSMC_TOP_LEVEL})
+option(NANFSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${NANFSMC_TOP_LEVEL})
+option(NANFSMC_BUILD_PYTHON "Build the pybind11 module" OFF)
+option(NANFSMC_INSTALL "Generate the install target" ${NANFSMC_TOP_LEVEL})
+
+if(NANFSMC_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(nanfsmc INTERFACE)
+add_library(nanfsmc::nanfsmc ALIAS nanfsmc)
+target_include_directories(nanfsmc INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(nanfsmc INTERFACE cxx_std_17)
+target_link_libraries(nanfsmc INTERFACE Eigen3::Eigen)
+
+if(NANFSMC_INSTALL)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS nanfsmc EXPORT nanfsmcTargets)
+  install(DIRECTORY include/nanfsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT nanfsmcTargets NAMESPACE nanfsmc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/nanfsmc)
+  configure_package_config_file(cmake/nanfsmcConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/nanfsmcConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/nanfsmc)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/nanfsmcConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/nanfsmcConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/nanfsmcConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/nanfsmc)
+endif()
+
+if(NANFSMC_TOP_LEVEL)
+  set(NANFSMC_WARNINGS -Wall -Wextra -Wpedantic)
+endif()
+
+if(NANFSMC_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(NANFSMC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(NANFSMC_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(NANFSMC_BUILD_PYTHON)
+  add_subdirectory(src)
+endif()

@@ -1,0 +1,7 @@
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "nanfsmc: Google Benchmark not found, benchmarks skipped")
+  return()
+endif()
+add_executable(bench_step bench_step.cpp)
+target_link_libraries(bench_step PRIVATE nanfsmc::nanfsmc benchmark::benchmark)

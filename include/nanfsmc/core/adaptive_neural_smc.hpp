@@ -1,0 +1,183 @@
+#pragma once
+// The adaptive neural sliding-mode controller, one channel (paper Sec. III, Fig. 3, Fig. 6):
+//   e2 = y_d - y (17);  S = e_bar_dot + k1 e_bar (16);  h = RBF(e_bar, e_bar_dot, [extra]) (8)
+//   w <- w + Q^-1 h S (26);  u_hat = h^T w (6);  u_sd = (delta_bar + gamma/(2 b^2)|S|) sgn S (28)
+//   u = u_hat + u_sd (13), clipped to [u_min, u_max].
+// The gain policy picks delta_bar: FixedGain -> ANSMC, FuzzyGain -> NANFSMC. Both share this one
+// class; the start-up schedule (first 11 s) applies to both.
+//
+// Extra RBF inputs (Inputs > 2) are supplied per step by the caller (e.g. the other channel's
+// normalized error in a MIMO controller).
+//
+// Real-time contract of `step`: no allocation, no exceptions, no I/O, O(Inputs * Neurons) time.
+// A non-finite sample or dt <= 0 leaves the state untouched and returns the last command.
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "nanfsmc/core/adaptive_law.hpp"
+#include "nanfsmc/core/config_error.hpp"
+#include "nanfsmc/core/derivative_filter.hpp"
+#include "nanfsmc/core/diagnostics.hpp"
+#include "nanfsmc/core/gain_policy.hpp"
+#include "nanfsmc/core/rbf_network.hpp"
+#include "nanfsmc/core/sliding_surface.hpp"
+#include "nanfsmc/core/smc_term.hpp"
+#include "nanfsmc/core/status.hpp"
+
+namespace nanfsmc {
+
+/// Order of the weight update and the network output within one step.
+enum class UpdateOrder {
+  update_then_output,  ///< Fig. 6 flowchart: update w (26), then u_hat = h^T w (6)  [paper]
+  output_then_update,  ///< u_hat from the previous w, then update
+};
+
+template <typename Scalar_, int Neurons_, typename GainPolicy_, int Inputs_ = 2>
+class AdaptiveNeuralSmc {
+  static_assert(Inputs_ >= 2, "AdaptiveNeuralSmc: the first two RBF inputs are e_bar and e_bar_dot");
+
+ public:
+  using Scalar = Scalar_;
+  using GainPolicy = GainPolicy_;
+  static constexpr int Neurons = Neurons_;
+  static constexpr int Inputs = Inputs_;
+  static constexpr int ExtraInputs = Inputs_ - 2;
+  using Rbf = RbfNetwork<Scalar, Inputs, Neurons>;
+  using Weights = typename Rbf::Weights;
+  using Extra = Eigen::Matrix<Scalar, (ExtraInputs > 0 ? ExtraInputs : 1), 1>;
+  using Diagnostics = ChannelDiagnostics<Scalar>;
+
+  struct Params {
+    typename Rbf::Params rbf{};
+    typename SlidingSurface<Scalar>::Params surface{};
+    typename DerivativeFilter<Scalar>::Params derivative{};
+    typename AdaptiveLaw<Scalar>::Params law{};
+    typename SmcTerm<Scalar>::Params smc{};
+    StartupSchedule<Scalar> startup{};
+    typename GainPolicy::Params gain{};
+    Scalar u_min_V = Scalar(0);   ///< command limits [V] (a pump cannot drain: 0)
+    Scalar u_max_V = Scalar(12);  ///< paper gives none; figures stay below ~6 V
+    UpdateOrder order = UpdateOrder::update_then_output;
+    /// Option (not in the paper): skip the weight update while the command is clipped in the
+    /// direction the update would push it (anti-windup of the neural integrator).
+    bool freeze_adaptation_when_saturated = false;
+  };
+
+  static ConfigError validate(const Params& p) {
+    if (auto e = Rbf::validate(p.rbf)) return e;
+    if (auto e = SlidingSurface<Scalar>::validate(p.surface)) return e;
+    if (auto e = DerivativeFilter<Scalar>::validate(p.derivative)) return e;
+    if (auto e = AdaptiveLaw<Scalar>::validate(p.law)) return e;
+    if (auto e = SmcTerm<Scalar>::validate(p.smc)) return e;
+    if (auto e = StartupSchedule<Scalar>::validate(p.startup)) return e;
+    if (auto e = GainPolicy::validate(p.gain)) return e;
+    if (auto e = detail::require_finite("u_min_V", p.u_min_V)) return e;
+    if (auto e = detail::require_positive("u_max_V", p.u_max_V)) return e;
+    if (!(p.u_max_V > p.u_min_V)) return detail::error("u_max_V", double(p.u_max_V), "must be > u_min_V");
+    return {};
+  }
+
+  /// Throws std::invalid_argument naming the bad parameter.
+  explicit AdaptiveNeuralSmc(const Params& p) { throw_if_error(configure(p)); }
+  /// Default: unconfigured placeholder; call `configure` before use (embedded, no exceptions).
+  AdaptiveNeuralSmc() = default;
+
+  /// Non-throwing configuration; resets the state. Leaves the controller unchanged on error.
+  ConfigError configure(const Params& p) {
+    if (auto e = validate(p)) return e;
+    p_ = p;
+    rbf_.configure(p.rbf);
+    derivative_.set_params(p.derivative);
+    gain_ = GainPolicy(p.gain);
+    reset();
+    return {};
+  }
+
+  /// w <- 0, derivative filter and start-up clock restarted, held command <- u_min.
+  void reset() {
+    rbf_.reset_weights();
+    derivative_.reset();
+    elapsed_s_ = 0;
+    u_last_ = std::clamp(Scalar(0), p_.u_min_V, p_.u_max_V);
+    diag_ = Diagnostics{};
+    diag_.u_V = u_last_;
+  }
+
+  /// One control step: reference y_d [cm], measurement y [cm], dt since last step [s].
+  StepResult<Scalar> step(Scalar yd_cm, Scalar y_cm, Scalar dt_s, const Extra& extra = Extra::Zero()) noexcept {
+    Status st = Status::ok;
+    if (!(std::isfinite(dt_s) && dt_s > Scalar(0))) st |= Status::dt_invalid;
+    if (!std::isfinite(y_cm)) st |= Status::measurement_invalid;
+    if (!std::isfinite(yd_cm)) st |= Status::reference_invalid;
+    if constexpr (ExtraInputs > 0)
+      if (!extra.allFinite()) st |= Status::measurement_invalid;
+    if (is_fault(st)) return reject(st);
+
+    const Scalar e2 = yd_cm - y_cm;                             // Eq. (17)
+    const Scalar e2_dot = derivative_.peek(e2, dt_s);
+    const auto sv = SlidingSurface<Scalar>::evaluate(p_.surface, e2, e2_dot);  // Eq. (16)
+    typename Rbf::Input x;
+    x(0) = sv.e_bar;
+    x(1) = sv.e_bar_dot;
+    if constexpr (ExtraInputs > 0) x.template tail<ExtraInputs>() = extra.template head<ExtraInputs>();
+    const typename Rbf::Activations h = rbf_.activations(x);  // Eq. (8)
+
+    const bool startup = elapsed_s_ < p_.startup.duration_s;
+    const Scalar Q_inv = startup ? p_.startup.Q_inv : p_.law.Q_inv;
+    Weights w = rbf_.weights();
+    const Scalar u_hat_prev = h.dot(w);
+    AdaptiveLaw<Scalar>::update(p_.law, Q_inv, w, h, sv.S, dt_s);  // Eq. (26)
+    const Scalar u_hat = p_.order == UpdateOrder::update_then_output ? h.dot(w) : u_hat_prev;  // Eq. (6)
+
+    const Scalar delta_bar = startup ? p_.startup.delta_bar : gain_.delta_bar(e2);  // Eq. (30)
+    const Scalar u_sd = SmcTerm<Scalar>::evaluate(p_.smc, delta_bar, sv.S);          // Eq. (28)
+    Scalar u = u_hat + u_sd;                                                         // Eq. (13)
+    if (!std::isfinite(u) || !w.allFinite() || !std::isfinite(e2_dot)) return reject(Status::internal_fault);
+
+    if (u > p_.u_max_V) { u = p_.u_max_V; st |= Status::saturated_high; }
+    if (u < p_.u_min_V) { u = p_.u_min_V; st |= Status::saturated_low; }
+    const bool freeze = p_.freeze_adaptation_when_saturated &&
+                        ((has(st, Status::saturated_high) && sv.S > 0) || (has(st, Status::saturated_low) && sv.S < 0));
+
+    // commit
+    derivative_.commit(e2, e2_dot);
+    if (!freeze) rbf_.set_weights(w);
+    elapsed_s_ += dt_s;
+    u_last_ = u;
+    diag_ = Diagnostics{e2, e2_dot, sv.S, u_hat, u_sd, delta_bar, Q_inv, u, st};
+    return {u, st};
+  }
+
+  const Diagnostics& diagnostics() const { return diag_; }
+  const Weights& weights() const { return rbf_.weights(); }
+  const Rbf& network() const { return rbf_; }
+  const GainPolicy& gain_policy() const { return gain_; }
+  const Params& params() const { return p_; }
+  Scalar elapsed_s() const { return elapsed_s_; }
+  Scalar last_command_V() const { return u_last_; }
+  bool in_startup() const { return elapsed_s_ < p_.startup.duration_s; }
+
+ private:
+  StepResult<Scalar> reject(Status st) {
+    diag_.status = st;
+    diag_.u_V = u_last_;
+    return {u_last_, st};
+  }
+  Params p_{};
+  Rbf rbf_{};
+  DerivativeFilter<Scalar> derivative_{};
+  GainPolicy gain_{};
+  Scalar elapsed_s_ = 0;
+  Scalar u_last_ = 0;
+  Diagnostics diag_{};
+};
+
+/// NANFSMC: fuzzy-tuned delta_bar (Breakpoints-entry TS table).
+template <typename Scalar, int Neurons = 15, int Breakpoints = 16, int Inputs = 2>
+using Nanfsmc = AdaptiveNeuralSmc<Scalar, Neurons, FuzzyGain<Scalar, Breakpoints>, Inputs>;
+/// ANSMC: fixed delta_bar.
+template <typename Scalar, int Neurons = 15, int Inputs = 2>
+using Ansmc = AdaptiveNeuralSmc<Scalar, Neurons, FixedGain<Scalar>, Inputs>;
+
+}  // namespace nanfsmc

@@ -1,0 +1,68 @@
+#pragma once
+// Configuration-time validation: a value naming the offending parameter.
+// Validation itself never allocates or throws; `message()` builds text on demand and
+// `throw_if_error()` throws std::invalid_argument for desktop/Python use.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace nanfsmc {
+
+struct ConfigError {
+  const char* parameter = nullptr;  ///< e.g. "rho", "Ts_s"; nullptr when valid
+  double value = 0.0;               ///< the offending value
+  const char* requirement = "";     ///< e.g. "must be > 0"
+  int index = -1;                   ///< element index for array parameters, -1 otherwise
+
+  constexpr bool ok() const { return parameter == nullptr; }
+  explicit constexpr operator bool() const { return !ok(); }  // true when there is an error
+
+  std::string message() const {
+    if (ok()) return "ok";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.9g", value);
+    std::string name = parameter;
+    if (index >= 0) name += "[" + std::to_string(index) + "]";
+    return "nanfsmc: invalid parameter '" + name + "' = " + buf + ": " + requirement;
+  }
+};
+
+namespace detail {
+inline ConfigError error(const char* parameter, double value, const char* requirement,
+                         int index = -1) {
+  return ConfigError{parameter, value, requirement, index};
+}
+template <typename S>
+inline bool finite(S x) { return std::isfinite(static_cast<double>(x)); }
+// Helpers that return an error when a condition fails; chained with `if (auto e = ...) return e;`
+template <typename S>
+inline ConfigError require_positive(const char* name, S v, int index = -1) {
+  if (!finite(v) || !(v > S(0))) return error(name, static_cast<double>(v), "must be finite and > 0", index);
+  return {};
+}
+template <typename S>
+inline ConfigError require_non_negative(const char* name, S v, int index = -1) {
+  if (!finite(v) || v < S(0)) return error(name, static_cast<double>(v), "must be finite and >= 0", index);
+  return {};
+}
+template <typename S>
+inline ConfigError require_finite(const char* name, S v, int index = -1) {
+  if (!finite(v)) return error(name, static_cast<double>(v), "must be finite", index);
+  return {};
+}
+}  // namespace detail
+
+/// Throws std::invalid_argument carrying `e.message()` when `e` holds an error.
+inline void throw_if_error(const ConfigError& e) {
+  if (!e.ok()) {
+#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
+    throw std::invalid_argument(e.message());
+#else
+    std::abort();
+#endif
+  }
+}
+
+}  // namespace nanfsmc

@@ -1,0 +1,63 @@
+#pragma once
+// Gain policies for the SMC robustness gain delta_bar of Eq. (28), and the paper's start-up
+// schedule (Sec. IV): for the first 11 s, Q^-1 = 0.046 and delta_bar = 0.3 for both adaptive
+// controllers; afterwards Q^-1 = 0.012 and delta_bar from the policy.
+//  - FixedGain:  delta_bar constant (ANSMC, 0.1 in the paper)
+//  - FuzzyGain:  delta_bar = TS table of e2 [cm], Eq. (30) (NANFSMC)
+// A policy is a small value type with `Params`, `validate`, and `delta_bar(e2_cm)`.
+#include "nanfsmc/core/config_error.hpp"
+#include "nanfsmc/fuzzy/ts_gain_table.hpp"
+
+namespace nanfsmc {
+
+template <typename Scalar_>
+class FixedGain {
+ public:
+  using Scalar = Scalar_;
+  struct Params {
+    Scalar delta_bar = Scalar(0.1);  ///< fixed robustness gain [V]
+  };
+  static ConfigError validate(const Params& p) { return detail::require_non_negative("delta_bar", p.delta_bar); }
+  FixedGain() = default;
+  explicit FixedGain(const Params& p) : p_(p) {}
+  Scalar delta_bar(Scalar /*e2_cm*/) const { return p_.delta_bar; }
+  const Params& params() const { return p_; }
+
+ private:
+  Params p_{};
+};
+
+template <typename Scalar_, int Breakpoints>
+class FuzzyGain {
+ public:
+  using Scalar = Scalar_;
+  using Table = TsGainTable<Scalar, Breakpoints>;
+  using Params = typename Table::Params;
+  static ConfigError validate(const Params& p) { return Table::validate(p); }
+  FuzzyGain() = default;
+  explicit FuzzyGain(const Params& p) : table_(p) {}
+  Scalar delta_bar(Scalar e2_cm) const { return table_.evaluate(e2_cm); }
+  const Params& params() const { return table_.params(); }
+  const Table& table() const { return table_; }
+
+ private:
+  Table table_{};
+};
+
+/// Start-up schedule: while t < duration_s use Q_inv and delta_bar below.
+/// duration_s = 0 disables it.
+template <typename Scalar>
+struct StartupSchedule {
+  Scalar duration_s = Scalar(11);   ///< [s]
+  Scalar Q_inv = Scalar(0.046);     ///< Q_0^-1 during start-up
+  Scalar delta_bar = Scalar(0.3);   ///< delta_bar during start-up [V]
+
+  static ConfigError validate(const StartupSchedule& s) {
+    if (auto e = detail::require_non_negative("startup.duration_s", s.duration_s)) return e;
+    if (auto e = detail::require_positive("startup.Q_inv", s.Q_inv)) return e;
+    if (auto e = detail::require_non_negative("startup.delta_bar", s.delta_bar)) return e;
+    return {};
+  }
+};
+
+}  // namespace nanfsmc

@@ -1,0 +1,42 @@
+#pragma once
+// Normalized errors and the sliding surface, paper Sec. III.A and Eqs. (16)-(17):
+//   e2 = y_d - y                            Eq. (17)
+//   e_bar = k_e2 e2,  e_bar_dot = k_e2dot e2_dot   (k = 1/30 in the paper)
+//   S = e_bar_dot + k1 e_bar                Eq. (16)
+// The text says "normalized to [0, 1]" but the RBF centres span [-1, 1] (Fig. 5): the scaling is
+// signed, optionally clipped to [-1, 1] (paper-reading note 5).
+#include <algorithm>
+
+#include "nanfsmc/core/config_error.hpp"
+
+namespace nanfsmc {
+
+template <typename Scalar>
+struct SlidingSurface {
+  struct Params {
+    Scalar k1 = Scalar(0.1);             ///< surface slope k1 > 0, Eq. (16)
+    Scalar k_e2 = Scalar(1.0 / 30.0);    ///< normalization gain of e2 [1/cm]
+    Scalar k_e2dot = Scalar(1.0 / 30.0); ///< normalization gain of e2_dot [s/cm]
+    bool clip_normalized = false;        ///< clip e_bar, e_bar_dot to [-1, 1]
+  };
+  static ConfigError validate(const Params& p) {
+    if (auto e = detail::require_positive("k1", p.k1)) return e;
+    if (auto e = detail::require_positive("k_e2", p.k_e2)) return e;
+    if (auto e = detail::require_positive("k_e2dot", p.k_e2dot)) return e;
+    return {};
+  }
+
+  struct Value {
+    Scalar e_bar, e_bar_dot, S;
+  };
+  static Value evaluate(const Params& p, Scalar e2_cm, Scalar e2_dot_cm_s) {
+    Scalar eb = p.k_e2 * e2_cm, ebd = p.k_e2dot * e2_dot_cm_s;
+    if (p.clip_normalized) {
+      eb = std::clamp(eb, Scalar(-1), Scalar(1));
+      ebd = std::clamp(ebd, Scalar(-1), Scalar(1));
+    }
+    return {eb, ebd, ebd + p.k1 * eb};
+  }
+};
+
+}  // namespace nanfsmc

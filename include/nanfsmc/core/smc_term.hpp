@@ -1,0 +1,37 @@
+#pragma once
+// Sliding-mode term, paper Eq. (28):
+//   u_sd = (delta_bar + gamma / (2 b_lower^2) |S|) sgn(S)
+// Since |S| sgn(S) = S, the gamma part is linear in S; the paper gives no gamma, so the preset
+// uses gamma = 0 (paper-reading note 7). Optional boundary layer phi > 0 replaces sgn(S) by
+// sat(S / phi) (an improvement option against chattering; phi = 0 is the paper's sgn).
+#include <algorithm>
+
+#include "nanfsmc/core/config_error.hpp"
+
+namespace nanfsmc {
+
+template <typename Scalar>
+struct SmcTerm {
+  struct Params {
+    Scalar gamma = Scalar(0);          ///< bound on |b_dot|, Assumption 3 (>= 0)
+    Scalar b_lower = Scalar(1);        ///< lower bound of b(x), Assumption 2 (> 0)
+    Scalar boundary_layer = Scalar(0); ///< phi >= 0; 0 = sgn(S) as in Eq. (28)
+  };
+  static ConfigError validate(const Params& p) {
+    if (auto e = detail::require_non_negative("gamma", p.gamma)) return e;
+    if (auto e = detail::require_positive("b_lower", p.b_lower)) return e;
+    if (auto e = detail::require_non_negative("boundary_layer", p.boundary_layer)) return e;
+    return {};
+  }
+  static Scalar switching(const Params& p, Scalar S) {
+    if (p.boundary_layer > Scalar(0)) return std::clamp(S / p.boundary_layer, Scalar(-1), Scalar(1));
+    return S > Scalar(0) ? Scalar(1) : (S < Scalar(0) ? Scalar(-1) : Scalar(0));
+  }
+  /// u_sd [V], Eq. (28).
+  static Scalar evaluate(const Params& p, Scalar delta_bar, Scalar S) {
+    const Scalar abs_s = S < Scalar(0) ? -S : S;
+    return (delta_bar + p.gamma / (Scalar(2) * p.b_lower * p.b_lower) * abs_s) * switching(p, S);
+  }
+};
+
+}  // namespace nanfsmc

@@ -1,0 +1,31 @@
+#pragma once
+// Membership functions of the Takagi-Sugeno gain table, Sec. III.B / Fig. 7.
+#include <limits>
+
+namespace nanfsmc::fuzzy {
+
+/// Triangle with feet a < c and peak b (a <= b <= c):
+///   mu(x) = (x-a)/(b-a) on [a,b], (c-x)/(c-b) on [b,c], 0 elsewhere.
+template <typename Scalar>
+struct Triangle {
+  Scalar a, b, c;
+  constexpr Scalar operator()(Scalar x) const {
+    if (x <= a || x >= c) return x == b ? Scalar(1) : Scalar(0);
+    return x <= b ? (x - a) / (b - a) : (c - x) / (c - b);
+  }
+};
+
+/// Trapezoid with feet a, d and plateau [b, c]; a = -inf (or d = +inf) makes a shoulder,
+/// flat at 1 beyond the plateau (the outermost sets of Fig. 7).
+template <typename Scalar>
+struct Trapezoid {
+  Scalar a, b, c, d;
+  constexpr Scalar operator()(Scalar x) const {
+    if (x >= b && x <= c) return Scalar(1);
+    if (x < b) return (x <= a) ? Scalar(0) : (x - a) / (b - a);
+    return (x >= d) ? Scalar(0) : (d - x) / (d - c);
+  }
+  static constexpr Scalar inf() { return std::numeric_limits<Scalar>::infinity(); }
+};
+
+}  // namespace nanfsmc::fuzzy

@@ -1,0 +1,88 @@
+#pragma once
+// Coupled tank system (CTS), paper Eq. (1)/(3) and Table I:
+//   x1_dot = (Kp u - b1 C1 sqrt(2 g x1)) / A1
+//   x2_dot = (b1 C1 sqrt(2 g x1) - b2 C2 sqrt(2 g x2)) / A2,      y = x2
+// x in [cm], u in [V]. The discharge coefficients C1, C2 are the rig's truth and are never seen
+// by the controllers; C1 = C2 = 0.55 fits the steady pump voltages of Fig. 15 (paper-reading
+// note 1). sqrt is taken of max(x, 0): an empty tank has no outflow (and a finite, if steep,
+// derivative); `project` keeps levels in [0, height_cm] (overflow beyond the tank top).
+#include <cmath>
+#include <limits>
+
+#include "nanfsmc/core/config_error.hpp"
+#include "nanfsmc/plants/plant.hpp"
+
+namespace nanfsmc {
+
+template <typename Scalar_>
+class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
+ public:
+  using Base = PlantTypes<Scalar_, 2, 1, 1>;
+  using typename Base::Input;
+  using typename Base::Output;
+  using typename Base::Scalar;
+  using typename Base::State;
+
+  struct Params {
+    Scalar A1_cm2 = Scalar(16.619);    ///< Table I
+    Scalar A2_cm2 = Scalar(16.619);    ///< Table I
+    Scalar b1_cm2 = Scalar(0.5);       ///< Table I
+    Scalar b2_cm2 = Scalar(0.33);      ///< Table I
+    Scalar C1 = Scalar(0.55);          ///< not in the paper: fitted to Fig. 15
+    Scalar C2 = Scalar(0.55);          ///< not in the paper: fitted to Fig. 15
+    Scalar g_cm_s2 = Scalar(981);      ///< Table I
+    Scalar Kp_cm3_s_V = Scalar(10.42); ///< pump gain, Table I
+    Scalar height_cm = Scalar(30);     ///< not in the paper (Quanser tanks: 30 cm); overflow level
+  };
+
+  static ConfigError validate(const Params& p) {
+    if (auto e = detail::require_positive("A1_cm2", p.A1_cm2)) return e;
+    if (auto e = detail::require_positive("A2_cm2", p.A2_cm2)) return e;
+    if (auto e = detail::require_positive("b1_cm2", p.b1_cm2)) return e;
+    if (auto e = detail::require_positive("b2_cm2", p.b2_cm2)) return e;
+    if (auto e = detail::require_positive("C1", p.C1)) return e;
+    if (auto e = detail::require_positive("C2", p.C2)) return e;
+    if (auto e = detail::require_positive("g_cm_s2", p.g_cm_s2)) return e;
+    if (auto e = detail::require_positive("Kp_cm3_s_V", p.Kp_cm3_s_V)) return e;
+    if (!(p.height_cm > Scalar(0))) return detail::error("height_cm", double(p.height_cm), "must be > 0");
+    return {};
+  }
+
+  CoupledTank() = default;
+  explicit CoupledTank(const Params& p) : p_(p) { throw_if_error(validate(p)); }
+  const Params& params() const { return p_; }
+
+  /// Outflow of tank i [cm^3/s]: b C sqrt(2 g max(x, 0)).
+  Scalar outflow1(Scalar x1) const { return p_.b1_cm2 * p_.C1 * std::sqrt(Scalar(2) * p_.g_cm_s2 * std::fmax(x1, Scalar(0))); }
+  Scalar outflow2(Scalar x2) const { return p_.b2_cm2 * p_.C2 * std::sqrt(Scalar(2) * p_.g_cm_s2 * std::fmax(x2, Scalar(0))); }
+
+  /// Eq. (1).
+  State derivative(const State& x, const Input& u) const {
+    const Scalar q1 = outflow1(x(0)), q2 = outflow2(x(1));
+    State d;
+    d(0) = (p_.Kp_cm3_s_V * u(0) - q1) / p_.A1_cm2;
+    d(1) = (q1 - q2) / p_.A2_cm2;
+    return d;
+  }
+  Output output(const State& x) const { return Output::Constant(x(1)); }  ///< y = x2 [cm]
+  void project(State& x) const { x = x.cwiseMax(Scalar(0)).cwiseMin(p_.height_cm); }
+
+  /// Steady pump voltage holding tank 2 at level2_cm: Kp u = b2 C2 sqrt(2 g x2).
+  Scalar steady_voltage_V(Scalar level2_cm) const { return outflow2(level2_cm) / p_.Kp_cm3_s_V; }
+  /// Equilibrium state for a constant voltage u_V >= 0.
+  State equilibrium(Scalar u_V) const {
+    const Scalar q = p_.Kp_cm3_s_V * std::fmax(u_V, Scalar(0));
+    State x;
+    const Scalar c1 = p_.b1_cm2 * p_.C1, c2 = p_.b2_cm2 * p_.C2;
+    x(0) = q * q / (c1 * c1 * Scalar(2) * p_.g_cm_s2);
+    x(1) = q * q / (c2 * c2 * Scalar(2) * p_.g_cm_s2);
+    return x;
+  }
+  /// Stored water volume [cm^3] (for mass-balance checks).
+  Scalar volume_cm3(const State& x) const { return p_.A1_cm2 * x(0) + p_.A2_cm2 * x(1); }
+
+ private:
+  Params p_{};
+};
+
+}  // namespace nanfsmc

@@ -1,0 +1,41 @@
+#pragma once
+// The plant interface. A plant declares its dimensions and types once, by deriving from
+// PlantTypes<Scalar, StateDim, InputDim, OutputDim>, and provides
+//   State  derivative(const State& x, const Input& u) const;   // x_dot = f(x, u)
+//   Output output(const State& x) const;                       // y = h(x)
+//   void   project(State& x) const;                            // keep x physical (levels >= 0)
+//   static ConfigError validate(const Params&);
+// The simulator and controllers read the sizes from here, so a new plant is one header.
+#include <Eigen/Core>
+#include <type_traits>
+
+namespace nanfsmc {
+
+template <typename Scalar_, int StateDim, int InputDim, int OutputDim>
+struct PlantTypes {
+  using Scalar = Scalar_;
+  static constexpr int state_dim = StateDim;
+  static constexpr int input_dim = InputDim;
+  static constexpr int output_dim = OutputDim;
+  using State = Eigen::Matrix<Scalar, StateDim, 1>;
+  using Input = Eigen::Matrix<Scalar, InputDim, 1>;
+  using Output = Eigen::Matrix<Scalar, OutputDim, 1>;
+};
+
+namespace detail {
+template <typename P, typename = void>
+struct is_plant : std::false_type {};
+template <typename P>
+struct is_plant<P, std::void_t<decltype(std::declval<const P&>().derivative(std::declval<const typename P::State&>(),
+                                                                            std::declval<const typename P::Input&>())),
+                               decltype(std::declval<const P&>().output(std::declval<const typename P::State&>())),
+                               decltype(std::declval<const P&>().project(std::declval<typename P::State&>())),
+                               decltype(P::state_dim), decltype(P::input_dim), decltype(P::output_dim)>>
+    : std::true_type {};
+}  // namespace detail
+
+/// True when P satisfies the plant interface above.
+template <typename P>
+inline constexpr bool is_plant_v = detail::is_plant<P>::value;
+
+}  // namespace nanfsmc

@@ -1,0 +1,136 @@
+#pragma once
+// Closed-loop runner: plant + controller + rig + scenario -> Trace.
+// Per sample k (t = k Ts): y_d(t); y = h(x); measurement = delayed y + noise; controller step;
+// pump limits; x integrated over [t, t + Ts] by RK4 sub-steps with u held (ZOH); then any
+// disturbance due in (t, t + Ts] is applied to the state.
+//
+// The controller is SISO (`step(yd, y, dt) -> StepResult`) or MIMO
+// (`step(yd_vec, y_vec, dt) -> {u, status}` with `channels`); optional `diagnostics()` /
+// `weights()` (SISO) or `diagnostics(c)` / `weights(c)` (MIMO) fill the trace.
+#include <Eigen/Core>
+#include <algorithm>
+#include <type_traits>
+
+#include "nanfsmc/core/config_error.hpp"
+#include "nanfsmc/core/status.hpp"
+#include "nanfsmc/plants/plant.hpp"
+#include "nanfsmc/sim/gaussian_noise.hpp"
+#include "nanfsmc/sim/rig.hpp"
+#include "nanfsmc/sim/rk4.hpp"
+#include "nanfsmc/sim/scenario.hpp"
+#include "nanfsmc/sim/trace.hpp"
+#include "nanfsmc/sim/transport_delay.hpp"
+
+namespace nanfsmc {
+namespace detail {
+template <typename C, typename = void>
+struct has_diagnostics : std::false_type {};
+template <typename C>
+struct has_diagnostics<C, std::void_t<decltype(std::declval<const C&>().diagnostics())>> : std::true_type {};
+template <typename C, typename = void>
+struct has_weights : std::false_type {};
+template <typename C>
+struct has_weights<C, std::void_t<decltype(std::declval<const C&>().weights())>> : std::true_type {};
+template <typename C, typename = void>
+struct is_mimo : std::false_type {};
+template <typename C>
+struct is_mimo<C, std::void_t<decltype(C::channels)>> : std::true_type {};
+template <typename C, typename = void>
+struct weight_count { static constexpr int value = 0; };
+template <typename C>
+struct weight_count<C, std::void_t<decltype(C::Neurons)>> { static constexpr int value = C::Neurons; };
+}  // namespace detail
+
+template <typename Plant, typename Controller>
+Trace<typename Plant::Scalar> run_closed_loop(const Plant& plant, Controller& controller,
+                                             const Scenario<typename Plant::Scalar>& scenario,
+                                             const RigConfig<typename Plant::Scalar>& rig) {
+  static_assert(is_plant_v<Plant>, "run_closed_loop: Plant does not satisfy plants/plant.hpp");
+  using Scalar = typename Plant::Scalar;
+  using State = typename Plant::State;
+  using Input = typename Plant::Input;
+  using Output = typename Plant::Output;
+  constexpr int ny = Plant::output_dim, nu = Plant::input_dim, nx = Plant::state_dim;
+  constexpr bool mimo = detail::is_mimo<Controller>::value;
+  if constexpr (!mimo) static_assert(ny == 1 && nu == 1, "run_closed_loop: a SISO controller needs a SISO plant");
+  throw_if_error(RigConfig<Scalar>::validate(rig));
+  throw_if_error(Scenario<Scalar>::validate(scenario, ny, nx));
+
+  State x = State::Zero();
+  for (int i = 0; i < int(scenario.initial_state.size()); ++i) x(i) = scenario.initial_state[i];
+  plant.project(x);
+
+  TransportDelay<Output> delay(rig.delay_samples(), plant.output(x));
+  GaussianNoise noise(rig.seed);
+  auto disturbances = scenario.disturbances;
+  std::stable_sort(disturbances.begin(), disturbances.end(), [](const auto& a, const auto& b) { return a.t_s < b.t_s; });
+  std::size_t next_dist = 0;
+
+  const long n = static_cast<long>(std::floor(scenario.duration_s / rig.Ts_s + Scalar(0.5)));
+  Trace<Scalar> tr;
+  tr.channels = ny;
+  tr.inputs = nu;
+  tr.weights = detail::weight_count<Controller>::value;
+  tr.reserve(static_cast<std::size_t>(n / rig.record_every + 1));
+
+  for (long k = 0; k < n; ++k) {
+    const Scalar t = Scalar(k) * rig.Ts_s;
+    Output yd, y_meas;
+    for (int c = 0; c < ny; ++c) yd(c) = scenario.reference[c].at(t);
+    const Output y_true = plant.output(x);
+    y_meas = delay.push(y_true);
+    if (rig.noise_std_cm > Scalar(0))
+      for (int c = 0; c < ny; ++c) y_meas(c) += Scalar(noise(double(rig.noise_std_cm)));
+
+    Input u;
+    Status st;
+    if constexpr (mimo) {
+      const auto r = controller.step(yd, y_meas, rig.Ts_s);
+      u = r.u_V;
+      st = r.status;
+    } else {
+      const auto r = controller.step(yd(0), y_meas(0), rig.Ts_s);
+      u(0) = r.u_V;
+      st = r.status;
+    }
+    u = u.cwiseMax(rig.u_min_V).cwiseMin(rig.u_max_V);  // pump limits
+
+    if (k % rig.record_every == 0) {
+      tr.t_s.push_back(t);
+      tr.status.push_back(static_cast<std::uint8_t>(st));
+      for (int i = 0; i < nu; ++i) tr.u_V.push_back(u(i));
+      for (int c = 0; c < ny; ++c) {
+        tr.reference_cm.push_back(yd(c));
+        tr.level_true_cm.push_back(y_true(c));
+        tr.level_measured_cm.push_back(y_meas(c));
+        ChannelDiagnostics<Scalar> d{};
+        if constexpr (mimo) d = controller.diagnostics(c);
+        else if constexpr (detail::has_diagnostics<Controller>::value) d = controller.diagnostics();
+        tr.u_hat_V.push_back(d.u_hat_V);
+        tr.u_sd_V.push_back(d.u_sd_V);
+        tr.S.push_back(d.S);
+        tr.delta_bar.push_back(d.delta_bar);
+        if constexpr (detail::weight_count<Controller>::value > 0) {
+          if constexpr (mimo) {
+            const auto& w = controller.weights(c);
+            for (int j = 0; j < w.size(); ++j) tr.w.push_back(w(j));
+          } else {
+            const auto& w = controller.weights();
+            for (int j = 0; j < w.size(); ++j) tr.w.push_back(w(j));
+          }
+        }
+      }
+    }
+
+    x = integrate_zoh(plant, x, u, rig.Ts_s, rig.substeps);
+    const Scalar t_next = Scalar(k + 1) * rig.Ts_s;
+    while (next_dist < disturbances.size() && disturbances[next_dist].t_s <= t_next + Scalar(1e-9)) {
+      x(disturbances[next_dist].state_index) += disturbances[next_dist].delta;
+      plant.project(x);
+      ++next_dist;
+    }
+  }
+  return tr;
+}
+
+}  // namespace nanfsmc

@@ -1,0 +1,73 @@
+#pragma once
+// A closed-loop experiment: piecewise-constant reference per output channel, disturbance events
+// (an instantaneous change of one state, e.g. water equal to 7 cm of level poured into a tank),
+// the initial state and the duration.
+#include <string>
+#include <vector>
+
+#include "nanfsmc/core/config_error.hpp"
+
+namespace nanfsmc {
+
+template <typename Scalar>
+struct ReferenceStep {
+  Scalar t_s;       ///< from this time on [s]
+  Scalar level_cm;  ///< reference y_d [cm] (or the plant's output unit)
+};
+
+/// Piecewise-constant reference y_d(t): the level of the last step with t_s <= t.
+template <typename Scalar>
+struct ReferenceProfile {
+  std::vector<ReferenceStep<Scalar>> steps;
+  Scalar at(Scalar t_s) const {
+    Scalar v = steps.empty() ? Scalar(0) : steps.front().level_cm;
+    for (const auto& s : steps)
+      if (s.t_s <= t_s) v = s.level_cm;
+    return v;
+  }
+  static ConfigError validate(const ReferenceProfile& p) {
+    if (p.steps.empty()) return detail::error("reference.steps.size", 0.0, "needs at least one step");
+    for (std::size_t i = 0; i < p.steps.size(); ++i) {
+      if (auto e = detail::require_finite("reference.level_cm", p.steps[i].level_cm, int(i))) return e;
+      if (i > 0 && !(p.steps[i].t_s > p.steps[i - 1].t_s))
+        return detail::error("reference.t_s", double(p.steps[i].t_s), "step times must be increasing", int(i));
+    }
+    return {};
+  }
+};
+
+template <typename Scalar>
+struct Disturbance {
+  Scalar t_s;         ///< applied at the first sample instant >= t_s [s]
+  int state_index;    ///< which state (for tanks: which tank, 0-based)
+  Scalar delta;       ///< added to that state (for tanks: level [cm])
+};
+
+template <typename Scalar>
+struct Scenario {
+  std::string name;
+  Scalar duration_s = Scalar(800);
+  std::vector<ReferenceProfile<Scalar>> reference;  ///< one per output channel
+  std::vector<Disturbance<Scalar>> disturbances;
+  std::vector<Scalar> initial_state;                ///< empty = all zeros (empty tanks)
+
+  static ConfigError validate(const Scenario& s, int output_dim, int state_dim) {
+    if (auto e = detail::require_positive("duration_s", s.duration_s)) return e;
+    if (int(s.reference.size()) != output_dim)
+      return detail::error("reference.size", double(s.reference.size()), "needs one profile per output channel");
+    for (const auto& r : s.reference)
+      if (auto e = ReferenceProfile<Scalar>::validate(r)) return e;
+    for (std::size_t i = 0; i < s.disturbances.size(); ++i) {
+      const auto& d = s.disturbances[i];
+      if (d.state_index < 0 || d.state_index >= state_dim)
+        return detail::error("disturbances.state_index", double(d.state_index), "out of range of the plant state", int(i));
+      if (auto e = detail::require_finite("disturbances.delta", d.delta, int(i))) return e;
+      if (auto e = detail::require_non_negative("disturbances.t_s", d.t_s, int(i))) return e;
+    }
+    if (!s.initial_state.empty() && int(s.initial_state.size()) != state_dim)
+      return detail::error("initial_state.size", double(s.initial_state.size()), "must be empty or equal the plant state size");
+    return {};
+  }
+};
+
+}  // namespace nanfsmc

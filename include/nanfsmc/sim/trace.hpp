@@ -1,0 +1,47 @@
+#pragma once
+// Recorded closed-loop run. Columns are flat, row-major: sample k, channel c at [k * channels + c].
+#include <cstdint>
+#include <vector>
+
+namespace nanfsmc {
+
+template <typename Scalar>
+struct Trace {
+  int channels = 1;  ///< output channels (y, y_d, S, delta_bar, ...)
+  int inputs = 1;    ///< plant inputs (u)
+  int weights = 0;   ///< RBF weights per channel (0 for PID)
+
+  std::vector<Scalar> t_s;
+  std::vector<Scalar> reference_cm;       ///< y_d            [k*channels + c]
+  std::vector<Scalar> level_true_cm;      ///< true output y  [k*channels + c]
+  std::vector<Scalar> level_measured_cm;  ///< sensor output  [k*channels + c]
+  std::vector<Scalar> u_V;                ///< applied input  [k*inputs + i]
+  std::vector<Scalar> u_hat_V;            ///< Eq. (6)        [k*channels + c]
+  std::vector<Scalar> u_sd_V;             ///< Eq. (28)       [k*channels + c]
+  std::vector<Scalar> S;                  ///< Eq. (16)       [k*channels + c]
+  std::vector<Scalar> delta_bar;          ///< gain in use    [k*channels + c]
+  std::vector<Scalar> w;                  ///< weights        [(k*channels + c)*weights + j]
+  std::vector<std::uint8_t> status;       ///< Status bits OR-ed over channels
+
+  std::size_t size() const { return t_s.size(); }
+  Scalar at(const std::vector<Scalar>& col, std::size_t k, int c = 0, int width = 1) const {
+    return col[k * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)];
+  }
+  /// One channel of a [k*channels + c] column as its own vector.
+  std::vector<Scalar> channel(const std::vector<Scalar>& col, int c, int width) const {
+    std::vector<Scalar> out;
+    out.reserve(size());
+    for (std::size_t k = 0; k < size(); ++k) out.push_back(col[k * width + c]);
+    return out;
+  }
+  void reserve(std::size_t n) {
+    for (auto* v : {&t_s}) v->reserve(n);
+    for (auto* v : {&reference_cm, &level_true_cm, &level_measured_cm, &u_hat_V, &u_sd_V, &S, &delta_bar})
+      v->reserve(n * channels);
+    u_V.reserve(n * inputs);
+    w.reserve(n * channels * weights);
+    status.reserve(n);
+  }
+};
+
+}  // namespace nanfsmc

@@ -1,0 +1,31 @@
+#pragma once
+// Transport delay of a sampled signal by a whole number of samples (ring buffer).
+// Capacity is set at configuration; `push` neither allocates nor throws.
+#include <vector>
+
+namespace nanfsmc {
+
+template <typename T>
+class TransportDelay {
+ public:
+  TransportDelay() = default;
+  /// delay_samples >= 0; the line starts filled with `initial`.
+  TransportDelay(int delay_samples, const T& initial) { reset(delay_samples, initial); }
+  void reset(int delay_samples, const T& initial) {
+    buf_.assign(static_cast<std::size_t>(delay_samples > 0 ? delay_samples : 0) + 1, initial);
+    head_ = 0;
+  }
+  /// Pushes the current sample and returns the one from delay_samples ago.
+  const T& push(const T& x) {
+    buf_[head_] = x;
+    head_ = (head_ + 1) % buf_.size();
+    return buf_[head_];  // the oldest sample (== x when the delay is 0)
+  }
+  int delay_samples() const { return static_cast<int>(buf_.size()) - 1; }
+
+ private:
+  std::vector<T> buf_{T{}};
+  std::size_t head_ = 0;
+};
+
+}  // namespace nanfsmc

@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# nanfsmc_add_gtest(<name> <source>...): one test executable, registered with ctest.
+function(nanfsmc_add_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE nanfsmc::nanfsmc GTest::gtest GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${NANFSMC_WARNINGS})
+  target_compile_definitions(${name} PRIVATE NANFSMC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+nanfsmc_add_gtest(test_core
+  core/test_rbf_network.cpp
+  core/test_ts_gain_table.cpp
+  core/test_surface_and_law.cpp
+  core/test_controllers.cpp
+  core/test_config_errors.cpp)
+nanfsmc_add_gtest(test_plant_sim
+  sim/test_coupled_tank.cpp
+  sim/test_rig.cpp
+  sim/test_metrics.cpp)
+nanfsmc_add_gtest(test_closed_loop sim/test_closed_loop.cpp)
+nanfsmc_add_gtest(test_no_alloc core/test_no_alloc.cpp)
+target_compile_definitions(test_no_alloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+
+# Consumer project built against the installed package (find_package(nanfsmc)).
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 LABELS install)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mimo/CMakeLists.txt)
+  add_subdirectory(mimo)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
