@@ -25,3 +25,5 @@
 #include "nanfsmc/sim/scenario.hpp"
 #include "nanfsmc/sim/trace.hpp"
 #include "nanfsmc/sim/transport_delay.hpp"
+#include "nanfsmc/presets/paper_tables.hpp"
+#include "nanfsmc/sim/trace_csv.hpp"

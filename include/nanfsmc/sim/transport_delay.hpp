@@ -16,15 +16,16 @@ class TransportDelay {
     head_ = 0;
   }
   /// Pushes the current sample and returns the one from delay_samples ago.
-  const T& push(const T& x) {
+  T push(const T& x) {
+    if (buf_.empty()) return x;  // default-constructed: no delay
     buf_[head_] = x;
     head_ = (head_ + 1) % buf_.size();
     return buf_[head_];  // the oldest sample (== x when the delay is 0)
   }
-  int delay_samples() const { return static_cast<int>(buf_.size()) - 1; }
+  int delay_samples() const { return buf_.empty() ? 0 : static_cast<int>(buf_.size()) - 1; }
 
  private:
-  std::vector<T> buf_{T{}};
+  std::vector<T> buf_;
   std::size_t head_ = 0;
 };
 
