@@ -99,6 +99,7 @@ class AdaptiveNeuralSmc {
     rbf_.reset_weights();
     derivative_.reset();
     elapsed_s_ = 0;
+    elapsed_carry_ = 0;
     u_last_ = std::clamp(Scalar(0), p_.u_min_V, p_.u_max_V);
     diag_ = Diagnostics{};
     diag_.u_V = u_last_;
@@ -143,7 +144,7 @@ class AdaptiveNeuralSmc {
     // commit
     derivative_.commit(e2, e2_dot);
     if (!freeze) rbf_.set_weights(w);
-    elapsed_s_ += dt_s;
+    advance_clock(dt_s);
     u_last_ = u;
     diag_ = Diagnostics{e2, e2_dot, sv.S, u_hat, u_sd, delta_bar, Q_inv, u, st};
     return {u, st};
@@ -164,11 +165,18 @@ class AdaptiveNeuralSmc {
     diag_.u_V = u_last_;
     return {u_last_, st};
   }
+  // Compensated (Kahan) sum of dt, so that 1100 steps of 0.01 s end the 11 s start-up exactly.
+  void advance_clock(Scalar dt_s) {
+    const Scalar y = dt_s - elapsed_carry_;
+    const Scalar t = elapsed_s_ + y;
+    elapsed_carry_ = (t - elapsed_s_) - y;
+    elapsed_s_ = t;
+  }
   Params p_{};
   Rbf rbf_{};
   DerivativeFilter<Scalar> derivative_{};
   GainPolicy gain_{};
-  Scalar elapsed_s_ = 0;
+  Scalar elapsed_s_ = 0, elapsed_carry_ = 0;
   Scalar u_last_ = 0;
   Diagnostics diag_{};
 };

@@ -25,7 +25,7 @@ struct ConfigError {
     std::snprintf(buf, sizeof buf, "%.9g", value);
     std::string name = parameter;
     if (index >= 0) name += "[" + std::to_string(index) + "]";
-    return "nanfsmc: invalid parameter '" + name + "' = " + buf + ": " + requirement;
+    return "nanfsmc: invalid parameter " + name + " = " + buf + ": " + requirement;
   }
 };
 

@@ -140,4 +140,14 @@ RigConfig<Scalar> rig(Scalar delay_s = Scalar(0), Scalar noise_std_cm = Scalar(0
   return r;
 }
 
+/// The rig as calibrated on Table III by study::calibrate with CalibrationGrid::standard()
+/// (printed by examples/02_paper_reproduction; tests/sim/test_closed_loop.cpp re-checks that the
+/// calibration still lands here). The delay/noise trade-off is a shallow valley: see README.
+constexpr double kCalibratedDelay_s = 1.75;
+constexpr double kCalibratedNoiseStd_cm = 0.55;
+template <typename Scalar>
+RigConfig<Scalar> calibrated_rig(std::uint64_t seed = 1) {
+  return rig<Scalar>(Scalar(kCalibratedDelay_s), Scalar(kCalibratedNoiseStd_cm), seed);
+}
+
 }  // namespace nanfsmc::paper

@@ -8,6 +8,7 @@
 // Desktop code (threads, vectors); the control step itself stays in core/.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -106,6 +107,8 @@ struct CalibrationGrid {
     g.seeds = {1, 2};
     return g;
   }
+  /// The quick grid (`--quick`): delay 0, 1, 2, 3 s, noise 0, 0.1, 0.2 cm, seed 1.
+  static CalibrationGrid quick() { return {{0.0, 1.0, 2.0, 3.0}, {0.0, 0.1, 0.2}, {1}}; }
 };
 
 struct CalibrationPoint {
@@ -140,7 +143,7 @@ inline CalibrationResult calibrate(const CalibrationGrid& grid, unsigned threads
   res.points.resize(nd * nn);
   const std::size_t jobs = nd * nn * 7 * ns;
   std::vector<double> mae(jobs), iae(jobs);
-  std::size_t done = 0;
+  std::atomic<std::size_t> done{0};
   parallel_for(jobs, [&](std::size_t j) {
     const std::size_t s = j % ns, k = (j / ns) % 7, p = j / (ns * 7);
     const auto rig = paper::rig<double>(grid.delay_s[p / nn], grid.noise_std_cm[p % nn], grid.seeds[s]);

@@ -1,0 +1,206 @@
+#pragma once
+// MIMO controller made of SISO channels (the paper's future work: NANFSMC on the quadruple tank).
+// Channel c measures output y_c, tracks y_d,c and drives plant input pairing[c]:
+//   u[pairing[c]] = channel_c.step(y_d,c, y_c, dt, extra_c)
+// The channel is the SISO class itself (AdaptiveNeuralSmc -> NANFSMC / ANSMC, or Pid for the
+// decentralized PID baseline); nothing of its law is repeated here. When the channel has RBF inputs
+// beyond (e_bar, e_bar_dot) (AdaptiveNeuralSmc with Inputs > 2), extra input j of channel c is the
+// normalized error e_bar of channel cross[c][j], scaled by that channel's own k_e2 (Sec. III.A) --
+// the "other channel's error" option of issue 4.
+//
+// Pairing: a permutation of 0..Channels-1. Diagonal (identity) suits a setting with RGA_11 > 0.5
+// (quadruple tank P-); the swapped pairing y1 <-> v2, y2 <-> v1 is what the RGA suggests for P+
+// (RGA_11 < 0), see plants/quadruple_tank_linearization.hpp.
+//
+// Real-time contract of `step`, as for the channels: no allocation, no exceptions, no I/O. The step
+// is atomic: a non-finite sample on any channel, dt <= 0, or an internal fault in any channel leaves
+// every channel's state untouched and returns the last command vector (finite) with the fault bits.
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <type_traits>
+
+#include "nanfsmc/core/adaptive_neural_smc.hpp"
+#include "nanfsmc/core/config_error.hpp"
+#include "nanfsmc/core/diagnostics.hpp"
+#include "nanfsmc/core/pid.hpp"
+#include "nanfsmc/core/sliding_surface.hpp"
+#include "nanfsmc/core/status.hpp"
+
+namespace nanfsmc {
+
+/// Result of one MIMO step. u_V is indexed by plant input (after the pairing).
+template <typename Scalar, int Channels>
+struct MimoStepResult {
+  Eigen::Matrix<Scalar, Channels, 1> u_V;    ///< commands per plant input [V], always finite
+  Status status = Status::ok;                ///< OR of the channel statuses
+  std::array<Status, Channels> channel_status{};
+  bool ok() const { return !is_fault(status); }
+};
+
+namespace detail {
+template <typename C, typename = void>
+struct extra_inputs_of { static constexpr int value = 0; };
+template <typename C>
+struct extra_inputs_of<C, std::void_t<decltype(C::ExtraInputs)>> { static constexpr int value = C::ExtraInputs; };
+/// Exposes `Neurons` (read by sim/closed_loop.hpp to record weights) only when the channel has one.
+template <typename C, typename = void>
+struct neurons_of {};
+template <typename C>
+struct neurons_of<C, std::void_t<decltype(C::Neurons)>> { static constexpr int Neurons = C::Neurons; };
+
+template <int N>
+constexpr std::array<int, N> identity_pairing() {
+  std::array<int, N> a{};
+  for (int i = 0; i < N; ++i) a[std::size_t(i)] = i;
+  return a;
+}
+template <int N, int E>
+constexpr std::array<std::array<int, E>, N> next_channels() {  // cross[c][j] = (c + 1 + j) mod N
+  std::array<std::array<int, E>, N> a{};
+  for (int c = 0; c < N; ++c)
+    for (int j = 0; j < E; ++j) a[std::size_t(c)][std::size_t(j)] = (c + 1 + j) % N;
+  return a;
+}
+}  // namespace detail
+
+template <typename Channel_, int Channels_>
+class MimoController : public detail::neurons_of<Channel_> {
+  static_assert(Channels_ >= 1, "MimoController: Channels must be >= 1");
+
+ public:
+  using Channel = Channel_;
+  using Scalar = typename Channel::Scalar;
+  static constexpr int channels = Channels_;
+  static constexpr int ExtraInputs = detail::extra_inputs_of<Channel>::value;
+  static constexpr int CrossSlots = ExtraInputs > 0 ? ExtraInputs : 1;
+  using Vector = Eigen::Matrix<Scalar, Channels_, 1>;
+  using Result = MimoStepResult<Scalar, Channels_>;
+  using Diagnostics = ChannelDiagnostics<Scalar>;
+  using ChannelParams = typename Channel::Params;
+
+  struct Params {
+    std::array<ChannelParams, Channels_> channel{};                      ///< one SISO parameter set per channel
+    std::array<int, Channels_> pairing = detail::identity_pairing<Channels_>();  ///< plant input driven by channel c
+    /// cross[c][j]: the channel whose e_bar is RBF input 2 + j of channel c (used when Inputs > 2).
+    std::array<std::array<int, CrossSlots>, Channels_> cross = detail::next_channels<Channels_, CrossSlots>();
+  };
+
+  /// Channel parameter errors are returned as the channel reports them (first failing channel).
+  static ConfigError validate(const Params& p) {
+    for (int c = 0; c < channels; ++c)
+      if (auto e = Channel::validate(p.channel[std::size_t(c)])) return e;
+    std::array<bool, Channels_> used{};
+    for (int c = 0; c < channels; ++c) {
+      const int i = p.pairing[std::size_t(c)];
+      if (i < 0 || i >= channels || used[std::size_t(i)])
+        return detail::error("pairing", i, "must be a permutation of 0..Channels-1", c);
+      used[std::size_t(i)] = true;
+    }
+    if constexpr (ExtraInputs > 0)
+      for (int c = 0; c < channels; ++c)
+        for (int j = 0; j < ExtraInputs; ++j) {
+          const int s = p.cross[std::size_t(c)][std::size_t(j)];
+          if (s < 0 || s >= channels) return detail::error("cross", s, "must name a channel 0..Channels-1", c * ExtraInputs + j);
+        }
+    return {};
+  }
+
+  /// Throws std::invalid_argument naming the bad parameter.
+  explicit MimoController(const Params& p) { throw_if_error(configure(p)); }
+  MimoController() = default;
+
+  /// Non-throwing configuration; resets the state. Leaves the controller unchanged on error.
+  ConfigError configure(const Params& p) {
+    if (auto e = validate(p)) return e;
+    p_ = p;
+    for (int c = 0; c < channels; ++c) (void)channels_[std::size_t(c)].configure(p.channel[std::size_t(c)]);  // validated above
+    reset();
+    return {};
+  }
+  void reset() {
+    for (int c = 0; c < channels; ++c) {
+      auto& ch = channels_[std::size_t(c)];
+      ch.reset();
+      diag_[std::size_t(c)] = ch.diagnostics();
+      u_last_(p_.pairing[std::size_t(c)]) = ch.last_command_V();
+    }
+  }
+
+  /// One step: references y_d and measurements y per channel [cm], dt since the last step [s].
+  Result step(const Vector& yd, const Vector& y, Scalar dt_s) noexcept {
+    Status st = Status::ok;
+    if (!(std::isfinite(dt_s) && dt_s > Scalar(0))) st |= Status::dt_invalid;
+    if (!y.allFinite()) st |= Status::measurement_invalid;
+    if (!yd.allFinite()) st |= Status::reference_invalid;
+    if (is_fault(st)) return reject(st);
+
+    Vector e_bar = Vector::Zero();
+    if constexpr (ExtraInputs > 0)
+      for (int c = 0; c < channels; ++c)
+        e_bar(c) = SlidingSurface<Scalar>::evaluate(p_.channel[std::size_t(c)].surface, yd(c) - y(c), Scalar(0)).e_bar;
+
+    std::array<Channel, Channels_> next = channels_;  // stepped copy: commit all or nothing
+    Result r;
+    r.u_V = u_last_;
+    for (int c = 0; c < channels; ++c) {
+      auto& ch = next[std::size_t(c)];
+      StepResult<Scalar> rc;
+      if constexpr (ExtraInputs > 0) {
+        typename Channel::Extra extra;
+        for (int j = 0; j < ExtraInputs; ++j) extra(j) = e_bar(p_.cross[std::size_t(c)][std::size_t(j)]);
+        rc = ch.step(yd(c), y(c), dt_s, extra);
+      } else {
+        rc = ch.step(yd(c), y(c), dt_s);
+      }
+      r.channel_status[std::size_t(c)] = rc.status;
+      r.u_V(p_.pairing[std::size_t(c)]) = rc.u_V;
+      st |= rc.status;
+    }
+    if (is_fault(st)) return reject(st, r.channel_status);
+    channels_ = next;
+    for (int c = 0; c < channels; ++c) diag_[std::size_t(c)] = channels_[std::size_t(c)].diagnostics();
+    u_last_ = r.u_V;
+    r.status = st;
+    return r;
+  }
+
+  const Diagnostics& diagnostics(int c) const { return diag_[std::size_t(c)]; }
+  /// RBF weights of channel c (only for channels that have them).
+  template <typename C = Channel>
+  const typename C::Weights& weights(int c) const { return channels_[std::size_t(c)].weights(); }
+  const Channel& channel(int c) const { return channels_[std::size_t(c)]; }
+  const Params& params() const { return p_; }
+  /// Last command per plant input [V].
+  const Vector& last_command_V() const { return u_last_; }
+
+ private:
+  Result reject(Status st, const std::array<Status, Channels_>& ch_st = {}) {
+    Result r;
+    r.u_V = u_last_;
+    r.status = st;
+    for (int c = 0; c < channels; ++c) {
+      r.channel_status[std::size_t(c)] = ch_st[std::size_t(c)] | (st & kFaultMask);
+      diag_[std::size_t(c)].status = r.channel_status[std::size_t(c)];
+      diag_[std::size_t(c)].u_V = u_last_(p_.pairing[std::size_t(c)]);
+    }
+    return r;
+  }
+  Params p_{};
+  std::array<Channel, Channels_> channels_{};
+  std::array<Diagnostics, Channels_> diag_{};
+  Vector u_last_ = Vector::Zero();
+};
+
+/// MIMO NANFSMC: one fuzzy-gain adaptive channel per output. Inputs = 2 + number of other channels'
+/// errors fed to each RBF network.
+template <typename Scalar, int Channels, int Neurons = 15, int Breakpoints = 16, int Inputs = 2>
+using MimoNanfsmc = MimoController<Nanfsmc<Scalar, Neurons, Breakpoints, Inputs>, Channels>;
+/// MIMO ANSMC: fixed-gain adaptive channels.
+template <typename Scalar, int Channels, int Neurons = 15, int Inputs = 2>
+using MimoAnsmc = MimoController<Ansmc<Scalar, Neurons, Inputs>, Channels>;
+/// Decentralized PID: one Eq. (31) loop per output.
+template <typename Scalar, int Channels>
+using DecentralizedPid = MimoController<Pid<Scalar>, Channels>;
+
+}  // namespace nanfsmc

@@ -1,0 +1,202 @@
+// Controllers: start-up schedule, gain policies, status handling, PID, float/double.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "nanfsmc/core/adaptive_neural_smc.hpp"
+#include "nanfsmc/core/pid.hpp"
+#include "nanfsmc/presets/paper.hpp"
+
+using namespace nanfsmc;
+
+// Every public controller template instantiated for float and double (Sophus-style).
+template class nanfsmc::AdaptiveNeuralSmc<double, 15, FuzzyGain<double, 16>>;
+template class nanfsmc::AdaptiveNeuralSmc<float, 15, FuzzyGain<float, 16>>;
+template class nanfsmc::AdaptiveNeuralSmc<double, 15, FixedGain<double>>;
+template class nanfsmc::AdaptiveNeuralSmc<float, 15, FixedGain<float>>;
+template class nanfsmc::AdaptiveNeuralSmc<double, 9, FixedGain<double>, 3>;
+template class nanfsmc::Pid<double>;
+template class nanfsmc::Pid<float>;
+template class nanfsmc::RbfNetwork<float, 2, 15>;
+template class nanfsmc::TsGainTable<float, 16>;
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A first-order plant y' = -a y + b u, enough to see which way the law moves the weights.
+struct FirstOrder {
+  double a = 0.05, b = 0.5, y = 0;
+  void step(double u, double dt) { y += dt * (-a * y + b * u); }
+};
+}  // namespace
+
+TEST(Ansmc, WeightsMoveTheRightWayOnAFirstOrderPlant) {
+  auto p = paper::ansmc<double>();
+  p.startup.duration_s = 0;  // nominal gains from the start
+  paper::AnsmcController<double> c(p);
+  FirstOrder plant;
+  const double r = 5.0, dt = 0.01;
+  double u_hat_first = 0;
+  for (int k = 0; k < 200; ++k) {
+    c.step(r, plant.y, dt);
+    if (k == 0) u_hat_first = c.diagnostics().u_hat_V;
+    plant.step(c.last_command_V(), dt);
+  }
+  // y below r: S > 0, w grows along h > 0, u_hat rises
+  EXPECT_GT(c.weights().sum(), 0.0);
+  EXPECT_GT(c.diagnostics().u_hat_V, u_hat_first);
+  for (int k = 0; k < 200000; ++k) {
+    c.step(r, plant.y, dt);
+    plant.step(c.last_command_V(), dt);
+  }
+  EXPECT_NEAR(plant.y, r, 0.2);  // reaches the reference; u_hat carries the steady voltage
+  EXPECT_NEAR(c.diagnostics().u_hat_V, plant.a * r / plant.b, 0.15);
+}
+
+TEST(Nanfsmc, StartupScheduleThenFuzzyGain) {
+  paper::NanfsmcController<double> c(paper::nanfsmc<double>());
+  const double dt = 0.01;
+  for (int k = 0; k < 1099; ++k) {  // t < 11 s
+    c.step(10, 0, dt);
+    ASSERT_DOUBLE_EQ(c.diagnostics().Q_inv, 0.046);
+    ASSERT_DOUBLE_EQ(c.diagnostics().delta_bar, 0.3);
+  }
+  c.step(10, 0, dt);
+  c.step(10, 9.0, dt);  // after 11 s, e2 = 1 cm -> table: between 0.8 (0.3) and 1.2 (0.34)
+  EXPECT_DOUBLE_EQ(c.diagnostics().Q_inv, 0.012);
+  EXPECT_NEAR(c.diagnostics().delta_bar, 0.32, 1e-12);
+  c.step(10, 9.9, dt);  // e2 = 0.1 -> 0.06
+  EXPECT_NEAR(c.diagnostics().delta_bar, 0.06, 1e-12);
+}
+
+TEST(Ansmc, FixedGainAfterStartup) {
+  paper::AnsmcController<double> c(paper::ansmc<double>());
+  for (int k = 0; k < 1200; ++k) c.step(10, 9, 0.01);
+  EXPECT_DOUBLE_EQ(c.diagnostics().delta_bar, 0.1);
+  EXPECT_DOUBLE_EQ(c.diagnostics().Q_inv, 0.012);
+}
+
+TEST(Nanfsmc, ControlLawIsUhatPlusUsd) {
+  paper::NanfsmcController<double> c(paper::nanfsmc<double>());
+  for (int k = 0; k < 50; ++k) {
+    const auto r = c.step(10, 0.1 * k, 0.01);
+    const auto& d = c.diagnostics();
+    ASSERT_NEAR(r.u_V, std::clamp(d.u_hat_V + d.u_sd_V, 0.0, 12.0), 1e-12);
+    ASSERT_NEAR(d.u_hat_V, c.network().output_at({d.e2_cm / 30.0, d.e2_dot_cm_s / 30.0}), 1e-12);  // update, then output
+  }
+}
+
+TEST(Nanfsmc, BadSampleLeavesStateUntouchedAndHoldsTheCommand) {
+  paper::NanfsmcController<double> a(paper::nanfsmc<double>()), b(paper::nanfsmc<double>());
+  for (int k = 0; k < 300; ++k) {
+    a.step(10, 0.02 * k, 0.01);
+    b.step(10, 0.02 * k, 0.01);
+  }
+  const double held = a.last_command_V();
+  const auto w = a.weights();
+  for (double bad : {kNaN, std::numeric_limits<double>::infinity()}) {
+    auto r = a.step(10, bad, 0.01);
+    EXPECT_TRUE(has(r.status, Status::measurement_invalid));
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.u_V, held);
+    r = a.step(bad, 5, 0.01);
+    EXPECT_TRUE(has(r.status, Status::reference_invalid));
+    EXPECT_EQ(r.u_V, held);
+  }
+  for (double dt : {0.0, -0.01, kNaN}) {
+    const auto r = a.step(10, 5, dt);
+    EXPECT_TRUE(has(r.status, Status::dt_invalid));
+    EXPECT_EQ(r.u_V, held);
+  }
+  EXPECT_EQ(a.weights(), w);
+  EXPECT_EQ(a.elapsed_s(), b.elapsed_s());
+  // the rejected samples left no trace: both controllers continue identically
+  for (int k = 0; k < 100; ++k) {
+    const auto ra = a.step(10, 6 + 0.01 * k, 0.01), rb = b.step(10, 6 + 0.01 * k, 0.01);
+    ASSERT_EQ(ra.u_V, rb.u_V);
+    ASSERT_TRUE(std::isfinite(ra.u_V));
+  }
+}
+
+TEST(Nanfsmc, SaturationIsReportedAndTheCommandStaysInLimits) {
+  auto p = paper::nanfsmc<double>();
+  p.u_max_V = 1.0;
+  paper::NanfsmcController<double> c(p);
+  Status seen = Status::ok;
+  for (int k = 0; k < 2000; ++k) {
+    const auto r = c.step(20, 0, 0.01);
+    ASSERT_GE(r.u_V, 0.0);
+    ASSERT_LE(r.u_V, 1.0);
+    seen |= r.status;
+  }
+  EXPECT_TRUE(has(seen, Status::saturated_high));
+  Status low = Status::ok;  // far above the reference: the law drives u below 0
+  for (int k = 0; k < 3000; ++k) low |= c.step(0, 20, 0.01).status;
+  EXPECT_TRUE(has(low, Status::saturated_low));
+}
+
+TEST(Nanfsmc, FreezeAdaptationWhenSaturatedIsAnOption) {
+  auto p = paper::nanfsmc<double>();
+  p.u_max_V = 0.5;
+  p.freeze_adaptation_when_saturated = true;
+  paper::NanfsmcController<double> c(p);
+  for (int k = 0; k < 100; ++k) c.step(20, 0, 0.01);
+  // u_hat stays where the limit was first hit instead of winding up
+  EXPECT_LT(c.diagnostics().u_hat_V, 0.5 + 0.3);
+  p.freeze_adaptation_when_saturated = false;
+  paper::NanfsmcController<double> d(p);
+  for (int k = 0; k < 100; ++k) d.step(20, 0, 0.01);
+  EXPECT_GT(d.diagnostics().u_hat_V, c.diagnostics().u_hat_V);
+}
+
+TEST(Nanfsmc, FloatInstantiationRunsAndStaysFinite) {
+  paper::NanfsmcController<float> c(paper::nanfsmc<float>());
+  float y = 0;
+  for (int k = 0; k < 5000; ++k) {
+    const auto r = c.step(10.f, y, 0.01f);
+    ASSERT_TRUE(std::isfinite(r.u_V));
+    y += 0.01f * (0.2f * r.u_V - 0.02f * y);
+  }
+  EXPECT_GT(c.weights().sum(), 0.f);
+}
+
+TEST(Pid, Eq31WithFilteredDerivative) {
+  Pid<double>::Params p;
+  p.kp = 2;
+  p.ki = 0.5;
+  p.kd = 0;
+  p.u_max_V = 100;
+  Pid<double> c(p);
+  auto r = c.step(10, 8, 0.1);  // e = 2: 2*2 + 0.5*(2*0.1)
+  EXPECT_NEAR(r.u_V, 4.1, 1e-12);
+  r = c.step(10, 9, 0.1);  // e = 1: 2 + 0.5*(0.3)
+  EXPECT_NEAR(r.u_V, 2.15, 1e-12);
+  EXPECT_NEAR(c.integral(), 0.3, 1e-12);
+  p.kp = 0; p.ki = 0; p.kd = 1; p.derivative.tau_s = 0;
+  Pid<double> d(p);
+  d.step(10, 8, 0.1);
+  EXPECT_NEAR(d.step(10, 8.5, 0.1).u_V, 0.0, 1e-12);  // derivative of e = (1.5 - 2)/0.1 = -5 -> clipped at 0
+  EXPECT_NEAR(d.diagnostics().e2_dot_cm_s, -5.0, 1e-12);
+}
+
+TEST(Pid, AntiWindupOptions) {
+  auto p = paper::pid<double>(1);
+  p.u_max_V = 2;
+  Pid<double> none(p);
+  p.anti_windup = AntiWindup::clamping;
+  Pid<double> clamp(p);
+  p.anti_windup = AntiWindup::back_calculation;
+  Pid<double> back(p);
+  for (int k = 0; k < 1000; ++k) {
+    none.step(10, 0, 0.01);
+    clamp.step(10, 0, 0.01);
+    back.step(10, 0, 0.01);
+  }
+  EXPECT_NEAR(none.integral(), 100.0, 1e-6);  // 10 cm for 10 s
+  EXPECT_EQ(clamp.integral(), 0.0);           // saturated throughout
+  EXPECT_LT(back.integral(), none.integral());
+  const auto r = none.step(kNaN, 0, 0.01);
+  EXPECT_TRUE(has(r.status, Status::reference_invalid));
+  EXPECT_EQ(r.u_V, 2.0);
+}
