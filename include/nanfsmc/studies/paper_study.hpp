@@ -67,20 +67,25 @@ inline RunResult summarize(const Trace<double>& tr, const Scenario<double>& sc, 
   return r;
 }
 
-/// One run with the paper preset of `kind` (PID: Table II case `pid_case`).
-inline RunResult run(ControllerKind kind, int benchmark, const RigConfig<double>& rig, int pid_case = 1,
-                     const RunOptions& opts = {}) {
+/// One run of any SISO controller (configured by the caller) on paper benchmark 1 or 2.
+template <typename Controller>
+RunResult run_controller(Controller& controller, int benchmark, const RigConfig<double>& rig, const RunOptions& opts = {}) {
   const CoupledTank<double> plant(paper::coupled_tank<double>());
   const auto sc = paper::benchmark<double>(benchmark);
-  Trace<double> tr;
-  switch (kind) {
-    case ControllerKind::nanfsmc: { paper::NanfsmcController<double> c(paper::nanfsmc<double>()); tr = run_closed_loop(plant, c, sc, rig); break; }
-    case ControllerKind::ansmc: { paper::AnsmcController<double> c(paper::ansmc<double>()); tr = run_closed_loop(plant, c, sc, rig); break; }
-    case ControllerKind::pid: { Pid<double> c(paper::pid<double>(pid_case)); tr = run_closed_loop(plant, c, sc, rig); break; }
-  }
+  Trace<double> tr = run_closed_loop(plant, controller, sc, rig);
   RunResult r = summarize(tr, sc, opts);
   if (opts.keep_trace) r.trace = std::move(tr);
   return r;
+}
+
+/// One run with the paper preset of `kind` (PID: Table II case `pid_case`).
+inline RunResult run(ControllerKind kind, int benchmark, const RigConfig<double>& rig, int pid_case = 1,
+                     const RunOptions& opts = {}) {
+  switch (kind) {
+    case ControllerKind::nanfsmc: { paper::NanfsmcController<double> c(paper::nanfsmc<double>()); return run_controller(c, benchmark, rig, opts); }
+    case ControllerKind::ansmc: { paper::AnsmcController<double> c(paper::ansmc<double>()); return run_controller(c, benchmark, rig, opts); }
+    default: { Pid<double> c(paper::pid<double>(pid_case)); return run_controller(c, benchmark, rig, opts); }
+  }
 }
 
 /// Runs f(i) for i in [0, n) on up to `threads` threads (0 = hardware concurrency).
@@ -170,6 +175,14 @@ inline CalibrationResult calibrate(const CalibrationGrid& grid, unsigned threads
   res.best = *std::min_element(res.points.begin(), res.points.end(),
                                [](const auto& a, const auto& b) { return a.objective < b.objective; });
   return res;
+}
+
+/// The n best grid points, best first (the calibration valley, for sensitivity checks).
+inline std::vector<CalibrationPoint> best_points(const CalibrationResult& cal, std::size_t n) {
+  auto pts = cal.points;
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.objective < b.objective; });
+  pts.resize(std::min(n, pts.size()));
+  return pts;
 }
 
 // ---- reproduction ----------------------------------------------------------------------------

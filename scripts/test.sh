@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The whole test suite: C++ (GoogleTest via ctest, including the install/find_package consumer)
+# and Python (pytest on the package installed from this tree with pip). Installs what it lacks.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+bash scripts/setup.sh
+py="$root/.venv/bin/python"
+build="${BUILD_DIR:-$root/build}"
+
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DNANFSMC_PYTHON="$py" >/dev/null
+cmake --build "$build" -j 2
+
+have_python=0
+if [ -f pyproject.toml ]; then
+  have_python=1
+  echo "test: pip install . (builds the pybind11 module with scikit-build-core)"
+  "$py" -m pip install -q --no-build-isolation .
+fi
+
+status=0
+ctest --test-dir "$build" -j 2 --output-on-failure -LE python || status=1
+if [ $have_python -eq 1 ]; then
+  export NANFSMC_CPP_REPRODUCTION="$build/examples/02_paper_reproduction"
+  "$py" -m pytest -q tests/python || status=1
+fi
+exit $status
