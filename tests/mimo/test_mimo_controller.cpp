@@ -1,0 +1,176 @@
+// MimoController: built from the SISO channel classes (equal outputs), pairing, cross inputs,
+// fault handling (NaN -> fault status, state untouched, finite held command), validation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "nanfsmc/core/mimo_controller.hpp"
+#include "nanfsmc/plants/quadruple_tank.hpp"
+#include "nanfsmc/presets/paper.hpp"
+#include "nanfsmc/presets/quadruple_tank.hpp"
+#include "nanfsmc/sim/closed_loop.hpp"
+#include "nanfsmc/sim/gaussian_noise.hpp"
+
+using namespace nanfsmc;
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using Nan1 = MimoNanfsmc<double, 1>;
+using Nan2 = MimoNanfsmc<double, 2>;
+using Nan2x = MimoNanfsmc<double, 2, 15, 16, 3>;  // each channel also sees the other's e_bar
+using Pid2 = DecentralizedPid<double, 2>;
+
+/// The 3-input channel of the QTS cross preset, with a 15-neuron 5 x 3 x 1 grid (third input at 0).
+Nanfsmc<double, 15, 16, 3>::Params nanfsmc3() {
+  using Ch = Nanfsmc<double, 15, 16, 3>;
+  const auto f = paper::nanfsmc<double>();
+  Ch::Params t;
+  throw_if_error(Ch::Rbf::grid_centres(
+      {std::vector<double>{-1, -0.5, 0, 0.5, 1}, std::vector<double>{-0.1, 0, 0.1}, std::vector<double>{0}}, t.rbf.centres));
+  t.rbf.set_equal_width(std::sqrt(0.35));
+  t.surface = f.surface;
+  t.derivative = f.derivative;
+  t.law = f.law;
+  t.smc = f.smc;
+  t.startup = f.startup;
+  t.gain = f.gain;
+  return t;
+}
+}  // namespace
+
+TEST(MimoController, OneChannelIsTheSisoController) {
+  Nan1::Params mp;
+  mp.channel[0] = paper::nanfsmc<double>();
+  Nan1 mimo(mp);
+  paper::NanfsmcController<double> siso(paper::nanfsmc<double>());
+  GaussianNoise rng(7);
+  for (int k = 0; k < 3000; ++k) {
+    const double yd = 10 + 5 * (k > 1500), y = 8 + rng(0.5) + 0.002 * k;
+    const auto rm = mimo.step(Nan1::Vector::Constant(yd), Nan1::Vector::Constant(y), 0.01);
+    const auto rs = siso.step(yd, y, 0.01);
+    ASSERT_EQ(rm.u_V(0), rs.u_V) << k;  // bitwise: the channel is the SISO class
+    ASSERT_EQ(rm.status, rs.status);
+  }
+  EXPECT_EQ(mimo.weights(0), siso.weights());
+  EXPECT_EQ(mimo.diagnostics(0).S, siso.diagnostics().S);
+}
+
+TEST(MimoController, PairingRoutesChannelsToInputs) {
+  Pid2::Params p;
+  p.channel[0] = paper::pid<double>(1);
+  p.channel[1] = paper::pid<double>(2);
+  p.pairing = {1, 0};  // y1 -> pump 2, y2 -> pump 1
+  Pid2 mimo(p);
+  Pid<double> a(paper::pid<double>(1)), b(paper::pid<double>(2));
+  for (int k = 0; k < 500; ++k) {
+    const Pid2::Vector yd(10, 12), y(3 + 0.01 * k, 4 + 0.02 * k);
+    const auto r = mimo.step(yd, y, 0.01);
+    EXPECT_EQ(r.u_V(1), a.step(yd(0), y(0), 0.01).u_V);
+    EXPECT_EQ(r.u_V(0), b.step(yd(1), y(1), 0.01).u_V);
+  }
+}
+
+TEST(MimoController, CrossInputIsTheOtherChannelsNormalizedError) {
+  Nan2x::Params p;
+  p.channel[0] = p.channel[1] = nanfsmc3();
+  p.channel[1].surface.k_e2 = 1.0 / 20.0;  // channel 0's extra input is scaled by channel 1's k_e2
+  Nan2x mimo(p);
+  Nanfsmc<double, 15, 16, 3> c0(p.channel[0]), c1(p.channel[1]);
+  GaussianNoise rng(3);
+  for (int k = 0; k < 2000; ++k) {
+    const Nan2x::Vector yd(10, 14), y(6 + rng(0.3), 9 + rng(0.3));
+    const auto r = mimo.step(yd, y, 0.01);
+    const double eb0 = p.channel[0].surface.k_e2 * (yd(0) - y(0)), eb1 = p.channel[1].surface.k_e2 * (yd(1) - y(1));
+    const auto r0 = c0.step(yd(0), y(0), 0.01, Nanfsmc<double, 15, 16, 3>::Extra::Constant(eb1));
+    const auto r1 = c1.step(yd(1), y(1), 0.01, Nanfsmc<double, 15, 16, 3>::Extra::Constant(eb0));
+    ASSERT_DOUBLE_EQ(r.u_V(0), r0.u_V) << k;
+    ASSERT_DOUBLE_EQ(r.u_V(1), r1.u_V) << k;
+  }
+  // and the cross input matters: a different partner error gives a different command
+  Nan2x other(p);
+  const auto ra = Nan2x(p).step(Nan2x::Vector(10, 14), Nan2x::Vector(6, 9), 0.01);
+  const auto rb = other.step(Nan2x::Vector(10, 14), Nan2x::Vector(6, 1), 0.01);
+  EXPECT_NE(ra.u_V(0), rb.u_V(0));
+}
+
+TEST(MimoController, NanSampleFaultsAndLeavesStateUntouched) {
+  const auto p = qts::nanfsmc<double>(QtsSetting::minimum_phase);
+  Nan2 a(p), b(p);
+  for (int k = 0; k < 1500; ++k) {  // past the start-up, with some state
+    const Nan2::Vector yd(10, 11), y(5 + 0.003 * k, 6 + 0.002 * k);
+    a.step(yd, y, 0.01);
+    b.step(yd, y, 0.01);
+  }
+  const auto u_before = a.last_command_V();
+  const auto w0 = a.weights(0), w1 = a.weights(1);
+  const Nan2::Vector yd(10, 11), y(9, 9.5);
+  auto r = a.step(yd, Nan2::Vector(9, kNaN), 0.01);
+  EXPECT_TRUE(has(r.status, Status::measurement_invalid));
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(r.u_V.allFinite());
+  EXPECT_EQ(r.u_V, u_before);
+  EXPECT_TRUE(has(r.channel_status[0], Status::measurement_invalid));  // the whole step is rejected
+  EXPECT_TRUE(has(a.diagnostics(1).status, Status::measurement_invalid));
+  r = a.step(Nan2::Vector(kNaN, 11), y, 0.01);
+  EXPECT_TRUE(has(r.status, Status::reference_invalid));
+  r = a.step(yd, y, 0.0);
+  EXPECT_TRUE(has(r.status, Status::dt_invalid));
+  r = a.step(yd, y, std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(has(r.status, Status::dt_invalid));
+  EXPECT_EQ(a.weights(0), w0);
+  EXPECT_EQ(a.weights(1), w1);
+  EXPECT_EQ(a.last_command_V(), u_before);
+  for (int k = 0; k < 200; ++k) {  // identical to the twin that never saw the faults
+    const auto ra = a.step(yd, y, 0.01), rb = b.step(yd, y, 0.01);
+    ASSERT_EQ(ra.u_V, rb.u_V);
+    ASSERT_TRUE(ra.ok());
+  }
+}
+
+TEST(MimoController, PidNanHoldsCommand) {
+  Pid2 c(qts::pid<double>(QtsSetting::nonminimum_phase));
+  const auto r1 = c.step(Pid2::Vector(10, 10), Pid2::Vector(2, 3), 0.01);
+  const auto r2 = c.step(Pid2::Vector(10, 10), Pid2::Vector(kNaN, 3), 0.01);
+  EXPECT_TRUE(has(r2.status, Status::measurement_invalid));
+  EXPECT_EQ(r2.u_V, r1.u_V);
+}
+
+TEST(MimoController, ValidationNamesTheParameter) {
+  auto p = qts::nanfsmc<double>(QtsSetting::minimum_phase);
+  p.pairing = {0, 0};
+  auto e = Nan2::validate(p);
+  ASSERT_FALSE(e.ok());
+  EXPECT_STREQ(e.parameter, "pairing");
+  EXPECT_EQ(e.index, 1);
+  p.pairing = {0, 2};
+  EXPECT_STREQ(Nan2::validate(p).parameter, "pairing");
+  p = qts::nanfsmc<double>(QtsSetting::minimum_phase);
+  p.channel[1].surface.k1 = -1;
+  EXPECT_STREQ(Nan2::validate(p).parameter, "k1");
+  EXPECT_THROW(Nan2{p}, std::invalid_argument);
+  Nan2 c;  // unconfigured placeholder; configure leaves it unchanged on error
+  EXPECT_FALSE(c.configure(p).ok());
+  Nan2x::Params px;
+  px.channel[0] = px.channel[1] = nanfsmc3();
+  px.cross[0][0] = 5;
+  EXPECT_STREQ(Nan2x::validate(px).parameter, "cross");
+  px.cross[0][0] = 1;
+  EXPECT_TRUE(Nan2x::validate(px).ok());
+}
+
+TEST(MimoController, RunsInClosedLoopAndRecordsChannels) {
+  const QuadrupleTank<double> plant(quadruple_tank_minimum_phase<double>());
+  Nan2 c(qts::nanfsmc<double>(QtsSetting::minimum_phase));
+  auto sc = qts::benchmark<double>(0.05);
+  auto rig = qts::rig<double>(1);
+  const auto tr = run_closed_loop(plant, c, sc, rig);
+  EXPECT_EQ(tr.channels, 2);
+  EXPECT_EQ(tr.inputs, 2);
+  EXPECT_EQ(tr.weights, 15);
+  EXPECT_EQ(tr.w.size(), tr.size() * 2 * 15);
+  EXPECT_EQ(tr.delta_bar.size(), tr.size() * 2);
+  Pid2 pid(qts::pid<double>(QtsSetting::minimum_phase));
+  const auto tp = run_closed_loop(plant, pid, sc, rig);
+  EXPECT_EQ(tp.weights, 0);
+}
