@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
 
   // ---- 1. calibration on Table III -----------------------------------------------------------
   auto grid = study::CalibrationGrid::standard();
-  if (quick) grid = {{0.0, 1.0, 2.0, 3.0}, {0.0, 0.1, 0.2}, {1}};
+  if (quick) grid = study::CalibrationGrid::quick();
   std::fprintf(stderr, "calibrating on Table III: %zu delays x %zu noise levels x 7 PID cases x %zu seeds\n",
                grid.delay_s.size(), grid.noise_std_cm.size(), grid.seeds.size());
   const auto cal = study::calibrate(grid, threads);
@@ -193,35 +193,10 @@ int main(int argc, char** argv) {
   }
 
   // ---- 4. options beyond the paper, next to the faithful NANFSMC ------------------------------
-  struct Variant {
-    const char* name;
-    paper::NanfsmcController<double>::Params p;
-  };
-  std::vector<Variant> variants;
-  variants.push_back({"faithful (paper preset)", paper::nanfsmc<double>()});
-  variants.push_back({"boundary layer phi = 0.02 in Eq. (28)", paper::nanfsmc<double>()});
-  variants.back().p.smc.boundary_layer = 0.02;
-  variants.push_back({"freeze adaptation when saturated", paper::nanfsmc<double>()});
-  variants.back().p.freeze_adaptation_when_saturated = true;
-  variants.push_back({"derivative filter tau = 0.3 s", paper::nanfsmc<double>()});
-  variants.back().p.derivative.tau_s = 0.3;
   o.both("\n## NANFSMC options beyond the paper (calibrated rig, seeds 1-%d, means)\n\n", n_seeds);
   o.both("| variant | B1 IAE | B1 TV(u) [V] | B2 IAE | B2 TV(u) [V] |\n|---|---|---|---|---|\n");
-  for (const auto& v : variants) {
-    std::vector<study::RunResult> res(2 * seeds.size());
-    study::parallel_for(res.size(), [&](std::size_t j) {
-      paper::NanfsmcController<double> c(v.p);
-      auto r = rig;
-      r.seed = seeds[j % seeds.size()];
-      res[j] = study::run_controller(c, int(j / seeds.size()) + 1, r);
-    }, threads);
-    double m[2][2] = {{0, 0}, {0, 0}};
-    for (std::size_t j = 0; j < res.size(); ++j) {
-      m[j / seeds.size()][0] += res[j].indices.IAE / double(seeds.size());
-      m[j / seeds.size()][1] += res[j].total_variation_u_V / double(seeds.size());
-    }
-    o.both("| %s | %.1f | %.0f | %.1f | %.0f |\n", v.name, m[0][0], m[0][1], m[1][0], m[1][1]);
-  }
+  for (const auto& v : study::compare_variants(study::nanfsmc_option_variants(), rig, seeds, threads))
+    o.both("| %s | %.1f | %.0f | %.1f | %.0f |\n", v.name.c_str(), v.IAE[0], v.TV[0], v.IAE[1], v.TV[1]);
   if (o.md) std::fclose(o.md);
   std::printf("\nwrote %s/tables.md, tables.csv, calibration.csv, traces/*.csv\n", out_dir.c_str());
   return 0;

@@ -246,4 +246,54 @@ inline std::vector<BenchmarkRuns> reproduce(const RigConfig<double>& rig, const 
 /// Improvement of a over b in percent: 100 (b - a) / b (the paper's "improvement of NANFSMC").
 inline double improvement_pct(double a, double b) { return 100.0 * (b - a) / b; }
 
+// ---- options beyond the paper -----------------------------------------------------------------
+
+struct NanfsmcVariant {
+  std::string name;
+  paper::NanfsmcController<double>::Params params;
+};
+
+/// NANFSMC options beyond the paper, each next to the faithful preset (the first entry).
+inline std::vector<NanfsmcVariant> nanfsmc_option_variants() {
+  std::vector<NanfsmcVariant> v;
+  v.push_back({"faithful (paper preset)", paper::nanfsmc<double>()});
+  v.push_back({"boundary layer phi = 0.02 in Eq. (28)", paper::nanfsmc<double>()});
+  v.back().params.smc.boundary_layer = 0.02;
+  v.push_back({"freeze adaptation when saturated", paper::nanfsmc<double>()});
+  v.back().params.freeze_adaptation_when_saturated = true;
+  v.push_back({"derivative filter tau = 0.3 s", paper::nanfsmc<double>()});
+  v.back().params.derivative.tau_s = 0.3;
+  return v;
+}
+
+struct VariantResult {
+  std::string name;
+  /// [benchmark - 1] -> mean over seeds of IAE [cm s] and of TV(u) [V]
+  std::array<double, 2> IAE{}, TV{};
+};
+
+/// Runs every variant on both benchmarks of `rig` for every seed.
+inline std::vector<VariantResult> compare_variants(const std::vector<NanfsmcVariant>& variants, const RigConfig<double>& rig,
+                                                   const std::vector<std::uint64_t>& seeds, unsigned threads = 0) {
+  std::vector<VariantResult> out;
+  const std::size_t ns = seeds.size();
+  for (const auto& v : variants) {
+    std::vector<RunResult> res(2 * ns);
+    parallel_for(res.size(), [&](std::size_t j) {
+      paper::NanfsmcController<double> c(v.params);
+      auto r = rig;
+      r.seed = seeds[j % ns];
+      res[j] = run_controller(c, int(j / ns) + 1, r);
+    }, threads);
+    VariantResult vr;
+    vr.name = v.name;
+    for (std::size_t j = 0; j < res.size(); ++j) {
+      vr.IAE[j / ns] += res[j].indices.IAE / double(ns);
+      vr.TV[j / ns] += res[j].total_variation_u_V / double(ns);
+    }
+    out.push_back(vr);
+  }
+  return out;
+}
+
 }  // namespace nanfsmc::study

@@ -1,0 +1,6 @@
+"""``python -m nanfsmc paper --out DIR``: see nanfsmc.cli."""
+import sys
+
+from .cli import main
+
+sys.exit(main())

@@ -1,0 +1,249 @@
+"""Type stubs of nanfsmc._core (the pybind11 module). Units: levels [cm], voltages [V], time [s]."""
+from typing import Any, Callable, Dict, Iterable, List, Literal, Optional, Sequence, Tuple, Union, overload
+
+import numpy as np
+import numpy.typing as npt
+
+ArrayLike = npt.ArrayLike
+FloatArray = npt.NDArray[np.float64]
+Adaptation = Literal["per_sample", "continuous"]
+UpdateOrder = Literal["update_then_output", "output_then_update"]
+AntiWindup = Literal["none", "clamping", "back_calculation"]
+DerivativeOn = Literal["error", "measurement"]
+MetricSignal = Literal["measured", "truth"]
+
+STATUS_FLAGS: Dict[str, int]
+
+def is_fault(status: ArrayLike) -> Any: ...
+
+class CoupledTank:
+    def __init__(self, *, a1_cm2: float = ..., a2_cm2: float = ..., b1_cm2: float = ..., b2_cm2: float = ...,
+                 c1: float = ..., c2: float = ..., g_cm_s2: float = ..., kp_cm3_s_v: float = ...,
+                 height_cm: float = ...) -> None: ...
+    a1_cm2: float
+    a2_cm2: float
+    b1_cm2: float
+    b2_cm2: float
+    c1: float
+    c2: float
+    g_cm_s2: float
+    kp_cm3_s_v: float
+    height_cm: float
+    state_dim: int
+    @property
+    def params(self) -> Dict[str, Any]: ...
+    def replace(self, **kwargs: Any) -> "CoupledTank": ...
+    def derivative(self, x: ArrayLike, u_V: float) -> FloatArray: ...
+    def steady_voltage_V(self, level_cm: float) -> float: ...
+    def equilibrium(self, u_V: float) -> FloatArray: ...
+    def volume_cm3(self, x: ArrayLike) -> float: ...
+
+class Diagnostics:
+    e2_cm: float
+    e2_dot_cm_s: float
+    S: float
+    u_hat_V: float
+    u_sd_V: float
+    delta_bar: float
+    Q_inv: float
+    u_V: float
+    status: int
+
+class _Controller:
+    def step(self, reference_cm: float, measurement_cm: float, dt_s: float) -> Tuple[float, int]: ...
+    def reset(self) -> None: ...
+    @property
+    def diagnostics(self) -> Diagnostics: ...
+    @property
+    def last_command_V(self) -> float: ...
+    @property
+    def params(self) -> Dict[str, Any]: ...
+
+class _Adaptive(_Controller):
+    @property
+    def weights(self) -> FloatArray: ...
+    @property
+    def elapsed_s(self) -> float: ...
+    @property
+    def in_startup(self) -> bool: ...
+    def activations(self, e_bar: float, e_bar_dot: float) -> FloatArray: ...
+    @overload
+    def delta_bar_of(self, e2_cm: float) -> float: ...
+    @overload
+    def delta_bar_of(self, e2_cm: ArrayLike) -> FloatArray: ...
+
+class Nanfsmc(_Adaptive):
+    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ...,
+                 centres: ArrayLike = ..., rho: Union[float, ArrayLike] = ..., rho2: Union[float, ArrayLike] = ...,
+                 derivative_tau_s: float = ..., q_inv: float = ..., adaptation: Adaptation = ..., w_max: float = ...,
+                 gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ...,
+                 startup_q_inv: float = ..., startup_delta_bar: float = ..., u_min_v: float = ..., u_max_v: float = ...,
+                 update_order: UpdateOrder = ..., freeze_adaptation_when_saturated: bool = ...,
+                 e_cm: ArrayLike = ..., delta_bar: ArrayLike = ...) -> None: ...
+
+class Ansmc(_Adaptive):
+    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ...,
+                 centres: ArrayLike = ..., rho: Union[float, ArrayLike] = ..., rho2: Union[float, ArrayLike] = ...,
+                 derivative_tau_s: float = ..., q_inv: float = ..., adaptation: Adaptation = ..., w_max: float = ...,
+                 gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ...,
+                 startup_q_inv: float = ..., startup_delta_bar: float = ..., u_min_v: float = ..., u_max_v: float = ...,
+                 update_order: UpdateOrder = ..., freeze_adaptation_when_saturated: bool = ...,
+                 delta_bar: float = ...) -> None: ...
+
+class Pid(_Controller):
+    def __init__(self, *, case: int = ..., kp: float = ..., ki: float = ..., kd: float = ..., derivative_tau_s: float = ...,
+                 u_min_v: float = ..., u_max_v: float = ..., anti_windup: AntiWindup = ..., kt: float = ...,
+                 derivative_on: DerivativeOn = ...) -> None: ...
+    @property
+    def integral(self) -> float: ...
+
+Controller = Union[Nanfsmc, Ansmc, Pid]
+
+class Rig:
+    def __init__(self, *, ts_s: float = ..., substeps: int = ..., delay_s: float = ..., noise_std_cm: float = ...,
+                 seed: int = ..., u_min_v: float = ..., u_max_v: float = ..., record_every: int = ...) -> None: ...
+    ts_s: float
+    substeps: int
+    delay_s: float
+    noise_std_cm: float
+    seed: int
+    u_min_v: float
+    u_max_v: float
+    record_every: int
+    delay_samples: int
+    @property
+    def params(self) -> Dict[str, Any]: ...
+    def replace(self, **kwargs: Any) -> "Rig": ...
+
+class Scenario:
+    def __init__(self, *, reference: Sequence[Tuple[float, float]], disturbances: Sequence[Tuple[float, int, float]] = ...,
+                 duration_s: float = ..., initial_state: Optional[ArrayLike] = ..., name: str = ...) -> None: ...
+    name: str
+    duration_s: float
+    reference: List[Tuple[float, float]]
+    disturbances: List[Tuple[float, int, float]]
+    initial_state: FloatArray
+    event_times_s: List[float]
+    @overload
+    def reference_at(self, t_s: float) -> float: ...
+    @overload
+    def reference_at(self, t_s: ArrayLike) -> FloatArray: ...
+
+def benchmark(which: int) -> Scenario: ...
+def paper_rig(delay_s: float = ..., noise_std_cm: float = ..., seed: int = ...) -> Rig: ...
+
+class Trace:
+    t_s: FloatArray
+    reference_cm: FloatArray
+    level_true_cm: FloatArray
+    level_measured_cm: FloatArray
+    u_V: FloatArray
+    u_hat_V: FloatArray
+    u_sd_V: FloatArray
+    S: FloatArray
+    delta_bar: FloatArray
+    w: FloatArray
+    status: npt.NDArray[np.uint8]
+    channels: int
+    inputs: int
+    n_weights: int
+    def __getitem__(self, key: str) -> np.ndarray: ...
+    def __contains__(self, key: str) -> bool: ...
+    def __len__(self) -> int: ...
+    def keys(self) -> List[str]: ...
+    def to_dict(self) -> Dict[str, np.ndarray]: ...
+    def to_csv(self, path: str) -> None: ...
+
+def simulate(plant: CoupledTank, controller: Controller, scenario: Scenario, rig: Rig = ...) -> Trace: ...
+
+class ErrorIndices:
+    iae: float
+    ise: float
+    mae: float
+    itae: float
+    samples: int
+    def as_dict(self) -> Dict[str, float]: ...
+
+class Transient:
+    t_event_s: float
+    target_cm: float
+    peak_cm: float
+    trough_cm: float
+    overshoot_cm: float
+    undershoot_cm: float
+    settling_s: float
+    band_cm: float
+
+def error_indices(t_s: ArrayLike, reference_cm: ArrayLike, level_cm: ArrayLike, begin: int = ...,
+                  end: Optional[int] = ...) -> ErrorIndices: ...
+def transients(t_s: ArrayLike, reference_cm: ArrayLike, level_cm: ArrayLike, event_times_s: ArrayLike,
+               band_cm: float = ...) -> List[Transient]: ...
+def total_variation(u_V: ArrayLike) -> float: ...
+
+class RunResult:
+    indices: ErrorIndices
+    indices_truth: ErrorIndices
+    transients: List[Transient]
+    total_variation_u_V: float
+    trace: Optional[Trace]
+
+class Spread:
+    mean: float
+    std: float
+    min: float
+    max: float
+
+class BenchmarkRuns:
+    benchmark: int
+    controller: str
+    runs: List[RunResult]
+    iae: Spread
+    mae: Spread
+    itae: Spread
+    ise: Spread
+    tv: Spread
+
+class CalibrationGrid:
+    def __init__(self, *, delay_s: ArrayLike, noise_std_cm: ArrayLike, seeds: Sequence[int] = ...) -> None: ...
+    @staticmethod
+    def standard() -> "CalibrationGrid": ...
+    @staticmethod
+    def quick() -> "CalibrationGrid": ...
+    delay_s: FloatArray
+    noise_std_cm: FloatArray
+    seeds: List[int]
+    jobs: int
+
+class CalibrationPoint:
+    delay_s: float
+    noise_std_cm: float
+    mae_cm: FloatArray
+    iae: FloatArray
+    objective: float
+
+class CalibrationResult:
+    best: CalibrationPoint
+    points: List[CalibrationPoint]
+
+def run(controller: Literal["nanfsmc", "ansmc", "pid", "NANFSMC", "ANSMC", "PID"], benchmark: int, rig: Rig, *,
+        pid_case: int = ..., metric_signal: MetricSignal = ..., settling_band_cm: float = ...,
+        keep_trace: bool = ...) -> RunResult: ...
+def run_controller(controller: Controller, benchmark: int, rig: Rig, *, metric_signal: MetricSignal = ...,
+                   settling_band_cm: float = ..., keep_trace: bool = ...) -> RunResult: ...
+def calibrate(grid: CalibrationGrid = ..., *, threads: int = ...,
+              progress: Optional[Callable[[int, int], None]] = ...) -> CalibrationResult: ...
+def reproduce(rig: Rig, *, seeds: Sequence[int] = ..., metric_signal: MetricSignal = ..., settling_band_cm: float = ...,
+              keep_trace: bool = ..., threads: int = ...) -> List[BenchmarkRuns]: ...
+def best_points(calibration: CalibrationResult, n: int) -> List[CalibrationPoint]: ...
+def compare_option_variants(rig: Rig, *, seeds: Sequence[int] = ..., threads: int = ...
+                            ) -> List[Tuple[str, Tuple[Tuple[float, float], Tuple[float, float]]]]: ...
+def improvement_pct(a: float, b: float) -> float: ...
+def calibration_objective(mae_cm: ArrayLike) -> float: ...
+
+class paper:
+    PID_CASES: List[Dict[str, float]]
+    TABLE3: List[Dict[str, float]]
+    TABLE4: List[Dict[str, float]]
+    TABLE5: List[Dict[str, float]]
+    CONTROLLERS: Tuple[str, str, str]
+    TRANSIENTS: List[Dict[str, Any]]

@@ -1,0 +1,36 @@
+# nanfsmc._core, the pybind11 module (NANFSMC_BUILD_PYTHON=ON; pyproject.toml sets it for pip).
+# pybind11 comes from PyPI (the build environment of scikit-build-core, or `pip install pybind11`
+# in the interpreter given by NANFSMC_PYTHON / Python_EXECUTABLE); nothing is downloaded here.
+if(NOT DEFINED Python_EXECUTABLE AND DEFINED NANFSMC_PYTHON AND NOT NANFSMC_PYTHON STREQUAL "")
+  set(Python_EXECUTABLE "${NANFSMC_PYTHON}")
+endif()
+find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+
+if(NOT DEFINED pybind11_DIR AND NOT SKBUILD)
+  execute_process(COMMAND "${Python_EXECUTABLE}" -m pybind11 --cmakedir
+                  OUTPUT_VARIABLE _nanfsmc_pybind11_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(_nanfsmc_pybind11_dir)
+    set(pybind11_DIR "${_nanfsmc_pybind11_dir}" CACHE PATH "pybind11 CMake package (from `python -m pybind11 --cmakedir`)")
+  endif()
+endif()
+find_package(pybind11 2.10 CONFIG REQUIRED)
+
+set(NANFSMC_PY_SOURCES module.cpp bind_plants.cpp bind_controllers.cpp bind_sim.cpp bind_metrics.cpp bind_study.cpp)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bind_mimo.cpp)
+  list(APPEND NANFSMC_PY_SOURCES bind_mimo.cpp)
+  set(NANFSMC_PY_MIMO ON)
+endif()
+
+pybind11_add_module(_core MODULE ${NANFSMC_PY_SOURCES})
+target_link_libraries(_core PRIVATE nanfsmc::nanfsmc)
+target_compile_options(_core PRIVATE ${NANFSMC_WARNINGS})
+if(NANFSMC_PY_MIMO)
+  target_compile_definitions(_core PRIVATE NANFSMC_BIND_MIMO)
+endif()
+find_package(Threads REQUIRED)
+target_link_libraries(_core PRIVATE Threads::Threads)
+
+if(SKBUILD)
+  # scikit-build-core: the module goes next to python/nanfsmc/*.py in the wheel.
+  install(TARGETS _core LIBRARY DESTINATION nanfsmc)
+endif()

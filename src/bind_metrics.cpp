@@ -1,0 +1,82 @@
+// nanfsmc._core: error indices (Tables III-V), transients (Sec. IV.A-B), total variation.
+#include <nanfsmc/metrics/error_indices.hpp>
+#include <nanfsmc/metrics/transients.hpp>
+
+#include "bindings.hpp"
+
+namespace nanfsmc::bindings {
+
+namespace {
+struct Series {
+  std::vector<double> t, ref, y;
+};
+Series series(py::handle t, py::handle ref, py::handle y, const char* where, const char* yname) {
+  Series s{to_vector(t, where, "t_s"), to_vector(ref, where, "reference_cm"), to_vector(y, where, yname)};
+  if (s.ref.size() != s.t.size())
+    value_error(where, "reference_cm", "must have the length of t_s (" + std::to_string(s.t.size()) + "), got " +
+                                           std::to_string(s.ref.size()));
+  if (s.y.size() != s.t.size())
+    value_error(where, yname, "must have the length of t_s (" + std::to_string(s.t.size()) + "), got " +
+                                  std::to_string(s.y.size()));
+  return s;
+}
+}  // namespace
+
+void bind_metrics(py::module_& m) {
+  py::class_<ErrorIndices>(m, "ErrorIndices",
+                           "Error-based indices, standard definitions in seconds on e = y_d - y (rectangle rule).")
+      .def_readonly("iae", &ErrorIndices::IAE, "IAE = sum |e| Ts [cm s]")
+      .def_readonly("ise", &ErrorIndices::ISE, "ISE = sum e^2 Ts [cm^2 s]")
+      .def_readonly("mae", &ErrorIndices::MAE, "MAE = mean |e| [cm]")
+      .def_readonly("itae", &ErrorIndices::ITAE, "ITAE = sum t |e| Ts [cm s^2]")
+      .def_readonly("samples", &ErrorIndices::samples, "number of samples")
+      .def("as_dict", [](const ErrorIndices& e) {
+        py::dict d;
+        d["iae"] = e.IAE; d["ise"] = e.ISE; d["mae"] = e.MAE; d["itae"] = e.ITAE; d["samples"] = e.samples;
+        return d;
+      })
+      .def("__repr__", [](const ErrorIndices& e) {
+        return "ErrorIndices(iae=" + fmt_number(e.IAE) + ", ise=" + fmt_number(e.ISE) + ", mae=" + fmt_number(e.MAE) +
+               ", itae=" + fmt_number(e.ITAE) + ", samples=" + std::to_string(e.samples) + ")";
+      });
+
+  py::class_<Transient>(m, "Transient", "Transient figures of one event (reference step or disturbance).")
+      .def_readonly("t_event_s", &Transient::t_event_s, "event time [s]")
+      .def_readonly("target_cm", &Transient::target_cm, "reference after the event [cm]")
+      .def_readonly("peak_cm", &Transient::peak_cm, "highest level after the first crossing [cm] (NaN: no crossing)")
+      .def_readonly("trough_cm", &Transient::trough_cm, "lowest level after the first crossing [cm] (NaN: no crossing)")
+      .def_readonly("overshoot_cm", &Transient::overshoot_cm, "max(0, peak - target) [cm]")
+      .def_readonly("undershoot_cm", &Transient::undershoot_cm, "max(0, target - trough) [cm]")
+      .def_readonly("settling_s", &Transient::settling_s, "time from the event until the level stays within the band [s] (NaN: never)")
+      .def_readonly("band_cm", &Transient::band_cm, "half-width of the settling band [cm]")
+      .def("__repr__", [](const Transient& t) {
+        return "Transient(t_event_s=" + fmt_number(t.t_event_s) + ", target_cm=" + fmt_number(t.target_cm) +
+               ", peak_cm=" + fmt_number(t.peak_cm) + ", trough_cm=" + fmt_number(t.trough_cm) +
+               ", settling_s=" + fmt_number(t.settling_s) + ")";
+      });
+
+  m.def(
+      "error_indices",
+      [](py::handle t, py::handle ref, py::handle y, py::handle begin, py::handle end) {
+        const auto s = series(t, ref, y, "error_indices()", "level_cm");
+        const std::size_t b = std::size_t(std::max(0LL, to_int(begin, "error_indices()", "begin")));
+        const std::size_t e = end.is_none() ? std::size_t(-1) : std::size_t(std::max(0LL, to_int(end, "error_indices()", "end")));
+        return error_indices(s.t, s.ref, s.y, b, e);
+      },
+      py::arg("t_s"), py::arg("reference_cm"), py::arg("level_cm"), py::arg("begin") = 0, py::arg("end") = py::none(),
+      "IAE, ISE, MAE, ITAE of e = reference_cm - level_cm over samples [begin, end) of equally spaced t_s [s].");
+  m.def(
+      "transients",
+      [](py::handle t, py::handle ref, py::handle y, py::handle events, double band_cm) {
+        const auto s = series(t, ref, y, "transients()", "level_cm");
+        const auto ev = to_vector(events, "transients()", "event_times_s");
+        return transients(s.t, s.ref, s.y, ev, band_cm);
+      },
+      py::arg("t_s"), py::arg("reference_cm"), py::arg("level_cm"), py::arg("event_times_s"), py::arg("band_cm") = 0.5,
+      "Per event: peak, trough, overshoot, undershoot and settling time within +-band_cm [cm].");
+  m.def(
+      "total_variation", [](py::handle u) { return total_variation(to_vector(u, "total_variation()", "u_V")); },
+      py::arg("u_V"), "Total variation sum |u_k - u_(k-1)| of a command [V].");
+}
+
+}  // namespace nanfsmc::bindings

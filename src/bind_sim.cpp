@@ -1,0 +1,262 @@
+// nanfsmc._core: the rig, the scenarios, the recorded trace and the closed-loop simulation.
+// `simulate` runs a whole experiment in C++ (GIL released) and returns a Trace whose columns are
+// read-only NumPy views.
+#include <nanfsmc/core/adaptive_neural_smc.hpp>
+#include <nanfsmc/core/pid.hpp>
+#include <nanfsmc/core/status.hpp>
+#include <nanfsmc/plants/coupled_tank.hpp>
+#include <nanfsmc/presets/paper.hpp>
+#include <nanfsmc/sim/closed_loop.hpp>
+#include <nanfsmc/sim/trace_csv.hpp>
+#include <nanfsmc/studies/paper_study.hpp>
+
+#include <climits>
+
+#include "bindings.hpp"
+
+namespace nanfsmc::bindings {
+
+using RigP = RigConfig<double>;
+using Sc = Scenario<double>;
+using Tr = Trace<double>;
+
+static const KeywordTable<RigP>& rig_keywords() {
+  static const KeywordTable<RigP> t = [] {
+    KeywordTable<RigP> k("Rig");
+    k.real("ts_s", "sample time Ts [s] (the paper gives none: 100 Hz).", [](RigP& r) -> double& { return r.Ts_s; }, {"Ts_s"})
+        .integer("substeps", "RK4 steps per sample (>= 1), input held (zero-order hold).", [](RigP& r) -> int& { return r.substeps; })
+        .real("delay_s", "transport delay of the measurement [s], rounded to samples.", [](RigP& r) -> double& { return r.delay_s; })
+        .real("noise_std_cm", "standard deviation of the Gaussian sensor noise [cm].",
+              [](RigP& r) -> double& { return r.noise_std_cm; })
+        .integer("seed", "seed of the sensor noise (same seed, same trace, C++ or Python).",
+                 [](RigP& r) -> std::uint64_t& { return r.seed; })
+        .real("u_min_v", "lower pump limit [V].", [](RigP& r) -> double& { return r.u_min_V; }, {"u_min_V"})
+        .real("u_max_v", "upper pump limit [V].", [](RigP& r) -> double& { return r.u_max_V; }, {"u_max_V"})
+        .integer("record_every", "keep every n-th sample in the trace (>= 1).", [](RigP& r) -> int& { return r.record_every; });
+    return k;
+  }();
+  return t;
+}
+
+// ---- scenarios -----------------------------------------------------------------------------------
+
+static ReferenceProfile<double> to_reference(py::handle h, const std::string& where) {
+  const auto a = to_real_array(h, where, "reference");
+  if (a.ndim() != 2 || a.shape(1) != 2 || a.shape(0) < 1)
+    value_error(where, "reference", "must be a sequence of (t_s, level_cm) pairs, shape (n, 2) with n >= 1, got shape " +
+                                        shape_str(a));
+  ReferenceProfile<double> r;
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) r.steps.push_back({a.at(i, 0), a.at(i, 1)});
+  return r;
+}
+
+static std::vector<Disturbance<double>> to_disturbances(py::handle h, const std::string& where) {
+  std::vector<Disturbance<double>> out;
+  if (h.is_none()) return out;
+  if (!py::isinstance<py::sequence>(h) || PyUnicode_Check(h.ptr()))
+    type_error(where, "disturbances", "a sequence of (t_s, tank_index, delta_cm) tuples", h);
+  const auto seq = py::reinterpret_borrow<py::sequence>(h);
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    const py::object item = seq[i];
+    const std::string name = "disturbances[" + std::to_string(i) + "]";
+    if (!py::isinstance<py::sequence>(item) || PyUnicode_Check(item.ptr()) || py::len(item) != 3)
+      value_error(where, name, "must be a (t_s, tank_index, delta_cm) triple, got " + repr_str(item));
+    const auto t = py::reinterpret_borrow<py::sequence>(item);
+    out.push_back({to_double(t[0], where, name + ".t_s"), int(to_int(t[1], where, name + ".tank_index")),
+                   to_double(t[2], where, name + ".delta_cm")});
+  }
+  return out;
+}
+
+static void check_scenario(const Sc& s) {
+  // The plant is not known yet: check all but the plant's state size (simulate checks that).
+  const int state_dim = s.initial_state.empty() ? INT_MAX : int(s.initial_state.size());
+  const ConfigError e = Sc::validate(s, int(s.reference.size()), state_dim);
+  if (e) {
+    std::string name = e.parameter;
+    if (e.index >= 0) name += "[" + std::to_string(e.index) + "]";
+    throw py::value_error("Scenario(): invalid argument '" + name + "' = " + fmt_number(e.value) + ": " + e.requirement);
+  }
+}
+
+static py::list reference_list(const Sc& s) {
+  py::list l;
+  if (!s.reference.empty())
+    for (const auto& st : s.reference[0].steps) l.append(py::make_tuple(st.t_s, st.level_cm));
+  return l;
+}
+
+// ---- traces ----------------------------------------------------------------------------------------
+
+static const char* const kTraceKeys[] = {"t_s", "reference_cm", "level_true_cm", "level_measured_cm", "u_V", "u_hat_V",
+                                         "u_sd_V", "S", "delta_bar", "w", "status"};
+
+static py::array trace_column(const Tr& tr, const std::string& key, py::handle self) {
+  const std::size_t n = tr.size();
+  if (key == "t_s") return column_view(tr.t_s, n, 1, self);
+  if (key == "reference_cm") return column_view(tr.reference_cm, n, tr.channels, self);
+  if (key == "level_true_cm") return column_view(tr.level_true_cm, n, tr.channels, self);
+  if (key == "level_measured_cm") return column_view(tr.level_measured_cm, n, tr.channels, self);
+  if (key == "u_V") return column_view(tr.u_V, n, tr.inputs, self);
+  if (key == "u_hat_V") return column_view(tr.u_hat_V, n, tr.channels, self);
+  if (key == "u_sd_V") return column_view(tr.u_sd_V, n, tr.channels, self);
+  if (key == "S") return column_view(tr.S, n, tr.channels, self);
+  if (key == "delta_bar") return column_view(tr.delta_bar, n, tr.channels, self);
+  if (key == "w") return column_view(tr.w, n, tr.channels, self, tr.weights);
+  if (key == "status") return column_view(tr.status, n, 1, self);
+  throw py::key_error(key);
+}
+
+static void bind_trace(py::module_& m) {
+  py::class_<Tr> cls(m, "Trace",
+                     "A recorded closed-loop run: one row per recorded sample. Columns are read-only NumPy arrays,\n"
+                     "as attributes or by key (trace['u_V']); channel-wise columns have shape (N,) for one output:\n"
+                     "  t_s [s], reference_cm, level_true_cm, level_measured_cm [cm], u_V, u_hat_V, u_sd_V [V],\n"
+                     "  S [-], delta_bar [V], w (N, n_weights) [V], status (uint8 Status bits).");
+  for (const char* key : kTraceKeys) {
+    const std::string k = key;
+    cls.def_property_readonly(key, [k](py::object self) { return trace_column(self.cast<const Tr&>(), k, self); });
+  }
+  cls.def("__getitem__", [](py::object self, const std::string& key) { return trace_column(self.cast<const Tr&>(), key, self); });
+  cls.def("__contains__", [](const Tr&, const std::string& key) {
+    for (const char* k : kTraceKeys)
+      if (key == k) return true;
+    return false;
+  });
+  cls.def("keys", [](const Tr&) {
+    py::list l;
+    for (const char* k : kTraceKeys) l.append(k);
+    return l;
+  });
+  cls.def("to_dict", [](py::object self) {
+    py::dict d;
+    for (const char* k : kTraceKeys) d[k] = trace_column(self.cast<const Tr&>(), k, self);
+    return d;
+  }, "The columns as a dict of read-only NumPy arrays.");
+  cls.def("__len__", &Tr::size);
+  cls.def_readonly("channels", &Tr::channels, "output channels");
+  cls.def_readonly("inputs", &Tr::inputs, "plant inputs");
+  cls.def_readonly("n_weights", &Tr::weights, "RBF weights per channel (0 for PID)");
+  cls.def(
+      "to_csv",
+      [](const Tr& tr, const std::string& path) {
+        if (!write_trace_csv(tr, path)) throw py::value_error("Trace.to_csv(): argument 'path': cannot write " + path);
+      },
+      py::arg("path"), "Writes the trace as CSV (the format of the C++ example's traces/*.csv).");
+  cls.def("__repr__", [](const Tr& tr) {
+    return "<nanfsmc.Trace " + std::to_string(tr.size()) + " samples, " + std::to_string(tr.channels) + " channel(s), " +
+           std::to_string(tr.weights) + " weights>";
+  });
+}
+
+// ---- simulate --------------------------------------------------------------------------------------
+
+template <typename C>
+void def_simulate(py::module_& m) {
+  m.def(
+      "simulate",
+      [](const CoupledTank<double>::Params& plant, C& controller, const Sc& scenario, const RigP& rig) {
+        const CoupledTank<double> p(plant);
+        Tr tr;
+        {
+          py::gil_scoped_release release;
+          tr = run_closed_loop(p, controller, scenario, rig);
+        }
+        return tr;
+      },
+      py::arg("plant"), py::arg("controller"), py::arg("scenario"), py::arg("rig") = paper::rig<double>(),
+      "Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace.\n"
+      "The controller runs from its current state (a new controller is fresh; call reset() to restart)\n"
+      "and keeps its final state. Do not use the controller from another thread meanwhile.");
+}
+
+void bind_sim(py::module_& m) {
+  const auto& kw = rig_keywords();
+  py::class_<RigP> rig(m, "Rig",
+                       ("The virtual rig: sample time, RK4 sub-steps, measurement delay, sensor noise, pump limits.\n\n"
+                        "Keyword arguments (defaults: the paper rig, no delay and no noise):\n" + kw.doc(paper::rig<double>()))
+                           .c_str());
+  rig.def(py::init([](py::kwargs k) {
+    const auto& t = rig_keywords();
+    auto r = t.parse(paper::rig<double>(), k);
+    t.check(RigP::validate(r));
+    return r;
+  }));
+  add_keyword_properties(rig, kw, [](const RigP& r) { return RigP::validate(r); });
+  rig.def_property_readonly("delay_samples", &RigP::delay_samples, "the delay in whole samples");
+
+  py::class_<Sc> sc(m, "Scenario",
+                    "A closed-loop experiment: a piecewise-constant reference, disturbances, initial state, duration.");
+  sc.def(py::init([](py::handle reference, py::handle disturbances, py::handle duration_s, py::handle initial_state,
+                     py::handle name) {
+           const std::string w = "Scenario()";
+           Sc s;
+           s.reference = {to_reference(reference, w)};
+           s.disturbances = to_disturbances(disturbances, w);
+           s.duration_s = to_double(duration_s, w, "duration_s");
+           if (!initial_state.is_none()) s.initial_state = to_vector(initial_state, w, "initial_state");
+           s.name = to_str(name, w, "name");
+           check_scenario(s);
+           return s;
+         }),
+         py::kw_only(), py::arg("reference"), py::arg("disturbances") = py::list(), py::arg("duration_s") = 800.0,
+         py::arg("initial_state") = py::none(), py::arg("name") = "",
+         "reference: [(t_s, level_cm), ...] in increasing t_s; y_d(t) is the level of the last step with t_s <= t.\n"
+         "disturbances: [(t_s, tank_index, delta_cm), ...]: at the first sample >= t_s, delta_cm [cm] is added at once\n"
+         "  to the level of tank tank_index (0-based; the coupled tank's measured tank is 1).\n"
+         "duration_s: length [s]. initial_state: initial levels [cm] (None: empty tanks).");
+  sc.def_readonly("name", &Sc::name);
+  sc.def_readonly("duration_s", &Sc::duration_s, "[s]");
+  sc.def_property_readonly("reference", &reference_list, "[(t_s, level_cm), ...]");
+  sc.def_property_readonly("disturbances", [](const Sc& s) {
+    py::list l;
+    for (const auto& d : s.disturbances) l.append(py::make_tuple(d.t_s, d.state_index, d.delta));
+    return l;
+  }, "[(t_s, tank_index, delta_cm), ...]");
+  sc.def_property_readonly("initial_state", [](const Sc& s) { return to_numpy(s.initial_state); }, "[cm] (empty: zeros)");
+  sc.def_property_readonly("event_times_s", [](const Sc& s) { return study::event_times(s); },
+                           "reference-step and disturbance times [s], sorted (the segments of transients())");
+  sc.def("reference_at", [](const Sc& s, py::handle t) {
+           return map_real(t, "Scenario.reference_at()", "t_s", [&s](double x) { return s.reference.at(0).at(x); });
+         }, py::arg("t_s"),
+         "y_d(t) [cm]");
+  sc.def("__repr__", [](const Sc& s) {
+    return "<nanfsmc.Scenario '" + s.name + "' " + fmt_number(s.duration_s) + " s, " +
+           std::to_string(s.reference.empty() ? 0 : s.reference[0].steps.size()) + " reference steps, " +
+           std::to_string(s.disturbances.size()) + " disturbances>";
+  });
+
+  m.def("benchmark", [](py::handle which) {
+          const long long b = to_int(which, "benchmark()", "which");
+          if (b != 1 && b != 2) value_error("benchmark()", "which", "must be 1 or 2 (the paper's benchmarks), got " + std::to_string(b));
+          return paper::benchmark<double>(int(b));
+        },
+        py::arg("which"),
+        "The paper's benchmark 1 (reference 10 -> 17 -> 22 -> 13 cm at 0/200/400/600 s, 800 s) or 2\n"
+        "(10 -> 17 -> 20 -> 13 cm, +7 cm of water into tank 2 at 300 s and 500 s).");
+  m.def("paper_rig", [](double delay_s, double noise_std_cm, std::uint64_t seed) {
+    auto r = paper::rig<double>(delay_s, noise_std_cm, seed);
+    rig_keywords().check(RigP::validate(r));
+    return r;
+  }, py::arg("delay_s") = 0.0, py::arg("noise_std_cm") = 0.0, py::arg("seed") = 1,
+        "The paper rig (Ts = 0.01 s, 4 RK4 sub-steps, pump 0..12 V) with the given delay [s], noise [cm] and seed.");
+
+  bind_trace(m);
+  def_simulate<paper::NanfsmcController<double>>(m);
+  def_simulate<paper::AnsmcController<double>>(m);
+  def_simulate<Pid<double>>(m);
+
+  py::dict flags;
+  flags["ok"] = int(Status::ok);
+  flags["measurement_invalid"] = int(Status::measurement_invalid);
+  flags["reference_invalid"] = int(Status::reference_invalid);
+  flags["dt_invalid"] = int(Status::dt_invalid);
+  flags["saturated_low"] = int(Status::saturated_low);
+  flags["saturated_high"] = int(Status::saturated_high);
+  flags["internal_fault"] = int(Status::internal_fault);
+  m.attr("STATUS_FLAGS") = flags;
+  m.def("is_fault", py::vectorize([](std::uint8_t s) { return is_fault(static_cast<Status>(s)); }), py::arg("status"),
+        "True where the status bits mark a rejected sample (state untouched, command held).");
+}
+
+}  // namespace nanfsmc::bindings

@@ -1,0 +1,16 @@
+// nanfsmc._core: the pybind11 module. Thin: conversion only; the numbers come from the headers.
+// Each area is bound in its own source file (bindings.hpp lists them).
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  namespace b = nanfsmc::bindings;
+  m.doc() = "nanfsmc C++ core: plants, controllers, rig, scenarios, closed-loop simulation, metrics, paper study.";
+  b::bind_plants(m);
+  b::bind_controllers(m);
+  b::bind_sim(m);
+  b::bind_metrics(m);
+  b::bind_study(m);
+#ifdef NANFSMC_BIND_MIMO
+  b::bind_mimo(m);
+#endif
+}

@@ -1,0 +1,31 @@
+# pytest suite of the Python package, registered with ctest (one ctest test per test file).
+# It imports the *installed* package: first `pip install .` into the interpreter's environment,
+# then `cmake -DNANFSMC_PYTHON=/path/to/venv/bin/python ...` and `ctest -R python`.
+# The parity test runs the built C++ example 02_paper_reproduction (passed as NANFSMC_CPP_EXAMPLE)
+# and is skipped only when the example is not built (NANFSMC_BUILD_EXAMPLES=OFF).
+if(NOT NANFSMC_PYTHON)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    set(_nanfsmc_default_python "${Python3_EXECUTABLE}")
+  endif()
+endif()
+set(NANFSMC_PYTHON "${_nanfsmc_default_python}" CACHE FILEPATH
+    "Python interpreter whose environment has nanfsmc installed (pip install .) and pytest")
+if(NOT NANFSMC_PYTHON)
+  message(WARNING "nanfsmc: no Python interpreter (set NANFSMC_PYTHON); the pytest suite is not registered")
+  return()
+endif()
+
+set(_env "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1")
+if(TARGET 02_paper_reproduction)
+  list(APPEND _env "NANFSMC_CPP_EXAMPLE=$<TARGET_FILE:02_paper_reproduction>")
+endif()
+
+file(GLOB _nanfsmc_py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+foreach(_file IN LISTS _nanfsmc_py_tests)
+  get_filename_component(_name ${_file} NAME_WE)
+  add_test(NAME python_${_name}
+           COMMAND ${NANFSMC_PYTHON} -m pytest -q -p no:cacheprovider --rootdir=${CMAKE_CURRENT_SOURCE_DIR} ${_file}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python_${_name} PROPERTIES ENVIRONMENT "${_env}" LABELS python TIMEOUT 600)
+endforeach()

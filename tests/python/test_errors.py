@@ -1,0 +1,119 @@
+"""Bad arguments raise TypeError/ValueError naming the argument."""
+import numpy as np
+import pytest
+
+import nanfsmc as nf
+
+
+@pytest.mark.parametrize("cls", [nf.Nanfsmc, nf.Ansmc, nf.Pid, nf.Rig, nf.CoupledTank])
+def test_unknown_keyword(cls):
+    with pytest.raises(TypeError, match="unexpected keyword argument 'bogus'"):
+        cls(bogus=1)
+
+
+@pytest.mark.parametrize(
+    "kw, exc, pattern",
+    [
+        (dict(k1="fast"), TypeError, "'k1' must be a real number, got str"),
+        (dict(k1=True), TypeError, "'k1' must be a real number, got bool"),
+        (dict(k1=-1.0), ValueError, "'k1' = -1: must be finite and > 0"),
+        (dict(q_inv=0.0), ValueError, "'q_inv'"),
+        (dict(startup_q_inv=-1), ValueError, "'startup_q_inv'"),
+        (dict(u_max_v=-1), ValueError, "'u_max_v'"),
+        (dict(rho=np.zeros(3)), ValueError, r"'rho' must have shape \(15,\), got shape \(3,\)"),
+        (dict(rho=np.array(["a"] * 15)), TypeError, "'rho' must be an array of real numbers, got dtype"),
+        (dict(rho=0.0), ValueError, r"'rho\[0\]'"),
+        (dict(rho=0.5, rho2=0.25), TypeError, "both 'rho' and 'rho2'"),
+        (dict(centres=np.zeros((15, 2))), ValueError, r"'centres' must have shape \(2, 15\)"),
+        (dict(centres=np.zeros((2, 15), dtype=complex)), TypeError, "'centres'.*dtype complex"),
+        (dict(adaptation="euler"), ValueError, "'adaptation' must be one of 'per_sample', 'continuous'"),
+        (dict(adaptation=1), TypeError, "'adaptation' must be a str"),
+        (dict(e_cm=np.arange(16.0)[::-1]), ValueError, "'e_cm"),
+        (dict(delta_bar=np.ones(15)), ValueError, r"'delta_bar' must have shape \(16,\)"),
+        (dict(clip_normalized=1), TypeError, "'clip_normalized' must be a bool"),
+    ],
+)
+def test_nanfsmc_bad_values(kw, exc, pattern):
+    with pytest.raises(exc, match=pattern):
+        nf.Nanfsmc(**kw)
+
+
+def test_other_classes_bad_values():
+    with pytest.raises(TypeError, match="'delta_bar' must be a real number"):
+        nf.Ansmc(delta_bar=np.ones(16))
+    with pytest.raises(ValueError, match="'case' must be a Table II case 1..7"):
+        nf.Pid(case=8)
+    with pytest.raises(TypeError, match="'case' must be an integer"):
+        nf.Pid(case=1.0)
+    with pytest.raises(ValueError, match="'anti_windup' must be one of"):
+        nf.Pid(anti_windup="sometimes")
+    with pytest.raises(ValueError, match="'kd'"):
+        nf.Pid(kd=-1)
+    with pytest.raises(ValueError, match="'ts_s'"):
+        nf.Rig(ts_s=0)
+    with pytest.raises(TypeError, match="'substeps' must be an integer"):
+        nf.Rig(substeps=2.5)
+    with pytest.raises(ValueError, match="'seed' must be >= 0"):
+        nf.Rig(seed=-1)
+    with pytest.raises(ValueError, match="'c2'"):
+        nf.CoupledTank(c2=0)
+    with pytest.raises(ValueError, match="'delay_s'"):
+        nf.Rig().replace(delay_s=-1)
+    with pytest.raises(TypeError):
+        nf.Nanfsmc(0.1)  # keyword-only
+
+
+def test_scenario_and_simulate_errors():
+    with pytest.raises(ValueError, match="'reference' must be a sequence of \\(t_s, level_cm\\) pairs"):
+        nf.Scenario(reference=[1, 2, 3])
+    with pytest.raises(ValueError, match="reference.t_s"):
+        nf.Scenario(reference=[(0, 1), (0, 2)])
+    with pytest.raises(ValueError, match="'duration_s'"):
+        nf.Scenario(reference=[(0, 1)], duration_s=0)
+    with pytest.raises(ValueError, match=r"disturbances\[0\]"):
+        nf.Scenario(reference=[(0, 1)], disturbances=[(1, 2)])
+    with pytest.raises(TypeError, match=r"disturbances\[0\].tank_index' must be an integer"):
+        nf.Scenario(reference=[(0, 1)], disturbances=[(1, 0.5, 2)])
+    bad = nf.Scenario(reference=[(0, 1)], disturbances=[(1, 5, 2)], duration_s=2)
+    with pytest.raises(ValueError, match="disturbances.state_index"):
+        nf.simulate(nf.CoupledTank(), nf.Pid(), bad)
+    with pytest.raises(TypeError):
+        nf.simulate(nf.CoupledTank(), "pid", nf.benchmark(1))
+    with pytest.raises(ValueError, match="benchmark\\(\\): argument 'which' must be 1 or 2"):
+        nf.benchmark(3)
+
+
+def test_step_and_metric_argument_errors():
+    c = nf.Pid()
+    with pytest.raises(TypeError, match="'measurement_cm' must be a real number"):
+        c.step(1.0, "0", 0.01)
+    with pytest.raises(ValueError, match="'level_cm' must have the length of t_s"):
+        nf.error_indices([0, 1, 2], [0, 0, 0], [0, 0])
+    with pytest.raises(ValueError, match="'t_s' must be 1-D"):
+        nf.error_indices(np.zeros((2, 2)), [0, 0], [0, 0])
+    with pytest.raises(TypeError, match="'reference_cm' must be an array of real numbers"):
+        nf.error_indices([0, 1], ["a", "b"], [0, 0])
+    with pytest.raises(TypeError, match="'u_V'"):
+        nf.total_variation(None)
+
+
+def test_study_argument_errors():
+    rig = nf.Rig()
+    with pytest.raises(ValueError, match="'controller' must be one of"):
+        nf.run("lqr", 1, rig)
+    with pytest.raises(ValueError, match="'benchmark' must be 1 or 2"):
+        nf.run("pid", 3, rig)
+    with pytest.raises(ValueError, match="'pid_case'"):
+        nf.run("pid", 1, rig, pid_case=0)
+    with pytest.raises(ValueError, match="'metric_signal'"):
+        nf.run("pid", 1, rig, metric_signal="noisy")
+    with pytest.raises(ValueError, match="'seeds' must not be empty"):
+        nf.reproduce(rig, seeds=[])
+    with pytest.raises(TypeError, match="'seeds'"):
+        nf.reproduce(rig, seeds=[1.5])
+    with pytest.raises(ValueError, match="'threads'"):
+        nf.reproduce(rig, seeds=[1], threads=-1)
+    with pytest.raises(TypeError, match="'progress'"):
+        nf.calibrate(nf.CalibrationGrid.quick(), progress=3)
+    with pytest.raises(ValueError, match="'delay_s' must not be empty"):
+        nf.CalibrationGrid(delay_s=[], noise_std_cm=[0.0])
