@@ -7,7 +7,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 out="${1:-out}"
 bash scripts/setup.sh
-build="${BUILD_DIR:-$root/build}"
+build="${BUILD_DIR:-$root/build-repro}"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DNANFSMC_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build" -j 2 --target 02_paper_reproduction
 "$build/examples/02_paper_reproduction" --out "$out"

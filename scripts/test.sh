@@ -9,6 +9,7 @@ py="$root/.venv/bin/python"
 build="${BUILD_DIR:-$root/build}"
 
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DNANFSMC_BUILD_TESTS=ON -DNANFSMC_BUILD_EXAMPLES=ON -DNANFSMC_BUILD_BENCHMARKS=ON \
   -DNANFSMC_PYTHON="$py" >/dev/null
 cmake --build "$build" -j 2
 
