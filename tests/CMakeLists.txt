@@ -1,11 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+set(NANFSMC_TEST_COMMON_DIR ${CMAKE_CURRENT_SOURCE_DIR}/common)  # shared test helpers (alloc_counter)
 
 # nanfsmc_add_gtest(<name> <source>...): one test executable, registered with ctest.
 function(nanfsmc_add_gtest name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE nanfsmc::nanfsmc GTest::gtest GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${NANFSMC_WARNINGS})
+  target_include_directories(${name} PRIVATE ${NANFSMC_TEST_COMMON_DIR})
   target_compile_definitions(${name} PRIVATE NANFSMC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -21,7 +23,7 @@ nanfsmc_add_gtest(test_plant_sim
   sim/test_rig.cpp
   sim/test_metrics.cpp)
 nanfsmc_add_gtest(test_closed_loop sim/test_closed_loop.cpp)
-nanfsmc_add_gtest(test_no_alloc core/test_no_alloc.cpp)
+nanfsmc_add_gtest(test_no_alloc core/test_no_alloc.cpp common/alloc_counter.cpp)
 target_compile_definitions(test_no_alloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 
 # Consumer project built against the installed package (find_package(nanfsmc)).

@@ -1,64 +1,36 @@
-// step() does not allocate: every global operator new is counted, and Eigen's own allocator is
-// switched off (EIGEN_RUNTIME_NO_MALLOC, which asserts on any Eigen heap allocation).
+// step() does not allocate: every global operator new is counted (tests/common/alloc_counter) and
+// Eigen's own allocator is switched off (EIGEN_RUNTIME_NO_MALLOC asserts on any Eigen heap use).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
+#include "alloc_counter.hpp"
 #include "nanfsmc/nanfsmc.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace nanfsmc;
 
 namespace {
 template <typename Controller, typename Scalar>
 long allocations_during_steps(Controller& c) {
-  // warm-up outside the counted region
-  c.step(Scalar(10), Scalar(0), Scalar(0.01));
-  g_allocations = 0;
-  Eigen::internal::set_is_malloc_allowed(false);
-  g_counting = true;
+  c.step(Scalar(10), Scalar(0), Scalar(0.01));  // warm-up outside the counted region
   Scalar y = 0;
+  alloc_counter::NoAllocScope scope;
   for (int k = 0; k < 3000; ++k) {  // crosses the 11 s start-up switch
     const Scalar meas = (k % 97 == 0) ? Scalar(NAN) : y;  // bad samples too
     const auto r = c.step(Scalar(10), meas, Scalar(0.01));
     y += Scalar(0.01) * (Scalar(0.3) * r.u_V - Scalar(0.02) * y);
   }
   c.step(Scalar(10), y, Scalar(-1));  // bad dt
-  g_counting = false;
-  Eigen::internal::set_is_malloc_allowed(true);
-  return g_allocations;
+  return scope.release();
 }
 }  // namespace
 
 TEST(NoAlloc, CountingAllocatorSeesAllocations) {  // the instrument works
-  g_allocations = 0;
-  g_counting = true;
-  auto* p = new int(3);
-  g_counting = false;
-  delete p;
-  EXPECT_EQ(g_allocations, 1);
+  alloc_counter::NoAllocScope scope;
+  void* p = ::operator new(16);  // a direct call: a new-expression may be elided by the compiler
+  const long n = scope.release();
+  ::operator delete(p);
+  EXPECT_EQ(n, 1);
 }
 
 TEST(NoAlloc, NanfsmcStep) {

@@ -6,8 +6,8 @@ target_compile_definitions(test_mimo_linearization PRIVATE NANFSMC_MIMO_REFERENC
 
 nanfsmc_add_gtest(test_mimo_controller test_mimo_controller.cpp)
 
-nanfsmc_add_gtest(test_mimo_no_alloc test_mimo_no_alloc.cpp alloc_counter.cpp)
+nanfsmc_add_gtest(test_mimo_no_alloc test_mimo_no_alloc.cpp ../common/alloc_counter.cpp)
 target_compile_definitions(test_mimo_no_alloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 
-nanfsmc_add_gtest(test_plant_controller_suite test_plant_controller_suite.cpp alloc_counter.cpp)
+nanfsmc_add_gtest(test_plant_controller_suite test_plant_controller_suite.cpp ../common/alloc_counter.cpp)
 target_compile_definitions(test_plant_controller_suite PRIVATE EIGEN_RUNTIME_NO_MALLOC)

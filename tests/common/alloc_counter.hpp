@@ -1,6 +1,6 @@
 #pragma once
 // Counting replacements of the global operator new/delete, plus Eigen's run-time malloc check
-// (EIGEN_RUNTIME_NO_MALLOC, set by tests/mimo/CMakeLists.txt). Link alloc_counter.cpp (the
+// (EIGEN_RUNTIME_NO_MALLOC, set per test target in tests/CMakeLists.txt and tests/mimo/CMakeLists.txt). Link alloc_counter.cpp (the
 // replacements, in their own translation unit) into the test executable. Usage:
 //   alloc_counter::NoAllocScope g; <code that must not allocate>; EXPECT_EQ(g.release(), 0);
 // (assert after release(): gtest itself allocates).
