@@ -49,6 +49,8 @@ void bind_metrics(py::module_& m) {
       .def_readonly("undershoot_cm", &Transient::undershoot_cm, "max(0, target - trough) [cm]")
       .def_readonly("settling_s", &Transient::settling_s, "time from the event until the level stays within the band [s] (NaN: never)")
       .def_readonly("band_cm", &Transient::band_cm, "half-width of the settling band [cm]")
+      .def_readonly("total_variation_u_V", &Transient::total_variation_u_V,
+                    "sum |u_k - u_(k-1)| over the segment [V] (NaN when no command was given)")
       .def("__repr__", [](const Transient& t) {
         return "Transient(t_event_s=" + fmt_number(t.t_event_s) + ", target_cm=" + fmt_number(t.target_cm) +
                ", peak_cm=" + fmt_number(t.peak_cm) + ", trough_cm=" + fmt_number(t.trough_cm) +
@@ -67,13 +69,22 @@ void bind_metrics(py::module_& m) {
       "IAE, ISE, MAE, ITAE of e = reference_cm - level_cm over samples [begin, end) of equally spaced t_s [s].");
   m.def(
       "transients",
-      [](py::handle t, py::handle ref, py::handle y, py::handle events, double band_cm) {
+      [](py::handle t, py::handle ref, py::handle y, py::handle events, double band_cm, py::handle u) {
         const auto s = series(t, ref, y, "transients()", "level_cm");
         const auto ev = to_vector(events, "transients()", "event_times_s");
-        return transients(s.t, s.ref, s.y, ev, band_cm);
+        std::vector<double> uv;
+        if (!u.is_none()) {
+          uv = to_vector(u, "transients()", "u_V");
+          if (uv.size() != s.t.size())
+            value_error("transients()", "u_V", "must have the length of t_s (" + std::to_string(s.t.size()) + "), got " +
+                                                   std::to_string(uv.size()));
+        }
+        return transients(s.t, s.ref, s.y, ev, band_cm, uv);
       },
       py::arg("t_s"), py::arg("reference_cm"), py::arg("level_cm"), py::arg("event_times_s"), py::arg("band_cm") = 0.5,
-      "Per event: peak, trough, overshoot, undershoot and settling time within +-band_cm [cm].");
+      py::arg("u_V") = py::none(),
+      "Per event: peak, trough, overshoot, undershoot and settling time within +-band_cm [cm]; with u_V also the\n"
+      "total variation of the command over the segment [V].");
   m.def(
       "total_variation", [](py::handle u) { return total_variation(to_vector(u, "total_variation()", "u_V")); },
       py::arg("u_V"), "Total variation sum |u_k - u_(k-1)| of a command [V].");

@@ -172,12 +172,13 @@ class Transient:
     overshoot_cm: float
     undershoot_cm: float
     settling_s: float
+    total_variation_u_V: float
     band_cm: float
 
 def error_indices(t_s: ArrayLike, reference_cm: ArrayLike, level_cm: ArrayLike, begin: int = ...,
                   end: Optional[int] = ...) -> ErrorIndices: ...
 def transients(t_s: ArrayLike, reference_cm: ArrayLike, level_cm: ArrayLike, event_times_s: ArrayLike,
-               band_cm: float = ...) -> List[Transient]: ...
+               band_cm: float = ..., u_V: Optional[ArrayLike] = ...) -> List[Transient]: ...
 def total_variation(u_V: ArrayLike) -> float: ...
 
 class RunResult:

@@ -55,6 +55,15 @@ TEST(Metrics, TransientsOfASecondOrderStep) {
   EXPECT_EQ(tr[0].settling_s, 0.0);  // already at 10
 }
 
+TEST(Metrics, TotalVariationOfTheCommandPerSegment) {
+  std::vector<double> t{0, 1, 2, 3, 4, 5}, r{1, 1, 1, 2, 2, 2}, y{1, 1, 1, 2, 2, 2}, u{0, 1, 0, 3, 3, 1};
+  const auto tr = transients(t, r, y, {0.0, 3.0}, 0.1, u);
+  ASSERT_EQ(tr.size(), 2u);
+  EXPECT_DOUBLE_EQ(tr[0].total_variation_u_V, 2.0);  // 0->1->0
+  EXPECT_DOUBLE_EQ(tr[1].total_variation_u_V, 2.0);  // 3->3->1
+  EXPECT_TRUE(std::isnan(transients(t, r, y, {0.0})[0].total_variation_u_V));
+}
+
 TEST(Metrics, TransientThatNeverSettlesIsNaN) {
   std::vector<double> t{0, 1, 2, 3}, r{1, 1, 1, 1}, y{0, 0, 0, 0};
   const auto tr = transients(t, r, y, {0.0}, 0.1);

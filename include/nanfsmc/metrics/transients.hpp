@@ -6,7 +6,8 @@
 //    21.4 cm" and "undershoot of 15.5 cm" are such levels);
 //  - overshoot_cm = max(0, peak - r), undershoot_cm = max(0, r - trough);
 //  - settling_s: time from the event until the level stays within +-band_cm of r to the end of
-//    the segment (NaN if it never does).
+//    the segment (NaN if it never does);
+//  - total_variation_u_V: sum |u_k - u_{k-1}| over the segment, when the command u is given.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -23,12 +24,13 @@ struct Transient {
   double undershoot_cm = 0;
   double settling_s = std::numeric_limits<double>::quiet_NaN();
   double band_cm = 0;
+  double total_variation_u_V = std::numeric_limits<double>::quiet_NaN();  ///< NaN when u not given
 };
 
 template <typename Scalar>
 std::vector<Transient> transients(const std::vector<Scalar>& t_s, const std::vector<Scalar>& reference,
                                   const std::vector<Scalar>& level, std::vector<double> event_times_s,
-                                  double band_cm = 0.5) {
+                                  double band_cm = 0.5, const std::vector<Scalar>& u_V = {}) {
   std::vector<Transient> out;
   std::sort(event_times_s.begin(), event_times_s.end());
   const std::size_t n = t_s.size();
@@ -65,6 +67,10 @@ std::vector<Transient> transients(const std::vector<Scalar>& t_s, const std::vec
       if (std::fabs(double(level[k]) - r) > band_cm) { last_out = k; break; }
     if (last_out == e) tr.settling_s = 0;
     else if (last_out + 1 < e) tr.settling_s = double(t_s[last_out + 1]) - t0;
+    if (u_V.size() == n) {
+      tr.total_variation_u_V = 0;
+      for (std::size_t k = b + 1; k < e; ++k) tr.total_variation_u_V += std::fabs(double(u_V[k]) - double(u_V[k - 1]));
+    }
     out.push_back(tr);
   }
   return out;

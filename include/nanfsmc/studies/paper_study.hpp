@@ -62,7 +62,7 @@ inline RunResult summarize(const Trace<double>& tr, const Scenario<double>& sc, 
   const auto& y = opts.metric_signal == MetricSignal::measured ? tr.level_measured_cm : tr.level_true_cm;
   r.indices = error_indices(tr.t_s, tr.reference_cm, y);
   r.indices_truth = error_indices(tr.t_s, tr.reference_cm, tr.level_true_cm);
-  r.transients = transients(tr.t_s, tr.reference_cm, tr.level_true_cm, event_times(sc), opts.settling_band_cm);
+  r.transients = transients(tr.t_s, tr.reference_cm, tr.level_true_cm, event_times(sc), opts.settling_band_cm, tr.u_V);
   r.total_variation_u_V = total_variation(tr.u_V);
   return r;
 }
