@@ -20,24 +20,6 @@ using RigP = RigConfig<double>;
 using Sc = Scenario<double>;
 using Tr = Trace<double>;
 
-static const KeywordTable<RigP>& rig_keywords() {
-  static const KeywordTable<RigP> t = [] {
-    KeywordTable<RigP> k("Rig");
-    k.real("ts_s", "sample time Ts [s] (the paper gives none: 100 Hz).", [](RigP& r) -> double& { return r.Ts_s; }, {"Ts_s"})
-        .integer("substeps", "RK4 steps per sample (>= 1), input held (zero-order hold).", [](RigP& r) -> int& { return r.substeps; })
-        .real("delay_s", "transport delay of the measurement [s], rounded to samples.", [](RigP& r) -> double& { return r.delay_s; })
-        .real("noise_std_cm", "standard deviation of the Gaussian sensor noise [cm].",
-              [](RigP& r) -> double& { return r.noise_std_cm; })
-        .integer("seed", "seed of the sensor noise (same seed, same trace, C++ or Python).",
-                 [](RigP& r) -> std::uint64_t& { return r.seed; })
-        .real("u_min_v", "lower pump limit [V].", [](RigP& r) -> double& { return r.u_min_V; }, {"u_min_V"})
-        .real("u_max_v", "upper pump limit [V].", [](RigP& r) -> double& { return r.u_max_V; }, {"u_max_V"})
-        .integer("record_every", "keep every n-th sample in the trace (>= 1).", [](RigP& r) -> int& { return r.record_every; });
-    return k;
-  }();
-  return t;
-}
-
 // ---- scenarios -----------------------------------------------------------------------------------
 
 static ReferenceProfile<double> to_reference(py::handle h, const std::string& where) {
@@ -207,7 +189,17 @@ void bind_sim(py::module_& m) {
          "duration_s: length [s]. initial_state: initial levels [cm] (None: empty tanks).");
   sc.def_readonly("name", &Sc::name);
   sc.def_readonly("duration_s", &Sc::duration_s, "[s]");
-  sc.def_property_readonly("reference", &reference_list, "[(t_s, level_cm), ...]");
+  sc.def_property_readonly("reference", &reference_list, "[(t_s, level_cm), ...] of channel 0 (see references)");
+  sc.def_property_readonly("references", [](const Sc& s) {
+    py::list out;
+    for (const auto& r : s.reference) {
+      py::list l;
+      for (const auto& st : r.steps) l.append(py::make_tuple(st.t_s, st.level_cm));
+      out.append(l);
+    }
+    return out;
+  }, "one [(t_s, level_cm), ...] per output channel (a MIMO scenario, e.g. qts_benchmark(), has several)");
+  sc.def_property_readonly("channels", [](const Sc& s) { return s.reference.size(); }, "number of output channels");
   sc.def_property_readonly("disturbances", [](const Sc& s) {
     py::list l;
     for (const auto& d : s.disturbances) l.append(py::make_tuple(d.t_s, d.state_index, d.delta));
@@ -216,10 +208,15 @@ void bind_sim(py::module_& m) {
   sc.def_property_readonly("initial_state", [](const Sc& s) { return to_numpy(s.initial_state); }, "[cm] (empty: zeros)");
   sc.def_property_readonly("event_times_s", [](const Sc& s) { return study::event_times(s); },
                            "reference-step and disturbance times [s], sorted (the segments of transients())");
-  sc.def("reference_at", [](const Sc& s, py::handle t) {
-           return map_real(t, "Scenario.reference_at()", "t_s", [&s](double x) { return s.reference.at(0).at(x); });
-         }, py::arg("t_s"),
-         "y_d(t) [cm]");
+  sc.def("reference_at", [](const Sc& s, py::handle t, py::handle channel) {
+           const char* w = "Scenario.reference_at()";
+           const long long c = to_int(channel, w, "channel");
+           if (c < 0 || c >= (long long)s.reference.size())
+             value_error(w, "channel", "must be in 0.." + std::to_string(s.reference.size() - 1) + ", got " + std::to_string(c));
+           const auto& r = s.reference[std::size_t(c)];
+           return map_real(t, w, "t_s", [&r](double x) { return r.at(x); });
+         }, py::arg("t_s"), py::arg("channel") = 0,
+         "y_d(t) [cm] of output channel `channel` (0-based)");
   sc.def("__repr__", [](const Sc& s) {
     return "<nanfsmc.Scenario '" + s.name + "' " + fmt_number(s.duration_s) + " s, " +
            std::to_string(s.reference.empty() ? 0 : s.reference[0].steps.size()) + " reference steps, " +

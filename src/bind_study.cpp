@@ -34,24 +34,6 @@ static MetricSignal to_signal(py::handle h, const char* where) {
   value_error(where, "metric_signal", "must be 'measured' or 'truth', got '" + s + "'");
 }
 
-static std::vector<std::uint64_t> to_seeds(py::handle h, const char* where) {
-  if (!py::isinstance<py::sequence>(h) || PyUnicode_Check(h.ptr())) type_error(where, "seeds", "a sequence of integers", h);
-  std::vector<std::uint64_t> out;
-  for (py::handle x : py::reinterpret_borrow<py::sequence>(h)) {
-    const long long v = to_int(x, where, "seeds");
-    if (v < 0) value_error(where, "seeds", "must hold integers >= 0, got " + std::to_string(v));
-    out.push_back(std::uint64_t(v));
-  }
-  if (out.empty()) value_error(where, "seeds", "must not be empty");
-  return out;
-}
-
-static unsigned to_threads(py::handle h, const char* where) {
-  const long long t = to_int(h, where, "threads");
-  if (t < 0) value_error(where, "threads", "must be >= 0 (0: all cores), got " + std::to_string(t));
-  return unsigned(t);
-}
-
 static py::dict published(const paper::PublishedIndices& p) {
   py::dict d;
   d["iae"] = p.IAE; d["mae"] = p.MAE; d["itae"] = p.ITAE;

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include <nanfsmc/core/config_error.hpp>
+#include <nanfsmc/sim/rig.hpp>
 #include <nanfsmc/sim/trace.hpp>
 
 namespace nanfsmc::bindings {
@@ -90,6 +91,26 @@ inline std::string to_str(py::handle h, const std::string& where, const std::str
   return h.cast<std::string>();
 }
 
+/// A non-empty sequence of integers >= 0 (noise seeds).
+inline std::vector<std::uint64_t> to_seeds(py::handle h, const char* where) {
+  if (!py::isinstance<py::sequence>(h) || PyUnicode_Check(h.ptr())) type_error(where, "seeds", "a sequence of integers", h);
+  std::vector<std::uint64_t> out;
+  for (py::handle x : py::reinterpret_borrow<py::sequence>(h)) {
+    const long long v = to_int(x, where, "seeds");
+    if (v < 0) value_error(where, "seeds", "must hold integers >= 0, got " + std::to_string(v));
+    out.push_back(std::uint64_t(v));
+  }
+  if (out.empty()) value_error(where, "seeds", "must not be empty");
+  return out;
+}
+
+/// A worker-thread count >= 0 (0: all cores).
+inline unsigned to_threads(py::handle h, const char* where) {
+  const long long t = to_int(h, where, "threads");
+  if (t < 0) value_error(where, "threads", "must be >= 0 (0: all cores), got " + std::to_string(t));
+  return unsigned(t);
+}
+
 // ---- array conversions ------------------------------------------------------------------------------
 
 inline std::string shape_str(const py::array& a) {
@@ -155,6 +176,15 @@ template <typename Vec>
 py::array_t<double> to_numpy(const Vec& v) {
   py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
   for (py::ssize_t i = 0; i < static_cast<py::ssize_t>(v.size()); ++i) a.mutable_at(i) = double(v[std::size_t(i)]);
+  return a;
+}
+
+/// A fixed-size Eigen matrix (real or complex) as a rows x cols NumPy array (a copy).
+template <typename M>
+py::array_t<typename M::Scalar> to_numpy_matrix(const M& m) {
+  py::array_t<typename M::Scalar> a({py::ssize_t(m.rows()), py::ssize_t(m.cols())});
+  for (long i = 0; i < long(m.rows()); ++i)
+    for (long j = 0; j < long(m.cols()); ++j) a.mutable_at(i, j) = m(i, j);
   return a;
 }
 
@@ -365,6 +395,28 @@ void add_keyword_properties(Cls& cls, const KeywordTable<P>& t, Validate validat
     }
     return s + ")";
   });
+}
+
+// ---- the rig ---------------------------------------------------------------------------------------
+
+/// Keyword arguments of nanfsmc.Rig (RigConfig<double>); shared by every binding that makes a rig.
+inline const KeywordTable<RigConfig<double>>& rig_keywords() {
+  using RigP = RigConfig<double>;
+  static const KeywordTable<RigP> t = [] {
+    KeywordTable<RigP> k("Rig");
+    k.real("ts_s", "sample time Ts [s] (the paper gives none: 100 Hz).", [](RigP& r) -> double& { return r.Ts_s; }, {"Ts_s"})
+        .integer("substeps", "RK4 steps per sample (>= 1), input held (zero-order hold).", [](RigP& r) -> int& { return r.substeps; })
+        .real("delay_s", "transport delay of the measurement [s], rounded to samples.", [](RigP& r) -> double& { return r.delay_s; })
+        .real("noise_std_cm", "standard deviation of the Gaussian sensor noise [cm].",
+              [](RigP& r) -> double& { return r.noise_std_cm; })
+        .integer("seed", "seed of the sensor noise (same seed, same trace, C++ or Python).",
+                 [](RigP& r) -> std::uint64_t& { return r.seed; })
+        .real("u_min_v", "lower pump limit [V].", [](RigP& r) -> double& { return r.u_min_V; }, {"u_min_V"})
+        .real("u_max_v", "upper pump limit [V].", [](RigP& r) -> double& { return r.u_max_V; }, {"u_max_V"})
+        .integer("record_every", "keep every n-th sample in the trace (>= 1).", [](RigP& r) -> int& { return r.record_every; });
+    return k;
+  }();
+  return t;
 }
 
 // ---- traces -----------------------------------------------------------------------------------------

@@ -2,7 +2,7 @@
 
 Everything numerical runs in the C++ library (``nanfsmc._core``, pybind11); this package adds
 names, the paper's figures (:mod:`nanfsmc.plots`) and the ``nanfsmc paper`` command
-(:mod:`nanfsmc.cli`).
+(:mod:`nanfsmc.cli`), and the quadruple-tank MIMO study (``qts_run``, ``qts_table``, ``nanfsmc qts``).
 
 Quick start::
 
@@ -49,6 +49,32 @@ from ._core import (
     transients,
 )
 
+# the quadruple tank (issue 4: MIMO on the same core)
+from ._core import (
+    QTS_CONTROLLERS,
+    QTS_SETTINGS,
+    QtsMetrics,
+    QtsTable,
+    QtsTableRow,
+    QuadrupleTank,
+    QuadrupleTankLinearization,
+    QuadrupleTankOperatingPoint,
+    qts_benchmark,
+    qts_linearization_summary,
+    qts_metrics,
+    qts_pairing,
+    qts_rig,
+    qts_run,
+    qts_table,
+    quadruple_tank_equilibrium,
+    quadruple_tank_linearize,
+    quadruple_tank_minimum_phase,
+    quadruple_tank_nonminimum_phase,
+    quadruple_tank_operating_point,
+    quadruple_tank_params,
+    quadruple_tank_v0,
+)
+
 __version__ = "0.1.0"
 
 #: Status bits of one control step (``step`` and ``Trace.status``); values from the C++ enum.
@@ -88,4 +114,26 @@ __all__ = [
     "simulate",
     "total_variation",
     "transients",
+    "QTS_CONTROLLERS",
+    "QTS_SETTINGS",
+    "QtsMetrics",
+    "QtsTable",
+    "QtsTableRow",
+    "QuadrupleTank",
+    "QuadrupleTankLinearization",
+    "QuadrupleTankOperatingPoint",
+    "qts_benchmark",
+    "qts_linearization_summary",
+    "qts_metrics",
+    "qts_pairing",
+    "qts_rig",
+    "qts_run",
+    "qts_table",
+    "quadruple_tank_equilibrium",
+    "quadruple_tank_linearize",
+    "quadruple_tank_minimum_phase",
+    "quadruple_tank_nonminimum_phase",
+    "quadruple_tank_operating_point",
+    "quadruple_tank_params",
+    "quadruple_tank_v0",
 ]

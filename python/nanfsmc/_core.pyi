@@ -120,14 +120,16 @@ class Scenario:
                  duration_s: float = ..., initial_state: Optional[ArrayLike] = ..., name: str = ...) -> None: ...
     name: str
     duration_s: float
-    reference: List[Tuple[float, float]]
+    reference: List[Tuple[float, float]]  # channel 0
+    references: List[List[Tuple[float, float]]]  # one per output channel
+    channels: int
     disturbances: List[Tuple[float, int, float]]
     initial_state: FloatArray
     event_times_s: List[float]
     @overload
-    def reference_at(self, t_s: float) -> float: ...
+    def reference_at(self, t_s: float, channel: int = ...) -> float: ...
     @overload
-    def reference_at(self, t_s: ArrayLike) -> FloatArray: ...
+    def reference_at(self, t_s: ArrayLike, channel: int = ...) -> FloatArray: ...
 
 def benchmark(which: int) -> Scenario: ...
 def paper_rig(delay_s: float = ..., noise_std_cm: float = ..., seed: int = ...) -> Rig: ...
@@ -248,3 +250,123 @@ class paper:
     TABLE5: List[Dict[str, float]]
     CONTROLLERS: Tuple[str, str, str]
     TRANSIENTS: List[Dict[str, Any]]
+
+# ---- MIMO: the quadruple tank and the QTS benchmark (issue 4) -----------------------------------------
+
+ComplexArray = npt.NDArray[np.complex128]
+QtsSetting = Literal["P-", "P+"]
+QtsController = Literal["nanfsmc", "ansmc", "pid", "nanfsmc_cross", "NANFSMC", "ANSMC", "PID", "NANFSMC+x"]
+QtsPairing = Literal["rga", "diagonal", "swapped"]
+
+#: controller key (qts_run argument) -> display name, in table order
+QTS_CONTROLLERS: Dict[str, str]
+QTS_SETTINGS: Tuple[str, str]
+
+class QuadrupleTank:
+    """Johansson's quadruple tank; defaults: geometry + setting P-. Levels [cm], pump voltages [V]."""
+    def __init__(self, *, A1_cm2: float = ..., A2_cm2: float = ..., A3_cm2: float = ..., A4_cm2: float = ...,
+                 a1_cm2: float = ..., a2_cm2: float = ..., a3_cm2: float = ..., a4_cm2: float = ...,
+                 k1_cm3_vs: float = ..., k2_cm3_vs: float = ..., gamma1: float = ..., gamma2: float = ...,
+                 kc_v_cm: float = ..., g_cm_s2: float = ..., height_cm: float = ...) -> None: ...
+    A1_cm2: float
+    A2_cm2: float
+    A3_cm2: float
+    A4_cm2: float
+    a1_cm2: float
+    a2_cm2: float
+    a3_cm2: float
+    a4_cm2: float
+    k1_cm3_vs: float
+    k2_cm3_vs: float
+    gamma1: float
+    gamma2: float
+    kc_v_cm: float
+    g_cm_s2: float
+    height_cm: float
+    state_dim: int
+    input_dim: int
+    @property
+    def params(self) -> Dict[str, Any]: ...
+    def replace(self, **kwargs: Any) -> "QuadrupleTank": ...
+    def derivative(self, x: ArrayLike, u_V: Union[float, ArrayLike]) -> FloatArray: ...
+    def output(self, x: ArrayLike) -> FloatArray: ...
+    def volume_cm3(self, x: ArrayLike) -> float: ...
+
+def quadruple_tank_minimum_phase() -> QuadrupleTank: ...
+def quadruple_tank_nonminimum_phase() -> QuadrupleTank: ...
+def quadruple_tank_params(setting: QtsSetting) -> QuadrupleTank: ...
+def quadruple_tank_v0(setting: QtsSetting) -> FloatArray: ...
+
+class QuadrupleTankOperatingPoint:
+    v_V: FloatArray  # (2,) [V]
+    h_cm: FloatArray  # (4,) [cm]
+    feasible: bool
+
+def quadruple_tank_equilibrium(params: QuadrupleTank, v_V: Union[float, ArrayLike]) -> FloatArray: ...
+def quadruple_tank_operating_point(params: QuadrupleTank, h1_cm: float, h2_cm: float) -> QuadrupleTankOperatingPoint: ...
+
+class QuadrupleTankLinearization:
+    plant: QuadrupleTank
+    v0_V: FloatArray  # (2,) [V]
+    h0_cm: FloatArray  # (4,) [cm]
+    T_s: FloatArray  # (4,) [s]
+    A: FloatArray  # (4, 4)
+    B: FloatArray  # (4, 2)
+    C: FloatArray  # (2, 4)
+    dc_gain: FloatArray  # (2, 2) G(0)
+    rga: FloatArray  # (2, 2)
+    lambda_: float  # RGA_11 (``lambda`` is a Python keyword)
+    transmission_zeros: ComplexArray  # (2,) [rad/s], sorted by real part
+    minimum_phase: bool
+    @overload
+    def transfer_matrix(self, s: complex) -> ComplexArray: ...  # (2, 2)
+    @overload
+    def transfer_matrix(self, s: ArrayLike) -> ComplexArray: ...  # s.shape + (2, 2)
+
+def quadruple_tank_linearize(params: QuadrupleTank, v0_V: Union[float, ArrayLike]) -> QuadrupleTankLinearization: ...
+
+def qts_pairing(setting: QtsSetting = ..., pairing: QtsPairing = ...) -> Tuple[int, int]: ...
+def qts_benchmark(time_scale: float = ...) -> Scenario: ...
+def qts_rig(seed: int = ..., delay_s: float = ..., noise_std_cm: float = ...) -> Rig: ...
+def qts_run(setting: QtsSetting = ..., controller: QtsController = ..., seed: Optional[int] = ...,
+            pairing: QtsPairing = ..., *, time_scale: float = ..., rig: Optional[Rig] = ...) -> Trace:
+    """2-channel Trace: reference_cm, level_true_cm, level_measured_cm, u_hat_V, u_sd_V, S, delta_bar (N, 2)
+    [column c = output y_c]; u_V (N, 2) [column i = pump i]; w (N, 2, n_weights) (15, 45 for nanfsmc_cross,
+    0 for PID); one row per 0.1 s."""
+    ...
+
+class QtsMetrics:
+    iae: FloatArray  # (2,) per channel [cm s]
+    ise: FloatArray  # [cm^2 s]
+    mae: FloatArray  # [cm]
+    itae: FloatArray  # [cm s^2]
+    total_variation_u_V: FloatArray  # (2,) of the pump channel c drives [V]
+    pairing: Tuple[int, int]
+    indices: List[ErrorIndices]
+
+def qts_metrics(trace: Trace, setting: QtsSetting = ..., pairing: QtsPairing = ...) -> QtsMetrics: ...
+
+class QtsTableRow:
+    setting: str
+    pairing: str
+    pumps: Tuple[int, int]
+    pairing_label: str
+    controller: str
+    controller_key: str
+    channel: int  # 0-based
+    iae: Spread
+    mae: Spread
+    itae: Spread
+    ise: Spread
+    tv: Spread
+    runs: List[QtsMetrics]
+
+class QtsTable:
+    seeds: List[int]
+    rows: List[QtsTableRow]
+    def report(self) -> str: ...
+    def markdown(self) -> str: ...
+    def csv(self) -> str: ...
+
+def qts_table(seeds: Sequence[int] = ..., *, threads: int = ...) -> QtsTable: ...
+def qts_linearization_summary(setting: QtsSetting) -> str: ...

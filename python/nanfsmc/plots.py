@@ -1,7 +1,9 @@
-"""The paper's figures (Figs. 10-16) drawn from our own runs, and a chart of our metrics next to
-the paper's. One function per figure; each returns a :class:`matplotlib.figure.Figure`. Beyond
-selecting samples, the figures compute only display aids: min/max thinning of long series and a
-1 s moving mean drawn over the noisy delta_bar(t).
+"""The paper's figures (Figs. 10-16) drawn from our own runs, a chart of our metrics next to the
+paper's, and the figures of the quadruple-tank (QTS) benchmark (qts_responses, qts_commands,
+qts_delta_bar; 2-channel traces of ``_core.qts_run``). One function per figure; each returns a
+:class:`matplotlib.figure.Figure`. Beyond selecting samples, the figures compute only display aids:
+min/max thinning of long series and moving means drawn over the noisy delta_bar(t) (1 s) and the
+QTS pump voltages (10 s).
 
 A *trace* argument is a :class:`nanfsmc.Trace` or any mapping with the same keys (``t_s``,
 ``reference_cm``, ``level_true_cm``, ``level_measured_cm``, ``u_V``, ``S``, ``delta_bar``, ``w``),
@@ -14,6 +16,11 @@ Typical use::
     rep = reproduce_paper(quick=True, seeds=1)
     plots.save_figure(plots.fig11_responses_benchmark1(rep.traces(1)), "fig11")   # fig11.png, fig11.pdf
     plots.paper_figures(rep, "figs")                                           # all of them
+
+    from nanfsmc import _core
+    qts = {s: {name: _core.qts_run(s, key, seed=1) for key, name in _core.QTS_CONTROLLERS.items()}
+           for s in _core.QTS_SETTINGS}
+    plots.save_figure(plots.qts_responses(qts), "qts_responses")
 """
 from __future__ import annotations
 
@@ -36,8 +43,10 @@ from . import _core
 
 TraceLike = Any  # nanfsmc.Trace or a Mapping[str, np.ndarray]
 
-#: Colours (Okabe-Ito, colour-blind safe) and draw order of the three controllers.
-COLORS: Dict[str, str] = {"NANFSMC": "#D55E00", "ANSMC": "#0072B2", "PID": "#009E73", "reference": "black"}
+#: Colours (Okabe-Ito, colour-blind safe) of the controllers (NANFSMC+x: the QTS variant) and the
+#: draw order of the paper's three.
+COLORS: Dict[str, str] = {"NANFSMC": "#D55E00", "ANSMC": "#0072B2", "PID": "#009E73", "NANFSMC+x": "#CC79A7",
+                          "reference": "black"}
 ORDER: Tuple[str, ...] = ("PID", "ANSMC", "NANFSMC")  # NANFSMC drawn last (on top)
 _LEVEL_LABEL = {"true": "true level $y = x_2$ [cm]", "measured": "measured level [cm]"}
 _RC = {
@@ -577,6 +586,246 @@ def metrics_vs_paper(rep) -> Figure:
     return fig
 
 
+# ---- QTS: the quadruple-tank benchmark (issue 4) ----------------------------------------------------
+
+#: Draw order of the QTS controllers (NANFSMC last, on top); keys are the display names of
+#: ``_core.QTS_CONTROLLERS``.
+QTS_ORDER: Tuple[str, ...] = ("PID", "ANSMC", "NANFSMC+x", "NANFSMC")
+_SETTING_TITLE = {"P-": "P− (minimum phase)", "P+": "P+ (non-minimum phase)"}
+_QTS_DB_MEAN = {"NANFSMC": "#7a2e00", "NANFSMC+x": "#9c4a82"}  # darker shade of the controller's colour
+
+
+def _is_trace(x) -> bool:
+    try:
+        return "t_s" in x
+    except TypeError:
+        return False
+
+
+def _qts_settings(traces, setting: Optional[str], where: str) -> List[Tuple[str, List[Tuple[str, TraceLike]]]]:
+    """{'P-': {'NANFSMC': tr, ...}, 'P+': {...}} or, for one setting, {'NANFSMC': tr, ...} with setting='P-'
+    -> [(setting, [(controller, trace), ...] in QTS_ORDER)]."""
+    if not traces:
+        raise ValueError(f"{where}: argument 'traces' must hold at least one trace")
+    if all(_is_trace(v) for v in traces.values()):
+        groups = [(setting or "", traces)]
+    elif setting is not None:
+        if setting not in traces:
+            raise ValueError(f"{where}: argument 'setting' {setting!r} is not a key of 'traces' ({', '.join(traces)})")
+        groups = [(setting, traces[setting])]
+    else:
+        groups = list(traces.items())
+    out = []
+    for s, by_ctrl in groups:
+        if not by_ctrl or not all(_is_trace(v) for v in by_ctrl.values()):
+            raise ValueError(f"{where}: argument 'traces' must map controller names to traces, or settings to such maps")
+        known = [(n, by_ctrl[n]) for n in QTS_ORDER if n in by_ctrl]
+        other = [(n, t) for n, t in by_ctrl.items() if n not in QTS_ORDER]
+        for _n, tr in known + other:
+            if _col(tr, "reference_cm").ndim != 2:
+                raise ValueError(f"{where}: the traces must have 2 channels (from _core.qts_run)")
+        out.append((s, other + known))
+    return out
+
+
+def _qts_title(setting: str, pairing: str) -> str:
+    if setting not in _SETTING_TITLE:
+        return setting
+    p = _core.qts_pairing(setting, pairing)
+    return f"{_SETTING_TITLE[setting]}, pairing y1–v{p[0] + 1}, y2–v{p[1] + 1}"
+
+
+def _qts_disturbances(ax, t: np.ndarray, scenario) -> bool:
+    """Dotted line at each disturbance inside the run (named in the legend: _qts_disturbance_handle)."""
+    drawn = False
+    for t_s, _tank, _delta in (scenario.disturbances if scenario is not None else []):
+        if t[0] <= t_s <= _t_end(t):
+            ax.axvline(t_s, color="0.4", linestyle=":", linewidth=0.9, zorder=1)
+            drawn = True
+    return drawn
+
+
+def _qts_disturbance_handles(scenario) -> List[Line2D]:
+    if scenario is None or not scenario.disturbances:
+        return []
+    lab = "; ".join(f"+{d:g} cm into tank {k + 1} at {t:g} s" for t, k, d in scenario.disturbances)
+    return [Line2D([], [], color="0.4", linestyle=":", linewidth=0.9, label=lab)]
+
+
+def _qts_grid(n_rows: int, n_cols: int, height: float):
+    fig = _new_figure(7.2 if n_cols > 1 else 4.6, height)
+    axes = np.asarray(fig.subplots(n_rows, n_cols, sharex="col", squeeze=False))
+    return fig, axes
+
+
+@_styled
+def qts_responses(
+    traces,
+    *,
+    setting: Optional[str] = None,
+    pairing: str = "rga",
+    signal: str = "true",
+    scenario: Optional[_core.Scenario] = None,
+) -> Figure:
+    """QTS benchmark: the lower-tank levels h1 (channel y1) and h2 (y2) of each controller with their
+    references, one column per setting. *traces*: ``{'P-': {'NANFSMC': trace, ...}, 'P+': {...}}`` (one
+    or both settings) or ``{'NANFSMC': trace, ...}`` for one setting named by *setting*; traces from
+    ``_core.qts_run`` with the given *pairing* (it only labels the columns). *scenario* (default
+    ``_core.qts_benchmark()``) marks the disturbance."""
+    groups = _qts_settings(traces, setting, "qts_responses()")
+    if signal not in _LEVEL_LABEL:
+        _level({}, signal)  # raises the ValueError naming 'signal'
+    if scenario is None:
+        scenario = _core.qts_benchmark()
+    fig, axes = _qts_grid(2, len(groups), 4.8)
+    names: List[str] = []
+    drawn = False
+    for j, (s, items) in enumerate(groups):
+        t_ref = _col(items[0][1], "t_s")
+        ref = _col(items[0][1], "reference_cm")
+        for c in range(2):
+            ax = axes[c, j]
+            for name, tr in items:
+                t = _col(tr, "t_s")
+                y = _col(tr, "level_true_cm" if signal == "true" else "level_measured_cm")
+                _plot(ax, t, y[:, c], color=COLORS.get(name, "0.3"), zorder=3)
+            _plot(ax, t_ref, ref[:, c], color="black", linestyle="--", linewidth=1.0, zorder=5)
+            drawn |= _qts_disturbances(ax, t_ref, scenario)
+            ax.set_xlim(t_ref[0], _t_end(t_ref))
+            what = "measured level" if signal == "measured" else "level"
+            _style(ax, "time $t$ [s]" if c == 1 else None,
+                   f"{what} $h_{c + 1}$ (channel $y_{c + 1}$) [cm]" if j == 0 else None,
+                   _qts_title(s, pairing) if c == 0 else None)
+            if c == 0:
+                ax.tick_params(labelbottom=False)
+        names += [n for n, _ in items if n not in names]
+    for row in axes:  # same level scale across settings
+        lo = min(a.get_ylim()[0] for a in row)
+        hi = max(a.get_ylim()[1] for a in row)
+        for a in row:
+            a.set_ylim(lo, hi)
+    handles = _controller_handles([n for n in reversed(QTS_ORDER) if n in names] + [n for n in names if n not in QTS_ORDER])
+    _legend_top(fig, handles + (_qts_disturbance_handles(scenario) if drawn else []), ncol=3)
+    return fig
+
+
+@_styled
+def qts_commands(
+    traces,
+    *,
+    setting: Optional[str] = None,
+    pairing: str = "rga",
+    mean_s: float = 10.0,
+    scenario: Optional[_core.Scenario] = None,
+) -> Figure:
+    """QTS benchmark: the pump voltages v1, v2 [V] applied by each controller, one row per controller
+    and one column per setting (the commands are noisy and would hide each other in one panel). Each
+    panel shows both pumps per sample (faint) and as a *mean_s* moving mean (a display aid). Same
+    *traces* as :func:`qts_responses`."""
+    groups = _qts_settings(traces, setting, "qts_commands()")
+    if scenario is None:
+        scenario = _core.qts_benchmark()
+    ctrls: List[str] = []
+    for _s, items in groups:
+        ctrls += [n for n, _ in items if n not in ctrls]
+    ctrls = [n for n in reversed(QTS_ORDER) if n in ctrls] + [n for n in ctrls if n not in QTS_ORDER]
+    fig, axes = _qts_grid(len(ctrls), len(groups), 1.35 * len(ctrls) + 1.2)
+    drawn = False
+    pump_colors = ("0.15", "#E69F00")  # v1 near-black, v2 orange; the controller is named in the panel
+    for j, (s, items) in enumerate(groups):
+        by = dict(items)
+        for i, name in enumerate(ctrls):
+            ax = axes[i, j]
+            if name not in by:
+                ax.set_axis_off()
+                continue
+            tr = by[name]
+            t, u = _col(tr, "t_s"), _col(tr, "u_V")
+            for p in range(u.shape[1]):
+                _plot(ax, t, u[:, p], color=pump_colors[p], linewidth=0.4, alpha=0.3)
+                _plot(ax, t, _moving_mean(u[:, p], _samples_per(t, mean_s)), color=pump_colors[p], linewidth=1.2)
+            drawn |= _qts_disturbances(ax, t, scenario)
+            ax.set_xlim(t[0], _t_end(t))
+            ax.set_ylim(-0.3, _core.qts_rig().u_max_v + 0.3)
+            ax.text(0.99, 0.95, name, transform=ax.transAxes, ha="right", va="top", fontsize=8, fontweight="bold",
+                    bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0))
+            _style(ax, "time $t$ [s]" if i == len(ctrls) - 1 else None, "pump voltage [V]" if j == 0 else None,
+                   _qts_title(s, pairing) if i == 0 else None)
+            if i < len(ctrls) - 1:
+                ax.tick_params(labelbottom=False)
+    handles = [Line2D([], [], color=pump_colors[0], linewidth=1.2, label="pump 1: $v_1$"),
+               Line2D([], [], color=pump_colors[1], linewidth=1.2, label="pump 2: $v_2$"),
+               Line2D([], [], color="0.5", linewidth=0.6, alpha=0.5, label="per sample"),
+               Line2D([], [], color="0.3", linewidth=1.2, label=f"{mean_s:g} s moving mean")]
+    _legend_top(fig, handles + (_qts_disturbance_handles(scenario) if drawn else []), ncol=3)
+    return fig
+
+
+@_styled
+def qts_delta_bar(
+    traces,
+    *,
+    setting: Optional[str] = None,
+    pairing: str = "rga",
+    controllers: Sequence[str] = ("NANFSMC", "ANSMC"),
+    scenario: Optional[_core.Scenario] = None,
+) -> Figure:
+    """QTS benchmark: the fuzzy-tuned gain delta_bar(t) [V] of each channel of NANFSMC, per sample (faint)
+    and as a 1 s moving mean as in Fig. 13, with ANSMC's fixed gain; one row per channel, one column per
+    setting. Same *traces* as :func:`qts_responses`; of them, those named in *controllers* are drawn
+    (add 'NANFSMC+x' to compare the cross-coupled variant, drawn dashed; PID has no delta_bar)."""
+    groups = _qts_settings(traces, setting, "qts_delta_bar()")
+    if scenario is None:
+        scenario = _core.qts_benchmark()
+    fuzzy = [n for n in ("NANFSMC", "NANFSMC+x") if n in controllers and any(n in dict(items) for _s, items in groups)]
+    with_ansmc = "ANSMC" in controllers and any("ANSMC" in dict(items) for _s, items in groups)
+    if not fuzzy:
+        raise ValueError("qts_delta_bar(): argument 'traces' holds no NANFSMC or NANFSMC+x trace")
+    fig, axes = _qts_grid(2, len(groups), 4.6)
+    drawn = False
+    for j, (s, items) in enumerate(groups):
+        by = dict(items)
+        for c in range(2):
+            ax = axes[c, j]
+            t = None
+            for name in reversed(fuzzy):  # NANFSMC on top
+                if name not in by:
+                    continue
+                t, db = _col(by[name], "t_s"), _col(by[name], "delta_bar")[:, c]
+                _plot(ax, t, db, color=COLORS[name], linewidth=0.4, alpha=0.3)
+                _plot(ax, t, _moving_mean(db, _samples_per(t, 1.0)), color=_QTS_DB_MEAN[name], linewidth=1.0,
+                      linestyle="--" if name == "NANFSMC+x" else "-")
+            if with_ansmc and "ANSMC" in by:
+                ta = _col(by["ANSMC"], "t_s")
+                _plot(ax, ta, _col(by["ANSMC"], "delta_bar")[:, c], color=COLORS["ANSMC"], linewidth=1.2)
+                t = ta if t is None else t
+            if t is None:
+                ax.set_axis_off()
+                continue
+            drawn |= _qts_disturbances(ax, t, scenario)
+            ax.set_xlim(t[0], _t_end(t))
+            _style(ax, "time $t$ [s]" if c == 1 else None,
+                   rf"$\bar\delta$ of channel $y_{c + 1}$ [V]" if j == 0 else None,
+                   _qts_title(s, pairing) if c == 0 else None)
+            if c == 0:
+                ax.tick_params(labelbottom=False)
+    for row in axes:
+        lo = min(a.get_ylim()[0] for a in row if a.axison)
+        hi = max(a.get_ylim()[1] for a in row if a.axison)
+        for a in row:
+            a.set_ylim(min(lo, 0.0), hi)
+    handles = []
+    for name in fuzzy:
+        handles += [Line2D([], [], color=COLORS[name], alpha=0.5, label=rf"{name}: $\bar\delta$ per sample"),
+                    Line2D([], [], color=_QTS_DB_MEAN[name], linestyle="--" if name == "NANFSMC+x" else "-",
+                           label=f"{name}: 1 s moving mean")]
+    if with_ansmc:
+        handles.append(Line2D([], [], color=COLORS["ANSMC"], linewidth=1.2, label=r"ANSMC (fixed $\bar\delta$)"))
+    handles += _qts_disturbance_handles(scenario) if drawn else []
+    _legend_top(fig, handles, ncol=min(len(handles), 3))
+    return fig
+
+
 # ---- saving ----------------------------------------------------------------------------------------
 
 def save_figure(fig: Figure, path_stem: str, formats: Sequence[str] = ("png", "pdf"), dpi: int = 150) -> List[str]:
@@ -631,6 +880,23 @@ def paper_figures(rep, out_dir: str, formats: Sequence[str] = ("png", "pdf"), pr
     return paths
 
 
+#: File stems of the figures qts_figures() writes, in order.
+QTS_FIGURES: Tuple[str, ...] = ("qts_responses", "qts_commands", "qts_delta_bar")
+
+
+def qts_figures(traces, out_dir: str, formats: Sequence[str] = ("png", "pdf"), progress=None) -> List[str]:
+    """Draws the QTS figures of *traces* (``{'P-': {'NANFSMC': trace, ...}, 'P+': {...}}``, as for
+    :func:`qts_responses`) into out_dir; returns the paths. progress(name) is called after each figure."""
+    makers = {"qts_responses": qts_responses, "qts_commands": qts_commands, "qts_delta_bar": qts_delta_bar}
+    paths: List[str] = []
+    for name in QTS_FIGURES:
+        with matplotlib.rc_context(_RC):
+            paths += save_figure(makers[name](traces), os.path.join(out_dir, name), formats)
+        if progress is not None:
+            progress(name)
+    return paths
+
+
 __all__ = [
     "COLORS",
     "FIGURES",
@@ -643,6 +909,12 @@ __all__ = [
     "fig16_delta_bar_vs_surface",
     "metrics_vs_paper",
     "paper_figures",
+    "qts_commands",
+    "qts_delta_bar",
+    "qts_figures",
+    "qts_responses",
+    "QTS_FIGURES",
+    "QTS_ORDER",
     "responses",
     "save_figure",
 ]

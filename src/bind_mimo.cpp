@@ -1,0 +1,448 @@
+// nanfsmc._core: the MIMO quadruple tank (issue 4). Johansson's plant and its two settings, the
+// operating points and the linearization, and the QTS benchmark: one run (a 2-channel Trace), its
+// per-channel metrics and the table of examples/mimo/03_quadruple_tank (studies/qts_study.hpp).
+// Conversion only; runs release the GIL.
+#include <pybind11/complex.h>
+
+#include <nanfsmc/plants/quadruple_tank.hpp>
+#include <nanfsmc/plants/quadruple_tank_linearization.hpp>
+#include <nanfsmc/presets/quadruple_tank.hpp>
+#include <nanfsmc/studies/qts_study.hpp>
+
+#include <complex>
+
+#include "bindings.hpp"
+
+namespace nanfsmc::bindings {
+
+using QT = QuadrupleTank<double>;
+using QTP = QT::Params;
+using QTLin = QuadrupleTankLinearization<double>;
+using QTOp = QuadrupleTankOperatingPoint<double>;
+
+static const KeywordTable<QTP>& quadruple_tank_keywords() {
+  static const KeywordTable<QTP> t = [] {
+    KeywordTable<QTP> k("QuadrupleTank");
+    k.real("A1_cm2", "cross-section A1 of lower tank 1 [cm^2].", [](QTP& p) -> double& { return p.A1_cm2; })
+        .real("A2_cm2", "cross-section A2 of lower tank 2 [cm^2].", [](QTP& p) -> double& { return p.A2_cm2; })
+        .real("A3_cm2", "cross-section A3 of upper tank 3 [cm^2].", [](QTP& p) -> double& { return p.A3_cm2; })
+        .real("A4_cm2", "cross-section A4 of upper tank 4 [cm^2].", [](QTP& p) -> double& { return p.A4_cm2; })
+        .real("a1_cm2", "outlet hole a1 of tank 1 [cm^2].", [](QTP& p) -> double& { return p.a1_cm2; })
+        .real("a2_cm2", "outlet hole a2 of tank 2 [cm^2].", [](QTP& p) -> double& { return p.a2_cm2; })
+        .real("a3_cm2", "outlet hole a3 of tank 3 [cm^2].", [](QTP& p) -> double& { return p.a3_cm2; })
+        .real("a4_cm2", "outlet hole a4 of tank 4 [cm^2].", [](QTP& p) -> double& { return p.a4_cm2; })
+        .real("k1_cm3_vs", "pump 1 gain k1 [cm^3/(V s)].", [](QTP& p) -> double& { return p.k1_cm3_Vs; }, {"k1_cm3_Vs"})
+        .real("k2_cm3_vs", "pump 2 gain k2 [cm^3/(V s)].", [](QTP& p) -> double& { return p.k2_cm3_Vs; }, {"k2_cm3_Vs"})
+        .real("gamma1", "valve 1: fraction of pump 1's flow into tank 1 (the rest into tank 4), in [0, 1].",
+              [](QTP& p) -> double& { return p.gamma1; })
+        .real("gamma2", "valve 2: fraction of pump 2's flow into tank 2 (the rest into tank 3), in [0, 1].",
+              [](QTP& p) -> double& { return p.gamma2; })
+        .real("kc_v_cm", "level sensor gain kc [V/cm] (only the linearization's C uses it).",
+              [](QTP& p) -> double& { return p.kc_V_cm; }, {"kc_V_cm"})
+        .real("g_cm_s2", "gravity g [cm/s^2].", [](QTP& p) -> double& { return p.g_cm_s2; })
+        .real("height_cm", "tank height, overflow level [cm].", [](QTP& p) -> double& { return p.height_cm; });
+    return k;
+  }();
+  return t;
+}
+
+// ---- argument conversions ----------------------------------------------------------------------------
+
+static QtsSetting to_setting(py::handle h, const char* where) {
+  const std::string s = to_str(h, where, "setting");
+  if (s == "P-") return QtsSetting::minimum_phase;
+  if (s == "P+") return QtsSetting::nonminimum_phase;
+  value_error(where, "setting", "must be one of 'P-' (minimum phase), 'P+' (non-minimum phase), got '" + s + "'");
+}
+
+static QtsController to_qts_controller(py::handle h, const char* where) {
+  const std::string s = to_str(h, where, "controller");
+  if (s == "nanfsmc" || s == "NANFSMC") return QtsController::nanfsmc;
+  if (s == "ansmc" || s == "ANSMC") return QtsController::ansmc;
+  if (s == "pid" || s == "PID") return QtsController::pid;
+  if (s == "nanfsmc_cross" || s == "NANFSMC+x") return QtsController::nanfsmc_cross;
+  value_error(where, "controller", "must be one of 'nanfsmc', 'ansmc', 'pid', 'nanfsmc_cross', got '" + s + "'");
+}
+
+static QtsPairing to_pairing(py::handle h, const char* where) {
+  const std::string s = to_str(h, where, "pairing");
+  if (s == "rga") return QtsPairing::rga;
+  if (s == "diagonal") return QtsPairing::diagonal;
+  if (s == "swapped") return QtsPairing::swapped;
+  value_error(where, "pairing", "must be one of 'rga', 'diagonal', 'swapped', got '" + s + "'");
+}
+
+static const char* controller_key(QtsController c) {
+  switch (c) {
+    case QtsController::nanfsmc: return "nanfsmc";
+    case QtsController::ansmc: return "ansmc";
+    case QtsController::pid: return "pid";
+    case QtsController::nanfsmc_cross: return "nanfsmc_cross";
+  }
+  return "?";
+}
+
+static const QTP& to_params(py::handle h, const char* where) {
+  if (!py::isinstance<QTP>(h)) type_error(where, "params", "a QuadrupleTank", h);
+  return h.cast<const QTP&>();
+}
+
+/// Pump voltages [V]: a real scalar (both pumps) or a pair.
+static QT::Input to_voltages(py::handle h, const char* where, const char* arg) {
+  QT::Input v;
+  if (!py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h)) {
+    v.setConstant(to_double(h, where, arg));
+  } else {
+    const auto x = to_vector(h, where, arg, 2);
+    v << x[0], x[1];
+  }
+  return v;
+}
+
+static QT::State to_levels(py::handle h, const char* where) {
+  const auto x = to_vector(h, where, "x", 4);
+  return QT::State(x[0], x[1], x[2], x[3]);
+}
+
+/// A complex (or real) scalar, or an array-like of them (complex128).
+static bool is_complex_scalar(py::handle h) {
+  return PyComplex_Check(h.ptr()) || py::isinstance(h, py::module_::import("numpy").attr("complexfloating"));
+}
+
+static py::array_t<std::complex<double>> to_numpy_complex(const std::array<std::complex<double>, 2>& z) {
+  py::array_t<std::complex<double>> a(2);
+  for (py::ssize_t i = 0; i < 2; ++i) a.mutable_at(i) = z[std::size_t(i)];
+  return a;
+}
+
+template <std::size_t N>
+static py::array_t<double> arr(const std::array<double, N>& a) { return to_numpy(a); }
+
+// ---- bind --------------------------------------------------------------------------------------------
+
+void bind_mimo(py::module_& m) {
+  const auto& kw = quadruple_tank_keywords();
+  py::class_<QTP> cls(m, "QuadrupleTank",
+                      ("Johansson's quadruple-tank process (IEEE TCST 2000, Eq. (1)): levels x = (h1, h2, h3, h4) [cm]\n"
+                       "(1, 2 lower, 3, 4 upper), pump voltages u = (v1, v2) [V], output y = (h1, h2) [cm]. Pump 1 feeds\n"
+                       "tank 1 (gamma1) and tank 4; pump 2 feeds tank 2 (gamma2) and tank 3; tank 3 drains into 1, 4 into 2.\n\n"
+                       "Keyword arguments (defaults: Johansson's geometry with the minimum-phase setting P-):\n" +
+                       kw.doc(QTP{}))
+                          .c_str());
+  cls.def(py::init([](py::kwargs k) {
+            const auto& t = quadruple_tank_keywords();
+            auto p = t.parse(QTP{}, k);
+            t.check(QT::validate(p));
+            return p;
+          }),
+          "QuadrupleTank(**params): the P- plant with the given parameters changed.");
+  add_keyword_properties(cls, kw, [](const QTP& p) { return QT::validate(p); });
+  cls.def_property_readonly_static("state_dim", [](py::object) { return QT::state_dim; }, "number of states (4)");
+  cls.def_property_readonly_static("input_dim", [](py::object) { return QT::input_dim; }, "number of inputs (2)");
+  cls.def(
+      "derivative",
+      [](const QTP& p, py::handle x, py::handle u) {
+        const char* w = "QuadrupleTank.derivative()";
+        const auto d = QT(p).derivative(to_levels(x, w), to_voltages(u, w, "u_V"));
+        return to_numpy(std::vector<double>{d(0), d(1), d(2), d(3)});
+      },
+      py::arg("x"), py::arg("u_V"), "dx/dt [cm/s] at levels x (4,) [cm] and pump voltages u_V (2,) [V], Eq. (1).");
+  cls.def(
+      "output",
+      [](const QTP& p, py::handle x) {
+        const auto y = QT(p).output(to_levels(x, "QuadrupleTank.output()"));
+        return to_numpy(std::vector<double>{y(0), y(1)});
+      },
+      py::arg("x"), "y = (h1, h2) [cm] at levels x (4,) [cm].");
+  cls.def(
+      "volume_cm3", [](const QTP& p, py::handle x) { return QT(p).volume_cm3(to_levels(x, "QuadrupleTank.volume_cm3()")); },
+      py::arg("x"), "Stored water volume [cm^3] at levels x (4,) [cm].");
+
+  m.def("quadruple_tank_minimum_phase", &quadruple_tank_minimum_phase<double>,
+        "Setting P- (Johansson Table 2): k1 = 3.33, k2 = 3.35 cm^3/(V s), gamma1 = 0.70, gamma2 = 0.60.");
+  m.def("quadruple_tank_nonminimum_phase", &quadruple_tank_nonminimum_phase<double>,
+        "Setting P+ (Johansson Table 2): k1 = 3.14, k2 = 3.29 cm^3/(V s), gamma1 = 0.43, gamma2 = 0.34.");
+  m.def("quadruple_tank_params", [](py::handle s) { return quadruple_tank_params<double>(to_setting(s, "quadruple_tank_params()")); },
+        py::arg("setting"), "The plant of setting 'P-' or 'P+'.");
+  m.def("quadruple_tank_v0", [](py::handle s) {
+          const auto v = quadruple_tank_v0<double>(to_setting(s, "quadruple_tank_v0()"));
+          return to_numpy(std::vector<double>{v(0), v(1)});
+        }, py::arg("setting"), "Johansson's operating voltages (v1, v2) [V] of setting 'P-' (3.00 V) or 'P+' (3.15 V).");
+
+  // ---- operating points and linearization ----
+  py::class_<QTOp>(m, "QuadrupleTankOperatingPoint", "Pump voltages and the equilibrium levels they give.")
+      .def_property_readonly("v_V", [](const QTOp& o) { return to_numpy(std::vector<double>{o.v_V(0), o.v_V(1)}); },
+                             "pump voltages (v1, v2) [V]")
+      .def_property_readonly("h_cm", [](const QTOp& o) {
+        return to_numpy(std::vector<double>{o.h_cm(0), o.h_cm(1), o.h_cm(2), o.h_cm(3)});
+      }, "equilibrium levels (h1, h2, h3, h4) [cm]")
+      .def_readonly("feasible", &QTOp::feasible,
+                    "v finite and >= 0 and every level within [0, height_cm] (False e.g. for gamma1 + gamma2 = 1)")
+      .def("__repr__", [](const QTOp& o) {
+        return "QuadrupleTankOperatingPoint(v_V=(" + fmt_number(o.v_V(0)) + ", " + fmt_number(o.v_V(1)) + "), h_cm=(" +
+               fmt_number(o.h_cm(0)) + ", " + fmt_number(o.h_cm(1)) + ", " + fmt_number(o.h_cm(2)) + ", " + fmt_number(o.h_cm(3)) +
+               "), feasible=" + (o.feasible ? "True" : "False") + ")";
+      });
+  m.def(
+      "quadruple_tank_equilibrium",
+      [](py::handle params, py::handle v) {
+        const char* w = "quadruple_tank_equilibrium()";
+        const auto h = quadruple_tank_equilibrium<double>(to_params(params, w), to_voltages(v, w, "v_V"));
+        return to_numpy(std::vector<double>{h(0), h(1), h(2), h(3)});
+      },
+      py::arg("params"), py::arg("v_V"),
+      "Equilibrium levels (h1, h2, h3, h4) [cm] for constant pump voltages v_V (a pair, or one value for both) [V].\n"
+      "Levels above the tank height are returned as computed (the tank would overflow).");
+  m.def(
+      "quadruple_tank_operating_point",
+      [](py::handle params, py::handle h1, py::handle h2) {
+        const char* w = "quadruple_tank_operating_point()";
+        return quadruple_tank_operating_point<double>(to_params(params, w), to_double(h1, w, "h1_cm"), to_double(h2, w, "h2_cm"));
+      },
+      py::arg("params"), py::arg("h1_cm"), py::arg("h2_cm"),
+      "The voltages that hold the lower tanks at (h1_cm, h2_cm) [cm] at equilibrium, with all four levels.");
+
+  py::class_<QTLin>(m, "QuadrupleTankLinearization",
+                    "Linear model at an operating point (Johansson Sec. III), deviation variables x = h - h0 [cm],\n"
+                    "u = v - v0 [V], y = kc (h1, h2) [V].")
+      .def_readonly("plant", &QTLin::plant, "the QuadrupleTank linearized")
+      .def_property_readonly("v0_V", [](const QTLin& L) { return to_numpy(std::vector<double>{L.v0_V(0), L.v0_V(1)}); },
+                             "operating voltages (2,) [V]")
+      .def_property_readonly("h0_cm", [](const QTLin& L) { return to_numpy(std::vector<double>(L.h0_cm.data(), L.h0_cm.data() + 4)); },
+                             "equilibrium levels (4,) [cm]")
+      .def_property_readonly("T_s", [](const QTLin& L) { return to_numpy(std::vector<double>(L.T_s.data(), L.T_s.data() + 4)); },
+                             "time constants T_i = A_i/a_i sqrt(2 h0_i/g) (4,) [s]")
+      .def_property_readonly("A", [](const QTLin& L) { return to_numpy_matrix(L.A); }, "A (4, 4) [1/s]")
+      .def_property_readonly("B", [](const QTLin& L) { return to_numpy_matrix(L.B); }, "B (4, 2) [cm/(V s)]")
+      .def_property_readonly("C", [](const QTLin& L) { return to_numpy_matrix(L.C); }, "C (2, 4) [V/cm]")
+      .def_property_readonly("dc_gain", [](const QTLin& L) { return to_numpy_matrix(L.dc_gain()); },
+                             "steady-state gain G(0) = -C A^-1 B (2, 2) [V/V]")
+      .def_property_readonly("rga", [](const QTLin& L) { return to_numpy_matrix(L.rga()); },
+                             "relative gain array G0 .* (G0^-1)^T (2, 2)")
+      .def_property_readonly("lambda_", &QTLin::lambda,
+                             "lambda = RGA_11 = gamma1 gamma2 / (gamma1 + gamma2 - 1) (Johansson Sec. IV)")
+      .def_property_readonly("transmission_zeros", [](const QTLin& L) { return to_numpy_complex(L.transmission_zeros()); },
+                             "the two transmission zeros [rad/s] (complex, real-valued), sorted by real part")
+      .def_property_readonly("minimum_phase", &QTLin::minimum_phase,
+                             "every transmission zero in the open left half plane (gamma1 + gamma2 > 1)")
+      .def(
+          "transfer_matrix",
+          [](const QTLin& L, py::handle s) -> py::object {
+            const char* w = "QuadrupleTankLinearization.transfer_matrix()";
+            if (PyUnicode_Check(s.ptr()) || PyBytes_Check(s.ptr()) || s.is_none() || is_bool(s))
+              type_error(w, "s", "a complex number or an array of them", s);
+            if (is_complex_scalar(s) || (!py::isinstance<py::array>(s) && !py::isinstance<py::sequence>(s))) {
+              std::complex<double> z;
+              if (is_complex_scalar(s)) {
+                z = s.cast<std::complex<double>>();
+              } else {
+                z = std::complex<double>(to_double(s, w, "s"), 0.0);
+              }
+              return to_numpy_matrix(L.transfer_matrix(z));
+            }
+            py::object np = py::module_::import("numpy");
+            py::array a;
+            try {
+              a = np.attr("asarray")(s);
+            } catch (py::error_already_set&) {
+              type_error(w, "s", "a complex number or an array of them", s);
+            }
+            const char kind = a.dtype().kind();
+            if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'c')
+              throw py::type_error(std::string(w) + ": argument 's' must be complex numbers, got dtype " +
+                                   py::str(a.dtype()).cast<std::string>());
+            auto in = np.attr("ascontiguousarray")(a, py::arg("dtype") = "complex128").cast<py::array_t<std::complex<double>>>();
+            std::vector<py::ssize_t> shape(in.shape(), in.shape() + in.ndim());
+            shape.push_back(2);
+            shape.push_back(2);
+            py::array_t<std::complex<double>> out(shape);
+            const std::complex<double>* pi = in.data();
+            std::complex<double>* po = out.mutable_data();
+            for (py::ssize_t k = 0; k < in.size(); ++k) {
+              const auto G = L.transfer_matrix(pi[k]);
+              for (int i = 0; i < 2; ++i)
+                for (int j = 0; j < 2; ++j) po[k * 4 + i * 2 + j] = G(i, j);
+            }
+            return std::move(out);
+          },
+          py::arg("s"),
+          "G(s) = C (sI - A)^-1 B [V/V] at complex frequency s (e.g. 1j * omega): (2, 2) complex; for an array of s,\n"
+          "shape s.shape + (2, 2).")
+      .def("__repr__", [](const QTLin& L) {
+        const auto z = L.transmission_zeros();
+        return "<nanfsmc.QuadrupleTankLinearization v0=(" + fmt_number(L.v0_V(0)) + ", " + fmt_number(L.v0_V(1)) +
+               ") V, zeros " + fmt_number(z[0].real()) + ", " + fmt_number(z[1].real()) + " rad/s, lambda " +
+               fmt_number(L.lambda()) + (L.minimum_phase() ? ", minimum phase>" : ", non-minimum phase>");
+      });
+  m.def(
+      "quadruple_tank_linearize",
+      [](py::handle params, py::handle v0) {
+        const char* w = "quadruple_tank_linearize()";
+        return quadruple_tank_linearize<double>(to_params(params, w), to_voltages(v0, w, "v0_V"));
+      },
+      py::arg("params"), py::arg("v0_V"),
+      "Linearization of params at the equilibrium of the pump voltages v0_V (a pair, or one value for both) [V];\n"
+      "e.g. quadruple_tank_linearize(quadruple_tank_params('P+'), quadruple_tank_v0('P+')).");
+
+  // ---- the QTS benchmark ----
+  py::dict names;
+  for (auto c : qts::table_controllers()) names[controller_key(c)] = to_string(c);
+  m.attr("QTS_CONTROLLERS") = names;
+  m.attr("QTS_SETTINGS") = py::make_tuple("P-", "P+");
+
+  m.def("qts_pairing", [](py::handle s, py::handle p) {
+          const char* w = "qts_pairing()";
+          const auto a = qts::pairing(to_setting(s, w), to_pairing(p, w));
+          return py::make_tuple(a[0], a[1]);
+        }, py::arg("setting") = "P-", py::arg("pairing") = "rga",
+        "The pump (0-based) each channel drives: (pump of y1, pump of y2). 'rga': diagonal in P-, swapped in P+.");
+  m.def("qts_benchmark", [](py::handle k) {
+          const double ks = to_double(k, "qts_benchmark()", "time_scale");
+          if (!(std::isfinite(ks) && ks > 0)) value_error("qts_benchmark()", "time_scale", "must be finite and > 0, got " + fmt_number(ks));
+          return qts::benchmark<double>(ks);
+        }, py::arg("time_scale") = 1.0,
+        "The QTS benchmark (2 channels, levels in cm, from empty tanks): y_d1 10 -> 13 (400 s) -> 9 (1200 s),\n"
+        "y_d2 11 -> 14 (800 s); at 1500 s water equal to 5 cm of level poured into upper tank 3; 1800 s.\n"
+        "time_scale < 1 shortens every time (the levels stay).");
+  m.def("qts_rig", [](py::handle seed, py::handle delay, py::handle noise) {
+          const char* w = "qts_rig()";
+          const long long s = to_int(seed, w, "seed");
+          if (s < 0) value_error(w, "seed", "must be >= 0, got " + std::to_string(s));
+          auto r = qts::rig<double>(std::uint64_t(s), to_double(delay, w, "delay_s"), to_double(noise, w, "noise_std_cm"));
+          rig_keywords().check(RigConfig<double>::validate(r));
+          return r;
+        }, py::arg("seed") = 1, py::arg("delay_s") = 1.0, py::arg("noise_std_cm") = 0.1,
+        "The QTS rig: Ts = 0.01 s, 4 RK4 sub-steps, pumps [0, 10] V, measurement delay [s], sensor noise [cm],\n"
+        "noise seed; every 10th sample traced (0.1 s).");
+
+  m.def(
+      "qts_run",
+      [](py::handle setting, py::handle controller, py::handle seed, py::handle pairing, py::handle time_scale, py::handle rig) {
+        const char* w = "qts_run()";
+        const auto s = to_setting(setting, w);
+        const auto c = to_qts_controller(controller, w);
+        const auto p = to_pairing(pairing, w);
+        const double ks = to_double(time_scale, w, "time_scale");
+        if (!(std::isfinite(ks) && ks > 0)) value_error(w, "time_scale", "must be finite and > 0, got " + fmt_number(ks));
+        RigConfig<double> r = qts::rig<double>();
+        if (!rig.is_none()) {
+          if (!py::isinstance<RigConfig<double>>(rig)) type_error(w, "rig", "a Rig or None", rig);
+          r = rig.cast<RigConfig<double>>();
+        }
+        if (!seed.is_none()) {
+          const long long v = to_int(seed, w, "seed");
+          if (v < 0) value_error(w, "seed", "must be >= 0, got " + std::to_string(v));
+          r.seed = std::uint64_t(v);
+        }
+        const auto sc = qts::benchmark<double>(ks);
+        Trace<double> tr;
+        {
+          py::gil_scoped_release release;
+          tr = qts::run<double>(s, c, sc, r, p);
+        }
+        return tr;
+      },
+      py::arg("setting") = "P-", py::arg("controller") = "nanfsmc", py::arg("seed") = py::none(), py::arg("pairing") = "rga",
+      py::kw_only(), py::arg("time_scale") = 1.0, py::arg("rig") = py::none(),
+      "One run of the QTS benchmark, wholly in C++ (qts::run): setting 'P-' or 'P+'; controller 'nanfsmc',\n"
+      "'ansmc', 'pid' or 'nanfsmc_cross' (NANFSMC+x, the other channel's error as a third RBF input), each with\n"
+      "its preset for the setting; pairing 'rga' (diagonal in P-, swapped in P+), 'diagonal' or 'swapped'.\n"
+      "rig: None for qts_rig() (1 s delay, 0.1 cm noise); seed (default: 1, or rig.seed when a rig is given)\n"
+      "replaces the rig's noise seed. time_scale < 1 shortens the benchmark (qts_benchmark(time_scale)).\n"
+      "Returns a Trace with channels = inputs = 2, one row per 0.1 s: reference_cm, level_true_cm,\n"
+      "level_measured_cm, u_hat_V, u_sd_V, S, delta_bar of shape (N, 2) [channel c = output y_c]; u_V (N, 2)\n"
+      "[column i = pump i, after the pairing]; w (N, 2, n_weights) (15 per channel, 45 for nanfsmc_cross, 0 for PID).");
+
+  py::class_<qts::RunMetrics>(m, "QtsMetrics",
+                              "Per-channel metrics of one QTS run (index c = output y_c): error indices on the true levels,\n"
+                              "total variation of the pump channel c drives.")
+      .def_property_readonly("iae", [](const qts::RunMetrics& r) { return arr<2>({r.indices[0].IAE, r.indices[1].IAE}); },
+                             "IAE per channel (2,) [cm s]")
+      .def_property_readonly("ise", [](const qts::RunMetrics& r) { return arr<2>({r.indices[0].ISE, r.indices[1].ISE}); },
+                             "ISE per channel (2,) [cm^2 s]")
+      .def_property_readonly("mae", [](const qts::RunMetrics& r) { return arr<2>({r.indices[0].MAE, r.indices[1].MAE}); },
+                             "MAE per channel (2,) [cm]")
+      .def_property_readonly("itae", [](const qts::RunMetrics& r) { return arr<2>({r.indices[0].ITAE, r.indices[1].ITAE}); },
+                             "ITAE per channel (2,) [cm s^2]")
+      .def_property_readonly("total_variation_u_V", [](const qts::RunMetrics& r) { return arr<2>(r.total_variation_u_V); },
+                             "total variation of the pump command channel c drives (2,) [V]")
+      .def_property_readonly("pairing", [](const qts::RunMetrics& r) { return py::make_tuple(r.pairing[0], r.pairing[1]); },
+                             "pump (0-based) driven by channel c")
+      .def_property_readonly("indices", [](const qts::RunMetrics& r) {
+        py::list l;
+        for (const auto& e : r.indices) l.append(e);
+        return l;
+      }, "ErrorIndices per channel")
+      .def("__repr__", [](const qts::RunMetrics& r) {
+        return "QtsMetrics(iae=(" + fmt_number(r.indices[0].IAE) + ", " + fmt_number(r.indices[1].IAE) + "), mae=(" +
+               fmt_number(r.indices[0].MAE) + ", " + fmt_number(r.indices[1].MAE) + "), pairing=(" +
+               std::to_string(r.pairing[0]) + ", " + std::to_string(r.pairing[1]) + "))";
+      });
+  m.def(
+      "qts_metrics",
+      [](const Trace<double>& tr, py::handle setting, py::handle pairing) {
+        const char* w = "qts_metrics()";
+        if (tr.channels != qts::kChannels || tr.inputs != qts::kChannels)
+          value_error(w, "trace", "must be a 2-channel QTS trace (qts_run()), got " + std::to_string(tr.channels) +
+                                      " channel(s) and " + std::to_string(tr.inputs) + " input(s)");
+        const auto pr = qts::pairing(to_setting(setting, w), to_pairing(pairing, w));
+        return qts::metrics(tr, pr);
+      },
+      py::arg("trace"), py::arg("setting") = "P-", py::arg("pairing") = "rga",
+      "Per-channel metrics of a qts_run() trace, as the QTS table computes them (qts::metrics): setting and\n"
+      "pairing must be those of the run (they give the pump of each channel for TV(u)).");
+
+  py::class_<qts::TableRow>(m, "QtsTableRow", "One row of the QTS table: one setting, pairing, controller and channel.")
+      .def_property_readonly("setting", [](const qts::TableRow& r) { return std::string(to_string(r.setting)); }, "'P-' or 'P+'")
+      .def_property_readonly("pairing", [](const qts::TableRow& r) { return std::string(to_string(r.pairing_choice)); },
+                             "'rga' or 'diagonal'")
+      .def_property_readonly("pumps", [](const qts::TableRow& r) { return py::make_tuple(r.pairing[0], r.pairing[1]); },
+                             "pump (0-based) driven by y1 and by y2")
+      .def_property_readonly("pairing_label", [](const qts::TableRow& r) { return qts::pairing_label(r.pairing); },
+                             "e.g. 'y1-v2, y2-v1'")
+      .def_property_readonly("controller", [](const qts::TableRow& r) { return std::string(to_string(r.controller)); },
+                             "'NANFSMC', 'ANSMC', 'PID' or 'NANFSMC+x'")
+      .def_property_readonly("controller_key", [](const qts::TableRow& r) { return std::string(controller_key(r.controller)); },
+                             "'nanfsmc', 'ansmc', 'pid' or 'nanfsmc_cross' (the qts_run() argument)")
+      .def_readonly("channel", &qts::TableRow::channel, "0-based (0: y1)")
+      .def_readonly("iae", &qts::TableRow::IAE, "IAE spread over seeds [cm s]")
+      .def_readonly("mae", &qts::TableRow::MAE, "MAE spread [cm]")
+      .def_readonly("itae", &qts::TableRow::ITAE, "ITAE spread [cm s^2]")
+      .def_readonly("ise", &qts::TableRow::ISE, "ISE spread [cm^2 s]")
+      .def_readonly("tv", &qts::TableRow::TV, "total variation of the channel's pump command, spread [V]")
+      .def_readonly("runs", &qts::TableRow::runs, "QtsMetrics per seed (both channels), in seed order")
+      .def("__repr__", [](const qts::TableRow& r) {
+        return "<nanfsmc.QtsTableRow " + std::string(to_string(r.setting)) + " " + qts::pairing_label(r.pairing) + " " +
+               to_string(r.controller) + " y" + std::to_string(r.channel + 1) + ", IAE " + fmt_number(r.IAE.mean) + ">";
+      });
+  py::class_<qts::Table>(m, "QtsTable", "The QTS table of examples/mimo/03_quadruple_tank (studies/qts_study.hpp).")
+      .def_readonly("seeds", &qts::Table::seeds)
+      .def_readonly("rows", &qts::Table::rows,
+                    "QtsTableRow: P- (RGA pairing), P+ (RGA pairing), P+ (diagonal); per case NANFSMC, ANSMC, PID,\n"
+                    "NANFSMC+x; per controller y1, y2")
+      .def("report", &qts::report,
+           "The text the C++ example prints: both linearizations, the benchmark description and the Markdown table.")
+      .def("markdown", &qts::table_markdown, "The Markdown table only.")
+      .def("csv", &qts::table_csv, "The rows as CSV (%.6g): mean and std of IAE, MAE, ITAE, ISE, TV(u).")
+      .def("__repr__", [](const qts::Table& t) {
+        return "<nanfsmc.QtsTable " + std::to_string(t.rows.size()) + " rows, " + std::to_string(t.seeds.size()) + " seed(s)>";
+      });
+  m.def(
+      "qts_table",
+      [](py::handle seeds_h, py::handle threads_h) {
+        const char* w = "qts_table()";
+        const auto seeds = to_seeds(seeds_h, w);
+        const unsigned threads = to_threads(threads_h, w);
+        py::gil_scoped_release release;
+        return qts::table(seeds, threads);
+      },
+      py::arg("seeds") = std::vector<int>{1, 2, 3, 4, 5}, py::kw_only(), py::arg("threads") = 0,
+      "The QTS table (qts::table): P- and P+ with the RGA pairing and P+ with the diagonal one, for NANFSMC, ANSMC,\n"
+      "PID and NANFSMC+x, each on the benchmark with every noise seed; per channel mean +- std over the seeds.\n"
+      "threads = 0 uses every core (the numbers do not depend on it). 12 runs of 1800 s per seed.");
+  m.def("qts_linearization_summary", [](py::handle s) {
+          return qts::linearization_summary(to_setting(s, "qts_linearization_summary()"));
+        }, py::arg("setting"), "The two lines of the example on the linearization of a setting at its v0.");
+}
+
+}  // namespace nanfsmc::bindings

@@ -1,0 +1,320 @@
+"""The MIMO quadruple tank through the module (issue 4): the linearization against the committed
+reference, qts_run / qts_metrics against the C++ table function, the built C++ example's text,
+the QTS figures headless, the ``qts`` CLI command, and bad arguments."""
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg", force=True)
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from nanfsmc import _core, cli, plots  # noqa: E402
+
+REFERENCE = pathlib.Path(__file__).resolve().parents[1] / "reference" / "quadruple_tank_reference.json"
+SETTINGS = ("P-", "P+")
+
+
+@pytest.fixture(scope="module")
+def reference():
+    return json.loads(REFERENCE.read_text())["settings"]
+
+
+@pytest.fixture(scope="module")
+def table1():
+    """The C++ table function for seed 1 (12 runs of 1800 s)."""
+    return _core.qts_table([1])
+
+
+@pytest.fixture(scope="module")
+def short_runs():
+    """Every controller in both settings on the benchmark shortened to 1/5 (360 s)."""
+    return {s: {name: _core.qts_run(s, key, 1, time_scale=0.2) for key, name in _core.QTS_CONTROLLERS.items()}
+            for s in SETTINGS}
+
+
+# ---- plant, presets, linearization -------------------------------------------------------------------
+
+@pytest.mark.parametrize("setting", SETTINGS)
+def test_presets_match_reference(reference, setting):
+    r = reference[setting]
+    p = _core.quadruple_tank_params(setting)
+    names = {"A1": "A1_cm2", "A2": "A2_cm2", "A3": "A3_cm2", "A4": "A4_cm2", "a1": "a1_cm2", "a2": "a2_cm2",
+             "a3": "a3_cm2", "a4": "a4_cm2", "kc": "kc_v_cm", "g": "g_cm_s2", "k1": "k1_cm3_vs", "k2": "k2_cm3_vs",
+             "gamma1": "gamma1", "gamma2": "gamma2"}
+    for ref_key, py_key in names.items():
+        assert getattr(p, py_key) == r["params"][ref_key], py_key
+    np.testing.assert_array_equal(_core.quadruple_tank_v0(setting), r["v0"])
+    expected = _core.quadruple_tank_minimum_phase() if setting == "P-" else _core.quadruple_tank_nonminimum_phase()
+    assert p.params == expected.params
+    if setting == "P-":
+        assert _core.QuadrupleTank().params == p.params  # the defaults are P-
+
+
+@pytest.mark.parametrize("setting", SETTINGS)
+def test_linearization_matches_reference(reference, setting):
+    r = reference[setting]
+    L = _core.quadruple_tank_linearize(_core.quadruple_tank_params(setting), _core.quadruple_tank_v0(setting))
+    tol = dict(rtol=1e-10, atol=1e-14)
+    np.testing.assert_allclose(L.h0_cm, r["h0"], **tol)
+    np.testing.assert_allclose(L.T_s, r["T"], **tol)
+    np.testing.assert_allclose(L.A, r["A"], **tol)
+    np.testing.assert_allclose(L.B, r["B"], **tol)
+    np.testing.assert_allclose(L.C, r["C"], **tol)
+    np.testing.assert_allclose(L.dc_gain, r["G0"], **tol)
+    np.testing.assert_allclose(L.rga, r["rga"], rtol=1e-9)
+    assert L.lambda_ == pytest.approx(r["lambda"], rel=1e-10)
+    z = L.transmission_zeros
+    assert z.dtype == np.complex128 and z.shape == (2,)
+    np.testing.assert_allclose(z, [complex(a, b) for a, b in r["zeros"]], rtol=1e-9)
+    assert L.minimum_phase == (setting == "P-")
+    for g in r["G_at"]:
+        G = L.transfer_matrix(1j * g["omega"])
+        assert G.shape == (2, 2) and G.dtype == np.complex128
+        np.testing.assert_allclose(G, np.asarray(g["re"]) + 1j * np.asarray(g["im"]), rtol=1e-9, atol=1e-13)
+    w = np.array([g["omega"] for g in r["G_at"]])
+    Gs = L.transfer_matrix(1j * w)
+    assert Gs.shape == (len(w), 2, 2)
+    np.testing.assert_array_equal(Gs[0], L.transfer_matrix(1j * w[0]))
+    np.testing.assert_allclose(L.transfer_matrix(0), L.dc_gain, rtol=1e-12)
+    np.testing.assert_array_equal(L.v0_V, r["v0"])
+    assert L.plant.params == _core.quadruple_tank_params(setting).params
+
+
+@pytest.mark.parametrize("setting", SETTINGS)
+def test_operating_point_and_equilibrium(reference, setting):
+    r = reference[setting]
+    p = _core.quadruple_tank_params(setting)
+    op = _core.quadruple_tank_operating_point(p, *r["inverse"]["h12"])
+    assert op.feasible
+    np.testing.assert_allclose(op.v_V, r["inverse"]["v"], rtol=1e-10)
+    np.testing.assert_allclose(op.h_cm[2:], r["inverse"]["h34"], rtol=1e-10)
+    np.testing.assert_allclose(_core.quadruple_tank_equilibrium(p, op.v_V), op.h_cm, rtol=1e-10)
+    h0 = _core.quadruple_tank_equilibrium(p, _core.quadruple_tank_v0(setting)[0])  # scalar: both pumps
+    np.testing.assert_allclose(h0, r["h0"], rtol=1e-10)
+    tank = _core.QuadrupleTank(**p.params)
+    np.testing.assert_allclose(tank.derivative(h0, _core.quadruple_tank_v0(setting)), np.zeros(4), atol=1e-12)
+    np.testing.assert_array_equal(tank.output(h0), h0[:2])
+    assert tank.volume_cm3([1, 1, 1, 1]) == pytest.approx(28 + 32 + 28 + 32)
+    assert not _core.quadruple_tank_operating_point(p.replace(gamma1=0.5, gamma2=0.5), 10, 10).feasible
+
+
+# ---- the QTS benchmark -------------------------------------------------------------------------------
+
+def test_qts_trace_shapes(short_runs):
+    tr = short_runs["P-"]["NANFSMC"]
+    n = len(tr)
+    assert n == 3600 and tr.channels == 2 and tr.inputs == 2  # 360 s traced every 0.1 s
+    for col in ("reference_cm", "level_true_cm", "level_measured_cm", "u_hat_V", "u_sd_V", "S", "delta_bar"):
+        assert tr[col].shape == (n, 2), col
+    assert tr.u_V.shape == (n, 2) and tr.t_s.shape == (n,)
+    assert tr.w.shape == (n, 2, 15)
+    assert short_runs["P-"]["NANFSMC+x"].w.shape == (n, 2, 45)
+    assert short_runs["P-"]["PID"].w.shape == (n, 2, 0)
+    assert tr.t_s[1] - tr.t_s[0] == pytest.approx(0.1)
+    np.testing.assert_array_equal(tr.reference_cm[0], [10, 11])
+    np.testing.assert_array_equal(tr.reference_cm[-1], [9, 14])  # every time scaled: all steps within 360 s
+    assert tr.reference_cm[int(80 / 0.1) - 1, 0] == 10 and tr.reference_cm[int(80 / 0.1), 0] == 13  # 400 s * 0.2
+    assert 0 <= tr.u_V.min() and tr.u_V.max() <= 10
+    sc = _core.qts_benchmark()
+    assert sc.channels == 2 and sc.references[1] == [(0.0, 11.0), (800.0, 14.0)]
+    assert sc.reference_at(900.0, channel=1) == 14.0 and sc.disturbances == [(1500.0, 2, 5.0)]
+
+
+def test_qts_run_is_reproducible_and_takes_a_rig():
+    a = _core.qts_run("P+", "pid", 3, time_scale=0.05)
+    b = _core.qts_run("P+", "PID", seed=3, time_scale=0.05)
+    np.testing.assert_array_equal(a.level_measured_cm, b.level_measured_cm)
+    c = _core.qts_run("P+", "pid", rig=_core.qts_rig(seed=3), time_scale=0.05)  # seed taken from the rig
+    np.testing.assert_array_equal(a.level_measured_cm, c.level_measured_cm)
+    quiet = _core.qts_run("P+", "pid", rig=_core.qts_rig(noise_std_cm=0.0, delay_s=0.0), time_scale=0.05)
+    np.testing.assert_array_equal(quiet.level_measured_cm, quiet.level_true_cm)
+    assert _core.qts_pairing("P-") == (0, 1) and _core.qts_pairing("P+") == (1, 0)
+    assert _core.qts_pairing("P+", "diagonal") == (0, 1) and _core.qts_pairing("P-", "swapped") == (1, 0)
+
+
+def test_metrics_equal_the_cpp_table(table1):
+    """qts_run + qts_metrics give the C++ table's numbers for seed 1, digit for digit."""
+    rows = table1.rows
+    assert len(rows) == 24 and table1.seeds == [1]
+    assert [(r.setting, r.pairing) for r in rows[::8]] == [("P-", "rga"), ("P+", "rga"), ("P+", "diagonal")]
+    assert [r.controller for r in rows[:8:2]] == ["NANFSMC", "ANSMC", "PID", "NANFSMC+x"]
+    for i in (0, 12, 18, 22):  # P- NANFSMC, P+ PID, P+ diagonal ANSMC, P+ diagonal NANFSMC+x
+        r = rows[i]
+        assert r.channel == 0 and rows[i + 1].channel == 1
+        tr = _core.qts_run(r.setting, r.controller_key, 1, r.pairing)
+        m = _core.qts_metrics(tr, r.setting, r.pairing)
+        assert m.pairing == r.pumps
+        for c in range(2):
+            row = rows[i + c]
+            assert (m.iae[c], m.mae[c], m.itae[c], m.ise[c]) == (row.iae.mean, row.mae.mean, row.itae.mean, row.ise.mean)
+            assert m.total_variation_u_V[c] == row.tv.mean and row.iae.std == 0.0
+            assert row.runs[0].iae[c] == m.iae[c]
+            e = _core.error_indices(tr.t_s, tr.reference_cm[:, c], tr.level_true_cm[:, c])
+            assert e.iae == m.iae[c] and m.indices[c].itae == e.itae
+            assert _core.total_variation(tr.u_V[:, r.pumps[c]]) == m.total_variation_u_V[c]
+    # the published claim of the README table holds for this seed: NANFSMC beats PID in P-
+    assert rows[0].iae.mean < rows[4].iae.mean and rows[1].iae.mean < rows[5].iae.mean
+
+
+def test_table_text(table1):
+    text = table1.report()
+    assert text.startswith("P-: v0 = 3.00 V") and "NON-minimum phase" in text and "1 seeds (1..1)" in text
+    md = table1.markdown()
+    assert md in text and len(md.splitlines()) == 2 + 24
+    assert "| P+ | y1-v2, y2-v1 | NANFSMC+x | y2 |" in md
+    csv = table1.csv().splitlines()
+    assert len(csv) == 25 and csv[0].startswith("setting,pairing,pump_y1,pump_y2,controller,channel,seeds,iae_mean")
+    assert csv[1].startswith("P-,rga,v1,v2,NANFSMC,y1,1,%.6g," % table1.rows[0].iae.mean)
+    assert _core.qts_linearization_summary("P+") in text
+
+
+def _cpp_qts_example():
+    path = os.environ.get("NANFSMC_CPP_QTS", "")
+    if not path:
+        for var in ("NANFSMC_CPP_EXAMPLE", "NANFSMC_CPP_REPRODUCTION"):  # .../examples/02_paper_reproduction
+            p = os.environ.get(var, "")
+            if p:
+                path = os.path.join(os.path.dirname(p), "mimo", "03_quadruple_tank")
+                break
+    return path if path and os.path.isfile(path) else None
+
+
+def test_cpp_example_prints_the_same_text(table1):
+    """The built examples/mimo/03_quadruple_tank prints exactly QtsTable.report() (skipped when not built)."""
+    exe = _cpp_qts_example()
+    if exe is None:
+        pytest.skip("03_quadruple_tank not found (set NANFSMC_CPP_QTS, or NANFSMC_CPP_EXAMPLE as ctest does)")
+    r = subprocess.run([exe, "1"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == table1.report()
+
+
+# ---- figures -----------------------------------------------------------------------------------------
+
+def _render(fig, tmp_path, name):
+    for p in plots.save_figure(fig, str(tmp_path / name), ("png", "pdf")):
+        assert os.path.getsize(p) > 1000
+
+
+def test_qts_responses(short_runs, tmp_path):
+    fig = plots.qts_responses(short_runs)
+    assert len(fig.axes) == 4  # 2 channels x 2 settings
+    ax = fig.axes[0]
+    assert ax.get_ylabel() == "level $h_1$ (channel $y_1$) [cm]" and fig.axes[2].get_xlabel() == "time $t$ [s]"
+    assert ax.get_title(loc="left").startswith("P− (minimum phase), pairing y1–v1, y2–v2")
+    assert fig.axes[1].get_title(loc="left").endswith("pairing y1–v2, y2–v1")
+    assert all(len(a.lines) == 5 for a in fig.axes)  # 4 controllers + reference (the default scenario's
+    # disturbance at 1500 s lies beyond 360 s; with the scaled scenario it is marked at 300 s:)
+    scaled = plots.qts_responses(short_runs, scenario=_core.qts_benchmark(0.2))
+    assert all(len(a.lines) == 6 for a in scaled.axes) and "at 300 s" in scaled.legends[0].get_texts()[-1].get_text()
+    assert ax.get_xlim() == pytest.approx((0.0, 360.0))
+    texts = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert texts == ["reference $y_d$", "NANFSMC", "NANFSMC+x", "ANSMC", "PID"]
+    _render(fig, tmp_path, "qts_responses")
+    one = plots.qts_responses(short_runs["P+"], setting="P+")
+    assert len(one.axes) == 2 and one.axes[0].get_title(loc="left").startswith("P+")
+    assert len(plots.qts_responses(short_runs, setting="P-").axes) == 2
+
+
+def test_qts_commands_and_delta_bar(short_runs, tmp_path):
+    fig = plots.qts_commands(short_runs)
+    assert len(fig.axes) == 8  # 4 controllers x 2 settings
+    assert fig.axes[0].get_ylabel() == "pump voltage [V]" and all(len(a.lines) == 4 for a in fig.axes)
+    assert [t.get_text() for t in fig.axes[0].texts] == ["NANFSMC"]
+    _render(fig, tmp_path, "qts_commands")
+    fig = plots.qts_delta_bar(short_runs)
+    assert len(fig.axes) == 4
+    assert fig.axes[0].get_ylabel() == r"$\bar\delta$ of channel $y_1$ [V]"
+    assert all(len(a.lines) == 3 for a in fig.axes)  # per sample, moving mean, ANSMC
+    _render(fig, tmp_path, "qts_delta_bar")
+    with_x = plots.qts_delta_bar(short_runs, controllers=("NANFSMC", "NANFSMC+x", "ANSMC"))
+    assert all(len(a.lines) == 5 for a in with_x.axes)
+    with pytest.raises(ValueError, match="no NANFSMC"):
+        plots.qts_delta_bar({"P-": {"PID": short_runs["P-"]["PID"]}})
+
+
+def test_qts_figures_reject_bad_input(short_runs):
+    with pytest.raises(ValueError, match="'traces' must hold at least one trace"):
+        plots.qts_responses({})
+    with pytest.raises(ValueError, match="'setting'"):
+        plots.qts_responses(short_runs, setting="P0")
+    with pytest.raises(ValueError, match="2 channels"):
+        plots.qts_responses({"NANFSMC": _core.simulate(_core.CoupledTank(), _core.Pid(),
+                                                       _core.Scenario(reference=[(0, 10)], duration_s=5))})
+    with pytest.raises(ValueError, match="'signal'"):
+        plots.qts_responses(short_runs, signal="noisy")
+
+
+# ---- CLI ---------------------------------------------------------------------------------------------
+
+def test_qts_command_writes_everything(tmp_path):
+    out = tmp_path / "qts"
+    r = subprocess.run([sys.executable, "-m", "nanfsmc", "qts", "--out", str(out), "--seeds", "1", "--formats", "png,pdf"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "| P- | y1-v1, y2-v2 | NANFSMC | y1 |" in r.stdout
+    assert (out / "qts_table.md").read_text(encoding="utf-8") == r.stdout.rstrip("\n") + "\n"
+    assert len((out / "qts_table.csv").read_text().splitlines()) == 25
+    for stem in plots.QTS_FIGURES:
+        for ext in ("png", "pdf"):
+            assert (out / f"{stem}.{ext}").stat().st_size > 1000, stem
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["qts", "--seeds", "0"], "--seeds must be >= 1"),
+    (["qts", "--threads", "-1"], "--threads must be >= 0"),
+    (["qts", "--formats", "gif"], "--formats takes a comma list"),
+    (["qts", "--quick"], "unrecognized arguments: --quick"),
+])
+def test_qts_bad_options(argv, message, capsys):
+    with pytest.raises(SystemExit) as e:
+        cli.main(argv)
+    assert e.value.code == 2
+    assert message in capsys.readouterr().err
+
+
+# ---- bad arguments -----------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("call, exc, pattern", [
+    (lambda: _core.qts_run("P0"), ValueError, "qts_run\\(\\): argument 'setting' must be one of 'P-'"),
+    (lambda: _core.qts_run("P-", "lqr"), ValueError, "argument 'controller' must be one of 'nanfsmc'"),
+    (lambda: _core.qts_run("P-", "pid", 1, "rgb"), ValueError, "argument 'pairing' must be one of 'rga'"),
+    (lambda: _core.qts_run(1), TypeError, "argument 'setting' must be a str, got int"),
+    (lambda: _core.qts_run("P-", "pid", 1.5), TypeError, "argument 'seed' must be an integer"),
+    (lambda: _core.qts_run("P-", "pid", -1), ValueError, "argument 'seed' must be >= 0"),
+    (lambda: _core.qts_run("P-", "pid", time_scale=0), ValueError, "argument 'time_scale' must be finite and > 0"),
+    (lambda: _core.qts_run("P-", "pid", rig="fast"), TypeError, "argument 'rig' must be a Rig or None"),
+    (lambda: _core.qts_run("P-", "pid", rig=_core.Rig(), time_scale=0.01), None, None),
+    (lambda: _core.qts_run(bogus=1), TypeError, "bogus"),
+    (lambda: _core.qts_table([]), ValueError, "argument 'seeds' must not be empty"),
+    (lambda: _core.qts_table([1], threads=-1), ValueError, "argument 'threads'"),
+    (lambda: _core.qts_rig(noise_std_cm=-1), ValueError, "'noise_std_cm'"),
+    (lambda: _core.qts_benchmark(-1), ValueError, "'time_scale'"),
+    (lambda: _core.QuadrupleTank(bogus=1), TypeError, "unexpected keyword argument 'bogus'"),
+    (lambda: _core.QuadrupleTank(gamma1=1.5), ValueError, "'gamma1' = 1.5: must be in \\[0, 1\\]"),
+    (lambda: _core.QuadrupleTank(k1_cm3_vs=0), ValueError, "'k1_cm3_vs'"),
+    (lambda: _core.QuadrupleTank(A1_cm2="x"), TypeError, "'A1_cm2' must be a real number"),
+    (lambda: _core.quadruple_tank_params("P"), ValueError, "'setting'"),
+    (lambda: _core.quadruple_tank_linearize("P-", 3.0), TypeError, "argument 'params' must be a QuadrupleTank"),
+    (lambda: _core.quadruple_tank_linearize(_core.QuadrupleTank(), [1, 2, 3]), ValueError,
+     "argument 'v0_V' must have shape \\(2,\\)"),
+    (lambda: _core.quadruple_tank_operating_point(_core.QuadrupleTank(), "10", 10), TypeError, "'h1_cm'"),
+    (lambda: _core.QuadrupleTank().derivative([1, 2], 3.0), ValueError, "argument 'x' must have shape \\(4,\\)"),
+    (lambda: _core.quadruple_tank_linearize(_core.QuadrupleTank(), 3.0).transfer_matrix("s"), TypeError, "'s'"),
+    (lambda: _core.qts_metrics(_core.simulate(_core.CoupledTank(), _core.Pid(),
+                                              _core.Scenario(reference=[(0, 10)], duration_s=1))),
+     ValueError, "argument 'trace' must be a 2-channel QTS trace"),
+    (lambda: _core.qts_benchmark().reference_at(1.0, channel=2), ValueError, "argument 'channel' must be in 0..1"),
+])
+def test_bad_arguments(call, exc, pattern):
+    if exc is None:  # a valid call among the invalid ones: the rig's seed is used
+        assert len(call()) == 1800  # Rig() traces every sample
+        return
+    with pytest.raises(exc, match=pattern):
+        call()
