@@ -87,6 +87,20 @@ TEST(Nanfsmc, ControlLawIsUhatPlusUsd) {
   }
 }
 
+TEST(Nanfsmc, OutputThenUpdateUsesThePreviousWeights) {
+  auto p = paper::nanfsmc<double>();
+  p.order = UpdateOrder::output_then_update;
+  paper::NanfsmcController<double> c(p);
+  c.step(10, 0, 0.01);
+  EXPECT_EQ(c.diagnostics().u_hat_V, 0.0);  // w(0) = 0 is used before the first update
+  const auto w1 = c.weights();
+  c.step(10, 0.5, 0.01);
+  const auto& d = c.diagnostics();
+  const auto h = c.network().activations({d.e2_cm / 30.0, d.e2_dot_cm_s / 30.0});
+  EXPECT_NEAR(d.u_hat_V, h.dot(w1), 1e-15);
+  EXPECT_NE(c.weights(), w1);
+}
+
 TEST(Nanfsmc, BadSampleLeavesStateUntouchedAndHoldsTheCommand) {
   paper::NanfsmcController<double> a(paper::nanfsmc<double>()), b(paper::nanfsmc<double>());
   for (int k = 0; k < 300; ++k) {

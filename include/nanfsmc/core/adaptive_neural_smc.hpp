@@ -127,9 +127,9 @@ class AdaptiveNeuralSmc {
     const bool startup = elapsed_s_ < p_.startup.duration_s;
     const Scalar Q_inv = startup ? p_.startup.Q_inv : p_.law.Q_inv;
     Weights w = rbf_.weights();
-    const Scalar u_hat_prev = h.dot(w);
+    Scalar u_hat = p_.order == UpdateOrder::output_then_update ? h.dot(w) : Scalar(0);
     AdaptiveLaw<Scalar>::update(p_.law, Q_inv, w, h, sv.S, dt_s);  // Eq. (26)
-    const Scalar u_hat = p_.order == UpdateOrder::update_then_output ? h.dot(w) : u_hat_prev;  // Eq. (6)
+    if (p_.order == UpdateOrder::update_then_output) u_hat = h.dot(w);  // Eq. (6)
 
     const Scalar delta_bar = startup ? p_.startup.delta_bar : gain_.delta_bar(e2);  // Eq. (30)
     const Scalar u_sd = SmcTerm<Scalar>::evaluate(p_.smc, delta_bar, sv.S);          // Eq. (28)
