@@ -148,6 +148,8 @@ TEST(MimoController, ValidationNamesTheParameter) {
   p = qts::nanfsmc<double>(QtsSetting::minimum_phase);
   p.channel[1].surface.k1 = -1;
   EXPECT_STREQ(Nan2::validate(p).parameter, "k1");
+  EXPECT_EQ(Nan2::validate(p).channel, 1);
+  EXPECT_NE(Nan2::validate(p).message().find("channel[1].k1 = -1"), std::string::npos) << Nan2::validate(p).message();
   EXPECT_THROW(Nan2{p}, std::invalid_argument);
   Nan2 c;  // unconfigured placeholder; configure leaves it unchanged on error
   EXPECT_FALSE(c.configure(p).ok());

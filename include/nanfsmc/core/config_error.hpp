@@ -15,6 +15,7 @@ struct ConfigError {
   double value = 0.0;               ///< the offending value
   const char* requirement = "";     ///< e.g. "must be > 0"
   int index = -1;                   ///< element index for array parameters, -1 otherwise
+  int channel = -1;                 ///< MIMO channel whose parameter it is, -1 otherwise
 
   constexpr bool ok() const { return parameter == nullptr; }
   explicit constexpr operator bool() const { return !ok(); }  // true when there is an error
@@ -25,6 +26,7 @@ struct ConfigError {
     std::snprintf(buf, sizeof buf, "%.9g", value);
     std::string name = parameter;
     if (index >= 0) name += "[" + std::to_string(index) + "]";
+    if (channel >= 0) name = "channel[" + std::to_string(channel) + "]." + name;
     return "nanfsmc: invalid parameter " + name + " = " + buf + ": " + requirement;
   }
 };
@@ -32,7 +34,7 @@ struct ConfigError {
 namespace detail {
 inline ConfigError error(const char* parameter, double value, const char* requirement,
                          int index = -1) {
-  return ConfigError{parameter, value, requirement, index};
+  return ConfigError{parameter, value, requirement, index, -1};
 }
 template <typename S>
 inline bool finite(S x) { return std::isfinite(static_cast<double>(x)); }

@@ -89,7 +89,10 @@ class MimoController : public detail::neurons_of<Channel_> {
   /// Channel parameter errors are returned as the channel reports them (first failing channel).
   static ConfigError validate(const Params& p) {
     for (int c = 0; c < channels; ++c)
-      if (auto e = Channel::validate(p.channel[std::size_t(c)])) return e;
+      if (auto e = Channel::validate(p.channel[std::size_t(c)])) {
+        e.channel = c;  // names the channel: "channel[1].rho[3] = 0: ..."
+        return e;
+      }
     std::array<bool, Channels_> used{};
     for (int c = 0; c < channels; ++c) {
       const int i = p.pairing[std::size_t(c)];
