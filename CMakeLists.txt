@@ -11,7 +11,24 @@ endif()
 option(NANFSMC_BUILD_TESTS "Build the GoogleTest suite" ${NANFSMC_TOP_LEVEL})
 option(NANFSMC_BUILD_EXAMPLES "Build the example programs" ${NANFSMC_TOP_LEVEL})
 option(NANFSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${NANFSMC_TOP_LEVEL})
-option(NANFSMC_BUILD_PYTHON "Build the pybind11 module" OFF)
+# The Python module is on by default only when top-level *and* the interpreter (NANFSMC_PYTHON, or
+# the python3 on PATH) has pybind11: a plain C++ build never fails for lack of it. pip install .
+# (scikit-build-core) turns it on explicitly.
+set(_nanfsmc_python_default OFF)
+if(NANFSMC_TOP_LEVEL AND NOT DEFINED NANFSMC_BUILD_PYTHON)
+  set(_nanfsmc_probe_python "${NANFSMC_PYTHON}")
+  if(NOT _nanfsmc_probe_python)
+    find_program(_nanfsmc_probe_python NAMES python3 python)
+  endif()
+  if(_nanfsmc_probe_python)
+    execute_process(COMMAND "${_nanfsmc_probe_python}" -m pybind11 --cmakedir
+                    RESULT_VARIABLE _nanfsmc_pybind11_rc OUTPUT_QUIET ERROR_QUIET)
+    if(_nanfsmc_pybind11_rc EQUAL 0)
+      set(_nanfsmc_python_default ON)
+    endif()
+  endif()
+endif()
+option(NANFSMC_BUILD_PYTHON "Build the pybind11 module" ${_nanfsmc_python_default})
 option(NANFSMC_INSTALL "Generate the install target" ${NANFSMC_TOP_LEVEL})
 
 if(NANFSMC_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: C++ (GoogleTest via ctest, including the install/find_package consumer)
-# and Python (pytest on the package installed from this tree with pip). Installs what it lacks.
+# and Python (pytest on the package installed from this tree with pip, which builds the module;
+# so the CMake build here leaves NANFSMC_BUILD_PYTHON off). Installs what it lacks.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -10,6 +11,7 @@ build="${BUILD_DIR:-$root/build}"
 
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DNANFSMC_BUILD_TESTS=ON -DNANFSMC_BUILD_EXAMPLES=ON -DNANFSMC_BUILD_BENCHMARKS=ON \
+  -DNANFSMC_BUILD_PYTHON=OFF \
   -DNANFSMC_PYTHON="$py" >/dev/null
 cmake --build "$build" -j 2
 
