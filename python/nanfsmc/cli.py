@@ -26,27 +26,18 @@ import time
 from typing import List, Optional, Sequence
 
 
-def _positive_int(name: str):
+def _int_at_least(name: str, lowest: int, note: str = ""):
+    """argparse type: an integer >= lowest, with an error naming the option."""
     def conv(s: str) -> int:
         try:
             v = int(s)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{name} must be an integer, got {s!r}") from None
-        if v < 1:
-            raise argparse.ArgumentTypeError(f"{name} must be >= 1, got {v}")
+        if v < lowest:
+            raise argparse.ArgumentTypeError(f"{name} must be >= {lowest}{note}, got {v}")
         return v
 
     return conv
-
-
-def _non_negative_int(s: str) -> int:
-    try:
-        v = int(s)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--threads must be an integer, got {s!r}") from None
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"--threads must be >= 0 (0: all cores), got {v}")
-    return v
 
 
 def _formats(s: str) -> List[str]:
@@ -64,10 +55,10 @@ def build_parser() -> argparse.ArgumentParser:
     pp = sub.add_parser("paper", help="run the paper reproduction; write tables, traces and figures",
                         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     pp.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
-    pp.add_argument("--seeds", type=_positive_int("--seeds"), default=5, metavar="N",
+    pp.add_argument("--seeds", type=_int_at_least("--seeds", 1), default=5, metavar="N",
                     help="noise seeds 1..N for Tables IV and V (default: 5)")
     pp.add_argument("--quick", action="store_true", help="coarse calibration grid (4 delays x 3 noise levels, 1 seed)")
-    pp.add_argument("--threads", type=_non_negative_int, default=0, metavar="N", help="worker threads (default 0: all cores)")
+    pp.add_argument("--threads", type=_int_at_least("--threads", 0, " (0: all cores)"), default=0, metavar="N", help="worker threads (default 0: all cores)")
     pp.add_argument("--formats", type=_formats, default=["png", "pdf"], metavar="LIST",
                     help="figure formats, comma-separated (default: png,pdf)")
     pp.add_argument("--no-figures", action="store_true", help="tables and traces only")
@@ -77,9 +68,9 @@ def build_parser() -> argparse.ArgumentParser:
     pq = sub.add_parser("qts", help="run the quadruple-tank (QTS) benchmark; write its table and figures",
                         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     pq.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
-    pq.add_argument("--seeds", type=_positive_int("--seeds"), default=5, metavar="N",
+    pq.add_argument("--seeds", type=_int_at_least("--seeds", 1), default=5, metavar="N",
                     help="noise seeds 1..N for the table (default: 5); the figures use seed 1")
-    pq.add_argument("--threads", type=_non_negative_int, default=0, metavar="N", help="worker threads (default 0: all cores)")
+    pq.add_argument("--threads", type=_int_at_least("--threads", 0, " (0: all cores)"), default=0, metavar="N", help="worker threads (default 0: all cores)")
     pq.add_argument("--formats", type=_formats, default=["png", "pdf"], metavar="LIST",
                     help="figure formats, comma-separated (default: png,pdf)")
     pq.add_argument("--no-figures", action="store_true", help="the table only")
