@@ -24,18 +24,11 @@ using Pid2 = DecentralizedPid<double, 2>;
 /// The 3-input channel of the QTS cross preset, with a 15-neuron 5 x 3 x 1 grid (third input at 0).
 Nanfsmc<double, 15, 16, 3>::Params nanfsmc3() {
   using Ch = Nanfsmc<double, 15, 16, 3>;
-  const auto f = paper::nanfsmc<double>();
-  Ch::Params t;
+  Ch::Rbf::Params rbf;
   throw_if_error(Ch::Rbf::grid_centres(
-      {std::vector<double>{-1, -0.5, 0, 0.5, 1}, std::vector<double>{-0.1, 0, 0.1}, std::vector<double>{0}}, t.rbf.centres));
-  t.rbf.set_equal_width(std::sqrt(0.35));
-  t.surface = f.surface;
-  t.derivative = f.derivative;
-  t.law = f.law;
-  t.smc = f.smc;
-  t.startup = f.startup;
-  t.gain = f.gain;
-  return t;
+      {std::vector<double>{-1, -0.5, 0, 0.5, 1}, std::vector<double>{-0.1, 0, 0.1}, std::vector<double>{0}}, rbf.centres));
+  rbf.set_equal_width(std::sqrt(0.35));
+  return Ch::with_network<15, 2>(paper::nanfsmc<double>(), rbf);
 }
 }  // namespace
 

@@ -78,6 +78,26 @@ class AdaptiveNeuralSmc {
     return {};
   }
 
+  /// The parameters of a controller of another network size (neurons, RBF inputs) with the same
+  /// scalar and gain policy, on the network `rbf`: every other field is copied from `from`.
+  template <int OtherNeurons, int OtherInputs>
+  static Params with_network(const typename AdaptiveNeuralSmc<Scalar, OtherNeurons, GainPolicy, OtherInputs>::Params& from,
+                             const typename Rbf::Params& rbf) {
+    Params t;
+    t.rbf = rbf;
+    t.surface = from.surface;
+    t.derivative = from.derivative;
+    t.law = from.law;
+    t.smc = from.smc;
+    t.startup = from.startup;
+    t.gain = from.gain;
+    t.u_min_V = from.u_min_V;
+    t.u_max_V = from.u_max_V;
+    t.order = from.order;
+    t.freeze_adaptation_when_saturated = from.freeze_adaptation_when_saturated;
+    return t;
+  }
+
   /// Throws std::invalid_argument naming the bad parameter.
   explicit AdaptiveNeuralSmc(const Params& p) { throw_if_error(configure(p)); }
   /// Default: unconfigured placeholder; call `configure` before use (embedded, no exceptions).

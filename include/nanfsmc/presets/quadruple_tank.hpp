@@ -179,24 +179,15 @@ typename NanfsmcCrossController<Scalar>::Params nanfsmc_cross(QtsSetting s, QtsP
   using ChX = typename NanfsmcCrossController<Scalar>::Channel;
   const auto base = nanfsmc<Scalar>(s, pr);
   typename NanfsmcCrossController<Scalar>::Params p;
+  typename ChX::Rbf::Params rbf;
+  throw_if_error(ChX::Rbf::grid_centres({std::vector<Scalar>{-1, -0.5, 0, 0.5, 1}, std::vector<Scalar>{-0.1, 0, 0.1},
+                                         std::vector<Scalar>{-0.5, 0, 0.5}}, rbf.centres));
+  rbf.set_equal_width(std::sqrt(Scalar(0.35)));
   for (int c = 0; c < kChannels; ++c) {
-    const typename Ch::Params& f = base.channel[std::size_t(c)];
-    typename ChX::Params& t = p.channel[std::size_t(c)];
-    throw_if_error(ChX::Rbf::grid_centres({std::vector<Scalar>{-1, -0.5, 0, 0.5, 1}, std::vector<Scalar>{-0.1, 0, 0.1},
-                                           std::vector<Scalar>{-0.5, 0, 0.5}}, t.rbf.centres));
-    t.rbf.set_equal_width(std::sqrt(Scalar(0.35)));
-    t.surface = f.surface;
-    t.derivative = f.derivative;
-    t.law = f.law;
-    t.law.Q_inv = f.law.Q_inv / Scalar(2);
-    t.smc = f.smc;
-    t.startup = f.startup;
-    t.startup.Q_inv = f.startup.Q_inv / Scalar(2);
-    t.gain = f.gain;
-    t.u_min_V = f.u_min_V;
-    t.u_max_V = f.u_max_V;
-    t.order = f.order;
-    t.freeze_adaptation_when_saturated = f.freeze_adaptation_when_saturated;
+    auto& t = p.channel[std::size_t(c)];
+    t = ChX::template with_network<Ch::Neurons, Ch::Inputs>(base.channel[std::size_t(c)], rbf);
+    t.law.Q_inv /= Scalar(2);
+    t.startup.Q_inv /= Scalar(2);
   }
   p.pairing = base.pairing;
   p.cross = {{{1}, {0}}};  // channel 0 sees e_bar of channel 1 and vice versa
