@@ -11,7 +11,7 @@ static void run_steps(benchmark::State& state, Controller& c) {
   Scalar y = 0;
   for (auto _ : state) {
     const auto r = c.step(Scalar(10), y, Scalar(0.01));
-    y += Scalar(0.01) * (Scalar(0.3) * r.u_V - Scalar(0.02) * y);
+    y += Scalar(0.01) * (Scalar(0.3) * r.command - Scalar(0.02) * y);
     benchmark::DoNotOptimize(r);
   }
 }

@@ -18,17 +18,17 @@ int main() {
   const float Ts_s = 0.01f;
   for (int k = 0; k <= 30000; ++k) {
     const float t_s = Ts_s * float(k);
-    const float yd_cm = t_s < 150 ? 10.f : 15.f;
-    float y_cm = x(1);
-    if (k == 12000) y_cm = NAN;  // a sensor glitch
-    const StepResult<float> r = controller.step(yd_cm, y_cm, Ts_s);
-    if (!r.ok()) std::printf("t = %6.2f s: sample rejected (status 0x%02x), holding u = %.3f V\n", t_s, unsigned(r.status), r.u_V);
+    const float reference = t_s < 150 ? 10.f : 15.f;
+    float measurement = x(1);
+    if (k == 12000) measurement = NAN;  // a sensor glitch
+    const StepResult<float> r = controller.step(reference, measurement, Ts_s);
+    if (!r.ok()) std::printf("t = %6.2f s: sample rejected (status 0x%02x), holding u = %.3f V\n", t_s, unsigned(r.status), r.command);
     if (k % 2500 == 0) {
       const auto& d = controller.diagnostics();
       std::printf("t = %6.1f s  y_d = %5.1f cm  y = %6.2f cm  u = %5.2f V  (u_hat %5.2f, u_sd %+5.2f, delta_bar %.2f)\n", t_s,
-                  yd_cm, x(1), r.u_V, d.u_hat_V, d.u_sd_V, d.delta_bar);
+                  reference, x(1), r.command, d.u_hat, d.u_sd, d.delta_bar);
     }
-    x = integrate_zoh(plant, x, CoupledTank<float>::Input::Constant(r.u_V), Ts_s, 4);
+    x = integrate_zoh(plant, x, CoupledTank<float>::Input::Constant(r.command), Ts_s, 4);
   }
   return std::fabs(x(1) - 15.f) < 0.5f ? 0 : 1;
 }

@@ -71,33 +71,33 @@ int main(int argc, char** argv) {
   auto grid = study::CalibrationGrid::standard();
   if (quick) grid = study::CalibrationGrid::quick();
   std::fprintf(stderr, "calibrating on Table III: %zu delays x %zu noise levels x 7 PID cases x %zu seeds\n",
-               grid.delay_s.size(), grid.noise_std_cm.size(), grid.seeds.size());
+               grid.delay_s.size(), grid.noise_std.size(), grid.seeds.size());
   const auto cal = study::calibrate(grid, threads);
   const auto& b = cal.best;
   o.both("# NANFSMC paper reproduction\n\n");
   o.both("## Rig calibration on Table III (PID cases only)\n\n");
   o.both("Grid: delay %g..%g s (%zu values), noise sigma %g..%g cm (%zu values), seeds %zu; objective = mean over the 7 "
          "cases of ln(MAE_ours/MAE_paper)^2 on benchmark 1.\n\n",
-         grid.delay_s.front(), grid.delay_s.back(), grid.delay_s.size(), grid.noise_std_cm.front(),
-         grid.noise_std_cm.back(), grid.noise_std_cm.size(), grid.seeds.size());
+         grid.delay_s.front(), grid.delay_s.back(), grid.delay_s.size(), grid.noise_std.front(),
+         grid.noise_std.back(), grid.noise_std.size(), grid.seeds.size());
   o.both("**Calibrated rig: transport delay = %.2f s, sensor noise sigma = %.2f cm** (objective %.4f; C1 = C2 = 0.55, Ts = 0.01 s)\n\n",
-         b.delay_s, b.noise_std_cm, b.objective);
+         b.delay_s, b.noise_std, b.objective);
   o.both("### Table III: PID cases (benchmark 1)\n\n");
   o.both("| case | kp | ki | kd | MAE ours [cm] | MAE paper | IAE ours [cm s] | IAE paper | IAE ratio to case 1, ours | paper |\n");
   o.both("|---|---|---|---|---|---|---|---|---|---|\n");
   for (int k = 0; k < 7; ++k) {
     const auto& g = paper::kPidCases[k];
-    o.both("| %d | %g | %g | %g | %.3f | %.3f | %.1f | %.3f | %.3f | %.3f |\n", k + 1, g[0], g[1], g[2], b.mae_cm[k],
+    o.both("| %d | %g | %g | %g | %.3f | %.3f | %.1f | %.3f | %.3f | %.3f |\n", k + 1, g[0], g[1], g[2], b.mae[k],
            paper::kTable3[k].MAE, b.iae[k], paper::kTable3[k].IAE, b.iae[k] / b.iae[0],
            paper::kTable3[k].IAE / paper::kTable3[0].IAE);
   }
   if (std::FILE* f = std::fopen((out_dir + "/calibration.csv").c_str(), "w")) {
-    std::fprintf(f, "delay_s,noise_std_cm,objective");
+    std::fprintf(f, "delay_s,noise_std,objective");
     for (int k = 1; k <= 7; ++k) std::fprintf(f, ",mae_case%d_cm", k);
     std::fprintf(f, "\n");
     for (const auto& p : cal.points) {
-      std::fprintf(f, "%g,%g,%.6g", p.delay_s, p.noise_std_cm, p.objective);
-      for (double m : p.mae_cm) std::fprintf(f, ",%.6g", m);
+      std::fprintf(f, "%g,%g,%.6g", p.delay_s, p.noise_std, p.objective);
+      for (double m : p.mae) std::fprintf(f, ",%.6g", m);
       std::fprintf(f, "\n");
     }
     std::fclose(f);
@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
   for (int s = 1; s <= n_seeds; ++s) seeds.push_back(std::uint64_t(s));
   study::RunOptions opts;
   opts.keep_trace = true;
-  const auto rig = paper::rig<double>(b.delay_s, b.noise_std_cm, 1);
+  const auto rig = paper::rig<double>(b.delay_s, b.noise_std, 1);
   std::fprintf(stderr, "running benchmarks 1 and 2 for NANFSMC, ANSMC, PID over %d seeds\n", n_seeds);
   const auto runs = study::reproduce(rig, seeds, opts, threads);
 
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
       }
 
     // transients (seed 1, true level)
-    o.both("\n### Transients, benchmark %d (seed 1, true level; band ±%.1f cm)\n\n", bench, opts.settling_band_cm);
+    o.both("\n### Transients, benchmark %d (seed 1, true level; band ±%.1f cm)\n\n", bench, opts.settling_band);
     o.both("| event t [s] | target [cm] | controller | peak ours [cm] | peak paper | trough ours [cm] | trough paper | settling ours [s] | settling paper |\n");
     o.both("|---|---|---|---|---|---|---|---|---|\n");
     for (int c = 0; c < 3; ++c)
@@ -163,15 +163,15 @@ int main(int argc, char** argv) {
           if (p.benchmark == bench && p.t_event_s == t.t_event_s && p.controller == c) pt = &p;
         char pk[32] = "-", tg[32] = "-", st[32] = "-";
         if (pt) {
-          std::snprintf(pk, sizeof pk, "%.1f", pt->peak_cm);
-          std::snprintf(tg, sizeof tg, "%.1f", pt->trough_cm);
+          std::snprintf(pk, sizeof pk, "%.1f", pt->peak);
+          std::snprintf(tg, sizeof tg, "%.1f", pt->trough);
           std::snprintf(st, sizeof st, "%s%.0f", pt->at_least ? ">" : "", pt->settling_s);
         }
         char sv[32];
         if (std::isnan(t.settling_s)) std::snprintf(sv, sizeof sv, "not settled");
         else std::snprintf(sv, sizeof sv, "%.1f", t.settling_s);
-        o.both("| %.0f | %.0f | %s | %.2f | %s | %.2f | %s | %s | %s |\n", t.t_event_s, t.target_cm,
-               study::name(r[c].controller), t.peak_cm, pk, t.trough_cm, tg, sv, st);
+        o.both("| %.0f | %.0f | %s | %.2f | %s | %.2f | %s | %s | %s |\n", t.t_event_s, t.target,
+               study::name(r[c].controller), t.peak, pk, t.trough, tg, sv, st);
       }
     for (int c = 0; c < 3; ++c) {
       char fn[256];
@@ -187,8 +187,8 @@ int main(int argc, char** argv) {
   o.both("| delay [s] | noise sigma [cm] | objective | B1 NANFSMC | B1 ANSMC | B1 PID | B2 NANFSMC | B2 ANSMC | B2 PID |\n");
   o.both("|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& p : valley) {
-    const auto rr = study::reproduce(paper::rig<double>(p.delay_s, p.noise_std_cm, 1), {1, 2}, {}, threads);
-    o.both("| %.2f | %.2f | %.4f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", p.delay_s, p.noise_std_cm, p.objective,
+    const auto rr = study::reproduce(paper::rig<double>(p.delay_s, p.noise_std, 1), {1, 2}, {}, threads);
+    o.both("| %.2f | %.2f | %.4f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", p.delay_s, p.noise_std, p.objective,
            rr[0].IAE.mean, rr[1].IAE.mean, rr[2].IAE.mean, rr[3].IAE.mean, rr[4].IAE.mean, rr[5].IAE.mean);
   }
 

@@ -45,11 +45,11 @@ void run_row(const char* name, const typename Controller::Params& params, int se
   for (int seed = 1; seed <= seeds; ++seed) {
     Controller c(params);  // fresh controller per run
     const auto tr = run_closed_loop(plant, c, scenario, dc_motor_arm::rig<double>(std::uint64_t(seed)));
-    const auto m = error_indices(tr.t_s, tr.reference_cm, tr.level_true_cm);
+    const auto m = error_indices(tr.t_s, tr.reference, tr.output_true);
     iae.push_back(m.IAE);
     mae.push_back(m.MAE);
     itae.push_back(m.ITAE);
-    if (seed == 1) tr1 = transients(tr.t_s, tr.reference_cm, tr.level_true_cm, {0.0, 5.0, 10.0, 15.0}, 1.0);
+    if (seed == 1) tr1 = transients(tr.t_s, tr.reference, tr.output_true, {0.0, 5.0, 10.0, 15.0}, 1.0);
   }
   std::printf("| %s | %.2f ± %.2f | %.3f ± %.3f | %.1f ± %.1f |", name, mean(iae), stdev(iae), mean(mae), stdev(mae),
               mean(itae), stdev(itae));
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   const auto rig = dc_motor_arm::rig<double>();
   std::printf("DC-motor arm: b = %.1f rad/s^2/V, holding voltage at 90 deg = %.2f V; rig Ts = %.3f s, delay %.3f s, "
               "noise %.2f deg, u in [%.0f, %.0f] V; %d seeds\n\n",
-              plant.b(), plant.holding_voltage_V(90.0), rig.Ts_s, rig.delay_s, rig.noise_std_cm, rig.u_min_V, rig.u_max_V, seeds);
+              plant.b(), plant.holding_voltage_V(90.0), rig.Ts_s, rig.delay_s, rig.noise_std, rig.u_min, rig.u_max, seeds);
   std::printf("| controller | IAE [deg s] | MAE [deg] | ITAE [deg s^2] | t_s 30 deg [s] | t_s 90 deg [s] | t_s 60 deg [s] | t_s -45 deg [s] |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   run_row<dc_motor_arm::NanfsmcController<double>>("NANFSMC", dc_motor_arm::nanfsmc<double>(), seeds);

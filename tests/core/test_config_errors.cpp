@@ -51,10 +51,10 @@ TEST(ConfigErrors, ControllerParameters) {
   check("derivative_tau_s", -1.0, [](C::Params& p) { p.derivative.tau_s = -1; });
   check("b_lower", 0.0, [](C::Params& p) { p.smc.b_lower = 0; });
   check("gamma", -1.0, [](C::Params& p) { p.smc.gamma = -1; });
-  check("u_max_V", 0.0, [](C::Params& p) { p.u_max_V = 0; });
-  check("u_max_V", -3.0, [](C::Params& p) { p.u_max_V = -3; });
-  check("e_cm", 0.2, [](C::Params& p) { p.gain.e_cm[5] = 0.2; });  // unordered breakpoints
-  check("e_cm", 0.05, [](C::Params& p) { p.gain.e_cm[0] = 0.05; });
+  check("u_max", 0.0, [](C::Params& p) { p.u_max = 0; });
+  check("u_max", -3.0, [](C::Params& p) { p.u_max = -3; });
+  check("e", 0.2, [](C::Params& p) { p.gain.e[5] = 0.2; });  // unordered breakpoints
+  check("e", 0.05, [](C::Params& p) { p.gain.e[0] = 0.05; });
   check("delta_bar", -0.1, [](C::Params& p) { p.gain.delta_bar[2] = -0.1; });
   check("centres", NAN, [](C::Params& p) { p.rbf.centres(0, 0) = NAN; });
 }
@@ -68,8 +68,8 @@ TEST(ConfigErrors, AnsmcPidPlantRigScenario) {
   p.kp = -1;
   expect_error(Pid<double>::validate(p), "kp", -1);
   p = paper::pid<double>(1);
-  p.u_max_V = 0;
-  expect_error(Pid<double>::validate(p), "u_max_V", 0);
+  p.u_max = 0;
+  expect_error(Pid<double>::validate(p), "u_max", 0);
   EXPECT_THROW(paper::pid<double>(8), std::invalid_argument);
 
   auto t = paper::coupled_tank<double>();
@@ -84,14 +84,14 @@ TEST(ConfigErrors, AnsmcPidPlantRigScenario) {
   r.Ts_s = 0;  // dt <= 0
   expect_error(RigConfig<double>::validate(r), "Ts_s", 0);
   r = paper::rig<double>();
-  r.u_max_V = 0;
-  expect_error(RigConfig<double>::validate(r), "u_max_V", 0);
+  r.u_max = 0;
+  expect_error(RigConfig<double>::validate(r), "u_max", 0);
   r = paper::rig<double>();
   r.delay_s = -1;
   expect_error(RigConfig<double>::validate(r), "delay_s", -1);
   r = paper::rig<double>();
-  r.noise_std_cm = -0.1;
-  expect_error(RigConfig<double>::validate(r), "noise_std_cm", -0.1);
+  r.noise_std = -0.1;
+  expect_error(RigConfig<double>::validate(r), "noise_std", -0.1);
 
   auto s = paper::benchmark2<double>();
   s.disturbances[0].state_index = 5;

@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "nanfsmc/core/adaptive_neural_smc.hpp"
+#include "nanfsmc/core/mimo_controller.hpp"
 #include "nanfsmc/core/pid.hpp"
 #include "nanfsmc/presets/paper.hpp"
 
@@ -40,18 +42,18 @@ TEST(Ansmc, WeightsMoveTheRightWayOnAFirstOrderPlant) {
   double u_hat_first = 0;
   for (int k = 0; k < 200; ++k) {
     c.step(r, plant.y, dt);
-    if (k == 0) u_hat_first = c.diagnostics().u_hat_V;
-    plant.step(c.last_command_V(), dt);
+    if (k == 0) u_hat_first = c.diagnostics().u_hat;
+    plant.step(c.last_command(), dt);
   }
   // y below r: S > 0, w grows along h > 0, u_hat rises
   EXPECT_GT(c.weights().sum(), 0.0);
-  EXPECT_GT(c.diagnostics().u_hat_V, u_hat_first);
+  EXPECT_GT(c.diagnostics().u_hat, u_hat_first);
   for (int k = 0; k < 200000; ++k) {
     c.step(r, plant.y, dt);
-    plant.step(c.last_command_V(), dt);
+    plant.step(c.last_command(), dt);
   }
   EXPECT_NEAR(plant.y, r, 0.2);  // reaches the reference; u_hat carries the steady voltage
-  EXPECT_NEAR(c.diagnostics().u_hat_V, plant.a * r / plant.b, 0.15);
+  EXPECT_NEAR(c.diagnostics().u_hat, plant.a * r / plant.b, 0.15);
 }
 
 TEST(Nanfsmc, StartupScheduleThenFuzzyGain) {
@@ -82,8 +84,8 @@ TEST(Nanfsmc, ControlLawIsUhatPlusUsd) {
   for (int k = 0; k < 50; ++k) {
     const auto r = c.step(10, 0.1 * k, 0.01);
     const auto& d = c.diagnostics();
-    ASSERT_NEAR(r.u_V, std::clamp(d.u_hat_V + d.u_sd_V, 0.0, 12.0), 1e-12);
-    ASSERT_NEAR(d.u_hat_V, c.network().output_at({d.e2_cm / 30.0, d.e2_dot_cm_s / 30.0}), 1e-12);  // update, then output
+    ASSERT_NEAR(r.command, std::clamp(d.u_hat + d.u_sd, 0.0, 12.0), 1e-12);
+    ASSERT_NEAR(d.u_hat, c.network().output_at({d.e2 / 30.0, d.e2_dot / 30.0}), 1e-12);  // update, then output
   }
 }
 
@@ -92,12 +94,12 @@ TEST(Nanfsmc, OutputThenUpdateUsesThePreviousWeights) {
   p.order = UpdateOrder::output_then_update;
   paper::NanfsmcController<double> c(p);
   c.step(10, 0, 0.01);
-  EXPECT_EQ(c.diagnostics().u_hat_V, 0.0);  // w(0) = 0 is used before the first update
+  EXPECT_EQ(c.diagnostics().u_hat, 0.0);  // w(0) = 0 is used before the first update
   const auto w1 = c.weights();
   c.step(10, 0.5, 0.01);
   const auto& d = c.diagnostics();
-  const auto h = c.network().activations({d.e2_cm / 30.0, d.e2_dot_cm_s / 30.0});
-  EXPECT_NEAR(d.u_hat_V, h.dot(w1), 1e-15);
+  const auto h = c.network().activations({d.e2 / 30.0, d.e2_dot / 30.0});
+  EXPECT_NEAR(d.u_hat, h.dot(w1), 1e-15);
   EXPECT_NE(c.weights(), w1);
 }
 
@@ -107,41 +109,41 @@ TEST(Nanfsmc, BadSampleLeavesStateUntouchedAndHoldsTheCommand) {
     a.step(10, 0.02 * k, 0.01);
     b.step(10, 0.02 * k, 0.01);
   }
-  const double held = a.last_command_V();
+  const double held = a.last_command();
   const auto w = a.weights();
   for (double bad : {kNaN, std::numeric_limits<double>::infinity()}) {
     auto r = a.step(10, bad, 0.01);
     EXPECT_TRUE(has(r.status, Status::measurement_invalid));
     EXPECT_FALSE(r.ok());
-    EXPECT_EQ(r.u_V, held);
+    EXPECT_EQ(r.command, held);
     r = a.step(bad, 5, 0.01);
     EXPECT_TRUE(has(r.status, Status::reference_invalid));
-    EXPECT_EQ(r.u_V, held);
+    EXPECT_EQ(r.command, held);
   }
   for (double dt : {0.0, -0.01, kNaN}) {
     const auto r = a.step(10, 5, dt);
     EXPECT_TRUE(has(r.status, Status::dt_invalid));
-    EXPECT_EQ(r.u_V, held);
+    EXPECT_EQ(r.command, held);
   }
   EXPECT_EQ(a.weights(), w);
   EXPECT_EQ(a.elapsed_s(), b.elapsed_s());
   // the rejected samples left no trace: both controllers continue identically
   for (int k = 0; k < 100; ++k) {
     const auto ra = a.step(10, 6 + 0.01 * k, 0.01), rb = b.step(10, 6 + 0.01 * k, 0.01);
-    ASSERT_EQ(ra.u_V, rb.u_V);
-    ASSERT_TRUE(std::isfinite(ra.u_V));
+    ASSERT_EQ(ra.command, rb.command);
+    ASSERT_TRUE(std::isfinite(ra.command));
   }
 }
 
 TEST(Nanfsmc, SaturationIsReportedAndTheCommandStaysInLimits) {
   auto p = paper::nanfsmc<double>();
-  p.u_max_V = 1.0;
+  p.u_max = 1.0;
   paper::NanfsmcController<double> c(p);
   Status seen = Status::ok;
   for (int k = 0; k < 2000; ++k) {
     const auto r = c.step(20, 0, 0.01);
-    ASSERT_GE(r.u_V, 0.0);
-    ASSERT_LE(r.u_V, 1.0);
+    ASSERT_GE(r.command, 0.0);
+    ASSERT_LE(r.command, 1.0);
     seen |= r.status;
   }
   EXPECT_TRUE(has(seen, Status::saturated_high));
@@ -152,16 +154,16 @@ TEST(Nanfsmc, SaturationIsReportedAndTheCommandStaysInLimits) {
 
 TEST(Nanfsmc, FreezeAdaptationWhenSaturatedIsAnOption) {
   auto p = paper::nanfsmc<double>();
-  p.u_max_V = 0.5;
+  p.u_max = 0.5;
   p.freeze_adaptation_when_saturated = true;
   paper::NanfsmcController<double> c(p);
   for (int k = 0; k < 100; ++k) c.step(20, 0, 0.01);
   // u_hat stays where the limit was first hit instead of winding up
-  EXPECT_LT(c.diagnostics().u_hat_V, 0.5 + 0.3);
+  EXPECT_LT(c.diagnostics().u_hat, 0.5 + 0.3);
   p.freeze_adaptation_when_saturated = false;
   paper::NanfsmcController<double> d(p);
   for (int k = 0; k < 100; ++k) d.step(20, 0, 0.01);
-  EXPECT_GT(d.diagnostics().u_hat_V, c.diagnostics().u_hat_V);
+  EXPECT_GT(d.diagnostics().u_hat, c.diagnostics().u_hat);
 }
 
 TEST(Nanfsmc, FloatInstantiationRunsAndStaysFinite) {
@@ -169,8 +171,8 @@ TEST(Nanfsmc, FloatInstantiationRunsAndStaysFinite) {
   float y = 0;
   for (int k = 0; k < 5000; ++k) {
     const auto r = c.step(10.f, y, 0.01f);
-    ASSERT_TRUE(std::isfinite(r.u_V));
-    y += 0.01f * (0.2f * r.u_V - 0.02f * y);
+    ASSERT_TRUE(std::isfinite(r.command));
+    y += 0.01f * (0.2f * r.command - 0.02f * y);
   }
   EXPECT_GT(c.weights().sum(), 0.f);
 }
@@ -180,23 +182,23 @@ TEST(Pid, Eq31WithFilteredDerivative) {
   p.kp = 2;
   p.ki = 0.5;
   p.kd = 0;
-  p.u_max_V = 100;
+  p.u_max = 100;
   Pid<double> c(p);
   auto r = c.step(10, 8, 0.1);  // e = 2: 2*2 + 0.5*(2*0.1)
-  EXPECT_NEAR(r.u_V, 4.1, 1e-12);
+  EXPECT_NEAR(r.command, 4.1, 1e-12);
   r = c.step(10, 9, 0.1);  // e = 1: 2 + 0.5*(0.3)
-  EXPECT_NEAR(r.u_V, 2.15, 1e-12);
+  EXPECT_NEAR(r.command, 2.15, 1e-12);
   EXPECT_NEAR(c.integral(), 0.3, 1e-12);
   p.kp = 0; p.ki = 0; p.kd = 1; p.derivative.tau_s = 0;
   Pid<double> d(p);
   d.step(10, 8, 0.1);
-  EXPECT_NEAR(d.step(10, 8.5, 0.1).u_V, 0.0, 1e-12);  // derivative of e = (1.5 - 2)/0.1 = -5 -> clipped at 0
-  EXPECT_NEAR(d.diagnostics().e2_dot_cm_s, -5.0, 1e-12);
+  EXPECT_NEAR(d.step(10, 8.5, 0.1).command, 0.0, 1e-12);  // derivative of e = (1.5 - 2)/0.1 = -5 -> clipped at 0
+  EXPECT_NEAR(d.diagnostics().e2_dot, -5.0, 1e-12);
 }
 
 TEST(Pid, AntiWindupOptions) {
   auto p = paper::pid<double>(1);
-  p.u_max_V = 2;
+  p.u_max = 2;
   Pid<double> none(p);
   p.anti_windup = AntiWindup::clamping;
   Pid<double> clamp(p);
@@ -212,5 +214,30 @@ TEST(Pid, AntiWindupOptions) {
   EXPECT_LT(back.integral(), none.integral());
   const auto r = none.step(kNaN, 0, 0.01);
   EXPECT_TRUE(has(r.status, Status::reference_invalid));
-  EXPECT_EQ(r.u_V, 2.0);
+  EXPECT_EQ(r.command, 2.0);
+}
+
+TEST(Pid, DiagnosticsHoldTheThreeTermsOfEq31) {
+  Pid<double>::Params p;
+  p.kp = 2;
+  p.ki = 0.5;
+  p.kd = 0.25;
+  p.derivative.tau_s = 0;
+  p.u_max = 3;
+  Pid<double> c(p);
+  c.step(10, 8, 0.1);
+  const auto r = c.step(10, 7, 0.1);  // e2 = 3, int e2 = 0.5, e2_dot = (3 - 2) / 0.1 = 10
+  const auto& d = c.diagnostics();
+  EXPECT_DOUBLE_EQ(d.e2, 3.0);
+  EXPECT_NEAR(d.e2_dot, 10.0, 1e-12);
+  EXPECT_NEAR(d.p, 6.0, 1e-12);
+  EXPECT_NEAR(d.i, 0.25, 1e-12);
+  EXPECT_NEAR(d.d, 2.5, 1e-12);
+  EXPECT_NEAR(d.raw_command, d.p + d.i + d.d, 1e-12);
+  EXPECT_EQ(d.command, 3.0);  // clipped to u_max
+  EXPECT_EQ(r.command, d.command);
+  EXPECT_TRUE(has(d.status, Status::saturated_high));
+  static_assert(std::is_same_v<Pid<double>::Diagnostics, PidDiagnostics<double>>);
+  static_assert(std::is_same_v<DecentralizedPid<double, 2>::Diagnostics, PidDiagnostics<double>>);
+  static_assert(std::is_same_v<MimoNanfsmc<double, 2>::Diagnostics, ChannelDiagnostics<double>>);
 }

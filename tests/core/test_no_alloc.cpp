@@ -18,7 +18,7 @@ long allocations_during_steps(Controller& c) {
   for (int k = 0; k < 3000; ++k) {  // crosses the 11 s start-up switch
     const Scalar meas = (k % 97 == 0) ? Scalar(NAN) : y;  // bad samples too
     const auto r = c.step(Scalar(10), meas, Scalar(0.01));
-    y += Scalar(0.01) * (Scalar(0.3) * r.u_V - Scalar(0.02) * y);
+    y += Scalar(0.01) * (Scalar(0.3) * r.command - Scalar(0.02) * y);
   }
   c.step(Scalar(10), y, Scalar(-1));  // bad dt
   return scope.release();

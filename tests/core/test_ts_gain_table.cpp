@@ -15,11 +15,11 @@ namespace {
 template <typename P>
 double interpolate(const P& p, double e) {
   const double x = std::fabs(e);
-  const int n = int(p.e_cm.size());
-  if (x >= double(p.e_cm[n - 1])) return double(p.delta_bar[n - 1]);
+  const int n = int(p.e.size());
+  if (x >= double(p.e[n - 1])) return double(p.delta_bar[n - 1]);
   for (int i = 1; i < n; ++i)
-    if (x <= double(p.e_cm[i])) {
-      const double a = double(p.e_cm[i - 1]), b = double(p.e_cm[i]);
+    if (x <= double(p.e[i])) {
+      const double a = double(p.e[i - 1]), b = double(p.e[i]);
       return double(p.delta_bar[i - 1]) + (x - a) / (b - a) * (double(p.delta_bar[i]) - double(p.delta_bar[i - 1]));
     }
   return double(p.delta_bar[n - 1]);
@@ -36,8 +36,8 @@ TYPED_TEST(TsTyped, HitsTheTableAtEveryBreakpointOnBothSides) {
   const auto p = paper::fuzzy_table<S>();
   TsGainTable<S, 16> t(p);
   for (int i = 0; i < 16; ++i) {
-    EXPECT_NEAR(t.evaluate(p.e_cm[i]), p.delta_bar[i], S(1e-6)) << "breakpoint " << i;
-    EXPECT_NEAR(t.evaluate(-p.e_cm[i]), p.delta_bar[i], S(1e-6)) << "breakpoint -" << i;
+    EXPECT_NEAR(t.evaluate(p.e[i]), p.delta_bar[i], S(1e-6)) << "breakpoint " << i;
+    EXPECT_NEAR(t.evaluate(-p.e[i]), p.delta_bar[i], S(1e-6)) << "breakpoint -" << i;
   }
 }
 
@@ -74,13 +74,13 @@ TEST(Ts, NonFiniteInputGivesTheLargestGainNotNaN) {
 
 TEST(Ts, ValidationNamesTheBreakpoint) {
   auto p = paper::fuzzy_table<double>();
-  p.e_cm[5] = 0.2;  // not > e_4 = 0.25
+  p.e[5] = 0.2;  // not > e_4 = 0.25
   const auto e = TsGainTable<double, 16>::validate(p);
   ASSERT_FALSE(e.ok());
-  EXPECT_STREQ(e.parameter, "e_cm");
+  EXPECT_STREQ(e.parameter, "e");
   EXPECT_EQ(e.index, 5);
   EXPECT_EQ(e.value, 0.2);
-  EXPECT_NE(e.message().find("e_cm[5] = 0.2"), std::string::npos) << e.message();
+  EXPECT_NE(e.message().find("e[5] = 0.2"), std::string::npos) << e.message();
   using Table = TsGainTable<double, 16>;
   EXPECT_THROW(Table{p}, std::invalid_argument);
 }

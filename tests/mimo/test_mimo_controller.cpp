@@ -42,7 +42,7 @@ TEST(MimoController, OneChannelIsTheSisoController) {
     const double yd = 10 + 5 * (k > 1500), y = 8 + rng(0.5) + 0.002 * k;
     const auto rm = mimo.step(Nan1::Vector::Constant(yd), Nan1::Vector::Constant(y), 0.01);
     const auto rs = siso.step(yd, y, 0.01);
-    ASSERT_EQ(rm.u_V(0), rs.u_V) << k;  // bitwise: the channel is the SISO class
+    ASSERT_EQ(rm.command(0), rs.command) << k;  // bitwise: the channel is the SISO class
     ASSERT_EQ(rm.status, rs.status);
   }
   EXPECT_EQ(mimo.weights(0), siso.weights());
@@ -59,8 +59,8 @@ TEST(MimoController, PairingRoutesChannelsToInputs) {
   for (int k = 0; k < 500; ++k) {
     const Pid2::Vector yd(10, 12), y(3 + 0.01 * k, 4 + 0.02 * k);
     const auto r = mimo.step(yd, y, 0.01);
-    EXPECT_EQ(r.u_V(1), a.step(yd(0), y(0), 0.01).u_V);
-    EXPECT_EQ(r.u_V(0), b.step(yd(1), y(1), 0.01).u_V);
+    EXPECT_EQ(r.command(1), a.step(yd(0), y(0), 0.01).command);
+    EXPECT_EQ(r.command(0), b.step(yd(1), y(1), 0.01).command);
   }
 }
 
@@ -77,14 +77,14 @@ TEST(MimoController, CrossInputIsTheOtherChannelsNormalizedError) {
     const double eb0 = p.channel[0].surface.k_e2 * (yd(0) - y(0)), eb1 = p.channel[1].surface.k_e2 * (yd(1) - y(1));
     const auto r0 = c0.step(yd(0), y(0), 0.01, Nanfsmc<double, 15, 16, 3>::Extra::Constant(eb1));
     const auto r1 = c1.step(yd(1), y(1), 0.01, Nanfsmc<double, 15, 16, 3>::Extra::Constant(eb0));
-    ASSERT_DOUBLE_EQ(r.u_V(0), r0.u_V) << k;
-    ASSERT_DOUBLE_EQ(r.u_V(1), r1.u_V) << k;
+    ASSERT_DOUBLE_EQ(r.command(0), r0.command) << k;
+    ASSERT_DOUBLE_EQ(r.command(1), r1.command) << k;
   }
   // and the cross input matters: a different partner error gives a different command
   Nan2x other(p);
   const auto ra = Nan2x(p).step(Nan2x::Vector(10, 14), Nan2x::Vector(6, 9), 0.01);
   const auto rb = other.step(Nan2x::Vector(10, 14), Nan2x::Vector(6, 1), 0.01);
-  EXPECT_NE(ra.u_V(0), rb.u_V(0));
+  EXPECT_NE(ra.command(0), rb.command(0));
 }
 
 TEST(MimoController, NanSampleFaultsAndLeavesStateUntouched) {
@@ -95,14 +95,14 @@ TEST(MimoController, NanSampleFaultsAndLeavesStateUntouched) {
     a.step(yd, y, 0.01);
     b.step(yd, y, 0.01);
   }
-  const auto u_before = a.last_command_V();
+  const auto u_before = a.last_command();
   const auto w0 = a.weights(0), w1 = a.weights(1);
   const Nan2::Vector yd(10, 11), y(9, 9.5);
   auto r = a.step(yd, Nan2::Vector(9, kNaN), 0.01);
   EXPECT_TRUE(has(r.status, Status::measurement_invalid));
   EXPECT_FALSE(r.ok());
-  EXPECT_TRUE(r.u_V.allFinite());
-  EXPECT_EQ(r.u_V, u_before);
+  EXPECT_TRUE(r.command.allFinite());
+  EXPECT_EQ(r.command, u_before);
   EXPECT_TRUE(has(r.channel_status[0], Status::measurement_invalid));  // the whole step is rejected
   EXPECT_TRUE(has(a.diagnostics(1).status, Status::measurement_invalid));
   r = a.step(Nan2::Vector(kNaN, 11), y, 0.01);
@@ -113,10 +113,10 @@ TEST(MimoController, NanSampleFaultsAndLeavesStateUntouched) {
   EXPECT_TRUE(has(r.status, Status::dt_invalid));
   EXPECT_EQ(a.weights(0), w0);
   EXPECT_EQ(a.weights(1), w1);
-  EXPECT_EQ(a.last_command_V(), u_before);
+  EXPECT_EQ(a.last_command(), u_before);
   for (int k = 0; k < 200; ++k) {  // identical to the twin that never saw the faults
     const auto ra = a.step(yd, y, 0.01), rb = b.step(yd, y, 0.01);
-    ASSERT_EQ(ra.u_V, rb.u_V);
+    ASSERT_EQ(ra.command, rb.command);
     ASSERT_TRUE(ra.ok());
   }
 }
@@ -126,7 +126,7 @@ TEST(MimoController, PidNanHoldsCommand) {
   const auto r1 = c.step(Pid2::Vector(10, 10), Pid2::Vector(2, 3), 0.01);
   const auto r2 = c.step(Pid2::Vector(10, 10), Pid2::Vector(kNaN, 3), 0.01);
   EXPECT_TRUE(has(r2.status, Status::measurement_invalid));
-  EXPECT_EQ(r2.u_V, r1.u_V);
+  EXPECT_EQ(r2.command, r1.command);
 }
 
 TEST(MimoController, ValidationNamesTheParameter) {

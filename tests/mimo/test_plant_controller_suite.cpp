@@ -112,11 +112,11 @@ Output step_any(Controller& c, const Output& yd, const Output& y, Scalar dt_s, S
   if constexpr (is_mimo_v<Controller>) {
     const auto r = c.step(yd, y, dt_s);
     st = r.status;
-    return r.u_V;
+    return r.command;
   } else {
     const auto r = c.step(yd(0), y(0), dt_s);
     st = r.status;
-    return Output::Constant(r.u_V);
+    return Output::Constant(r.command);
   }
 }
 }  // namespace
@@ -161,7 +161,7 @@ TYPED_TEST(PlantControllerSuite, StepIsAllocationFreeFiniteAndWithinLimits) {
     Output yd, y = plant.output(x);
     for (int c = 0; c < C::Plant::output_dim; ++c) {
       yd(c) = sc.reference[std::size_t(c)].at(t);
-      y(c) += S(noise(double(rig.noise_std_cm)));
+      y(c) += S(noise(double(rig.noise_std)));
     }
     Status st;
     Output u;
@@ -171,7 +171,7 @@ TYPED_TEST(PlantControllerSuite, StepIsAllocationFreeFiniteAndWithinLimits) {
       allocations += guard.release();
     }
     if (!u.allFinite()) ++non_finite_u;
-    if ((u.array() < rig.u_min_V).any() || (u.array() > rig.u_max_V).any()) ++out_of_limits;
+    if ((u.array() < rig.u_min).any() || (u.array() > rig.u_max).any()) ++out_of_limits;
     if (is_fault(st)) ++faults;
     x = integrate_zoh(plant, x, typename C::Plant::Input(u), rig.Ts_s, rig.substeps);
     if (!x.allFinite()) ++non_finite_x;
@@ -195,11 +195,11 @@ TYPED_TEST(PlantControllerSuite, RunClosedLoopReachesReferences) {
   const auto tr = run_closed_loop(plant, controller, sc, rig);
   ASSERT_GT(tr.size(), 100u);
   const int ny = tr.channels;
-  for (auto v : tr.level_true_cm) ASSERT_TRUE(std::isfinite(double(v)));
-  for (auto v : tr.u_V) {
+  for (auto v : tr.output_true) ASSERT_TRUE(std::isfinite(double(v)));
+  for (auto v : tr.command) {
     ASSERT_TRUE(std::isfinite(double(v)));
-    ASSERT_GE(v, rig.u_min_V);
-    ASSERT_LE(v, rig.u_max_V);
+    ASSERT_GE(v, rig.u_min);
+    ASSERT_LE(v, rig.u_max);
   }
   // events: reference steps of every channel, disturbances, the end
   std::vector<double> ev{0.0, double(sc.duration_s)};
@@ -215,7 +215,7 @@ TYPED_TEST(PlantControllerSuite, RunClosedLoopReachesReferences) {
       int m = 0;
       for (std::size_t k = 0; k < tr.size(); ++k)
         if (double(tr.t_s[k]) >= a && double(tr.t_s[k]) < b) {
-          sum += std::fabs(double(tr.at(tr.reference_cm, k, c, ny)) - double(tr.at(tr.level_true_cm, k, c, ny)));
+          sum += std::fabs(double(tr.at(tr.reference, k, c, ny)) - double(tr.at(tr.output_true, k, c, ny)));
           ++m;
         }
       ASSERT_GT(m, 0);

@@ -37,10 +37,10 @@ TEST_P(QtsReference, PresetMatchesReferenceParameters) {
   EXPECT_DOUBLE_EQ(p.A2_cm2, rp["A2"].num());
   EXPECT_DOUBLE_EQ(p.A3_cm2, rp["A3"].num());
   EXPECT_DOUBLE_EQ(p.A4_cm2, rp["A4"].num());
-  EXPECT_DOUBLE_EQ(p.a1_cm2, rp["a1"].num());
-  EXPECT_DOUBLE_EQ(p.a2_cm2, rp["a2"].num());
-  EXPECT_DOUBLE_EQ(p.a3_cm2, rp["a3"].num());
-  EXPECT_DOUBLE_EQ(p.a4_cm2, rp["a4"].num());
+  EXPECT_DOUBLE_EQ(p.outlet1_cm2, rp["a1"].num());
+  EXPECT_DOUBLE_EQ(p.outlet2_cm2, rp["a2"].num());
+  EXPECT_DOUBLE_EQ(p.outlet3_cm2, rp["a3"].num());
+  EXPECT_DOUBLE_EQ(p.outlet4_cm2, rp["a4"].num());
   EXPECT_DOUBLE_EQ(p.kc_V_cm, rp["kc"].num());
   EXPECT_DOUBLE_EQ(p.g_cm_s2, rp["g"].num());
   EXPECT_DOUBLE_EQ(p.k1_cm3_Vs, rp["k1"].num());
@@ -174,10 +174,10 @@ TEST(QuadrupleTank, ValidateNamesTheParameter) {
   ASSERT_FALSE(e.ok());
   EXPECT_STREQ(e.parameter, "gamma1");
   p = quadruple_tank_minimum_phase<double>();
-  p.a3_cm2 = 0;
+  p.outlet3_cm2 = 0;
   e = QuadrupleTank<double>::validate(p);
   ASSERT_FALSE(e.ok());
-  EXPECT_STREQ(e.parameter, "a3_cm2");
+  EXPECT_STREQ(e.parameter, "outlet3_cm2");
   EXPECT_THROW(QuadrupleTank<double>{p}, std::invalid_argument);
   EXPECT_TRUE(QuadrupleTank<double>::validate(quadruple_tank_nonminimum_phase<double>()).ok());
 }

@@ -12,7 +12,7 @@ with sqrt(max(x, 0)) and levels never negative.
 A1 = A2 = 16.619 cm^2, b1 = 0.5 cm^2, b2 = 0.33 cm^2, g = 981 cm/s^2,
 Kp = 10.42 cm^3/s/V, C1 = C2 = 0.55.
 
-1. ``coupled_tank_reference.csv`` -- columns ``case,t_s,u_V,x1_cm,x2_cm``
+1. ``coupled_tank_reference.csv`` -- columns ``case,t_s,voltage_V,x1_cm,x2_cm``
    (10 significant digits, one '#' comment header line):
 
    case 1: x(0) = (0, 0),  u = 3 V,                      t = 0:10:300 s
@@ -31,7 +31,7 @@ Kp = 10.42 cm^3/s/V, C1 = C2 = 0.55.
    state is also clamped at 0 after every integration piece.  Case 2, tank 1
    is checked against its closed form sqrt(x1) = sqrt(x1(0)) - b1*C1*sqrt(2g)/(2*A1)*t.
 
-2. ``coupled_tank_steady.csv`` -- columns ``level2_cm,u_V,x1_cm``: steady pump
+2. ``coupled_tank_steady.csv`` -- columns ``level2_cm,voltage_V,x1_cm``: steady pump
    voltage and tank-1 level for tank-2 levels 5, 10, 13, 17, 20, 22 cm, in
    closed form
        u  = b2*C2*sqrt(2*g*x2) / Kp
@@ -192,7 +192,7 @@ def main():
                 "method=%s rtol=%g atol=%g, restarted at outputs and input switches, "
                 "sqrt(max(x,0)), empty-tank event + clamp at 0; %s; units cm, s, V\n"
                 % (SCRIPT, METHOD, RTOL, ATOL, param_string()))
-        f.write("case,t_s,u_V,x1_cm,x2_cm\n")
+        f.write("case,t_s,voltage_V,x1_cm,x2_cm\n")
         for cid, t, u, x1, x2 in all_rows:
             f.write("%d,%s,%s,%s,%s\n" % (cid, fmt(t), fmt(u), fmt(x1), fmt(x2)))
     print("wrote", path, "(%d rows)" % len(all_rows))
@@ -221,11 +221,11 @@ def main():
                 "u=b2*C2*sqrt(2*g*x2)/Kp, x1=x2*(b2*C2/(b1*C1))^2, verified by solve_ivp "
                 "%s rtol=%g atol=%g from x=(0,0) over 4000 s to 1e-6 cm; %s\n"
                 % (SCRIPT, METHOD, RTOL, ATOL, param_string()))
-        f.write("level2_cm,u_V,x1_cm\n")
+        f.write("level2_cm,voltage_V,x1_cm\n")
         for x2, u, x1, _ in steady:
             f.write("%s,%s,%s\n" % (fmt(x2), fmt(u), fmt(x1)))
     print("wrote", path)
-    print("  level2_cm        u_V            x1_cm      (sim x1, x2 after 4000 s)")
+    print("  level2_cm        voltage_V            x1_cm      (sim x1, x2 after 4000 s)")
     for x2, u, x1, xs in steady:
         print("  %6g  %.10g  %.10g   (%.10g, %.10g)" % (x2, u, x1, xs[0], xs[1]))
 

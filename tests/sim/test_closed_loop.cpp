@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string_view>
 
 #include "nanfsmc/nanfsmc.hpp"
 #include "nanfsmc/studies/paper_study.hpp"
@@ -22,14 +23,14 @@ void expect_holds(const Trace<double>& tr, const Scenario<double>& sc, const cha
     int n = 0;
     for (std::size_t k = 0; k < tr.size(); ++k)
       if (tr.t_s[k] >= t_end - kHoldWindow_s && tr.t_s[k] < t_end) {
-        const double e = tr.level_true_cm[k] - steps[i].level_cm;
+        const double e = tr.output_true[k] - steps[i].value;
         sum += e;
         worst = std::max(worst, std::fabs(e));
         ++n;
       }
     ASSERT_GT(n, 0);
-    EXPECT_LT(std::fabs(sum / n), kMeanBand_cm) << who << " at " << steps[i].level_cm << " cm";
-    EXPECT_LT(worst, kMaxBand_cm) << who << " at " << steps[i].level_cm << " cm";
+    EXPECT_LT(std::fabs(sum / n), kMeanBand_cm) << who << " at " << steps[i].value << " cm";
+    EXPECT_LT(worst, kMaxBand_cm) << who << " at " << steps[i].value << " cm";
   }
 }
 }  // namespace
@@ -50,10 +51,10 @@ TEST(ClosedLoop, EveryControllerReachesAndHoldsEveryLevel) {
     expect_holds(tp, sc, "PID");
     for (const auto* tr : {&tn, &ta, &tp})
       for (std::size_t k = 0; k < tr->size(); ++k) {
-        ASSERT_TRUE(std::isfinite(tr->u_V[k]));
-        ASSERT_GE(tr->u_V[k], 0.0);
-        ASSERT_LE(tr->u_V[k], 12.0);
-        ASSERT_GE(tr->level_true_cm[k], 0.0);
+        ASSERT_TRUE(std::isfinite(tr->command[k]));
+        ASSERT_GE(tr->command[k], 0.0);
+        ASSERT_LE(tr->command[k], 12.0);
+        ASSERT_GE(tr->output_true[k], 0.0);
       }
   }
 }
@@ -87,11 +88,11 @@ TEST(ClosedLoop, CalibrationStillLandsOnThePreset) {
   const auto std_grid = study::CalibrationGrid::standard();
   study::CalibrationGrid g;
   g.delay_s = {paper::kCalibratedDelay_s - 0.25, paper::kCalibratedDelay_s, paper::kCalibratedDelay_s + 0.25};
-  g.noise_std_cm = {paper::kCalibratedNoiseStd_cm - 0.05, paper::kCalibratedNoiseStd_cm, paper::kCalibratedNoiseStd_cm + 0.05};
+  g.noise_std = {paper::kCalibratedNoiseStd_cm - 0.05, paper::kCalibratedNoiseStd_cm, paper::kCalibratedNoiseStd_cm + 0.05};
   g.seeds = std_grid.seeds;
   const auto cal = study::calibrate(g);
   EXPECT_NEAR(cal.best.delay_s, paper::kCalibratedDelay_s, 1e-12);
-  EXPECT_NEAR(cal.best.noise_std_cm, paper::kCalibratedNoiseStd_cm, 1e-12);
+  EXPECT_NEAR(cal.best.noise_std, paper::kCalibratedNoiseStd_cm, 1e-12);
 }
 
 TEST(ClosedLoop, FaultySamplesOnTheRigNeverGiveANaNCommand) {
@@ -104,10 +105,28 @@ TEST(ClosedLoop, FaultySamplesOnTheRigNeverGiveANaNCommand) {
     const double t = 0.01 * k;
     const double y = (t > 100 && t < 102) ? std::nan("") : x(1);
     const auto r = c.step(10, y, 0.01);
-    ASSERT_TRUE(std::isfinite(r.u_V));
+    ASSERT_TRUE(std::isfinite(r.command));
     faults += !r.ok();
-    x = integrate_zoh(plant, x, CoupledTank<double>::Input::Constant(r.u_V), 0.01, 4);
+    x = integrate_zoh(plant, x, CoupledTank<double>::Input::Constant(r.command), 0.01, 4);
   }
   EXPECT_EQ(faults, 199);
   EXPECT_NEAR(x(1), 10.0, 0.5);
+}
+
+TEST(ClosedLoop, TraceCarriesThePlantUnitsAndPidLeavesTheSmcColumnsZero) {
+  const auto pid = study::run(study::ControllerKind::pid, 1, paper::calibrated_rig<double>(1), 1, {MetricSignal::measured, 0.5, true});
+  EXPECT_EQ(pid.trace.output_unit, "cm");
+  EXPECT_EQ(pid.trace.input_unit, "V");
+  for (std::size_t k = 0; k < pid.trace.size(); ++k) {
+    ASSERT_EQ(pid.trace.u_hat[k], 0.0);
+    ASSERT_EQ(pid.trace.u_sd[k], 0.0);
+    ASSERT_EQ(pid.trace.S[k], 0.0);
+    ASSERT_EQ(pid.trace.delta_bar[k], 0.0);
+  }
+  const auto nanf = study::run(study::ControllerKind::nanfsmc, 1, paper::calibrated_rig<double>(1), 1, {MetricSignal::measured, 0.5, true});
+  double du = 0;
+  for (std::size_t k = 0; k < nanf.trace.size(); ++k) du += std::fabs(nanf.trace.u_hat[k]);
+  EXPECT_GT(du, 0.0);
+  static_assert(std::string_view(DcMotorArm<double>::output_unit) == "deg");
+  static_assert(std::string_view(QuadrupleTank<double>::input_unit) == "V");
 }

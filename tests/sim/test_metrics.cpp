@@ -41,11 +41,11 @@ TEST(Metrics, TransientsOfASecondOrderStep) {
   const auto tr = transients(t, r, y, {0.0, 100.0}, 0.5);
   ASSERT_EQ(tr.size(), 2u);
   const double Mp = std::exp(-zeta * M_PI / std::sqrt(1 - zeta * zeta));  // peak overshoot ratio
-  EXPECT_NEAR(tr[1].target_cm, 17, 1e-12);
-  EXPECT_NEAR(tr[1].peak_cm, 17 + 7 * Mp, 1e-3);
-  EXPECT_NEAR(tr[1].overshoot_cm, 7 * Mp, 1e-3);
+  EXPECT_NEAR(tr[1].target, 17, 1e-12);
+  EXPECT_NEAR(tr[1].peak, 17 + 7 * Mp, 1e-3);
+  EXPECT_NEAR(tr[1].overshoot, 7 * Mp, 1e-3);
   // the first trough after the peak: 17 - 7 Mp^2
-  EXPECT_NEAR(tr[1].trough_cm, 17 - 7 * Mp * Mp, 1e-3);
+  EXPECT_NEAR(tr[1].trough, 17 - 7 * Mp * Mp, 1e-3);
   // settling: the envelope 7 e^{-zeta wn s}/sqrt(1-zeta^2) bounds it; check against a direct scan
   double last_out = 0;
   for (std::size_t k = 0; k < t.size(); ++k)
@@ -59,9 +59,9 @@ TEST(Metrics, TotalVariationOfTheCommandPerSegment) {
   std::vector<double> t{0, 1, 2, 3, 4, 5}, r{1, 1, 1, 2, 2, 2}, y{1, 1, 1, 2, 2, 2}, u{0, 1, 0, 3, 3, 1};
   const auto tr = transients(t, r, y, {0.0, 3.0}, 0.1, u);
   ASSERT_EQ(tr.size(), 2u);
-  EXPECT_DOUBLE_EQ(tr[0].total_variation_u_V, 2.0);  // 0->1->0
-  EXPECT_DOUBLE_EQ(tr[1].total_variation_u_V, 2.0);  // 3->3->1
-  EXPECT_TRUE(std::isnan(transients(t, r, y, {0.0})[0].total_variation_u_V));
+  EXPECT_DOUBLE_EQ(tr[0].total_variation_command, 2.0);  // 0->1->0
+  EXPECT_DOUBLE_EQ(tr[1].total_variation_command, 2.0);  // 3->3->1
+  EXPECT_TRUE(std::isnan(transients(t, r, y, {0.0})[0].total_variation_command));
 }
 
 TEST(Metrics, TransientThatNeverSettlesIsNaN) {
@@ -69,5 +69,5 @@ TEST(Metrics, TransientThatNeverSettlesIsNaN) {
   const auto tr = transients(t, r, y, {0.0}, 0.1);
   ASSERT_EQ(tr.size(), 1u);
   EXPECT_TRUE(std::isnan(tr[0].settling_s));
-  EXPECT_TRUE(std::isnan(tr[0].peak_cm));  // never reached the target
+  EXPECT_TRUE(std::isnan(tr[0].peak));  // never reached the target
 }

@@ -34,7 +34,7 @@ TEST(Rig, TransportDelayShiftsTheMeasurementByWholeSamples) {
   ConstantCommand c;
   auto rig = paper::rig<double>(0.5, 0.0);
   const auto tr = run_closed_loop(plant, c, flat(20), rig);
-  for (std::size_t k = 50; k < tr.size(); ++k) ASSERT_DOUBLE_EQ(tr.level_measured_cm[k], tr.level_true_cm[k - 50]);
+  for (std::size_t k = 50; k < tr.size(); ++k) ASSERT_DOUBLE_EQ(tr.output_measured[k], tr.output_true[k - 50]);
 }
 
 TEST(Rig, SeededGaussianNoise) {
@@ -57,26 +57,26 @@ TEST(Rig, SeededGaussianNoise) {
   ConstantCommand cc;
   const auto t1 = run_closed_loop(plant, cc, flat(10), paper::rig<double>(0.0, 0.2, 3));
   const auto t2 = run_closed_loop(plant, cc, flat(10), paper::rig<double>(0.0, 0.2, 3));
-  EXPECT_EQ(t1.level_measured_cm, t2.level_measured_cm);
-  EXPECT_EQ(t1.level_true_cm, t2.level_true_cm);  // noise never reaches the plant under a fixed u
+  EXPECT_EQ(t1.output_measured, t2.output_measured);
+  EXPECT_EQ(t1.output_true, t2.output_true);  // noise never reaches the plant under a fixed u
 }
 
 TEST(Rig, PumpLimitsAndZeroOrderHold) {
   CoupledTank<double> plant;
   ConstantCommand c{50.0};
   auto rig = paper::rig<double>();
-  rig.u_max_V = 5.0;
+  rig.u_max = 5.0;
   const auto tr = run_closed_loop(plant, c, flat(5), rig);
-  for (double u : tr.u_V) ASSERT_EQ(u, 5.0);
+  for (double u : tr.command) ASSERT_EQ(u, 5.0);
   c.u = -3;
   const auto tr2 = run_closed_loop(plant, c, flat(5), rig);
-  for (double u : tr2.u_V) ASSERT_EQ(u, 0.0);
+  for (double u : tr2.command) ASSERT_EQ(u, 0.0);
   // ZOH: one sample of the rig equals one integrate_zoh call with the held input
   c.u = 4.0;
   const auto tr3 = run_closed_loop(plant, c, flat(0.02), rig);
   const auto x1 = integrate_zoh(plant, CoupledTank<double>::State::Zero().eval(), CoupledTank<double>::Input::Constant(4.0), 0.01, 4);
   EXPECT_EQ(tr3.size(), 2u);
-  EXPECT_DOUBLE_EQ(tr3.level_true_cm[1], x1(1));
+  EXPECT_DOUBLE_EQ(tr3.output_true[1], x1(1));
 }
 
 TEST(Rig, DisturbanceAddsLevelAtItsTime) {
@@ -89,9 +89,9 @@ TEST(Rig, DisturbanceAddsLevelAtItsTime) {
   const auto a = run_closed_loop(plant, c, sc, paper::rig<double>());
   const auto b = run_closed_loop(plant, c, with, paper::rig<double>());
   const std::size_t k = 2000;  // t = 20 s
-  EXPECT_DOUBLE_EQ(a.level_true_cm[k - 1], b.level_true_cm[k - 1]);
-  EXPECT_NEAR(b.level_true_cm[k] - a.level_true_cm[k], 7.0, 0.01);  // 7 cm poured at once
-  EXPECT_GT(b.level_true_cm.back(), a.level_true_cm.back());
+  EXPECT_DOUBLE_EQ(a.output_true[k - 1], b.output_true[k - 1]);
+  EXPECT_NEAR(b.output_true[k] - a.output_true[k], 7.0, 0.01);  // 7 cm poured at once
+  EXPECT_GT(b.output_true.back(), a.output_true.back());
 }
 
 TEST(Rig, ReferenceProfilesOfTheBenchmarks) {

@@ -56,8 +56,8 @@ class AdaptiveNeuralSmc {
     typename SmcTerm<Scalar>::Params smc{};
     StartupSchedule<Scalar> startup{};
     typename GainPolicy::Params gain{};
-    Scalar u_min_V = Scalar(0);   ///< command limits [V] (a pump cannot drain: 0)
-    Scalar u_max_V = Scalar(12);  ///< paper gives none; figures stay below ~6 V
+    Scalar u_min = Scalar(0);   ///< command limits [input unit] (a pump cannot drain: 0)
+    Scalar u_max = Scalar(12);  ///< the paper gives none; its figures stay below ~6 V
     UpdateOrder order = UpdateOrder::update_then_output;
     /// Option (not in the paper): skip the weight update while the command is clipped in the
     /// direction the update would push it (anti-windup of the neural integrator).
@@ -72,9 +72,9 @@ class AdaptiveNeuralSmc {
     if (auto e = SmcTerm<Scalar>::validate(p.smc)) return e;
     if (auto e = StartupSchedule<Scalar>::validate(p.startup)) return e;
     if (auto e = GainPolicy::validate(p.gain)) return e;
-    if (auto e = detail::require_finite("u_min_V", p.u_min_V)) return e;
-    if (auto e = detail::require_positive("u_max_V", p.u_max_V)) return e;
-    if (!(p.u_max_V > p.u_min_V)) return detail::error("u_max_V", double(p.u_max_V), "must be > u_min_V");
+    if (auto e = detail::require_finite("u_min", p.u_min)) return e;
+    if (auto e = detail::require_positive("u_max", p.u_max)) return e;
+    if (!(p.u_max > p.u_min)) return detail::error("u_max", double(p.u_max), "must be > u_min");
     return {};
   }
 
@@ -91,8 +91,8 @@ class AdaptiveNeuralSmc {
     t.smc = from.smc;
     t.startup = from.startup;
     t.gain = from.gain;
-    t.u_min_V = from.u_min_V;
-    t.u_max_V = from.u_max_V;
+    t.u_min = from.u_min;
+    t.u_max = from.u_max;
     t.order = from.order;
     t.freeze_adaptation_when_saturated = from.freeze_adaptation_when_saturated;
     return t;
@@ -120,22 +120,22 @@ class AdaptiveNeuralSmc {
     derivative_.reset();
     elapsed_s_ = 0;
     elapsed_carry_ = 0;
-    u_last_ = std::clamp(Scalar(0), p_.u_min_V, p_.u_max_V);
+    u_last_ = std::clamp(Scalar(0), p_.u_min, p_.u_max);
     diag_ = Diagnostics{};
-    diag_.u_V = u_last_;
+    diag_.command = u_last_;
   }
 
-  /// One control step: reference y_d [cm], measurement y [cm], dt since last step [s].
-  StepResult<Scalar> step(Scalar yd_cm, Scalar y_cm, Scalar dt_s, const Extra& extra = Extra::Zero()) noexcept {
+  /// One control step: reference y_d and measurement y [output unit], dt since last step [s].
+  StepResult<Scalar> step(Scalar reference, Scalar measurement, Scalar dt_s, const Extra& extra = Extra::Zero()) noexcept {
     Status st = Status::ok;
     if (!(std::isfinite(dt_s) && dt_s > Scalar(0))) st |= Status::dt_invalid;
-    if (!std::isfinite(y_cm)) st |= Status::measurement_invalid;
-    if (!std::isfinite(yd_cm)) st |= Status::reference_invalid;
+    if (!std::isfinite(measurement)) st |= Status::measurement_invalid;
+    if (!std::isfinite(reference)) st |= Status::reference_invalid;
     if constexpr (ExtraInputs > 0)
       if (!extra.allFinite()) st |= Status::measurement_invalid;
     if (is_fault(st)) return reject(st);
 
-    const Scalar e2 = yd_cm - y_cm;                             // Eq. (17)
+    const Scalar e2 = reference - measurement;                             // Eq. (17)
     const Scalar e2_dot = derivative_.peek(e2, dt_s);
     const auto sv = SlidingSurface<Scalar>::evaluate(p_.surface, e2, e2_dot);  // Eq. (16)
     typename Rbf::Input x;
@@ -156,8 +156,8 @@ class AdaptiveNeuralSmc {
     Scalar u = u_hat + u_sd;                                                         // Eq. (13)
     if (!std::isfinite(u) || !w.allFinite() || !std::isfinite(e2_dot)) return reject(Status::internal_fault);
 
-    if (u > p_.u_max_V) { u = p_.u_max_V; st |= Status::saturated_high; }
-    if (u < p_.u_min_V) { u = p_.u_min_V; st |= Status::saturated_low; }
+    if (u > p_.u_max) { u = p_.u_max; st |= Status::saturated_high; }
+    if (u < p_.u_min) { u = p_.u_min; st |= Status::saturated_low; }
     const bool freeze = p_.freeze_adaptation_when_saturated &&
                         ((has(st, Status::saturated_high) && sv.S > 0) || (has(st, Status::saturated_low) && sv.S < 0));
 
@@ -176,13 +176,13 @@ class AdaptiveNeuralSmc {
   const GainPolicy& gain_policy() const { return gain_; }
   const Params& params() const { return p_; }
   Scalar elapsed_s() const { return elapsed_s_; }
-  Scalar last_command_V() const { return u_last_; }
+  Scalar last_command() const { return u_last_; }
   bool in_startup() const { return elapsed_s_ < p_.startup.duration_s; }
 
  private:
   StepResult<Scalar> reject(Status st) {
     diag_.status = st;
-    diag_.u_V = u_last_;
+    diag_.command = u_last_;
     return {u_last_, st};
   }
   // Compensated (Kahan) sum of dt, so that 1100 steps of 0.01 s end the 11 s start-up exactly.

@@ -3,8 +3,8 @@
 // schedule (Sec. IV): for the first 11 s, Q^-1 = 0.046 and delta_bar = 0.3 for both adaptive
 // controllers; afterwards Q^-1 = 0.012 and delta_bar from the policy.
 //  - FixedGain:  delta_bar constant (ANSMC, 0.1 in the paper)
-//  - FuzzyGain:  delta_bar = TS table of e2 [cm], Eq. (30) (NANFSMC)
-// A policy is a small value type with `Params`, `validate`, and `delta_bar(e2_cm)`.
+//  - FuzzyGain:  delta_bar = TS table of e2 [output unit], Eq. (30) (NANFSMC)
+// A policy is a small value type with `Params`, `validate`, and `delta_bar(e2)`.
 #include "nanfsmc/core/config_error.hpp"
 #include "nanfsmc/fuzzy/ts_gain_table.hpp"
 
@@ -15,12 +15,12 @@ class FixedGain {
  public:
   using Scalar = Scalar_;
   struct Params {
-    Scalar delta_bar = Scalar(0.1);  ///< fixed robustness gain [V]
+    Scalar delta_bar = Scalar(0.1);  ///< fixed robustness gain [input unit]
   };
   static ConfigError validate(const Params& p) { return detail::require_non_negative("delta_bar", p.delta_bar); }
   FixedGain() = default;
   explicit FixedGain(const Params& p) : p_(p) {}
-  Scalar delta_bar(Scalar /*e2_cm*/) const { return p_.delta_bar; }
+  Scalar delta_bar(Scalar /*e2*/) const { return p_.delta_bar; }
   const Params& params() const { return p_; }
 
  private:
@@ -36,7 +36,7 @@ class FuzzyGain {
   static ConfigError validate(const Params& p) { return Table::validate(p); }
   FuzzyGain() = default;
   explicit FuzzyGain(const Params& p) : table_(p) {}
-  Scalar delta_bar(Scalar e2_cm) const { return table_.evaluate(e2_cm); }
+  Scalar delta_bar(Scalar e2) const { return table_.evaluate(e2); }
   const Params& params() const { return table_.params(); }
   const Table& table() const { return table_; }
 
@@ -50,7 +50,7 @@ template <typename Scalar>
 struct StartupSchedule {
   Scalar duration_s = Scalar(11);   ///< [s]
   Scalar Q_inv = Scalar(0.046);     ///< Q_0^-1 during start-up
-  Scalar delta_bar = Scalar(0.3);   ///< delta_bar during start-up [V]
+  Scalar delta_bar = Scalar(0.3);   ///< delta_bar during start-up [input unit]
 
   static ConfigError validate(const StartupSchedule& s) {
     if (auto e = detail::require_non_negative("startup.duration_s", s.duration_s)) return e;

@@ -29,10 +29,10 @@
 
 namespace nanfsmc {
 
-/// Result of one MIMO step. u_V is indexed by plant input (after the pairing).
+/// Result of one MIMO step. `command` is indexed by plant input (after the pairing).
 template <typename Scalar, int Channels>
 struct MimoStepResult {
-  Eigen::Matrix<Scalar, Channels, 1> u_V;    ///< commands per plant input [V], always finite
+  Eigen::Matrix<Scalar, Channels, 1> command;    ///< commands per plant input [input unit], always finite
   Status status = Status::ok;                ///< OR of the channel statuses
   std::array<Status, Channels> channel_status{};
   bool ok() const { return !is_fault(status); }
@@ -76,7 +76,7 @@ class MimoController : public detail::neurons_of<Channel_> {
   static constexpr int CrossSlots = ExtraInputs > 0 ? ExtraInputs : 1;
   using Vector = Eigen::Matrix<Scalar, Channels_, 1>;
   using Result = MimoStepResult<Scalar, Channels_>;
-  using Diagnostics = ChannelDiagnostics<Scalar>;
+  using Diagnostics = typename Channel::Diagnostics;  ///< the channel's own (ChannelDiagnostics or PidDiagnostics)
   using ChannelParams = typename Channel::Params;
 
   struct Params {
@@ -126,44 +126,44 @@ class MimoController : public detail::neurons_of<Channel_> {
       auto& ch = channels_[std::size_t(c)];
       ch.reset();
       diag_[std::size_t(c)] = ch.diagnostics();
-      u_last_(p_.pairing[std::size_t(c)]) = ch.last_command_V();
+      u_last_(p_.pairing[std::size_t(c)]) = ch.last_command();
     }
   }
 
-  /// One step: references y_d and measurements y per channel [cm], dt since the last step [s].
-  Result step(const Vector& yd, const Vector& y, Scalar dt_s) noexcept {
+  /// One step: references y_d and measurements y per channel [output unit], dt since the last step [s].
+  Result step(const Vector& reference, const Vector& measurement, Scalar dt_s) noexcept {
     Status st = Status::ok;
     if (!(std::isfinite(dt_s) && dt_s > Scalar(0))) st |= Status::dt_invalid;
-    if (!y.allFinite()) st |= Status::measurement_invalid;
-    if (!yd.allFinite()) st |= Status::reference_invalid;
+    if (!measurement.allFinite()) st |= Status::measurement_invalid;
+    if (!reference.allFinite()) st |= Status::reference_invalid;
     if (is_fault(st)) return reject(st);
 
     Vector e_bar = Vector::Zero();
     if constexpr (ExtraInputs > 0)
       for (int c = 0; c < channels; ++c)
-        e_bar(c) = SlidingSurface<Scalar>::evaluate(p_.channel[std::size_t(c)].surface, yd(c) - y(c), Scalar(0)).e_bar;
+        e_bar(c) = SlidingSurface<Scalar>::evaluate(p_.channel[std::size_t(c)].surface, reference(c) - measurement(c), Scalar(0)).e_bar;
 
     std::array<Channel, Channels_> next = channels_;  // stepped copy: commit all or nothing
     Result r;
-    r.u_V = u_last_;
+    r.command = u_last_;
     for (int c = 0; c < channels; ++c) {
       auto& ch = next[std::size_t(c)];
       StepResult<Scalar> rc;
       if constexpr (ExtraInputs > 0) {
         typename Channel::Extra extra;
         for (int j = 0; j < ExtraInputs; ++j) extra(j) = e_bar(p_.cross[std::size_t(c)][std::size_t(j)]);
-        rc = ch.step(yd(c), y(c), dt_s, extra);
+        rc = ch.step(reference(c), measurement(c), dt_s, extra);
       } else {
-        rc = ch.step(yd(c), y(c), dt_s);
+        rc = ch.step(reference(c), measurement(c), dt_s);
       }
       r.channel_status[std::size_t(c)] = rc.status;
-      r.u_V(p_.pairing[std::size_t(c)]) = rc.u_V;
+      r.command(p_.pairing[std::size_t(c)]) = rc.command;
       st |= rc.status;
     }
     if (is_fault(st)) return reject(st, r.channel_status);
     channels_ = next;
     for (int c = 0; c < channels; ++c) diag_[std::size_t(c)] = channels_[std::size_t(c)].diagnostics();
-    u_last_ = r.u_V;
+    u_last_ = r.command;
     r.status = st;
     return r;
   }
@@ -174,18 +174,18 @@ class MimoController : public detail::neurons_of<Channel_> {
   const typename C::Weights& weights(int c) const { return channels_[std::size_t(c)].weights(); }
   const Channel& channel(int c) const { return channels_[std::size_t(c)]; }
   const Params& params() const { return p_; }
-  /// Last command per plant input [V].
-  const Vector& last_command_V() const { return u_last_; }
+  /// Last command per plant input [input unit].
+  const Vector& last_command() const { return u_last_; }
 
  private:
   Result reject(Status st, const std::array<Status, Channels_>& ch_st = {}) {
     Result r;
-    r.u_V = u_last_;
+    r.command = u_last_;
     r.status = st;
     for (int c = 0; c < channels; ++c) {
       r.channel_status[std::size_t(c)] = ch_st[std::size_t(c)] | (st & kFaultMask);
       diag_[std::size_t(c)].status = r.channel_status[std::size_t(c)];
-      diag_[std::size_t(c)].u_V = u_last_(p_.pairing[std::size_t(c)]);
+      diag_[std::size_t(c)].command = u_last_(p_.pairing[std::size_t(c)]);
     }
     return r;
   }

@@ -23,15 +23,15 @@ template <typename Scalar_>
 class Pid {
  public:
   using Scalar = Scalar_;
-  using Diagnostics = ChannelDiagnostics<Scalar>;
+  using Diagnostics = PidDiagnostics<Scalar>;
 
   struct Params {
-    Scalar kp = Scalar(1);        ///< [V/cm]
-    Scalar ki = Scalar(0.0458);   ///< [V/(cm s)]
-    Scalar kd = Scalar(1.2);      ///< [V s/cm]
+    Scalar kp = Scalar(1);        ///< [input unit/output unit]
+    Scalar ki = Scalar(0.0458);   ///< [input unit/(output unit s)]
+    Scalar kd = Scalar(1.2);      ///< [input unit s/output unit]
     typename DerivativeFilter<Scalar>::Params derivative{};
-    Scalar u_min_V = Scalar(0);
-    Scalar u_max_V = Scalar(12);
+    Scalar u_min = Scalar(0);     ///< command limits [input unit]
+    Scalar u_max = Scalar(12);
     AntiWindup anti_windup = AntiWindup::none;
     Scalar kt = Scalar(1);        ///< back-calculation tracking gain [1/s] (> 0)
     DerivativeOn derivative_on = DerivativeOn::error;  ///< Eq. (31): on the error
@@ -42,9 +42,9 @@ class Pid {
     if (auto e = detail::require_non_negative("ki", p.ki)) return e;
     if (auto e = detail::require_non_negative("kd", p.kd)) return e;
     if (auto e = DerivativeFilter<Scalar>::validate(p.derivative)) return e;
-    if (auto e = detail::require_finite("u_min_V", p.u_min_V)) return e;
-    if (auto e = detail::require_positive("u_max_V", p.u_max_V)) return e;
-    if (!(p.u_max_V > p.u_min_V)) return detail::error("u_max_V", double(p.u_max_V), "must be > u_min_V");
+    if (auto e = detail::require_finite("u_min", p.u_min)) return e;
+    if (auto e = detail::require_positive("u_max", p.u_max)) return e;
+    if (!(p.u_max > p.u_min)) return detail::error("u_max", double(p.u_max), "must be > u_min");
     if (auto e = detail::require_positive("kt", p.kt)) return e;
     return {};
   }
@@ -61,27 +61,27 @@ class Pid {
   void reset() {
     integral_ = 0;
     derivative_.reset();
-    u_last_ = std::clamp(Scalar(0), p_.u_min_V, p_.u_max_V);
+    u_last_ = std::clamp(Scalar(0), p_.u_min, p_.u_max);
     diag_ = Diagnostics{};
-    diag_.u_V = u_last_;
+    diag_.command = u_last_;
   }
 
-  StepResult<Scalar> step(Scalar yd_cm, Scalar y_cm, Scalar dt_s) noexcept {
+  StepResult<Scalar> step(Scalar reference, Scalar measurement, Scalar dt_s) noexcept {
     Status st = Status::ok;
     if (!(std::isfinite(dt_s) && dt_s > Scalar(0))) st |= Status::dt_invalid;
-    if (!std::isfinite(y_cm)) st |= Status::measurement_invalid;
-    if (!std::isfinite(yd_cm)) st |= Status::reference_invalid;
+    if (!std::isfinite(measurement)) st |= Status::measurement_invalid;
+    if (!std::isfinite(reference)) st |= Status::reference_invalid;
     if (is_fault(st)) return reject(st);
 
-    const Scalar e2 = yd_cm - y_cm;
-    const Scalar d_in = p_.derivative_on == DerivativeOn::error ? e2 : -y_cm;
+    const Scalar e2 = reference - measurement;
+    const Scalar d_in = p_.derivative_on == DerivativeOn::error ? e2 : -measurement;
     const Scalar d = derivative_.peek(d_in, dt_s);
     const Scalar i_prop = integral_ + e2 * dt_s;
-    Scalar u_raw = p_.kp * e2 + p_.ki * i_prop + p_.kd * d;
+    Scalar u_raw = p_.kp * e2 + p_.ki * i_prop + p_.kd * d;  // Eq. (31)
     Scalar integral = i_prop;
-    Scalar u = std::clamp(u_raw, p_.u_min_V, p_.u_max_V);
-    if (u_raw > p_.u_max_V) st |= Status::saturated_high;
-    if (u_raw < p_.u_min_V) st |= Status::saturated_low;
+    Scalar u = std::clamp(u_raw, p_.u_min, p_.u_max);
+    if (u_raw > p_.u_max) st |= Status::saturated_high;
+    if (u_raw < p_.u_min) st |= Status::saturated_low;
     switch (p_.anti_windup) {
       case AntiWindup::none: break;
       case AntiWindup::clamping:
@@ -96,19 +96,19 @@ class Pid {
     derivative_.commit(d_in, d);
     integral_ = integral;
     u_last_ = u;
-    diag_ = Diagnostics{e2, p_.derivative_on == DerivativeOn::error ? d : -d, Scalar(0), u_raw, Scalar(0), Scalar(0), Scalar(0), u, st};
+    diag_ = Diagnostics{e2, p_.derivative_on == DerivativeOn::error ? d : -d, p_.kp * e2, p_.ki * i_prop, p_.kd * d, u_raw, u, st};
     return {u, st};
   }
 
   const Diagnostics& diagnostics() const { return diag_; }
   const Params& params() const { return p_; }
-  Scalar integral() const { return integral_; }  ///< int e2 dt [cm s]
-  Scalar last_command_V() const { return u_last_; }
+  Scalar integral() const { return integral_; }  ///< int e2 dt [output unit s]
+  Scalar last_command() const { return u_last_; }
 
  private:
   StepResult<Scalar> reject(Status st) {
     diag_.status = st;
-    diag_.u_V = u_last_;
+    diag_.command = u_last_;
     return {u_last_, st};
   }
   Params p_{};

@@ -15,8 +15,8 @@ template <typename Scalar>
 struct SlidingSurface {
   struct Params {
     Scalar k1 = Scalar(0.1);             ///< surface slope k1 > 0, Eq. (16)
-    Scalar k_e2 = Scalar(1.0 / 30.0);    ///< normalization gain of e2 [1/cm]
-    Scalar k_e2dot = Scalar(1.0 / 30.0); ///< normalization gain of e2_dot [s/cm]
+    Scalar k_e2 = Scalar(1.0 / 30.0);    ///< normalization gain of e2 [1/output unit]
+    Scalar k_e2dot = Scalar(1.0 / 30.0); ///< normalization gain of e2_dot [s/output unit]
     bool clip_normalized = false;        ///< clip e_bar, e_bar_dot to [-1, 1]
   };
   static ConfigError validate(const Params& p) {
@@ -29,8 +29,8 @@ struct SlidingSurface {
   struct Value {
     Scalar e_bar, e_bar_dot, S;
   };
-  static Value evaluate(const Params& p, Scalar e2_cm, Scalar e2_dot_cm_s) {
-    Scalar eb = p.k_e2 * e2_cm, ebd = p.k_e2dot * e2_dot_cm_s;
+  static Value evaluate(const Params& p, Scalar e2, Scalar e2_dot) {
+    Scalar eb = p.k_e2 * e2, ebd = p.k_e2dot * e2_dot;
     if (p.clip_normalized) {
       eb = std::clamp(eb, Scalar(-1), Scalar(1));
       ebd = std::clamp(ebd, Scalar(-1), Scalar(1));

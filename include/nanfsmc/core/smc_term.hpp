@@ -27,7 +27,7 @@ struct SmcTerm {
     if (p.boundary_layer > Scalar(0)) return std::clamp(S / p.boundary_layer, Scalar(-1), Scalar(1));
     return S > Scalar(0) ? Scalar(1) : (S < Scalar(0) ? Scalar(-1) : Scalar(0));
   }
-  /// u_sd [V], Eq. (28).
+  /// u_sd [input unit], Eq. (28).
   static Scalar evaluate(const Params& p, Scalar delta_bar, Scalar S) {
     const Scalar abs_s = S < Scalar(0) ? -S : S;
     return (delta_bar + p.gamma / (Scalar(2) * p.b_lower * p.b_lower) * abs_s) * switching(p, S);

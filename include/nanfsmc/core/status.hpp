@@ -13,8 +13,8 @@ enum class Status : std::uint8_t {
   measurement_invalid = 1u << 0,  ///< y was NaN/inf: sample rejected
   reference_invalid = 1u << 1,    ///< y_d was NaN/inf: sample rejected
   dt_invalid = 1u << 2,           ///< dt_s <= 0 or not finite: sample rejected
-  saturated_low = 1u << 3,        ///< command clipped to u_min [V]
-  saturated_high = 1u << 4,       ///< command clipped to u_max [V]
+  saturated_low = 1u << 3,        ///< command clipped to u_min
+  saturated_high = 1u << 4,       ///< command clipped to u_max
   internal_fault = 1u << 5,       ///< a non-finite intermediate value: step discarded
 };
 
@@ -36,7 +36,7 @@ constexpr bool is_fault(Status s) { return (s & kFaultMask) != Status::ok; }
 /// Result of one control step of a single-output controller.
 template <typename Scalar>
 struct StepResult {
-  Scalar u_V;     ///< command [V], always finite
+  Scalar command;     ///< command [input unit], always finite
   Status status;  ///< see Status
   constexpr bool ok() const { return !is_fault(status); }
 };

@@ -2,7 +2,7 @@
 // Symmetric single-input Takagi-Sugeno table for the SMC robustness gain delta_bar,
 // paper Sec. III.B, Fig. 7 and Eq. (30).
 //
-// Input e [cm] (tracking error before normalization). Breakpoints 0 = e_0 < e_1 < ... < e_{N-1}
+// Input e [output unit] (tracking error before normalization). Breakpoints 0 = e_0 < e_1 < ... < e_{N-1}
 // define 2N-1 fuzzy sets on e, mirrored in +-e: a triangle around 0 (feet +-e_1), triangles
 // peaking at +-e_i (feet at the neighbouring breakpoints) and trapezoid shoulders at +-e_{N-1},
 // flat beyond. Rule i: IF e is E_i (or -E_i) THEN delta_bar = delta_bar_i (singleton). MAX-MIN
@@ -27,17 +27,17 @@ class TsGainTable {
   static constexpr int Breakpoints = Breakpoints_;
 
   struct Params {
-    std::array<Scalar, Breakpoints> e_cm{};        ///< e_0 = 0 < e_1 < ... [cm]
+    std::array<Scalar, Breakpoints> e{};        ///< breakpoints on |e|: e_0 = 0 < e_1 < ... [output unit]
     std::array<Scalar, Breakpoints> delta_bar{};   ///< singleton outputs delta_bar_i (>= 0)
   };
 
   static ConfigError validate(const Params& p) {
-    if (!(p.e_cm[0] == Scalar(0))) return detail::error("e_cm", double(p.e_cm[0]), "e_0 must be 0 (table is symmetric in e)", 0);
+    if (!(p.e[0] == Scalar(0))) return detail::error("e", double(p.e[0]), "e_0 must be 0 (table is symmetric in e)", 0);
     for (int i = 0; i < Breakpoints; ++i) {
-      if (auto e = detail::require_finite("e_cm", p.e_cm[i], i)) return e;
+      if (auto e = detail::require_finite("e", p.e[i], i)) return e;
       if (auto e = detail::require_non_negative("delta_bar", p.delta_bar[i], i)) return e;
-      if (i > 0 && !(p.e_cm[i] > p.e_cm[i - 1]))
-        return detail::error("e_cm", double(p.e_cm[i]), "breakpoints must be strictly increasing", i);
+      if (i > 0 && !(p.e[i] > p.e[i - 1]))
+        return detail::error("e", double(p.e[i]), "breakpoints must be strictly increasing", i);
     }
     return {};
   }
@@ -52,16 +52,16 @@ class TsGainTable {
   const Params& params() const { return p_; }
 
   /// Firing strength of rule i at e: MAX over the mirrored sets +E_i and -E_i.
-  Scalar firing(int i, Scalar e_cm) const {
-    return std::fmax(membership(i, e_cm), membership(i, -e_cm));
+  Scalar firing(int i, Scalar e) const {
+    return std::fmax(membership(i, e), membership(i, -e));
   }
 
   /// delta_bar(e), Eq. (30): weighted average of the singleton outputs.
-  Scalar evaluate(Scalar e_cm) const {
-    if (!std::isfinite(e_cm)) return p_.delta_bar[Breakpoints - 1];
+  Scalar evaluate(Scalar e) const {
+    if (!std::isfinite(e)) return p_.delta_bar[Breakpoints - 1];
     Scalar num = 0, den = 0;
     for (int i = 0; i < Breakpoints; ++i) {
-      const Scalar mu = firing(i, e_cm);
+      const Scalar mu = firing(i, e);
       num += mu * p_.delta_bar[i];
       den += mu;
     }
@@ -71,7 +71,7 @@ class TsGainTable {
  private:
   // Membership of the set E_i (positive side, peak at +e_i). E_0 is the triangle around 0.
   Scalar membership(int i, Scalar x) const {
-    const auto& e = p_.e_cm;
+    const auto& e = p_.e;
     if (i == 0) return fuzzy::Triangle<Scalar>{-e[1], Scalar(0), e[1]}(x);
     if (i == Breakpoints - 1)
       return fuzzy::Trapezoid<Scalar>{e[i - 1], e[i], fuzzy::Trapezoid<Scalar>::inf(), fuzzy::Trapezoid<Scalar>::inf()}(x);

@@ -1,7 +1,7 @@
 #pragma once
 // Error-based performance indices (Tables III-V), standard definitions in seconds, computed by
 // the rectangle rule on the samples of e = y_d - y:
-//   IAE = sum |e_k| Ts        [cm s]      ISE = sum e_k^2 Ts   [cm^2 s]
+//   IAE = sum |e_k| Ts        [out s]       ISE = sum e_k^2 Ts   [cm^2 s]
 //   MAE = mean |e_k|          [cm]        ITAE = sum t_k |e_k| Ts  [cm s^2]
 // The paper's tables use another scale (IAE/MAE ~ 590 s in runs of ~800 s, ITAE/IAE ~ 5900 s;
 // paper-reading note 11): compare ours with theirs by ratios between controllers.
@@ -16,17 +16,17 @@ struct ErrorIndices {
   std::size_t samples = 0;
 };
 
-/// e = reference - level over samples [begin, end) of equally spaced samples t_k.
+/// e = reference - output over samples [begin, end) of equally spaced samples t_k.
 template <typename Scalar>
 ErrorIndices error_indices(const std::vector<Scalar>& t_s, const std::vector<Scalar>& reference,
-                           const std::vector<Scalar>& level, std::size_t begin = 0,
+                           const std::vector<Scalar>& output, std::size_t begin = 0,
                            std::size_t end = static_cast<std::size_t>(-1)) {
   ErrorIndices m;
   end = std::min(end, t_s.size());
   if (end <= begin + 1) return m;
   const double Ts = double(t_s[begin + 1] - t_s[begin]);
   for (std::size_t k = begin; k < end; ++k) {
-    const double e = double(reference[k]) - double(level[k]);
+    const double e = double(reference[k]) - double(output[k]);
     m.IAE += std::fabs(e) * Ts;
     m.ISE += e * e * Ts;
     m.ITAE += double(t_s[k]) * std::fabs(e) * Ts;
@@ -36,7 +36,7 @@ ErrorIndices error_indices(const std::vector<Scalar>& t_s, const std::vector<Sca
   return m;
 }
 
-/// Total variation of a command, sum |u_k - u_{k-1}| [V].
+/// Total variation of a command, sum |u_k - u_{k-1}| [input unit].
 template <typename Scalar>
 double total_variation(const std::vector<Scalar>& u, std::size_t begin = 0, std::size_t end = static_cast<std::size_t>(-1)) {
   end = std::min(end, u.size());

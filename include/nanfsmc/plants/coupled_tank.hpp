@@ -22,6 +22,8 @@ class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
   using typename Base::Output;
   using typename Base::Scalar;
   using typename Base::State;
+  static constexpr const char* output_unit = "cm";  ///< unit of y (references, errors)
+  static constexpr const char* input_unit = "V";    ///< unit of u (commands)
 
   struct Params {
     Scalar A1_cm2 = Scalar(16.619);    ///< Table I
@@ -69,9 +71,9 @@ class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
 
   /// Steady pump voltage holding tank 2 at level2_cm: Kp u = b2 C2 sqrt(2 g x2).
   Scalar steady_voltage_V(Scalar level2_cm) const { return outflow2(level2_cm) / p_.Kp_cm3_s_V; }
-  /// Equilibrium state for a constant voltage u_V >= 0.
-  State equilibrium(Scalar u_V) const {
-    const Scalar q = p_.Kp_cm3_s_V * std::fmax(u_V, Scalar(0));
+  /// Equilibrium state for a constant voltage voltage_V >= 0.
+  State equilibrium(Scalar voltage_V) const {
+    const Scalar q = p_.Kp_cm3_s_V * std::fmax(voltage_V, Scalar(0));
     State x;
     const Scalar c1 = p_.b1_cm2 * p_.C1, c2 = p_.b2_cm2 * p_.C2;
     x(0) = q * q / (c1 * c1 * Scalar(2) * p_.g_cm_s2);

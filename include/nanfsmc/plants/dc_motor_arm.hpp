@@ -27,6 +27,8 @@ class DcMotorArm : public PlantTypes<Scalar_, 2, 1, 1> {
   using typename Base::Output;
   using typename Base::Scalar;
   using typename Base::State;
+  static constexpr const char* output_unit = "deg";  ///< unit of y (references, errors)
+  static constexpr const char* input_unit = "V";    ///< unit of u (commands)
 
   struct Params {
     Scalar R_ohm = Scalar(2.6);             ///< armature resistance [ohm]

@@ -5,8 +5,13 @@
 //   Output output(const State& x) const;                       // y = h(x)
 //   void   project(State& x) const;                            // keep x physical (levels >= 0)
 //   static ConfigError validate(const Params&);
-// The simulator and controllers read the sizes from here, so a new plant is one header.
+//   static constexpr const char* output_unit;                  // unit of y, e.g. "cm"
+//   static constexpr const char* input_unit;                   // unit of u, e.g. "V"
+// The simulator and controllers read the sizes from here, so a new plant is one header. The
+// controllers, the rig and the metrics are unit-neutral: references, measurements, errors and
+// noise are in output_unit, commands and their limits in input_unit (the trace carries both).
 #include <Eigen/Core>
+#include <string_view>
 #include <type_traits>
 
 namespace nanfsmc {
@@ -30,7 +35,8 @@ struct is_plant<P, std::void_t<decltype(std::declval<const P&>().derivative(std:
                                                                             std::declval<const typename P::Input&>())),
                                decltype(std::declval<const P&>().output(std::declval<const typename P::State&>())),
                                decltype(std::declval<const P&>().project(std::declval<typename P::State&>())),
-                               decltype(P::state_dim), decltype(P::input_dim), decltype(P::output_dim)>>
+                               decltype(P::state_dim), decltype(P::input_dim), decltype(P::output_dim),
+                               decltype(std::string_view(P::output_unit)), decltype(std::string_view(P::input_unit))>>
     : std::true_type {};
 }  // namespace detail
 

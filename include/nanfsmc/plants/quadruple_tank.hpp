@@ -27,11 +27,13 @@ class QuadrupleTank : public PlantTypes<Scalar_, 4, 2, 2> {
   using typename Base::Output;
   using typename Base::Scalar;
   using typename Base::State;
+  static constexpr const char* output_unit = "cm";  ///< unit of y (references, errors)
+  static constexpr const char* input_unit = "V";    ///< unit of u (commands)
 
   /// Defaults: Johansson's geometry with the minimum-phase setting P- (presets/quadruple_tank.hpp).
   struct Params {
     Scalar A1_cm2 = Scalar(28), A2_cm2 = Scalar(32), A3_cm2 = Scalar(28), A4_cm2 = Scalar(32);  ///< cross sections
-    Scalar a1_cm2 = Scalar(0.071), a2_cm2 = Scalar(0.057), a3_cm2 = Scalar(0.071), a4_cm2 = Scalar(0.057);  ///< outlet holes
+    Scalar outlet1_cm2 = Scalar(0.071), outlet2_cm2 = Scalar(0.057), outlet3_cm2 = Scalar(0.071), outlet4_cm2 = Scalar(0.057);  ///< outlet holes a1..a4 of Eq. (1)
     Scalar k1_cm3_Vs = Scalar(3.33);  ///< pump 1 gain [cm^3/(V s)]
     Scalar k2_cm3_Vs = Scalar(3.35);  ///< pump 2 gain [cm^3/(V s)]
     Scalar gamma1 = Scalar(0.70);     ///< valve 1: fraction of pump 1 flow into tank 1, in [0, 1]
@@ -41,7 +43,7 @@ class QuadrupleTank : public PlantTypes<Scalar_, 4, 2, 2> {
     Scalar height_cm = Scalar(20);    ///< tank height: overflow level [cm]
 
     Scalar A(int i) const { const Scalar v[4] = {A1_cm2, A2_cm2, A3_cm2, A4_cm2}; return v[i]; }
-    Scalar a(int i) const { const Scalar v[4] = {a1_cm2, a2_cm2, a3_cm2, a4_cm2}; return v[i]; }
+    Scalar outlet(int i) const { const Scalar v[4] = {outlet1_cm2, outlet2_cm2, outlet3_cm2, outlet4_cm2}; return v[i]; }
   };
 
   static ConfigError validate(const Params& p) {
@@ -49,10 +51,10 @@ class QuadrupleTank : public PlantTypes<Scalar_, 4, 2, 2> {
     if (auto e = detail::require_positive("A2_cm2", p.A2_cm2)) return e;
     if (auto e = detail::require_positive("A3_cm2", p.A3_cm2)) return e;
     if (auto e = detail::require_positive("A4_cm2", p.A4_cm2)) return e;
-    if (auto e = detail::require_positive("a1_cm2", p.a1_cm2)) return e;
-    if (auto e = detail::require_positive("a2_cm2", p.a2_cm2)) return e;
-    if (auto e = detail::require_positive("a3_cm2", p.a3_cm2)) return e;
-    if (auto e = detail::require_positive("a4_cm2", p.a4_cm2)) return e;
+    if (auto e = detail::require_positive("outlet1_cm2", p.outlet1_cm2)) return e;
+    if (auto e = detail::require_positive("outlet2_cm2", p.outlet2_cm2)) return e;
+    if (auto e = detail::require_positive("outlet3_cm2", p.outlet3_cm2)) return e;
+    if (auto e = detail::require_positive("outlet4_cm2", p.outlet4_cm2)) return e;
     if (auto e = detail::require_positive("k1_cm3_Vs", p.k1_cm3_Vs)) return e;
     if (auto e = detail::require_positive("k2_cm3_Vs", p.k2_cm3_Vs)) return e;
     if (!(p.gamma1 >= Scalar(0) && p.gamma1 <= Scalar(1))) return detail::error("gamma1", double(p.gamma1), "must be in [0, 1]");
@@ -69,7 +71,7 @@ class QuadrupleTank : public PlantTypes<Scalar_, 4, 2, 2> {
 
   /// Outflow of tank i (0-based) [cm^3/s]: a_i sqrt(2 g max(h_i, 0)).
   Scalar outflow(int i, Scalar h_cm) const {
-    return p_.a(i) * std::sqrt(Scalar(2) * p_.g_cm_s2 * std::fmax(h_cm, Scalar(0)));
+    return p_.outlet(i) * std::sqrt(Scalar(2) * p_.g_cm_s2 * std::fmax(h_cm, Scalar(0)));
   }
 
   /// Johansson Eq. (1).

@@ -36,7 +36,7 @@ typename QuadrupleTank<Scalar>::State quadruple_tank_equilibrium(const typename 
   const Scalar q[4] = {q1, q2, q3, q4};
   typename QuadrupleTank<Scalar>::State h;
   for (int i = 0; i < 4; ++i) {
-    const Scalar r = q[i] / p.a(i);
+    const Scalar r = q[i] / p.outlet(i);
     h(i) = r * r / (Scalar(2) * p.g_cm_s2);
   }
   return h;
@@ -57,8 +57,8 @@ template <typename Scalar>
 QuadrupleTankOperatingPoint<Scalar> quadruple_tank_operating_point(const typename QuadrupleTank<Scalar>::Params& p,
                                                                    Scalar h1_cm, Scalar h2_cm) {
   QuadrupleTankOperatingPoint<Scalar> op;
-  const Scalar q1 = p.a1_cm2 * std::sqrt(Scalar(2) * p.g_cm_s2 * std::fmax(h1_cm, Scalar(0)));
-  const Scalar q2 = p.a2_cm2 * std::sqrt(Scalar(2) * p.g_cm_s2 * std::fmax(h2_cm, Scalar(0)));
+  const Scalar q1 = p.outlet1_cm2 * std::sqrt(Scalar(2) * p.g_cm_s2 * std::fmax(h1_cm, Scalar(0)));
+  const Scalar q2 = p.outlet2_cm2 * std::sqrt(Scalar(2) * p.g_cm_s2 * std::fmax(h2_cm, Scalar(0)));
   const Scalar det = p.gamma1 + p.gamma2 - Scalar(1);  // det [g1, 1-g2; 1-g1, g2]
   const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
   if (det == Scalar(0)) {
@@ -147,7 +147,7 @@ QuadrupleTankLinearization<Scalar> quadruple_tank_linearize(const typename Quadr
   L.plant = p;
   L.v0_V = v0_V;
   L.h0_cm = quadruple_tank_equilibrium<Scalar>(p, v0_V);
-  for (int i = 0; i < 4; ++i) L.T_s(i) = p.A(i) / p.a(i) * std::sqrt(Scalar(2) * L.h0_cm(i) / p.g_cm_s2);
+  for (int i = 0; i < 4; ++i) L.T_s(i) = p.A(i) / p.outlet(i) * std::sqrt(Scalar(2) * L.h0_cm(i) / p.g_cm_s2);
   const auto& T = L.T_s;
   L.A.setZero();
   L.A(0, 0) = -Scalar(1) / T(0);

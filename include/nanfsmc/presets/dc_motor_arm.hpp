@@ -49,10 +49,10 @@ RigConfig<Scalar> rig(std::uint64_t seed = 1, Scalar delay_s = Scalar(0.002), Sc
   r.Ts_s = Scalar(0.001);
   r.substeps = 2;
   r.delay_s = delay_s;
-  r.noise_std_cm = noise_std_deg;  // the rig's noise is in the output unit (here deg)
+  r.noise_std = noise_std_deg;  // the rig's noise is in the output unit (here deg)
   r.seed = seed;
-  r.u_min_V = Scalar(-kVoltageMax_V);
-  r.u_max_V = Scalar(kVoltageMax_V);
+  r.u_min = Scalar(-kVoltageMax_V);
+  r.u_max = Scalar(kVoltageMax_V);
   r.record_every = 1;
   return r;
 }
@@ -68,8 +68,8 @@ typename Controller::Params adaptive_common() {
   p.law.Q_inv = Scalar(0.01);
   p.startup = {Scalar(1), Scalar(0.046), Scalar(0.3)};
   p.freeze_adaptation_when_saturated = true;
-  p.u_min_V = Scalar(-kVoltageMax_V);
-  p.u_max_V = Scalar(kVoltageMax_V);
+  p.u_min = Scalar(-kVoltageMax_V);
+  p.u_max = Scalar(kVoltageMax_V);
   return p;
 }
 
@@ -93,8 +93,8 @@ typename Pid<Scalar>::Params pid() {
   p.kd = Scalar(0.01);
   p.derivative.tau_s = Scalar(0.02);
   p.anti_windup = AntiWindup::clamping;
-  p.u_min_V = Scalar(-kVoltageMax_V);
-  p.u_max_V = Scalar(kVoltageMax_V);
+  p.u_min = Scalar(-kVoltageMax_V);
+  p.u_max = Scalar(kVoltageMax_V);
   return p;
 }
 

@@ -60,8 +60,8 @@ typename Controller::Params adaptive_common() {
   p.law.form = AdaptationForm::per_sample;
   p.smc = {Scalar(0), Scalar(1), Scalar(0)};
   p.startup = {Scalar(11), Scalar(0.046), Scalar(0.3)};
-  p.u_min_V = Scalar(0);
-  p.u_max_V = Scalar(12);
+  p.u_min = Scalar(0);
+  p.u_max = Scalar(12);
   return p;
 }
 
@@ -99,8 +99,8 @@ typename Pid<Scalar>::Params pid(int case_no = 1) {
   p.ki = Scalar(g[1]);
   p.kd = Scalar(g[2]);
   p.derivative.tau_s = Scalar(1);
-  p.u_min_V = Scalar(0);
-  p.u_max_V = Scalar(12);
+  p.u_min = Scalar(0);
+  p.u_max = Scalar(12);
   p.anti_windup = AntiWindup::none;
   return p;
 }
@@ -128,15 +128,15 @@ template <typename Scalar> Scenario<Scalar> benchmark2() { return benchmark<Scal
 
 /// The rig with the sample time of note 2; delay and noise are set by the calibration.
 template <typename Scalar>
-RigConfig<Scalar> rig(Scalar delay_s = Scalar(0), Scalar noise_std_cm = Scalar(0), std::uint64_t seed = 1) {
+RigConfig<Scalar> rig(Scalar delay_s = Scalar(0), Scalar noise_std = Scalar(0), std::uint64_t seed = 1) {
   RigConfig<Scalar> r;
   r.Ts_s = Scalar(0.01);
   r.substeps = 4;
   r.delay_s = delay_s;
-  r.noise_std_cm = noise_std_cm;
+  r.noise_std = noise_std;
   r.seed = seed;
-  r.u_min_V = Scalar(0);
-  r.u_max_V = Scalar(12);
+  r.u_min = Scalar(0);
+  r.u_max = Scalar(12);
   return r;
 }
 

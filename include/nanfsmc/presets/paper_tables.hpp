@@ -34,9 +34,9 @@ constexpr std::array<PublishedIndices, 3> kTable5 = {{{587.664, 0.9955, 3.469e6}
 struct PublishedTransient {
   int benchmark;
   double t_event_s;
-  double target_cm;
+  double target;
   int controller;  ///< 0 NANFSMC, 1 ANSMC, 2 PID
-  double peak_cm, trough_cm, settling_s;
+  double peak, trough, settling_s;
   bool at_least;
 };
 

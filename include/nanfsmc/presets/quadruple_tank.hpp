@@ -111,10 +111,10 @@ Scenario<Scalar> benchmark(Scalar time_scale = Scalar(1)) {
 /// delay [s] and sensor noise [cm] of the rig (defaults 1 s and 0.1 cm; pass the calibrated values
 /// of the CTS rig if preferred). Trace every 10th sample (0.1 s).
 template <typename Scalar>
-RigConfig<Scalar> rig(std::uint64_t seed = 1, Scalar delay_s = Scalar(1), Scalar noise_std_cm = Scalar(0.1)) {
-  RigConfig<Scalar> r = paper::rig<Scalar>(delay_s, noise_std_cm, seed);
-  r.u_min_V = Scalar(0);
-  r.u_max_V = Scalar(kPumpMax_V);
+RigConfig<Scalar> rig(std::uint64_t seed = 1, Scalar delay_s = Scalar(1), Scalar noise_std = Scalar(0.1)) {
+  RigConfig<Scalar> r = paper::rig<Scalar>(delay_s, noise_std, seed);
+  r.u_min = Scalar(0);
+  r.u_max = Scalar(kPumpMax_V);
   r.record_every = 10;
   return r;
 }
@@ -138,8 +138,8 @@ typename ChannelController::Params adaptive_channel(QtsSetting s) {
   p.law.Q_inv = Scalar(mp ? 0.024 : 0.003);
   p.startup = {Scalar(11), Scalar(0.046), Scalar(0.3)};  // Sec. IV
   p.freeze_adaptation_when_saturated = true;  // anti-windup, as the PID's clamping
-  p.u_min_V = Scalar(0);
-  p.u_max_V = Scalar(kPumpMax_V);
+  p.u_min = Scalar(0);
+  p.u_max = Scalar(kPumpMax_V);
   return p;
 }
 
@@ -209,8 +209,8 @@ typename PidController<Scalar>::Params pid(QtsSetting s, QtsPairing pr = QtsPair
     c.kd = Scalar(mp ? 0.0 : 5.0);
     c.derivative.tau_s = Scalar(2);
     c.anti_windup = AntiWindup::clamping;
-    c.u_min_V = Scalar(0);
-    c.u_max_V = Scalar(kPumpMax_V);
+    c.u_min = Scalar(0);
+    c.u_max = Scalar(kPumpMax_V);
   }
   p.pairing = pairing(s, pr);
   return p;

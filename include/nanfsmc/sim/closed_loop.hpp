@@ -1,12 +1,15 @@
 #pragma once
 // Closed-loop runner: plant + controller + rig + scenario -> Trace.
 // Per sample k (t = k Ts): y_d(t); y = h(x); measurement = delayed y + noise; controller step;
-// pump limits; x integrated over [t, t + Ts] by RK4 sub-steps with u held (ZOH); then any
+// input limits; x integrated over [t, t + Ts] by RK4 sub-steps with u held (ZOH); then any
 // disturbance due in (t, t + Ts] is applied to the state.
 //
-// The controller is SISO (`step(yd, y, dt) -> StepResult`) or MIMO
-// (`step(yd_vec, y_vec, dt) -> {u, status}` with `channels`); optional `diagnostics()` /
-// `weights()` (SISO) or `diagnostics(c)` / `weights(c)` (MIMO) fill the trace.
+// The controller is SISO (`step(reference, measurement, dt) -> StepResult`) or MIMO
+// (`step(reference_vec, measurement_vec, dt) -> {command, status}` with `channels`); optional
+// `diagnostics()` / `weights()` (SISO) or `diagnostics(c)` / `weights(c)` (MIMO) fill the trace.
+// The trace records u_hat, u_sd, S and delta_bar when the diagnostics have those members
+// (ChannelDiagnostics of the adaptive controllers), zeros otherwise (PidDiagnostics, none).
+// The trace's output_unit / input_unit are the plant's.
 #include <Eigen/Core>
 #include <algorithm>
 #include <type_traits>
@@ -39,6 +42,28 @@ template <typename C, typename = void>
 struct weight_count { static constexpr int value = 0; };
 template <typename C>
 struct weight_count<C, std::void_t<decltype(C::Neurons)>> { static constexpr int value = C::Neurons; };
+/// True when diagnostics D have the sliding-mode members u_hat, u_sd, S, delta_bar (Eqs. (6), (28), (16)).
+template <typename D, typename = void>
+struct has_smc_diagnostics : std::false_type {};
+template <typename D>
+struct has_smc_diagnostics<D, std::void_t<decltype(std::declval<const D&>().u_hat), decltype(std::declval<const D&>().u_sd),
+                                          decltype(std::declval<const D&>().S), decltype(std::declval<const D&>().delta_bar)>>
+    : std::true_type {};
+struct NoDiagnostics {};
+template <typename Scalar, typename D>
+void record_smc_diagnostics(Trace<Scalar>& tr, const D& d) {
+  if constexpr (has_smc_diagnostics<D>::value) {
+    tr.u_hat.push_back(Scalar(d.u_hat));
+    tr.u_sd.push_back(Scalar(d.u_sd));
+    tr.S.push_back(Scalar(d.S));
+    tr.delta_bar.push_back(Scalar(d.delta_bar));
+  } else {
+    tr.u_hat.push_back(Scalar(0));
+    tr.u_sd.push_back(Scalar(0));
+    tr.S.push_back(Scalar(0));
+    tr.delta_bar.push_back(Scalar(0));
+  }
+}
 }  // namespace detail
 
 template <typename Plant, typename Controller>
@@ -71,6 +96,8 @@ Trace<typename Plant::Scalar> run_closed_loop(const Plant& plant, Controller& co
   tr.channels = ny;
   tr.inputs = nu;
   tr.weights = detail::weight_count<Controller>::value;
+  tr.output_unit = Plant::output_unit;
+  tr.input_unit = Plant::input_unit;
   tr.reserve(static_cast<std::size_t>(n / rig.record_every + 1));
 
   for (long k = 0; k < n; ++k) {
@@ -79,37 +106,33 @@ Trace<typename Plant::Scalar> run_closed_loop(const Plant& plant, Controller& co
     for (int c = 0; c < ny; ++c) yd(c) = scenario.reference[c].at(t);
     const Output y_true = plant.output(x);
     y_meas = delay.push(y_true);
-    if (rig.noise_std_cm > Scalar(0))
-      for (int c = 0; c < ny; ++c) y_meas(c) += Scalar(noise(double(rig.noise_std_cm)));
+    if (rig.noise_std > Scalar(0))
+      for (int c = 0; c < ny; ++c) y_meas(c) += Scalar(noise(double(rig.noise_std)));
 
     Input u;
     Status st;
     if constexpr (mimo) {
       const auto r = controller.step(yd, y_meas, rig.Ts_s);
-      u = r.u_V;
+      u = r.command;
       st = r.status;
     } else {
       const auto r = controller.step(yd(0), y_meas(0), rig.Ts_s);
-      u(0) = r.u_V;
+      u(0) = r.command;
       st = r.status;
     }
-    u = u.cwiseMax(rig.u_min_V).cwiseMin(rig.u_max_V);  // pump limits
+    u = u.cwiseMax(rig.u_min).cwiseMin(rig.u_max);  // the rig's input limits
 
     if (k % rig.record_every == 0) {
       tr.t_s.push_back(t);
       tr.status.push_back(static_cast<std::uint8_t>(st));
-      for (int i = 0; i < nu; ++i) tr.u_V.push_back(u(i));
+      for (int i = 0; i < nu; ++i) tr.command.push_back(u(i));
       for (int c = 0; c < ny; ++c) {
-        tr.reference_cm.push_back(yd(c));
-        tr.level_true_cm.push_back(y_true(c));
-        tr.level_measured_cm.push_back(y_meas(c));
-        ChannelDiagnostics<Scalar> d{};
-        if constexpr (mimo) d = controller.diagnostics(c);
-        else if constexpr (detail::has_diagnostics<Controller>::value) d = controller.diagnostics();
-        tr.u_hat_V.push_back(d.u_hat_V);
-        tr.u_sd_V.push_back(d.u_sd_V);
-        tr.S.push_back(d.S);
-        tr.delta_bar.push_back(d.delta_bar);
+        tr.reference.push_back(yd(c));
+        tr.output_true.push_back(y_true(c));
+        tr.output_measured.push_back(y_meas(c));
+        if constexpr (mimo) detail::record_smc_diagnostics(tr, controller.diagnostics(c));
+        else if constexpr (detail::has_diagnostics<Controller>::value) detail::record_smc_diagnostics(tr, controller.diagnostics());
+        else detail::record_smc_diagnostics(tr, detail::NoDiagnostics{});
         if constexpr (detail::weight_count<Controller>::value > 0) {
           if constexpr (mimo) {
             const auto& w = controller.weights(c);

@@ -12,23 +12,23 @@ namespace nanfsmc {
 template <typename Scalar>
 struct ReferenceStep {
   Scalar t_s;       ///< from this time on [s]
-  Scalar level_cm;  ///< reference y_d [cm] (or the plant's output unit)
+  Scalar value;  ///< reference y_d [output unit]
 };
 
-/// Piecewise-constant reference y_d(t): the level of the last step with t_s <= t.
+/// Piecewise-constant reference y_d(t): the value of the last step with t_s <= t.
 template <typename Scalar>
 struct ReferenceProfile {
   std::vector<ReferenceStep<Scalar>> steps;
   Scalar at(Scalar t_s) const {
-    Scalar v = steps.empty() ? Scalar(0) : steps.front().level_cm;
+    Scalar v = steps.empty() ? Scalar(0) : steps.front().value;
     for (const auto& s : steps)
-      if (s.t_s <= t_s) v = s.level_cm;
+      if (s.t_s <= t_s) v = s.value;
     return v;
   }
   static ConfigError validate(const ReferenceProfile& p) {
     if (p.steps.empty()) return detail::error("reference.steps.size", 0.0, "needs at least one step");
     for (std::size_t i = 0; i < p.steps.size(); ++i) {
-      if (auto e = detail::require_finite("reference.level_cm", p.steps[i].level_cm, int(i))) return e;
+      if (auto e = detail::require_finite("reference.value", p.steps[i].value, int(i))) return e;
       if (i > 0 && !(p.steps[i].t_s > p.steps[i - 1].t_s))
         return detail::error("reference.t_s", double(p.steps[i].t_s), "step times must be increasing", int(i));
     }

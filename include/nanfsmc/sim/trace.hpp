@@ -1,6 +1,8 @@
 #pragma once
 // Recorded closed-loop run. Columns are flat, row-major: sample k, channel c at [k * channels + c].
+// Outputs are in the plant's output unit, commands in its input unit (output_unit, input_unit).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace nanfsmc {
@@ -10,18 +12,20 @@ struct Trace {
   int channels = 1;  ///< output channels (y, y_d, S, delta_bar, ...)
   int inputs = 1;    ///< plant inputs (u)
   int weights = 0;   ///< RBF weights per channel (0 for PID)
+  std::string output_unit;  ///< the plant's output unit (e.g. "cm"), set by run_closed_loop
+  std::string input_unit;   ///< the plant's input unit (e.g. "V"), set by run_closed_loop
 
   std::vector<Scalar> t_s;
-  std::vector<Scalar> reference_cm;       ///< y_d            [k*channels + c]
-  std::vector<Scalar> level_true_cm;      ///< true output y  [k*channels + c]
-  std::vector<Scalar> level_measured_cm;  ///< sensor output  [k*channels + c]
-  std::vector<Scalar> u_V;                ///< applied input  [k*inputs + i]
-  std::vector<Scalar> u_hat_V;            ///< Eq. (6)        [k*channels + c]
-  std::vector<Scalar> u_sd_V;             ///< Eq. (28)       [k*channels + c]
-  std::vector<Scalar> S;                  ///< Eq. (16)       [k*channels + c]
-  std::vector<Scalar> delta_bar;          ///< gain in use    [k*channels + c]
-  std::vector<Scalar> w;                  ///< weights        [(k*channels + c)*weights + j]
-  std::vector<std::uint8_t> status;       ///< Status bits OR-ed over channels
+  std::vector<Scalar> reference;        ///< y_d            [k*channels + c]
+  std::vector<Scalar> output_true;      ///< true output y  [k*channels + c]
+  std::vector<Scalar> output_measured;  ///< sensor output  [k*channels + c]
+  std::vector<Scalar> command;          ///< applied input  [k*inputs + i]
+  std::vector<Scalar> u_hat;            ///< Eq. (6)        [k*channels + c]
+  std::vector<Scalar> u_sd;             ///< Eq. (28)       [k*channels + c]
+  std::vector<Scalar> S;                ///< Eq. (16)       [k*channels + c]
+  std::vector<Scalar> delta_bar;        ///< gain in use    [k*channels + c]
+  std::vector<Scalar> w;                ///< weights        [(k*channels + c)*weights + j]
+  std::vector<std::uint8_t> status;     ///< Status bits OR-ed over channels
 
   std::size_t size() const { return t_s.size(); }
   Scalar at(const std::vector<Scalar>& col, std::size_t k, int c = 0, int width = 1) const {
@@ -36,9 +40,9 @@ struct Trace {
   }
   void reserve(std::size_t n) {
     for (auto* v : {&t_s}) v->reserve(n);
-    for (auto* v : {&reference_cm, &level_true_cm, &level_measured_cm, &u_hat_V, &u_sd_V, &S, &delta_bar})
+    for (auto* v : {&reference, &output_true, &output_measured, &u_hat, &u_sd, &S, &delta_bar})
       v->reserve(n * channels);
-    u_V.reserve(n * inputs);
+    command.reserve(n * inputs);
     w.reserve(n * channels * weights);
     status.reserve(n);
   }

@@ -1,5 +1,7 @@
 #pragma once
 // Writes a Trace as CSV (one row per recorded sample). Desktop I/O, not for the control loop.
+// Column names are unit-neutral (reference, output_true, output_measured, command, ...); the units
+// are the plant's (Trace::output_unit, Trace::input_unit).
 #include <cstdio>
 #include <string>
 
@@ -18,11 +20,11 @@ bool write_trace_csv(const Trace<Scalar>& tr, const std::string& path) {
   };
   std::fprintf(f, "t_s");
   for (int c = 0; c < ny; ++c)
-    std::fprintf(f, ",%s,%s,%s", sfx("reference_cm", c, ny).c_str(), sfx("level_true_cm", c, ny).c_str(),
-                 sfx("level_measured_cm", c, ny).c_str());
-  for (int i = 0; i < nu; ++i) std::fprintf(f, ",%s", sfx("u_V", i, nu).c_str());
+    std::fprintf(f, ",%s,%s,%s", sfx("reference", c, ny).c_str(), sfx("output_true", c, ny).c_str(),
+                 sfx("output_measured", c, ny).c_str());
+  for (int i = 0; i < nu; ++i) std::fprintf(f, ",%s", sfx("command", i, nu).c_str());
   for (int c = 0; c < ny; ++c)
-    std::fprintf(f, ",%s,%s,%s,%s", sfx("u_hat_V", c, ny).c_str(), sfx("u_sd_V", c, ny).c_str(), sfx("S", c, ny).c_str(),
+    std::fprintf(f, ",%s,%s,%s,%s", sfx("u_hat", c, ny).c_str(), sfx("u_sd", c, ny).c_str(), sfx("S", c, ny).c_str(),
                  sfx("delta_bar", c, ny).c_str());
   for (int c = 0; c < ny; ++c)
     for (int j = 0; j < nw; ++j) std::fprintf(f, ",w%s_%d", ny == 1 ? "" : std::to_string(c + 1).c_str(), j + 1);
@@ -30,11 +32,11 @@ bool write_trace_csv(const Trace<Scalar>& tr, const std::string& path) {
   for (std::size_t k = 0; k < tr.size(); ++k) {
     std::fprintf(f, "%.4f", double(tr.t_s[k]));
     for (int c = 0; c < ny; ++c)
-      std::fprintf(f, ",%.6g,%.6g,%.6g", double(tr.reference_cm[k * ny + c]), double(tr.level_true_cm[k * ny + c]),
-                   double(tr.level_measured_cm[k * ny + c]));
-    for (int i = 0; i < nu; ++i) std::fprintf(f, ",%.6g", double(tr.u_V[k * nu + i]));
+      std::fprintf(f, ",%.6g,%.6g,%.6g", double(tr.reference[k * ny + c]), double(tr.output_true[k * ny + c]),
+                   double(tr.output_measured[k * ny + c]));
+    for (int i = 0; i < nu; ++i) std::fprintf(f, ",%.6g", double(tr.command[k * nu + i]));
     for (int c = 0; c < ny; ++c)
-      std::fprintf(f, ",%.6g,%.6g,%.6g,%.6g", double(tr.u_hat_V[k * ny + c]), double(tr.u_sd_V[k * ny + c]),
+      std::fprintf(f, ",%.6g,%.6g,%.6g,%.6g", double(tr.u_hat[k * ny + c]), double(tr.u_sd[k * ny + c]),
                    double(tr.S[k * ny + c]), double(tr.delta_bar[k * ny + c]));
     for (int c = 0; c < ny; ++c)
       for (int j = 0; j < nw; ++j) std::fprintf(f, ",%.6g", double(tr.w[(k * ny + c) * nw + j]));

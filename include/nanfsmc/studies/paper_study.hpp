@@ -36,7 +36,7 @@ inline const char* name(ControllerKind k) {
 
 struct RunOptions {
   MetricSignal metric_signal = MetricSignal::measured;  ///< indices on the sensor signal, as on a rig
-  double settling_band_cm = 0.5;                        ///< +-band for settling / recovery times
+  double settling_band = 0.5;                        ///< +-band for settling / recovery times
   bool keep_trace = false;
 };
 
@@ -44,7 +44,7 @@ struct RunResult {
   ErrorIndices indices;        ///< on opts.metric_signal
   ErrorIndices indices_truth;  ///< on the true level
   std::vector<Transient> transients;  ///< per event, on the true level
-  double total_variation_u_V = 0;
+  double total_variation_command = 0;
   Trace<double> trace;         ///< empty unless keep_trace
 };
 
@@ -59,11 +59,11 @@ inline std::vector<double> event_times(const Scenario<double>& s) {
 
 inline RunResult summarize(const Trace<double>& tr, const Scenario<double>& sc, const RunOptions& opts) {
   RunResult r;
-  const auto& y = opts.metric_signal == MetricSignal::measured ? tr.level_measured_cm : tr.level_true_cm;
-  r.indices = error_indices(tr.t_s, tr.reference_cm, y);
-  r.indices_truth = error_indices(tr.t_s, tr.reference_cm, tr.level_true_cm);
-  r.transients = transients(tr.t_s, tr.reference_cm, tr.level_true_cm, event_times(sc), opts.settling_band_cm, tr.u_V);
-  r.total_variation_u_V = total_variation(tr.u_V);
+  const auto& y = opts.metric_signal == MetricSignal::measured ? tr.output_measured : tr.output_true;
+  r.indices = error_indices(tr.t_s, tr.reference, y);
+  r.indices_truth = error_indices(tr.t_s, tr.reference, tr.output_true);
+  r.transients = transients(tr.t_s, tr.reference, tr.output_true, event_times(sc), opts.settling_band, tr.command);
+  r.total_variation_command = total_variation(tr.command);
   return r;
 }
 
@@ -102,13 +102,13 @@ inline void parallel_for(std::size_t n, const std::function<void(std::size_t)>& 
 
 struct CalibrationGrid {
   std::vector<double> delay_s;
-  std::vector<double> noise_std_cm;
+  std::vector<double> noise_std;
   std::vector<std::uint64_t> seeds;
   /// The default grid: delay 0..3 s step 0.25 s, noise 0..0.6 cm step 0.05 cm, seeds 1, 2.
   static CalibrationGrid standard() {
     CalibrationGrid g;
     for (int i = 0; i <= 12; ++i) g.delay_s.push_back(0.25 * i);
-    for (int i = 0; i <= 12; ++i) g.noise_std_cm.push_back(0.05 * i);
+    for (int i = 0; i <= 12; ++i) g.noise_std.push_back(0.05 * i);
     g.seeds = {1, 2};
     return g;
   }
@@ -117,8 +117,8 @@ struct CalibrationGrid {
 };
 
 struct CalibrationPoint {
-  double delay_s = 0, noise_std_cm = 0;
-  std::array<double, 7> mae_cm{};  ///< PID cases 1..7, mean over seeds, benchmark 1
+  double delay_s = 0, noise_std = 0;
+  std::array<double, 7> mae{};  ///< PID cases 1..7, mean over seeds, benchmark 1
   std::array<double, 7> iae{};
   double objective = 0;
 };
@@ -127,10 +127,10 @@ struct CalibrationPoint {
 ///   ln(MAE_ours / MAE_paper)^2
 /// on benchmark 1. MAE [cm] is the one index whose scale the paper states unambiguously; matching
 /// all seven cases fits both the level (noise mostly) and the pattern across gains (delay mostly).
-inline double calibration_objective(const std::array<double, 7>& mae_cm) {
+inline double calibration_objective(const std::array<double, 7>& mae) {
   double s = 0;
   for (int k = 0; k < 7; ++k) {
-    const double r = std::log(mae_cm[k] / paper::kTable3[k].MAE);
+    const double r = std::log(mae[k] / paper::kTable3[k].MAE);
     s += r * r;
   }
   return s / 7.0;
@@ -144,14 +144,14 @@ struct CalibrationResult {
 inline CalibrationResult calibrate(const CalibrationGrid& grid, unsigned threads = 0,
                                    const std::function<void(std::size_t, std::size_t)>& progress = {}) {
   CalibrationResult res;
-  const std::size_t nd = grid.delay_s.size(), nn = grid.noise_std_cm.size(), ns = grid.seeds.size();
+  const std::size_t nd = grid.delay_s.size(), nn = grid.noise_std.size(), ns = grid.seeds.size();
   res.points.resize(nd * nn);
   const std::size_t jobs = nd * nn * 7 * ns;
   std::vector<double> mae(jobs), iae(jobs);
   std::atomic<std::size_t> done{0};
   parallel_for(jobs, [&](std::size_t j) {
     const std::size_t s = j % ns, k = (j / ns) % 7, p = j / (ns * 7);
-    const auto rig = paper::rig<double>(grid.delay_s[p / nn], grid.noise_std_cm[p % nn], grid.seeds[s]);
+    const auto rig = paper::rig<double>(grid.delay_s[p / nn], grid.noise_std[p % nn], grid.seeds[s]);
     const auto r = run(ControllerKind::pid, 1, rig, int(k) + 1);
     mae[j] = r.indices.MAE;
     iae[j] = r.indices.IAE;
@@ -160,17 +160,17 @@ inline CalibrationResult calibrate(const CalibrationGrid& grid, unsigned threads
   for (std::size_t p = 0; p < nd * nn; ++p) {
     auto& pt = res.points[p];
     pt.delay_s = grid.delay_s[p / nn];
-    pt.noise_std_cm = grid.noise_std_cm[p % nn];
+    pt.noise_std = grid.noise_std[p % nn];
     for (int k = 0; k < 7; ++k) {
       double m = 0, a = 0;
       for (std::size_t s = 0; s < ns; ++s) {
         m += mae[(p * 7 + k) * ns + s];
         a += iae[(p * 7 + k) * ns + s];
       }
-      pt.mae_cm[k] = m / double(ns);
+      pt.mae[k] = m / double(ns);
       pt.iae[k] = a / double(ns);
     }
-    pt.objective = calibration_objective(pt.mae_cm);
+    pt.objective = calibration_objective(pt.mae);
   }
   res.best = *std::min_element(res.points.begin(), res.points.end(),
                                [](const auto& a, const auto& b) { return a.objective < b.objective; });
@@ -236,7 +236,7 @@ inline std::vector<BenchmarkRuns> reproduce(const RigConfig<double>& rig, const 
       b.runs.push_back(std::move(all[cfg * ns + s]));
       const auto& m = b.runs.back().indices;
       iae.push_back(m.IAE); mae.push_back(m.MAE); itae.push_back(m.ITAE); ise.push_back(m.ISE);
-      tv.push_back(b.runs.back().total_variation_u_V);
+      tv.push_back(b.runs.back().total_variation_command);
     }
     b.IAE = spread(iae); b.MAE = spread(mae); b.ITAE = spread(itae); b.ISE = spread(ise); b.TV = spread(tv);
   }
@@ -289,7 +289,7 @@ inline std::vector<VariantResult> compare_variants(const std::vector<NanfsmcVari
     vr.name = v.name;
     for (std::size_t j = 0; j < res.size(); ++j) {
       vr.IAE[j / ns] += res[j].indices.IAE / double(ns);
-      vr.TV[j / ns] += res[j].total_variation_u_V / double(ns);
+      vr.TV[j / ns] += res[j].total_variation_command / double(ns);
     }
     out.push_back(vr);
   }

@@ -24,7 +24,7 @@ namespace nanfsmc::qts {
 /// Per-channel metrics of one QTS run (channel c = output y_c).
 struct RunMetrics {
   std::array<ErrorIndices, kChannels> indices{};       ///< on the true levels
-  std::array<double, kChannels> total_variation_u_V{};  ///< of the pump channel c drives [V]
+  std::array<double, kChannels> total_variation_command{};  ///< of the pump channel c drives [V]
   std::array<int, kChannels> pairing{};                 ///< pump (0-based) driven by channel c
 };
 
@@ -34,8 +34,8 @@ inline RunMetrics metrics(const Trace<double>& tr, const std::array<int, kChanne
   m.pairing = pairing;
   for (int c = 0; c < kChannels; ++c) {
     m.indices[std::size_t(c)] =
-        error_indices(tr.t_s, tr.channel(tr.reference_cm, c, kChannels), tr.channel(tr.level_true_cm, c, kChannels));
-    m.total_variation_u_V[std::size_t(c)] = total_variation(tr.channel(tr.u_V, pairing[std::size_t(c)], tr.inputs));
+        error_indices(tr.t_s, tr.channel(tr.reference, c, kChannels), tr.channel(tr.output_true, c, kChannels));
+    m.total_variation_command[std::size_t(c)] = total_variation(tr.channel(tr.command, pairing[std::size_t(c)], tr.inputs));
   }
   return m;
 }
@@ -105,7 +105,7 @@ inline Table table(const std::vector<std::uint64_t>& seeds, unsigned threads = 0
           mae.push_back(e.MAE);
           itae.push_back(e.ITAE);
           ise.push_back(e.ISE);
-          tv.push_back(m.total_variation_u_V[std::size_t(c)]);
+          tv.push_back(m.total_variation_command[std::size_t(c)]);
           r.runs.push_back(m);
         }
         r.IAE = study::spread(iae);
@@ -164,7 +164,7 @@ inline std::string benchmark_description(const std::vector<std::uint64_t>& seeds
   return detail::format(
       "QTS benchmark: %.0f s, y_d1 10->13 (400 s)->9 (1200 s) cm, y_d2 11->14 (800 s) cm, +5 cm into tank 3 at 1500 s;\n"
       "rig Ts = %.2f s, delay %.1f s, noise %.2f cm, pumps [0, %.0f] V; %d seeds (%s); metrics on the true levels.\n",
-      double(sc.duration_s), double(r.Ts_s), double(r.delay_s), double(r.noise_std_cm), kPumpMax_V, int(seeds.size()),
+      double(sc.duration_s), double(r.Ts_s), double(r.delay_s), double(r.noise_std), kPumpMax_V, int(seeds.size()),
       detail::seed_list(seeds).c_str());
 }
 
