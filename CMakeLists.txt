@@ -30,6 +30,7 @@ if(NANFSMC_TOP_LEVEL AND NOT DEFINED NANFSMC_BUILD_PYTHON)
 endif()
 option(NANFSMC_BUILD_PYTHON "Build the pybind11 module" ${_nanfsmc_python_default})
 option(NANFSMC_INSTALL "Generate the install target" ${NANFSMC_TOP_LEVEL})
+option(NANFSMC_BUILD_STUDIES "Build the compiled study layer nanfsmc::studies (threads, files)" ON)
 
 if(NANFSMC_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -45,6 +46,10 @@ target_include_directories(nanfsmc INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(nanfsmc INTERFACE cxx_std_17)
 target_link_libraries(nanfsmc INTERFACE Eigen3::Eigen)
+
+if(NANFSMC_BUILD_STUDIES)
+  add_subdirectory(studies)
+endif()
 
 if(NANFSMC_INSTALL)
   include(CMakePackageConfigHelpers)
@@ -65,6 +70,9 @@ if(NANFSMC_TOP_LEVEL)
   set(NANFSMC_WARNINGS -Wall -Wextra -Wpedantic)
 endif()
 
+if((NANFSMC_BUILD_EXAMPLES OR NANFSMC_BUILD_TESTS OR NANFSMC_BUILD_PYTHON) AND NOT NANFSMC_BUILD_STUDIES)
+  message(FATAL_ERROR "nanfsmc: the examples, tests and Python module need NANFSMC_BUILD_STUDIES=ON")
+endif()
 if(NANFSMC_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

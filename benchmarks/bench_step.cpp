@@ -2,7 +2,7 @@
 //   build/benchmarks/bench_step --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include <nanfsmc/nanfsmc.hpp>
+#include <nanfsmc/simulation.hpp>
 
 using namespace nanfsmc;
 

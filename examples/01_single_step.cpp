@@ -2,6 +2,7 @@
 // Configure once (validated, may fail with a message), then call step() every Ts: it returns the
 // pump command [V] and a status; a bad sample is rejected and the last command held.
 #include <nanfsmc/nanfsmc.hpp>
+#include <nanfsmc/sim/rk4.hpp>  // the simulated tank stands in for the real one
 
 #include <cmath>
 #include <cstdio>

@@ -5,7 +5,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-debs=(g++ cmake ninja-build libeigen3-dev libgtest-dev libbenchmark-dev python3-venv python3-dev)
+debs=(g++ cmake ninja-build libeigen3-dev libgtest-dev libbenchmark-dev libcli11-dev python3-venv python3-dev)
 missing=()
 for p in "${debs[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

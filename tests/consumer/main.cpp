@@ -1,5 +1,6 @@
 // Built against the installed package: configure NANFSMC, close the loop on the coupled tank.
 #include <nanfsmc/nanfsmc.hpp>
+#include <nanfsmc/sim/rk4.hpp>
 
 #include <cmath>
 #include <cstdio>

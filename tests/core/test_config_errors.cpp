@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "nanfsmc/nanfsmc.hpp"
+#include "nanfsmc/simulation.hpp"
 
 using namespace nanfsmc;
 

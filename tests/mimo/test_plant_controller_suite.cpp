@@ -18,7 +18,7 @@
 #include "nanfsmc/plants/dc_motor_arm.hpp"
 #include "nanfsmc/plants/quadruple_tank.hpp"
 #include "nanfsmc/presets/dc_motor_arm.hpp"
-#include "nanfsmc/presets/paper.hpp"
+#include "nanfsmc/presets/paper_benchmarks.hpp"
 #include "nanfsmc/presets/quadruple_tank.hpp"
 #include "nanfsmc/sim/closed_loop.hpp"
 #include "nanfsmc/sim/gaussian_noise.hpp"

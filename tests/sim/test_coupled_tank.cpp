@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "nanfsmc/nanfsmc.hpp"
+#include "nanfsmc/simulation.hpp"
 
 using namespace nanfsmc;
 

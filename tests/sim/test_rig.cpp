@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "nanfsmc/nanfsmc.hpp"
+#include "nanfsmc/simulation.hpp"
 
 using namespace nanfsmc;
 

@@ -1,10 +1,13 @@
 #pragma once
 // Error-based performance indices (Tables III-V), standard definitions in seconds, computed by
 // the rectangle rule on the samples of e = y_d - y:
-//   IAE = sum |e_k| Ts        [out s]       ISE = sum e_k^2 Ts   [cm^2 s]
-//   MAE = mean |e_k|          [cm]        ITAE = sum t_k |e_k| Ts  [cm s^2]
-// The paper's tables use another scale (IAE/MAE ~ 590 s in runs of ~800 s, ITAE/IAE ~ 5900 s;
-// paper-reading note 11): compare ours with theirs by ratios between controllers.
+//   IAE = sum |e_k| Ts      [unit s]      ISE = sum e_k^2 Ts        [unit^2 s]
+//   MAE = mean |e_k|        [unit]        ITAE = sum t_k |e_k| Ts   [unit s^2]
+// (unit: the plant's output unit). ErrorIndexAccumulator computes them one sample at a time while
+// a run goes on; error_indices() over recorded vectors is that accumulator run over them, so both
+// give the same numbers to the last bit. The paper's tables use another scale (IAE/MAE ~ 590 s in
+// runs of ~800 s, ITAE/IAE ~ 5900 s): compare ours with theirs by ratios between controllers.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -16,33 +19,61 @@ struct ErrorIndices {
   std::size_t samples = 0;
 };
 
+class ErrorIndexAccumulator {
+ public:
+  explicit ErrorIndexAccumulator(double Ts_s = 0) : Ts_(Ts_s) {}
+  void add(double t_s, double e) {
+    const double a = std::fabs(e);
+    m_.IAE += a * Ts_;
+    m_.ISE += e * e * Ts_;
+    m_.ITAE += t_s * a * Ts_;
+    ++m_.samples;
+  }
+  ErrorIndices result() const {
+    ErrorIndices r = m_;
+    r.MAE = r.samples > 0 ? r.IAE / (Ts_ * double(r.samples)) : 0.0;
+    return r;
+  }
+
+ private:
+  double Ts_;
+  ErrorIndices m_{};
+};
+
+/// Total variation sum |u_k - u_{k-1}|, one sample at a time.
+class TotalVariationAccumulator {
+ public:
+  void add(double u) {
+    if (primed_) tv_ += std::fabs(u - last_);
+    last_ = u;
+    primed_ = true;
+  }
+  double result() const { return tv_; }
+
+ private:
+  double tv_ = 0, last_ = 0;
+  bool primed_ = false;
+};
+
 /// e = reference - output over samples [begin, end) of equally spaced samples t_k.
 template <typename Scalar>
 ErrorIndices error_indices(const std::vector<Scalar>& t_s, const std::vector<Scalar>& reference,
                            const std::vector<Scalar>& output, std::size_t begin = 0,
                            std::size_t end = static_cast<std::size_t>(-1)) {
-  ErrorIndices m;
   end = std::min(end, t_s.size());
-  if (end <= begin + 1) return m;
-  const double Ts = double(t_s[begin + 1] - t_s[begin]);
-  for (std::size_t k = begin; k < end; ++k) {
-    const double e = double(reference[k]) - double(output[k]);
-    m.IAE += std::fabs(e) * Ts;
-    m.ISE += e * e * Ts;
-    m.ITAE += double(t_s[k]) * std::fabs(e) * Ts;
-  }
-  m.samples = end - begin;
-  m.MAE = m.IAE / (Ts * double(m.samples));
-  return m;
+  if (end <= begin + 1) return {};
+  ErrorIndexAccumulator acc(double(t_s[begin + 1] - t_s[begin]));
+  for (std::size_t k = begin; k < end; ++k) acc.add(double(t_s[k]), double(reference[k]) - double(output[k]));
+  return acc.result();
 }
 
 /// Total variation of a command, sum |u_k - u_{k-1}| [input unit].
 template <typename Scalar>
 double total_variation(const std::vector<Scalar>& u, std::size_t begin = 0, std::size_t end = static_cast<std::size_t>(-1)) {
   end = std::min(end, u.size());
-  double tv = 0;
-  for (std::size_t k = begin + 1; k < end; ++k) tv += std::fabs(double(u[k]) - double(u[k - 1]));
-  return tv;
+  TotalVariationAccumulator acc;
+  for (std::size_t k = begin; k < end; ++k) acc.add(double(u[k]));
+  return acc.result();
 }
 
 }  // namespace nanfsmc

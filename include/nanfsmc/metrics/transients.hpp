@@ -8,9 +8,15 @@
 //  - settling_s: time from the event until the output stays within +-band of r to the end of
 //    the segment (NaN if it never does);
 //  - total_variation_command: sum |u_k - u_{k-1}| over the segment, when the command u is given.
+// TransientAccumulator computes them one sample at a time while a run goes on (a sample belongs to
+// the segment of the last event at or before it; the target is the reference one sample after the
+// event, so a segment's first sample is held until its second arrives); transients() over recorded
+// vectors is that accumulator run over them.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace nanfsmc {
@@ -27,53 +33,110 @@ struct Transient {
   double total_variation_command = std::numeric_limits<double>::quiet_NaN();  ///< NaN when u not given
 };
 
+class TransientAccumulator {
+ public:
+  TransientAccumulator() = default;
+  /// event_times_s in any order; band: the +-band of the settling time; with_command: whether
+  /// add() is given the command (else total_variation_command stays NaN).
+  TransientAccumulator(std::vector<double> event_times_s, double band, bool with_command)
+      : events_(std::move(event_times_s)), band_(band), with_command_(with_command) {
+    std::sort(events_.begin(), events_.end());
+  }
+
+  void add(double t_s, double reference, double output, double command = 0) {
+    std::size_t seg = next_;
+    while (seg < events_.size() && events_[seg] <= t_s) ++seg;
+    if (seg != next_) {  // a new segment starts at this sample (events passed without samples are skipped)
+      finish();
+      next_ = seg;
+      n_ = 0;
+    }
+    if (next_ == 0) return;  // before the first event
+    if (n_ == 0) {
+      first_ = {t_s, output, command};
+      n_ = 1;
+      return;
+    }
+    if (n_ == 1) {  // the target is known from the second sample on
+      open(reference);
+      process(first_.t, first_.y, first_.u);
+    }
+    process(t_s, output, command);
+    ++n_;
+  }
+
+  /// The transients of every event with at least two samples, in time order.
+  std::vector<Transient> result() {
+    finish();
+    n_ = 0;
+    return out_;
+  }
+
+ private:
+  struct Sample { double t, y, u; };
+  void open(double reference) {
+    tr_ = Transient{};
+    tr_.t_event_s = events_[next_ - 1];
+    tr_.band = band_;
+    tr_.target = reference;
+    s0_ = first_.y - reference;
+    crossed_ = false;
+    any_out_ = prev_out_ = false;
+    settle_ = 0;
+    pk_ = -std::numeric_limits<double>::infinity();
+    tg_ = std::numeric_limits<double>::infinity();
+    tv_ = 0;
+    have_u_ = false;
+  }
+  void process(double t, double y, double u) {
+    const double r = tr_.target;
+    if (!crossed_ && !((y - r) * s0_ > 0)) crossed_ = true;  // first crossing
+    if (crossed_) {
+      pk_ = std::max(pk_, y);
+      tg_ = std::min(tg_, y);
+    }
+    if (prev_out_) settle_ = t - tr_.t_event_s;  // the sample after the latest one outside the band
+    prev_out_ = std::fabs(y - r) > band_;
+    any_out_ = any_out_ || prev_out_;
+    if (have_u_) tv_ += std::fabs(u - u_last_);
+    u_last_ = u;
+    have_u_ = true;
+  }
+  void finish() {
+    if (next_ == 0 || n_ < 2) return;
+    if (crossed_) {
+      tr_.peak = pk_;
+      tr_.trough = tg_;
+      tr_.overshoot = std::max(0.0, pk_ - tr_.target);
+      tr_.undershoot = std::max(0.0, tr_.target - tg_);
+    }
+    tr_.settling_s = !any_out_ ? 0.0 : (prev_out_ ? std::numeric_limits<double>::quiet_NaN() : settle_);
+    if (with_command_) tr_.total_variation_command = tv_;
+    out_.push_back(tr_);
+    n_ = 0;
+  }
+
+  std::vector<double> events_;
+  double band_ = 0.5;
+  bool with_command_ = false;
+  std::size_t next_ = 0;  ///< index of the first event after the current segment's start
+  std::size_t n_ = 0;     ///< samples in the current segment so far
+  Sample first_{};
+  Transient tr_{};
+  double s0_ = 0, settle_ = 0, pk_ = 0, tg_ = 0, tv_ = 0, u_last_ = 0;
+  bool crossed_ = false, any_out_ = false, prev_out_ = false, have_u_ = false;
+  std::vector<Transient> out_;
+};
+
 template <typename Scalar>
 std::vector<Transient> transients(const std::vector<Scalar>& t_s, const std::vector<Scalar>& reference,
                                   const std::vector<Scalar>& output, std::vector<double> event_times_s,
                                   double band = 0.5, const std::vector<Scalar>& command = {}) {
-  std::vector<Transient> out;
-  std::sort(event_times_s.begin(), event_times_s.end());
-  const std::size_t n = t_s.size();
-  for (std::size_t i = 0; i < event_times_s.size(); ++i) {
-    const double t0 = event_times_s[i];
-    const double t1 = i + 1 < event_times_s.size() ? event_times_s[i + 1] : std::numeric_limits<double>::infinity();
-    std::size_t b = 0;
-    while (b < n && double(t_s[b]) < t0) ++b;
-    std::size_t e = b;
-    while (e < n && double(t_s[e]) < t1) ++e;
-    if (e <= b + 1) continue;
-    // The target is taken one sample after the event (the new reference).
-    Transient tr;
-    tr.t_event_s = t0;
-    tr.band = band;
-    tr.target = double(reference[std::min(b + 1, e - 1)]);
-    const double r = tr.target;
-    const double s0 = double(output[b]) - r;
-    std::size_t c = b;
-    while (c < e && (double(output[c]) - r) * s0 > 0) ++c;  // first crossing
-    if (c < e) {
-      double pk = -std::numeric_limits<double>::infinity(), tg = std::numeric_limits<double>::infinity();
-      for (std::size_t k = c; k < e; ++k) {
-        pk = std::max(pk, double(output[k]));
-        tg = std::min(tg, double(output[k]));
-      }
-      tr.peak = pk;
-      tr.trough = tg;
-      tr.overshoot = std::max(0.0, pk - r);
-      tr.undershoot = std::max(0.0, r - tg);
-    }
-    std::size_t last_out = e;  // last sample outside the band
-    for (std::size_t k = e; k-- > b;)
-      if (std::fabs(double(output[k]) - r) > band) { last_out = k; break; }
-    if (last_out == e) tr.settling_s = 0;
-    else if (last_out + 1 < e) tr.settling_s = double(t_s[last_out + 1]) - t0;
-    if (command.size() == n) {
-      tr.total_variation_command = 0;
-      for (std::size_t k = b + 1; k < e; ++k) tr.total_variation_command += std::fabs(double(command[k]) - double(command[k - 1]));
-    }
-    out.push_back(tr);
-  }
-  return out;
+  const bool with_command = command.size() == t_s.size();
+  TransientAccumulator acc(std::move(event_times_s), band, with_command);
+  for (std::size_t k = 0; k < t_s.size(); ++k)
+    acc.add(double(t_s[k]), double(reference[k]), double(output[k]), with_command ? double(command[k]) : 0.0);
+  return acc.result();
 }
 
 }  // namespace nanfsmc

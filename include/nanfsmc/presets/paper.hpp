@@ -9,8 +9,6 @@
 #include "nanfsmc/core/adaptive_neural_smc.hpp"
 #include "nanfsmc/core/pid.hpp"
 #include "nanfsmc/plants/coupled_tank.hpp"
-#include "nanfsmc/sim/rig.hpp"
-#include "nanfsmc/sim/scenario.hpp"
 
 namespace nanfsmc::paper {
 
@@ -103,51 +101,6 @@ typename Pid<Scalar>::Params pid(int case_no = 1) {
   p.u_max = Scalar(12);
   p.anti_windup = AntiWindup::none;
   return p;
-}
-
-/// Reference steps at 0, 200, 400, 600 s over 800 s (paper-reading note 12).
-template <typename Scalar>
-Scenario<Scalar> benchmark(int which) {
-  Scenario<Scalar> s;
-  s.duration_s = Scalar(800);
-  if (which == 1) {
-    s.name = "benchmark1";
-    s.reference = {{{{Scalar(0), Scalar(10)}, {Scalar(200), Scalar(17)}, {Scalar(400), Scalar(22)}, {Scalar(600), Scalar(13)}}}};
-  } else if (which == 2) {
-    s.name = "benchmark2";
-    s.reference = {{{{Scalar(0), Scalar(10)}, {Scalar(200), Scalar(17)}, {Scalar(400), Scalar(20)}, {Scalar(600), Scalar(13)}}}};
-    // Sec. IV.B: water equal to 7 cm of level poured into the measured tank (tank 2, index 1).
-    s.disturbances = {{Scalar(300), 1, Scalar(7)}, {Scalar(500), 1, Scalar(7)}};
-  } else {
-    throw_if_error(detail::error("benchmark", which, "the paper has benchmarks 1 and 2"));
-  }
-  return s;
-}
-template <typename Scalar> Scenario<Scalar> benchmark1() { return benchmark<Scalar>(1); }
-template <typename Scalar> Scenario<Scalar> benchmark2() { return benchmark<Scalar>(2); }
-
-/// The rig with the sample time of note 2; delay and noise are set by the calibration.
-template <typename Scalar>
-RigConfig<Scalar> rig(Scalar delay_s = Scalar(0), Scalar noise_std = Scalar(0), std::uint64_t seed = 1) {
-  RigConfig<Scalar> r;
-  r.Ts_s = Scalar(0.01);
-  r.substeps = 4;
-  r.delay_s = delay_s;
-  r.noise_std = noise_std;
-  r.seed = seed;
-  r.u_min = Scalar(0);
-  r.u_max = Scalar(12);
-  return r;
-}
-
-/// The rig as calibrated on Table III by study::calibrate with CalibrationGrid::standard()
-/// (printed by examples/02_paper_reproduction; tests/sim/test_closed_loop.cpp re-checks that the
-/// calibration still lands here). The delay/noise trade-off is a shallow valley: see README.
-constexpr double kCalibratedDelay_s = 1.75;
-constexpr double kCalibratedNoiseStd_cm = 0.55;
-template <typename Scalar>
-RigConfig<Scalar> calibrated_rig(std::uint64_t seed = 1) {
-  return rig<Scalar>(Scalar(kCalibratedDelay_s), Scalar(kCalibratedNoiseStd_cm), seed);
 }
 
 }  // namespace nanfsmc::paper

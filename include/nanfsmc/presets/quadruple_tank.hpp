@@ -15,7 +15,7 @@
 
 #include "nanfsmc/core/mimo_controller.hpp"
 #include "nanfsmc/plants/quadruple_tank.hpp"
-#include "nanfsmc/presets/paper.hpp"
+#include "nanfsmc/presets/paper_benchmarks.hpp"
 #include "nanfsmc/sim/closed_loop.hpp"
 #include "nanfsmc/sim/rig.hpp"
 #include "nanfsmc/sim/scenario.hpp"

@@ -1,8 +1,13 @@
 #pragma once
-// Closed-loop runner: plant + controller + rig + scenario -> Trace.
+// Closed-loop runner: plant + controller + rig + scenario, one sample at a time.
 // Per sample k (t = k Ts): y_d(t); y = h(x); measurement = delayed y + noise; controller step;
 // input limits; x integrated over [t, t + Ts] by RK4 sub-steps with u held (ZOH); then any
 // disturbance due in (t, t + Ts] is applied to the state.
+//
+// After each sample's control step the runner hands an observer a LoopSample (time, reference,
+// true and measured output, applied command, status) and the controller, so metrics can be
+// computed while the run goes on and nothing is stored that is not asked for. TraceRecorder is
+// the observer that records a Trace; run_closed_loop(plant, controller, scenario, rig) returns one.
 //
 // The controller is SISO (`step(reference, measurement, dt) -> StepResult`) or MIMO
 // (`step(reference_vec, measurement_vec, dt) -> {command, status}` with `channels`); optional
@@ -12,6 +17,9 @@
 // The trace's output_unit / input_unit are the plant's.
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
 #include <type_traits>
 
 #include "nanfsmc/core/config_error.hpp"
@@ -66,23 +74,41 @@ void record_smc_diagnostics(Trace<Scalar>& tr, const D& d) {
 }
 }  // namespace detail
 
-template <typename Plant, typename Controller>
-Trace<typename Plant::Scalar> run_closed_loop(const Plant& plant, Controller& controller,
-                                             const Scenario<typename Plant::Scalar>& scenario,
-                                             const RigConfig<typename Plant::Scalar>& rig) {
+/// What the runner hands an observer after the control step of sample k (t_s = k Ts).
+template <typename Plant>
+struct LoopSample {
+  long k;
+  typename Plant::Scalar t_s;
+  const typename Plant::Output& reference;
+  const typename Plant::Output& output_true;
+  const typename Plant::Output& output_measured;
+  const typename Plant::Input& command;  ///< after the rig's input limits
+  Status status;
+};
+
+/// Throws std::invalid_argument naming the parameter when the rig or the scenario is invalid.
+template <typename Plant>
+void validate_run(const Scenario<typename Plant::Scalar>& scenario, const RigConfig<typename Plant::Scalar>& rig) {
+  throw_if_error(RigConfig<typename Plant::Scalar>::validate(rig));
+  throw_if_error(Scenario<typename Plant::Scalar>::validate(scenario, Plant::output_dim, Plant::state_dim));
+}
+
+/// Runs the scenario; observe(const LoopSample<Plant>&, const Controller&) after each step.
+template <typename Plant, typename Controller, typename Observer>
+void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<typename Plant::Scalar>& scenario,
+                     const RigConfig<typename Plant::Scalar>& rig, Observer&& observe) {
   static_assert(is_plant_v<Plant>, "run_closed_loop: Plant does not satisfy plants/plant.hpp");
   using Scalar = typename Plant::Scalar;
   using State = typename Plant::State;
   using Input = typename Plant::Input;
   using Output = typename Plant::Output;
-  constexpr int ny = Plant::output_dim, nu = Plant::input_dim, nx = Plant::state_dim;
+  constexpr int ny = Plant::output_dim, nu = Plant::input_dim;
   constexpr bool mimo = detail::is_mimo<Controller>::value;
   if constexpr (!mimo) static_assert(ny == 1 && nu == 1, "run_closed_loop: a SISO controller needs a SISO plant");
-  throw_if_error(RigConfig<Scalar>::validate(rig));
-  throw_if_error(Scenario<Scalar>::validate(scenario, ny, nx));
+  validate_run<Plant>(scenario, rig);
 
   State x = State::Zero();
-  for (int i = 0; i < int(scenario.initial_state.size()); ++i) x(i) = scenario.initial_state[i];
+  for (int i = 0; i < int(scenario.initial_state.size()); ++i) x(i) = scenario.initial_state[std::size_t(i)];
   plant.project(x);
 
   TransportDelay<Output> delay(rig.delay_samples(), plant.output(x));
@@ -92,18 +118,10 @@ Trace<typename Plant::Scalar> run_closed_loop(const Plant& plant, Controller& co
   std::size_t next_dist = 0;
 
   const long n = static_cast<long>(std::floor(scenario.duration_s / rig.Ts_s + Scalar(0.5)));
-  Trace<Scalar> tr;
-  tr.channels = ny;
-  tr.inputs = nu;
-  tr.weights = detail::weight_count<Controller>::value;
-  tr.output_unit = Plant::output_unit;
-  tr.input_unit = Plant::input_unit;
-  tr.reserve(static_cast<std::size_t>(n / rig.record_every + 1));
-
   for (long k = 0; k < n; ++k) {
     const Scalar t = Scalar(k) * rig.Ts_s;
     Output yd, y_meas;
-    for (int c = 0; c < ny; ++c) yd(c) = scenario.reference[c].at(t);
+    for (int c = 0; c < ny; ++c) yd(c) = scenario.reference[std::size_t(c)].at(t);
     const Output y_true = plant.output(x);
     y_meas = delay.push(y_true);
     if (rig.noise_std > Scalar(0))
@@ -121,29 +139,7 @@ Trace<typename Plant::Scalar> run_closed_loop(const Plant& plant, Controller& co
       st = r.status;
     }
     u = u.cwiseMax(rig.u_min).cwiseMin(rig.u_max);  // the rig's input limits
-
-    if (k % rig.record_every == 0) {
-      tr.t_s.push_back(t);
-      tr.status.push_back(static_cast<std::uint8_t>(st));
-      for (int i = 0; i < nu; ++i) tr.command.push_back(u(i));
-      for (int c = 0; c < ny; ++c) {
-        tr.reference.push_back(yd(c));
-        tr.output_true.push_back(y_true(c));
-        tr.output_measured.push_back(y_meas(c));
-        if constexpr (mimo) detail::record_smc_diagnostics(tr, controller.diagnostics(c));
-        else if constexpr (detail::has_diagnostics<Controller>::value) detail::record_smc_diagnostics(tr, controller.diagnostics());
-        else detail::record_smc_diagnostics(tr, detail::NoDiagnostics{});
-        if constexpr (detail::weight_count<Controller>::value > 0) {
-          if constexpr (mimo) {
-            const auto& w = controller.weights(c);
-            for (int j = 0; j < w.size(); ++j) tr.w.push_back(w(j));
-          } else {
-            const auto& w = controller.weights();
-            for (int j = 0; j < w.size(); ++j) tr.w.push_back(w(j));
-          }
-        }
-      }
-    }
+    observe(LoopSample<Plant>{k, t, yd, y_true, y_meas, u, st}, std::as_const(controller));
 
     x = integrate_zoh(plant, x, u, rig.Ts_s, rig.substeps);
     const Scalar t_next = Scalar(k + 1) * rig.Ts_s;
@@ -153,7 +149,70 @@ Trace<typename Plant::Scalar> run_closed_loop(const Plant& plant, Controller& co
       ++next_dist;
     }
   }
-  return tr;
+  (void)nu;
+}
+
+/// The observer that records a Trace (every rig.record_every-th sample).
+template <typename Plant, typename Controller>
+class TraceRecorder {
+ public:
+  using Scalar = typename Plant::Scalar;
+  TraceRecorder(const Plant&, const RigConfig<Scalar>& rig) : every_(rig.record_every > 0 ? rig.record_every : 1) {
+    tr_.channels = Plant::output_dim;
+    tr_.inputs = Plant::input_dim;
+    tr_.weights = detail::weight_count<Controller>::value;
+    tr_.output_unit = Plant::output_unit;
+    tr_.input_unit = Plant::input_unit;
+    Ts_ = rig.Ts_s;
+  }
+  /// Reserves the columns for a run of `scenario` (optional).
+  void reserve(const Scenario<Scalar>& scenario) {
+    const long n = static_cast<long>(std::floor(scenario.duration_s / Ts_ + Scalar(0.5)));
+    tr_.reserve(static_cast<std::size_t>(n / every_ + 1));
+  }
+  void operator()(const LoopSample<Plant>& s, const Controller& controller) {
+    constexpr bool mimo = detail::is_mimo<Controller>::value;
+    if (s.k % every_ != 0) return;
+    tr_.t_s.push_back(s.t_s);
+    tr_.status.push_back(static_cast<std::uint8_t>(s.status));
+    for (int i = 0; i < Plant::input_dim; ++i) tr_.command.push_back(s.command(i));
+    for (int c = 0; c < Plant::output_dim; ++c) {
+      tr_.reference.push_back(s.reference(c));
+      tr_.output_true.push_back(s.output_true(c));
+      tr_.output_measured.push_back(s.output_measured(c));
+      if constexpr (mimo) detail::record_smc_diagnostics(tr_, controller.diagnostics(c));
+      else if constexpr (detail::has_diagnostics<Controller>::value) detail::record_smc_diagnostics(tr_, controller.diagnostics());
+      else detail::record_smc_diagnostics(tr_, detail::NoDiagnostics{});
+      if constexpr (detail::weight_count<Controller>::value > 0) {
+        if constexpr (mimo) {
+          const auto& w = controller.weights(c);
+          for (int j = 0; j < w.size(); ++j) tr_.w.push_back(w(j));
+        } else {
+          const auto& w = controller.weights();
+          for (int j = 0; j < w.size(); ++j) tr_.w.push_back(w(j));
+        }
+      }
+    }
+  }
+  const Trace<Scalar>& trace() const { return tr_; }
+  Trace<Scalar> take() { return std::move(tr_); }
+
+ private:
+  Trace<Scalar> tr_;
+  Scalar Ts_ = 0;
+  int every_ = 1;
+};
+
+/// Runs the scenario and records the whole trace.
+template <typename Plant, typename Controller>
+Trace<typename Plant::Scalar> run_closed_loop(const Plant& plant, Controller& controller,
+                                             const Scenario<typename Plant::Scalar>& scenario,
+                                             const RigConfig<typename Plant::Scalar>& rig) {
+  validate_run<Plant>(scenario, rig);
+  TraceRecorder<Plant, Controller> recorder(plant, rig);
+  recorder.reserve(scenario);
+  run_closed_loop(plant, controller, scenario, rig, recorder);
+  return recorder.take();
 }
 
 }  // namespace nanfsmc

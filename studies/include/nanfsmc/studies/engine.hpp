@@ -1,0 +1,32 @@
+#pragma once
+// The study engine: run specs -> result rows, on a pool of threads.
+//  - run(spec): one run; never throws for a bad spec (the row carries the error).
+//  - run_batch(specs, options): every spec, rows in spec order. Workers take the next spec from a
+//    shared counter, so the split between threads changes nothing but the wall time: each row
+//    depends on its spec alone. A cancel flag stops the batch at the next spec (rows not run carry
+//    the error "cancelled").
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "nanfsmc/studies/spec.hpp"
+
+namespace nanfsmc::studies {
+
+RunRow run(const RunSpec& spec);
+
+struct BatchOptions {
+  unsigned threads = 0;  ///< 0: every core
+  /// Called after each finished spec with the number done so far, from a worker thread.
+  std::function<void(std::size_t done)> on_done{};
+  const std::atomic<bool>* cancel = nullptr;  ///< set to true to stop early
+};
+
+std::vector<RunRow> run_batch(const std::vector<RunSpec>& specs, const BatchOptions& options = {});
+
+/// f(i) for i in [0, n) on up to `threads` threads (0: every core), next index from a shared counter.
+void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, unsigned threads = 0,
+                  const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace nanfsmc::studies

@@ -1,0 +1,181 @@
+#pragma once
+// Named parameters: the vocabulary of a run spec. A FieldTable<P> lists the fields of one
+// parameter struct P by the name of its C++ member (nested members flattened with '_', e.g.
+// `startup_Q_inv` for `startup.Q_inv`), with a one-line doc, and sets or reads them from a
+// Value (a number, or a word for a choice). Array fields take an element (`rho[3]`) or a number
+// broadcast to every element (`rho`). Every setter checks what it converts: an integer field
+// refuses a fraction or a value outside its type, so nothing is truncated or wrapped.
+//
+// Desktop code (strings, std::function): it configures studies, never the control step.
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace nanfsmc::studies {
+
+/// A parameter value in a spec: a number (bools are 0/1) or a word (a choice, e.g. "clamping").
+struct Value {
+  double number = 0;
+  std::string word;
+  bool is_word = false;
+  Value() = default;
+  Value(double x) : number(x) {}  // NOLINT: implicit on purpose, {"rig.delay_s", 1.75}
+  Value(int x) : number(x) {}     // NOLINT
+  Value(const char* w) : word(w), is_word(true) {}         // NOLINT
+  Value(std::string w) : word(std::move(w)), is_word(true) {}  // NOLINT
+  std::string text() const;  ///< the word, or the number printed with %.17g
+};
+
+template <typename P>
+struct Field {
+  std::string name;  ///< spec key within its section (C++ member name)
+  std::string doc;   ///< meaning and unit
+  int size = 1;      ///< > 1: an array field (element keys name[i])
+  /// Sets element `index` (-1: every element) from v; returns "" or what is wrong with v.
+  std::function<std::string(P&, int index, const Value& v)> set;
+  /// Reads element `index` (0 for scalars).
+  std::function<Value(const P&, int index)> get;
+};
+
+namespace detail {
+std::string format_number(double v);
+/// Splits "name[3]" into ("name", 3); "name" into ("name", -1); ("", -2) when malformed.
+std::pair<std::string, int> split_index(const std::string& key);
+}  // namespace detail
+
+template <typename P>
+class FieldTable {
+ public:
+  explicit FieldTable(std::string owner) : owner_(std::move(owner)) {}
+  const std::string& owner() const { return owner_; }
+  const std::vector<Field<P>>& fields() const { return fields_; }
+
+  /// A real scalar member.
+  template <typename Acc>
+  FieldTable& real(const char* name, const char* doc, Acc acc) {
+    fields_.push_back({name, doc, 1,
+                       [acc](P& p, int, const Value& v) -> std::string {
+                         if (v.is_word) return "must be a number, got '" + v.word + "'";
+                         using T = std::decay_t<decltype(acc(p))>;
+                         if (std::isfinite(v.number) && std::fabs(v.number) > double(std::numeric_limits<T>::max()))
+                           return "is out of range of its type: " + detail::format_number(v.number);
+                         acc(p) = static_cast<T>(v.number);
+                         return {};
+                       },
+                       [acc](const P& p, int) { return Value(double(acc(const_cast<P&>(p)))); }});
+    return *this;
+  }
+  /// An integer member (int, std::uint64_t, ...): whole numbers within the type's range only.
+  template <typename Acc>
+  FieldTable& integer(const char* name, const char* doc, Acc acc) {
+    fields_.push_back({name, doc, 1,
+                       [acc](P& p, int, const Value& v) -> std::string {
+                         if (v.is_word) return "must be an integer, got '" + v.word + "'";
+                         using T = std::decay_t<decltype(acc(p))>;
+                         const double x = v.number;
+                         if (!(std::floor(x) == x)) return "must be an integer, got " + detail::format_number(x);
+                         if (x < double(std::numeric_limits<T>::lowest()) || x > double(std::numeric_limits<T>::max()))
+                           return "is out of range of its type: " + detail::format_number(x);
+                         acc(p) = static_cast<T>(x);
+                         return {};
+                       },
+                       [acc](const P& p, int) { return Value(double(acc(const_cast<P&>(p)))); }});
+    return *this;
+  }
+  /// A bool member (0 or 1).
+  template <typename Acc>
+  FieldTable& flag(const char* name, const char* doc, Acc acc) {
+    fields_.push_back({name, doc, 1,
+                       [acc](P& p, int, const Value& v) -> std::string {
+                         if (v.is_word || (v.number != 0 && v.number != 1)) return "must be 0 or 1 (false or true), got " + v.text();
+                         acc(p) = v.number != 0;
+                         return {};
+                       },
+                       [acc](const P& p, int) { return Value(acc(const_cast<P&>(p)) ? 1.0 : 0.0); }});
+    return *this;
+  }
+  /// An enum member given by a word.
+  template <typename E, typename Acc>
+  FieldTable& choice(const char* name, const char* doc, Acc acc, std::vector<std::pair<const char*, E>> words) {
+    fields_.push_back({name, doc, 1,
+                       [acc, words](P& p, int, const Value& v) -> std::string {
+                         std::string allowed;
+                         for (const auto& w : words) {
+                           if (v.is_word && v.word == w.first) { acc(p) = w.second; return {}; }
+                           allowed += (allowed.empty() ? "'" : ", '") + std::string(w.first) + "'";
+                         }
+                         return "must be one of " + allowed + ", got " + (v.is_word ? "'" + v.word + "'" : v.text());
+                       },
+                       [acc, words](const P& p, int) {
+                         for (const auto& w : words)
+                           if (w.second == acc(const_cast<P&>(p))) return Value(w.first);
+                         return Value("?");
+                       }});
+    return *this;
+  }
+  /// A fixed-size real array member (Eigen vector or std::array).
+  template <typename Acc>
+  FieldTable& array(const char* name, const char* doc, int size, Acc acc) {
+    fields_.push_back({name, doc, size,
+                       [acc, size](P& p, int i, const Value& v) -> std::string {
+                         if (v.is_word) return "must be a number, got '" + v.word + "'";
+                         auto& a = acc(p);
+                         using T = std::decay_t<decltype(a[0])>;
+                         for (int k = (i < 0 ? 0 : i); k < (i < 0 ? size : i + 1); ++k) a[k] = T(v.number);
+                         return {};
+                       },
+                       [acc](const P& p, int i) { return Value(double(acc(const_cast<P&>(p))[i])); }});
+    return *this;
+  }
+  /// Anything else.
+  FieldTable& custom(Field<P> f) {
+    fields_.push_back(std::move(f));
+    return *this;
+  }
+  /// Every field of `other` (a table of a member struct M), reached through acc(P&) -> M&.
+  template <typename M, typename Acc>
+  FieldTable& include(const FieldTable<M>& other, Acc acc) {
+    for (const auto& f : other.fields()) {
+      auto set = f.set;
+      auto get = f.get;
+      fields_.push_back({f.name, f.doc, f.size, [set, acc](P& p, int i, const Value& v) { return set(acc(p), i, v); },
+                         [get, acc](const P& p, int i) { return get(acc(const_cast<P&>(p)), i); }});
+    }
+    return *this;
+  }
+
+  const Field<P>* find(const std::string& name) const {
+    for (const auto& f : fields_)
+      if (f.name == name) return &f;
+    return nullptr;
+  }
+
+  /// Sets `key` ("name" or "name[i]") on p; returns "" or an error that names the key and value.
+  std::string set(P& p, const std::string& key, const Value& v) const {
+    const auto [name, index] = detail::split_index(key);
+    const Field<P>* f = index == -2 ? nullptr : find(name);
+    if (!f) return "unknown parameter '" + key + "' of " + owner_ + " (valid: " + names() + ")";
+    if (index >= 0 && index >= f->size)
+      return "parameter '" + key + "' of " + owner_ + ": index out of range 0.." + std::to_string(f->size - 1);
+    if (index >= 0 && f->size == 1) return "parameter '" + name + "' of " + owner_ + " is not an array";
+    const std::string e = f->set(p, index, v);
+    return e.empty() ? e : "invalid parameter " + key + " = " + v.text() + ": " + e;
+  }
+
+  std::string names() const {
+    std::string s;
+    for (const auto& f : fields_) s += (s.empty() ? "" : ", ") + f.name;
+    return s;
+  }
+
+ private:
+  std::string owner_;
+  std::vector<Field<P>> fields_;
+};
+
+}  // namespace nanfsmc::studies

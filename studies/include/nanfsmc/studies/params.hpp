@@ -1,0 +1,90 @@
+#pragma once
+// The field tables of every parameter struct a spec can change (see fields.hpp). A field's name
+// is its C++ member's; nested members are flattened (derivative.tau_s -> derivative_tau_s,
+// startup.Q_inv -> startup_Q_inv, law.Q_inv -> Q_inv, surface.k1 -> k1).
+#include <cmath>
+
+#include "nanfsmc/core/adaptive_neural_smc.hpp"
+#include "nanfsmc/core/pid.hpp"
+#include "nanfsmc/plants/coupled_tank.hpp"
+#include "nanfsmc/plants/dc_motor_arm.hpp"
+#include "nanfsmc/plants/quadruple_tank.hpp"
+#include "nanfsmc/sim/rig.hpp"
+#include "nanfsmc/studies/fields.hpp"
+
+namespace nanfsmc::studies {
+
+const FieldTable<CoupledTank<double>::Params>& coupled_tank_fields();
+const FieldTable<QuadrupleTank<double>::Params>& quadruple_tank_fields();
+const FieldTable<DcMotorArm<double>::Params>& dc_motor_arm_fields();
+const FieldTable<RigConfig<double>>& rig_fields();
+const FieldTable<Pid<double>::Params>& pid_fields();
+
+namespace detail {
+template <typename P>
+void add_gain_fields(FieldTable<P>& t, const FixedGain<double>*) {
+  t.real("delta_bar", "fixed robustness gain delta_bar of Eq. (28) after the start-up [command unit]",
+         [](P& p) -> double& { return p.gain.delta_bar; });
+}
+template <typename P, int B>
+void add_gain_fields(FieldTable<P>& t, const FuzzyGain<double, B>*) {
+  t.array("e", "breakpoints e_0 = 0 < e_1 < ... of the fuzzy gain table on |e2| [output unit], Sec. III.B", B,
+          [](P& p) -> auto& { return p.gain.e; })
+      .array("delta_bar", "singleton outputs delta_bar_i of the fuzzy table [command unit], Eq. (30)", B,
+             [](P& p) -> auto& { return p.gain.delta_bar; })
+      .custom({"delta_bar_scale", "multiplies every delta_bar_i of the fuzzy table (a scale of the table)", 1,
+               [](P& p, int, const Value& v) -> std::string {
+                 if (v.is_word || !std::isfinite(v.number) || v.number < 0) return "must be a finite number >= 0";
+                 for (auto& d : p.gain.delta_bar) d *= v.number;
+                 return {};
+               },
+               [](const P&, int) { return Value(1.0); }});
+}
+}  // namespace detail
+
+/// The fields of an adaptive controller's Params (NANFSMC, ANSMC, any network size).
+template <typename Controller>
+const FieldTable<typename Controller::Params>& adaptive_fields() {
+  using P = typename Controller::Params;
+  static const FieldTable<P> table = [] {
+    FieldTable<P> t("adaptive controller");
+    t.real("k1", "slope k1 of S = e_bar_dot + k1 e_bar, Eq. (16) [1/s]", [](P& p) -> double& { return p.surface.k1; })
+        .real("k_e2", "normalization gain of e2 [1/output unit]", [](P& p) -> double& { return p.surface.k_e2; })
+        .real("k_e2dot", "normalization gain of e2_dot [s/output unit]", [](P& p) -> double& { return p.surface.k_e2dot; })
+        .flag("clip_normalized", "clip e_bar, e_bar_dot to [-1, 1]", [](P& p) -> bool& { return p.surface.clip_normalized; })
+        .array("rho", "RBF widths rho_i, Eq. (8) [normalized units]", Controller::Neurons, [](P& p) -> auto& { return p.rbf.rho; })
+        .custom({"rho2", "squared RBF widths rho_i^2 (every neuron)", 1,
+                 [](P& p, int, const Value& v) -> std::string {
+                   if (v.is_word || !(v.number > 0) || !std::isfinite(v.number)) return "must be finite and > 0";
+                   p.rbf.rho.setConstant(std::sqrt(v.number));
+                   return {};
+                 },
+                 [](const P& p, int) { return Value(double(p.rbf.rho(0) * p.rbf.rho(0))); }})
+        .real("derivative_tau_s", "time constant of the filtered derivative of e2 [s] (0: raw difference)",
+              [](P& p) -> double& { return p.derivative.tau_s; })
+        .real("Q_inv", "adaptation gain Q^-1 of Eq. (26) after the start-up", [](P& p) -> double& { return p.law.Q_inv; })
+        .template choice<AdaptationForm>("form", "discrete form of Eq. (26)", [](P& p) -> AdaptationForm& { return p.law.form; },
+                                         {{"per_sample", AdaptationForm::per_sample}, {"continuous", AdaptationForm::continuous}})
+        .real("w_max", "bound |w_i| <= w_max (inf: the paper's law)", [](P& p) -> double& { return p.law.w_max; })
+        .real("gamma", "gamma of Eq. (28)", [](P& p) -> double& { return p.smc.gamma; })
+        .real("b_lower", "lower bound of b(x) in Eq. (28)", [](P& p) -> double& { return p.smc.b_lower; })
+        .real("boundary_layer", "boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28))",
+              [](P& p) -> double& { return p.smc.boundary_layer; })
+        .real("startup_duration_s", "length of the start-up schedule [s]", [](P& p) -> double& { return p.startup.duration_s; })
+        .real("startup_Q_inv", "Q^-1 during the start-up", [](P& p) -> double& { return p.startup.Q_inv; })
+        .real("startup_delta_bar", "delta_bar during the start-up", [](P& p) -> double& { return p.startup.delta_bar; })
+        .real("u_min", "lower command limit [command unit]", [](P& p) -> double& { return p.u_min; })
+        .real("u_max", "upper command limit [command unit]", [](P& p) -> double& { return p.u_max; })
+        .template choice<UpdateOrder>("order", "order of the weight update and the output in a step",
+                                      [](P& p) -> UpdateOrder& { return p.order; },
+                                      {{"update_then_output", UpdateOrder::update_then_output},
+                                       {"output_then_update", UpdateOrder::output_then_update}})
+        .flag("freeze_adaptation_when_saturated", "skip the weight update while clipped in its direction",
+              [](P& p) -> bool& { return p.freeze_adaptation_when_saturated; });
+    detail::add_gain_fields(t, static_cast<const typename Controller::GainPolicy*>(nullptr));
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace nanfsmc::studies
