@@ -69,14 +69,14 @@ TEST(MimoController, CrossInputIsTheOtherChannelsNormalizedError) {
   p.channel[0] = p.channel[1] = nanfsmc3();
   p.channel[1].surface.k_e2 = 1.0 / 20.0;  // channel 0's extra input is scaled by channel 1's k_e2
   Nan2x mimo(p);
-  Nanfsmc<double, 15, 16, 3> c0(p.channel[0]), c1(p.channel[1]);
+  Nanfsmc<double, 15, 16, 3> siso0(p.channel[0]), siso1(p.channel[1]);
   GaussianNoise rng(3);
   for (int k = 0; k < 2000; ++k) {
     const Nan2x::Vector yd(10, 14), y(6 + rng(0.3), 9 + rng(0.3));
     const auto r = mimo.step(yd, y, 0.01);
     const double eb0 = p.channel[0].surface.k_e2 * (yd(0) - y(0)), eb1 = p.channel[1].surface.k_e2 * (yd(1) - y(1));
-    const auto r0 = c0.step(yd(0), y(0), 0.01, Nanfsmc<double, 15, 16, 3>::Extra::Constant(eb1));
-    const auto r1 = c1.step(yd(1), y(1), 0.01, Nanfsmc<double, 15, 16, 3>::Extra::Constant(eb0));
+    const auto r0 = siso0.step(yd(0), y(0), 0.01, Nanfsmc<double, 15, 16, 3>::Extra::Constant(eb1));
+    const auto r1 = siso1.step(yd(1), y(1), 0.01, Nanfsmc<double, 15, 16, 3>::Extra::Constant(eb0));
     ASSERT_DOUBLE_EQ(r.command(0), r0.command) << k;
     ASSERT_DOUBLE_EQ(r.command(1), r1.command) << k;
   }

@@ -75,9 +75,9 @@ class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
   State equilibrium(Scalar voltage_V) const {
     const Scalar q = p_.Kp_cm3_s_V * std::fmax(voltage_V, Scalar(0));
     State x;
-    const Scalar c1 = p_.b1_cm2 * p_.C1, c2 = p_.b2_cm2 * p_.C2;
-    x(0) = q * q / (c1 * c1 * Scalar(2) * p_.g_cm_s2);
-    x(1) = q * q / (c2 * c2 * Scalar(2) * p_.g_cm_s2);
+    const Scalar bc1 = p_.b1_cm2 * p_.C1, bc2 = p_.b2_cm2 * p_.C2;
+    x(0) = q * q / (bc1 * bc1 * Scalar(2) * p_.g_cm_s2);
+    x(1) = q * q / (bc2 * bc2 * Scalar(2) * p_.g_cm_s2);
     return x;
   }
   /// Stored water volume [cm^3] (for mass-balance checks).
