@@ -48,8 +48,7 @@ void add_adaptive_keywords(KeywordTable<typename C::Params>& k) {
                "rho"})
       .real("derivative_tau_s", "time constant of the filtered derivative of e2 [s] (0: raw difference).",
             [](P& p) -> double& { return p.derivative.tau_s; })
-      .real("q_inv", "adaptation gain Q^-1 of Eq. (26) after the start-up.", [](P& p) -> double& { return p.law.Q_inv; },
-            {"Q_inv"})
+      .real("Q_inv", "adaptation gain Q^-1 of Eq. (26) after the start-up.", [](P& p) -> double& { return p.law.Q_inv; })
       .template choice<AdaptationForm>(
           "adaptation", "discrete form of Eq. (26): 'per_sample' (w += Q^-1 h S) or 'continuous' (w += Q^-1 h S dt).",
           [](P& p) -> AdaptationForm& { return p.law.form; },
@@ -61,12 +60,12 @@ void add_adaptive_keywords(KeywordTable<typename C::Params>& k) {
             [](P& p) -> double& { return p.smc.boundary_layer; })
       .real("startup_duration_s", "length of the start-up schedule [s] (0: none).",
             [](P& p) -> double& { return p.startup.duration_s; }, {"startup.duration_s"})
-      .real("startup_q_inv", "adaptation gain Q_0^-1 during the start-up.", [](P& p) -> double& { return p.startup.Q_inv; },
+      .real("startup_Q_inv", "adaptation gain Q_0^-1 during the start-up.", [](P& p) -> double& { return p.startup.Q_inv; },
             {"startup.Q_inv"})
       .real("startup_delta_bar", "robustness gain delta_bar during the start-up [V].",
             [](P& p) -> double& { return p.startup.delta_bar; }, {"startup.delta_bar"})
-      .real("u_min_v", "lower command limit [V].", [](P& p) -> double& { return p.u_min_V; }, {"u_min_V"})
-      .real("u_max_v", "upper command limit [V].", [](P& p) -> double& { return p.u_max_V; }, {"u_max_V"})
+      .real("u_min", "lower command limit [V].", [](P& p) -> double& { return p.u_min; })
+      .real("u_max", "upper command limit [V].", [](P& p) -> double& { return p.u_max; })
       .template choice<UpdateOrder>(
           "update_order", "'update_then_output' (Fig. 6: update w, then u_hat) or 'output_then_update'.",
           [](P& p) -> UpdateOrder& { return p.order; },
@@ -81,8 +80,8 @@ static const KeywordTable<NanfsmcC::Params>& nanfsmc_keywords() {
     using P = NanfsmcC::Params;
     KeywordTable<P> k("Nanfsmc");
     add_adaptive_keywords<NanfsmcC>(k);
-    k.vector("e_cm", "breakpoints e_0 = 0 < e_1 < ... < e_15 of the fuzzy gain table, shape (16,) [cm] (Sec. III.B).",
-             [](P& p) -> auto& { return p.gain.e_cm; }, paper::kBreakpoints, false)
+    k.vector("e", "breakpoints e_0 = 0 < e_1 < ... < e_15 of the fuzzy gain table, shape (16,) [cm] (Sec. III.B).",
+             [](P& p) -> auto& { return p.gain.e; }, paper::kBreakpoints, false)
         .vector("delta_bar", "singleton outputs delta_bar_0..delta_bar_15 of the fuzzy table, shape (16,) [V], Eq. (30).",
                 [](P& p) -> auto& { return p.gain.delta_bar; }, paper::kBreakpoints, false);
     return k;
@@ -111,8 +110,8 @@ static const KeywordTable<PidC::Params>& pid_keywords() {
         .real("kd", "derivative gain kd [V s/cm], Eq. (31).", [](P& p) -> double& { return p.kd; })
         .real("derivative_tau_s", "time constant of the filtered derivative [s] (0: raw difference).",
               [](P& p) -> double& { return p.derivative.tau_s; })
-        .real("u_min_v", "lower command limit [V].", [](P& p) -> double& { return p.u_min_V; }, {"u_min_V"})
-        .real("u_max_v", "upper command limit [V].", [](P& p) -> double& { return p.u_max_V; }, {"u_max_V"})
+        .real("u_min", "lower command limit [V].", [](P& p) -> double& { return p.u_min; })
+        .real("u_max", "upper command limit [V].", [](P& p) -> double& { return p.u_max; })
         .choice<AntiWindup>("anti_windup", "'none' (Eq. (31) as written), 'clamping' or 'back_calculation'.",
                             [](P& p) -> AntiWindup& { return p.anti_windup; },
                             {{"none", AntiWindup::none}, {"clamping", AntiWindup::clamping},
@@ -133,18 +132,18 @@ void add_step_interface(Cls& cls) {
   cls.def(
       "step",
       [](C& c, py::handle yd, py::handle y, py::handle dt) {
-        const auto r = c.step(to_double(yd, "step()", "reference_cm"), to_double(y, "step()", "measurement_cm"),
+        const auto r = c.step(to_double(yd, "step()", "reference"), to_double(y, "step()", "measurement"),
                               to_double(dt, "step()", "dt_s"));
-        return py::make_tuple(r.u_V, int(r.status));
+        return py::make_tuple(r.command, int(r.status));
       },
-      py::arg("reference_cm"), py::arg("measurement_cm"), py::arg("dt_s"),
+      py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
       "One control step: reference y_d [cm], measured level y [cm], time since the last step [s].\n"
-      "Returns (u_V, status): the command [V] and the Status bits (nanfsmc.Status). A non-finite input or\n"
+      "Returns (command, status): the command [V] and the Status bits (nanfsmc.Status). A non-finite input or\n"
       "dt_s <= 0 leaves the state untouched and returns the last command with a fault bit set.");
   cls.def("reset", &C::reset, "Restart from the initial state (weights 0, filters and start-up clock restarted).");
   cls.def_property_readonly("diagnostics", [](const C& c) { return c.diagnostics(); },
-                            "What the last step computed (e2, S, u_hat, u_sd, delta_bar, Q_inv, u, status).");
-  cls.def_property_readonly("last_command_V", &C::last_command_V, "the last command [V]");
+                            "What the last step computed: Diagnostics (NANFSMC, ANSMC) or PidDiagnostics (PID).");
+  cls.def_property_readonly("last_command", &C::last_command, "the last command [V]");
 }
 
 template <typename C, typename Cls>
@@ -161,9 +160,9 @@ void add_adaptive_interface(Cls& cls) {
       },
       py::arg("e_bar"), py::arg("e_bar_dot"), "RBF activations h(x), Eq. (8), shape (15,), at normalized inputs.");
   cls.def("delta_bar_of", [](const C& c, py::handle e2) {
-            return map_real(e2, "delta_bar_of()", "e2_cm", [&c](double e) { return c.gain_policy().delta_bar(e); });
+            return map_real(e2, "delta_bar_of()", "e2", [&c](double e) { return c.gain_policy().delta_bar(e); });
           },
-          py::arg("e2_cm"), "delta_bar [V] the gain policy gives for the tracking error e2 [cm] after the start-up.");
+          py::arg("e2"), "delta_bar [V] the gain policy gives for the tracking error e2 [cm] after the start-up.");
 }
 
 template <typename C>
@@ -187,21 +186,35 @@ void bind_adaptive(py::module_& m, const char* name, const KeywordTable<typename
 }
 
 void bind_controllers(py::module_& m) {
-  py::class_<ChannelDiagnostics<double>>(m, "Diagnostics", "What one control step computed.")
-      .def_readonly("e2_cm", &ChannelDiagnostics<double>::e2_cm, "e2 = y_d - y, Eq. (17) [cm]")
-      .def_readonly("e2_dot_cm_s", &ChannelDiagnostics<double>::e2_dot_cm_s, "filtered e2_dot [cm/s]")
-      .def_readonly("S", &ChannelDiagnostics<double>::S, "sliding surface S, Eq. (16) [-] (0 for PID)")
-      .def_readonly("u_hat_V", &ChannelDiagnostics<double>::u_hat_V, "RBF output u_hat, Eq. (6) [V] (PID: P+I+D before limits)")
-      .def_readonly("u_sd_V", &ChannelDiagnostics<double>::u_sd_V, "SMC term u_sd, Eq. (28) [V] (0 for PID)")
-      .def_readonly("delta_bar", &ChannelDiagnostics<double>::delta_bar, "robustness gain in use [V] (0 for PID)")
-      .def_readonly("Q_inv", &ChannelDiagnostics<double>::Q_inv, "adaptation gain in use (0 for PID)")
-      .def_readonly("u_V", &ChannelDiagnostics<double>::u_V, "command after limits [V]")
+  py::class_<ChannelDiagnostics<double>>(m, "Diagnostics", "What one step of NANFSMC / ANSMC computed.")
+      .def_readonly("e2", &ChannelDiagnostics<double>::e2, "e2 = y_d - y, Eq. (17) [cm]")
+      .def_readonly("e2_dot", &ChannelDiagnostics<double>::e2_dot, "filtered e2_dot [cm/s]")
+      .def_readonly("S", &ChannelDiagnostics<double>::S, "sliding surface S, Eq. (16) [-]")
+      .def_readonly("u_hat", &ChannelDiagnostics<double>::u_hat, "RBF output u_hat, Eq. (6) [V]")
+      .def_readonly("u_sd", &ChannelDiagnostics<double>::u_sd, "SMC term u_sd, Eq. (28) [V]")
+      .def_readonly("delta_bar", &ChannelDiagnostics<double>::delta_bar, "robustness gain in use [V]")
+      .def_readonly("Q_inv", &ChannelDiagnostics<double>::Q_inv, "adaptation gain in use")
+      .def_readonly("command", &ChannelDiagnostics<double>::command, "u = u_hat + u_sd after limits, Eq. (13) [V]")
       .def_property_readonly("status", [](const ChannelDiagnostics<double>& d) { return int(d.status); }, "Status bits")
       .def("__repr__", [](const ChannelDiagnostics<double>& d) {
-        return "Diagnostics(e2_cm=" + fmt_number(d.e2_cm) + ", e2_dot_cm_s=" + fmt_number(d.e2_dot_cm_s) +
-               ", S=" + fmt_number(d.S) + ", u_hat_V=" + fmt_number(d.u_hat_V) + ", u_sd_V=" + fmt_number(d.u_sd_V) +
-               ", delta_bar=" + fmt_number(d.delta_bar) + ", Q_inv=" + fmt_number(d.Q_inv) + ", u_V=" + fmt_number(d.u_V) +
+        return "Diagnostics(e2=" + fmt_number(d.e2) + ", e2_dot=" + fmt_number(d.e2_dot) +
+               ", S=" + fmt_number(d.S) + ", u_hat=" + fmt_number(d.u_hat) + ", u_sd=" + fmt_number(d.u_sd) +
+               ", delta_bar=" + fmt_number(d.delta_bar) + ", Q_inv=" + fmt_number(d.Q_inv) + ", command=" + fmt_number(d.command) +
                ", status=" + std::to_string(int(d.status)) + ")";
+      });
+  py::class_<PidDiagnostics<double>>(m, "PidDiagnostics", "What one step of the PID of Eq. (31) computed.")
+      .def_readonly("e2", &PidDiagnostics<double>::e2, "e2 = y_d - y, Eq. (17) [cm]")
+      .def_readonly("e2_dot", &PidDiagnostics<double>::e2_dot, "filtered e2_dot [cm/s]")
+      .def_readonly("p", &PidDiagnostics<double>::p, "proportional term kp e2 [V]")
+      .def_readonly("i", &PidDiagnostics<double>::i, "integral term ki int e2 dt [V]")
+      .def_readonly("d", &PidDiagnostics<double>::d, "derivative term kd e2_dot [V] (derivative_on='measurement': kd d(-y)/dt)")
+      .def_readonly("raw_command", &PidDiagnostics<double>::raw_command, "p + i + d before the limits [V]")
+      .def_readonly("command", &PidDiagnostics<double>::command, "command after limits [V]")
+      .def_property_readonly("status", [](const PidDiagnostics<double>& d) { return int(d.status); }, "Status bits")
+      .def("__repr__", [](const PidDiagnostics<double>& d) {
+        return "PidDiagnostics(e2=" + fmt_number(d.e2) + ", e2_dot=" + fmt_number(d.e2_dot) + ", p=" + fmt_number(d.p) +
+               ", i=" + fmt_number(d.i) + ", d=" + fmt_number(d.d) + ", raw_command=" + fmt_number(d.raw_command) +
+               ", command=" + fmt_number(d.command) + ", status=" + std::to_string(int(d.status)) + ")";
       });
 
   bind_adaptive<NanfsmcC>(m, "Nanfsmc", nanfsmc_keywords(), &paper::nanfsmc<double>,

@@ -11,9 +11,9 @@ struct Series {
   std::vector<double> t, ref, y;
 };
 Series series(py::handle t, py::handle ref, py::handle y, const char* where, const char* yname) {
-  Series s{to_vector(t, where, "t_s"), to_vector(ref, where, "reference_cm"), to_vector(y, where, yname)};
+  Series s{to_vector(t, where, "t_s"), to_vector(ref, where, "reference"), to_vector(y, where, yname)};
   if (s.ref.size() != s.t.size())
-    value_error(where, "reference_cm", "must have the length of t_s (" + std::to_string(s.t.size()) + "), got " +
+    value_error(where, "reference", "must have the length of t_s (" + std::to_string(s.t.size()) + "), got " +
                                            std::to_string(s.ref.size()));
   if (s.y.size() != s.t.size())
     value_error(where, yname, "must have the length of t_s (" + std::to_string(s.t.size()) + "), got " +
@@ -42,52 +42,52 @@ void bind_metrics(py::module_& m) {
 
   py::class_<Transient>(m, "Transient", "Transient figures of one event (reference step or disturbance).")
       .def_readonly("t_event_s", &Transient::t_event_s, "event time [s]")
-      .def_readonly("target_cm", &Transient::target_cm, "reference after the event [cm]")
-      .def_readonly("peak_cm", &Transient::peak_cm, "highest level after the first crossing [cm] (NaN: no crossing)")
-      .def_readonly("trough_cm", &Transient::trough_cm, "lowest level after the first crossing [cm] (NaN: no crossing)")
-      .def_readonly("overshoot_cm", &Transient::overshoot_cm, "max(0, peak - target) [cm]")
-      .def_readonly("undershoot_cm", &Transient::undershoot_cm, "max(0, target - trough) [cm]")
+      .def_readonly("target", &Transient::target, "reference after the event [cm]")
+      .def_readonly("peak", &Transient::peak, "highest level after the first crossing [cm] (NaN: no crossing)")
+      .def_readonly("trough", &Transient::trough, "lowest level after the first crossing [cm] (NaN: no crossing)")
+      .def_readonly("overshoot", &Transient::overshoot, "max(0, peak - target) [cm]")
+      .def_readonly("undershoot", &Transient::undershoot, "max(0, target - trough) [cm]")
       .def_readonly("settling_s", &Transient::settling_s, "time from the event until the level stays within the band [s] (NaN: never)")
-      .def_readonly("band_cm", &Transient::band_cm, "half-width of the settling band [cm]")
-      .def_readonly("total_variation_u_V", &Transient::total_variation_u_V,
+      .def_readonly("band", &Transient::band, "half-width of the settling band [cm]")
+      .def_readonly("total_variation_command", &Transient::total_variation_command,
                     "sum |u_k - u_(k-1)| over the segment [V] (NaN when no command was given)")
       .def("__repr__", [](const Transient& t) {
-        return "Transient(t_event_s=" + fmt_number(t.t_event_s) + ", target_cm=" + fmt_number(t.target_cm) +
-               ", peak_cm=" + fmt_number(t.peak_cm) + ", trough_cm=" + fmt_number(t.trough_cm) +
+        return "Transient(t_event_s=" + fmt_number(t.t_event_s) + ", target=" + fmt_number(t.target) +
+               ", peak=" + fmt_number(t.peak) + ", trough=" + fmt_number(t.trough) +
                ", settling_s=" + fmt_number(t.settling_s) + ")";
       });
 
   m.def(
       "error_indices",
       [](py::handle t, py::handle ref, py::handle y, py::handle begin, py::handle end) {
-        const auto s = series(t, ref, y, "error_indices()", "level_cm");
+        const auto s = series(t, ref, y, "error_indices()", "output");
         const std::size_t b = std::size_t(std::max(0LL, to_int(begin, "error_indices()", "begin")));
         const std::size_t e = end.is_none() ? std::size_t(-1) : std::size_t(std::max(0LL, to_int(end, "error_indices()", "end")));
         return error_indices(s.t, s.ref, s.y, b, e);
       },
-      py::arg("t_s"), py::arg("reference_cm"), py::arg("level_cm"), py::arg("begin") = 0, py::arg("end") = py::none(),
-      "IAE, ISE, MAE, ITAE of e = reference_cm - level_cm over samples [begin, end) of equally spaced t_s [s].");
+      py::arg("t_s"), py::arg("reference"), py::arg("output"), py::arg("begin") = 0, py::arg("end") = py::none(),
+      "IAE, ISE, MAE, ITAE of e = reference - output over samples [begin, end) of equally spaced t_s [s].");
   m.def(
       "transients",
-      [](py::handle t, py::handle ref, py::handle y, py::handle events, double band_cm, py::handle u) {
-        const auto s = series(t, ref, y, "transients()", "level_cm");
+      [](py::handle t, py::handle ref, py::handle y, py::handle events, double band, py::handle u) {
+        const auto s = series(t, ref, y, "transients()", "output");
         const auto ev = to_vector(events, "transients()", "event_times_s");
         std::vector<double> uv;
         if (!u.is_none()) {
-          uv = to_vector(u, "transients()", "u_V");
+          uv = to_vector(u, "transients()", "command");
           if (uv.size() != s.t.size())
-            value_error("transients()", "u_V", "must have the length of t_s (" + std::to_string(s.t.size()) + "), got " +
+            value_error("transients()", "command", "must have the length of t_s (" + std::to_string(s.t.size()) + "), got " +
                                                    std::to_string(uv.size()));
         }
-        return transients(s.t, s.ref, s.y, ev, band_cm, uv);
+        return transients(s.t, s.ref, s.y, ev, band, uv);
       },
-      py::arg("t_s"), py::arg("reference_cm"), py::arg("level_cm"), py::arg("event_times_s"), py::arg("band_cm") = 0.5,
-      py::arg("u_V") = py::none(),
-      "Per event: peak, trough, overshoot, undershoot and settling time within +-band_cm [cm]; with u_V also the\n"
+      py::arg("t_s"), py::arg("reference"), py::arg("output"), py::arg("event_times_s"), py::arg("band") = 0.5,
+      py::arg("command") = py::none(),
+      "Per event: peak, trough, overshoot, undershoot and settling time within +-band [cm]; with command also the\n"
       "total variation of the command over the segment [V].");
   m.def(
-      "total_variation", [](py::handle u) { return total_variation(to_vector(u, "total_variation()", "u_V")); },
-      py::arg("u_V"), "Total variation sum |u_k - u_(k-1)| of a command [V].");
+      "total_variation", [](py::handle u) { return total_variation(to_vector(u, "total_variation()", "command")); },
+      py::arg("command"), "Total variation sum |u_k - u_(k-1)| of a command [V].");
 }
 
 }  // namespace nanfsmc::bindings

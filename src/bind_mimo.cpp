@@ -27,17 +27,17 @@ static const KeywordTable<QTP>& quadruple_tank_keywords() {
         .real("A2_cm2", "cross-section A2 of lower tank 2 [cm^2].", [](QTP& p) -> double& { return p.A2_cm2; })
         .real("A3_cm2", "cross-section A3 of upper tank 3 [cm^2].", [](QTP& p) -> double& { return p.A3_cm2; })
         .real("A4_cm2", "cross-section A4 of upper tank 4 [cm^2].", [](QTP& p) -> double& { return p.A4_cm2; })
-        .real("a1_cm2", "outlet hole a1 of tank 1 [cm^2].", [](QTP& p) -> double& { return p.a1_cm2; })
-        .real("a2_cm2", "outlet hole a2 of tank 2 [cm^2].", [](QTP& p) -> double& { return p.a2_cm2; })
-        .real("a3_cm2", "outlet hole a3 of tank 3 [cm^2].", [](QTP& p) -> double& { return p.a3_cm2; })
-        .real("a4_cm2", "outlet hole a4 of tank 4 [cm^2].", [](QTP& p) -> double& { return p.a4_cm2; })
-        .real("k1_cm3_vs", "pump 1 gain k1 [cm^3/(V s)].", [](QTP& p) -> double& { return p.k1_cm3_Vs; }, {"k1_cm3_Vs"})
-        .real("k2_cm3_vs", "pump 2 gain k2 [cm^3/(V s)].", [](QTP& p) -> double& { return p.k2_cm3_Vs; }, {"k2_cm3_Vs"})
+        .real("outlet1_cm2", "outlet hole a1 of tank 1 [cm^2].", [](QTP& p) -> double& { return p.outlet1_cm2; })
+        .real("outlet2_cm2", "outlet hole a2 of tank 2 [cm^2].", [](QTP& p) -> double& { return p.outlet2_cm2; })
+        .real("outlet3_cm2", "outlet hole a3 of tank 3 [cm^2].", [](QTP& p) -> double& { return p.outlet3_cm2; })
+        .real("outlet4_cm2", "outlet hole a4 of tank 4 [cm^2].", [](QTP& p) -> double& { return p.outlet4_cm2; })
+        .real("k1_cm3_Vs", "pump 1 gain k1 [cm^3/(V s)].", [](QTP& p) -> double& { return p.k1_cm3_Vs; })
+        .real("k2_cm3_Vs", "pump 2 gain k2 [cm^3/(V s)].", [](QTP& p) -> double& { return p.k2_cm3_Vs; })
         .real("gamma1", "valve 1: fraction of pump 1's flow into tank 1 (the rest into tank 4), in [0, 1].",
               [](QTP& p) -> double& { return p.gamma1; })
         .real("gamma2", "valve 2: fraction of pump 2's flow into tank 2 (the rest into tank 3), in [0, 1].",
               [](QTP& p) -> double& { return p.gamma2; })
-        .real("kc_v_cm", "level sensor gain kc [V/cm] (only the linearization's C uses it).",
+        .real("kc_V_cm", "level sensor gain kc [V/cm] (only the linearization's C uses it).",
               [](QTP& p) -> double& { return p.kc_V_cm; }, {"kc_V_cm"})
         .real("g_cm_s2", "gravity g [cm/s^2].", [](QTP& p) -> double& { return p.g_cm_s2; })
         .real("height_cm", "tank height, overflow level [cm].", [](QTP& p) -> double& { return p.height_cm; });
@@ -143,10 +143,10 @@ void bind_mimo(py::module_& m) {
       "derivative",
       [](const QTP& p, py::handle x, py::handle u) {
         const char* w = "QuadrupleTank.derivative()";
-        const auto d = QT(p).derivative(to_levels(x, w), to_voltages(u, w, "u_V"));
+        const auto d = QT(p).derivative(to_levels(x, w), to_voltages(u, w, "u"));
         return to_numpy(std::vector<double>{d(0), d(1), d(2), d(3)});
       },
-      py::arg("x"), py::arg("u_V"), "dx/dt [cm/s] at levels x (4,) [cm] and pump voltages u_V (2,) [V], Eq. (1).");
+      py::arg("x"), py::arg("u"), "dx/dt [cm/s] at levels x (4,) [cm] and pump voltages u (2,) [V], Eq. (1).");
   cls.def(
       "output",
       [](const QTP& p, py::handle x) {
@@ -308,10 +308,10 @@ void bind_mimo(py::module_& m) {
           const char* w = "qts_rig()";
           const long long s = to_int(seed, w, "seed");
           if (s < 0) value_error(w, "seed", "must be >= 0, got " + std::to_string(s));
-          auto r = qts::rig<double>(std::uint64_t(s), to_double(delay, w, "delay_s"), to_double(noise, w, "noise_std_cm"));
+          auto r = qts::rig<double>(std::uint64_t(s), to_double(delay, w, "delay_s"), to_double(noise, w, "noise_std"));
           rig_keywords().check(RigConfig<double>::validate(r));
           return r;
-        }, py::arg("seed") = 1, py::arg("delay_s") = 1.0, py::arg("noise_std_cm") = 0.1,
+        }, py::arg("seed") = 1, py::arg("delay_s") = 1.0, py::arg("noise_std") = 0.1,
         "The QTS rig: Ts = 0.01 s, 4 RK4 sub-steps, pumps [0, 10] V, measurement delay [s], sensor noise [cm],\n"
         "noise seed; every 10th sample traced (0.1 s).");
 
@@ -349,8 +349,8 @@ void bind_mimo(py::module_& m) {
       "its preset for the setting; pairing 'rga' (diagonal in P-, swapped in P+), 'diagonal' or 'swapped'.\n"
       "rig: None for qts_rig() (1 s delay, 0.1 cm noise); seed (default: 1, or rig.seed when a rig is given)\n"
       "replaces the rig's noise seed. time_scale < 1 shortens the benchmark (qts_benchmark(time_scale)).\n"
-      "Returns a Trace with channels = inputs = 2, one row per 0.1 s: reference_cm, level_true_cm,\n"
-      "level_measured_cm, u_hat_V, u_sd_V, S, delta_bar of shape (N, 2) [channel c = output y_c]; u_V (N, 2)\n"
+      "Returns a Trace with channels = inputs = 2, one row per 0.1 s: reference, output_true,\n"
+      "output_measured, u_hat, u_sd, S, delta_bar of shape (N, 2) [channel c = output y_c]; command (N, 2)\n"
       "[column i = pump i, after the pairing]; w (N, 2, n_weights) (15 per channel, 45 for nanfsmc_cross, 0 for PID).");
 
   py::class_<qts::RunMetrics>(m, "QtsMetrics",
@@ -364,7 +364,7 @@ void bind_mimo(py::module_& m) {
                              "MAE per channel (2,) [cm]")
       .def_property_readonly("itae", [](const qts::RunMetrics& r) { return arr<2>({r.indices[0].ITAE, r.indices[1].ITAE}); },
                              "ITAE per channel (2,) [cm s^2]")
-      .def_property_readonly("total_variation_u_V", [](const qts::RunMetrics& r) { return arr<2>(r.total_variation_u_V); },
+      .def_property_readonly("total_variation_command", [](const qts::RunMetrics& r) { return arr<2>(r.total_variation_command); },
                              "total variation of the pump command channel c drives (2,) [V]")
       .def_property_readonly("pairing", [](const qts::RunMetrics& r) { return py::make_tuple(r.pairing[0], r.pairing[1]); },
                              "pump (0-based) driven by channel c")

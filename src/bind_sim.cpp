@@ -25,7 +25,7 @@ using Tr = Trace<double>;
 static ReferenceProfile<double> to_reference(py::handle h, const std::string& where) {
   const auto a = to_real_array(h, where, "reference");
   if (a.ndim() != 2 || a.shape(1) != 2 || a.shape(0) < 1)
-    value_error(where, "reference", "must be a sequence of (t_s, level_cm) pairs, shape (n, 2) with n >= 1, got shape " +
+    value_error(where, "reference", "must be a sequence of (t_s, value) pairs, shape (n, 2) with n >= 1, got shape " +
                                         shape_str(a));
   ReferenceProfile<double> r;
   for (py::ssize_t i = 0; i < a.shape(0); ++i) r.steps.push_back({a.at(i, 0), a.at(i, 1)});
@@ -64,24 +64,24 @@ static void check_scenario(const Sc& s) {
 static py::list reference_list(const Sc& s) {
   py::list l;
   if (!s.reference.empty())
-    for (const auto& st : s.reference[0].steps) l.append(py::make_tuple(st.t_s, st.level_cm));
+    for (const auto& st : s.reference[0].steps) l.append(py::make_tuple(st.t_s, st.value));
   return l;
 }
 
 // ---- traces ----------------------------------------------------------------------------------------
 
-static const char* const kTraceKeys[] = {"t_s", "reference_cm", "level_true_cm", "level_measured_cm", "u_V", "u_hat_V",
-                                         "u_sd_V", "S", "delta_bar", "w", "status"};
+static const char* const kTraceKeys[] = {"t_s", "reference", "output_true", "output_measured", "command", "u_hat",
+                                         "u_sd", "S", "delta_bar", "w", "status"};
 
 static py::array trace_column(const Tr& tr, const std::string& key, py::handle self) {
   const std::size_t n = tr.size();
   if (key == "t_s") return column_view(tr.t_s, n, 1, self);
-  if (key == "reference_cm") return column_view(tr.reference_cm, n, tr.channels, self);
-  if (key == "level_true_cm") return column_view(tr.level_true_cm, n, tr.channels, self);
-  if (key == "level_measured_cm") return column_view(tr.level_measured_cm, n, tr.channels, self);
-  if (key == "u_V") return column_view(tr.u_V, n, tr.inputs, self);
-  if (key == "u_hat_V") return column_view(tr.u_hat_V, n, tr.channels, self);
-  if (key == "u_sd_V") return column_view(tr.u_sd_V, n, tr.channels, self);
+  if (key == "reference") return column_view(tr.reference, n, tr.channels, self);
+  if (key == "output_true") return column_view(tr.output_true, n, tr.channels, self);
+  if (key == "output_measured") return column_view(tr.output_measured, n, tr.channels, self);
+  if (key == "command") return column_view(tr.command, n, tr.inputs, self);
+  if (key == "u_hat") return column_view(tr.u_hat, n, tr.channels, self);
+  if (key == "u_sd") return column_view(tr.u_sd, n, tr.channels, self);
   if (key == "S") return column_view(tr.S, n, tr.channels, self);
   if (key == "delta_bar") return column_view(tr.delta_bar, n, tr.channels, self);
   if (key == "w") return column_view(tr.w, n, tr.channels, self, tr.weights);
@@ -92,9 +92,10 @@ static py::array trace_column(const Tr& tr, const std::string& key, py::handle s
 static void bind_trace(py::module_& m) {
   py::class_<Tr> cls(m, "Trace",
                      "A recorded closed-loop run: one row per recorded sample. Columns are read-only NumPy arrays,\n"
-                     "as attributes or by key (trace['u_V']); channel-wise columns have shape (N,) for one output:\n"
-                     "  t_s [s], reference_cm, level_true_cm, level_measured_cm [cm], u_V, u_hat_V, u_sd_V [V],\n"
-                     "  S [-], delta_bar [V], w (N, n_weights) [V], status (uint8 Status bits).");
+                     "as attributes or by key (trace['command']); channel-wise columns have shape (N,) for one output:\n"
+                     "  t_s [s], reference, output_true, output_measured [output_unit], command, u_hat, u_sd [input_unit],\n"
+                     "  S [-], delta_bar [input_unit], w (N, n_weights) [input_unit], status (uint8 Status bits).\n"
+                     "output_unit / input_unit are the plant's (the coupled tank: 'cm', 'V').");
   for (const char* key : kTraceKeys) {
     const std::string k = key;
     cls.def_property_readonly(key, [k](py::object self) { return trace_column(self.cast<const Tr&>(), k, self); });
@@ -119,6 +120,8 @@ static void bind_trace(py::module_& m) {
   cls.def_readonly("channels", &Tr::channels, "output channels");
   cls.def_readonly("inputs", &Tr::inputs, "plant inputs");
   cls.def_readonly("n_weights", &Tr::weights, "RBF weights per channel (0 for PID)");
+  cls.def_readonly("output_unit", &Tr::output_unit, "the plant's output unit: reference, output_true, output_measured (e.g. 'cm')");
+  cls.def_readonly("input_unit", &Tr::input_unit, "the plant's input unit: command, u_hat, u_sd, delta_bar (e.g. 'V')");
   cls.def(
       "to_csv",
       [](const Tr& tr, const std::string& path) {
@@ -183,22 +186,22 @@ void bind_sim(py::module_& m) {
          }),
          py::kw_only(), py::arg("reference"), py::arg("disturbances") = py::list(), py::arg("duration_s") = 800.0,
          py::arg("initial_state") = py::none(), py::arg("name") = "",
-         "reference: [(t_s, level_cm), ...] in increasing t_s; y_d(t) is the level of the last step with t_s <= t.\n"
+         "reference: [(t_s, value), ...] in increasing t_s; y_d(t) is the level of the last step with t_s <= t.\n"
          "disturbances: [(t_s, tank_index, delta_cm), ...]: at the first sample >= t_s, delta_cm [cm] is added at once\n"
          "  to the level of tank tank_index (0-based; the coupled tank's measured tank is 1).\n"
          "duration_s: length [s]. initial_state: initial levels [cm] (None: empty tanks).");
   sc.def_readonly("name", &Sc::name);
   sc.def_readonly("duration_s", &Sc::duration_s, "[s]");
-  sc.def_property_readonly("reference", &reference_list, "[(t_s, level_cm), ...] of channel 0 (see references)");
+  sc.def_property_readonly("reference", &reference_list, "[(t_s, value), ...] of channel 0 (see references)");
   sc.def_property_readonly("references", [](const Sc& s) {
     py::list out;
     for (const auto& r : s.reference) {
       py::list l;
-      for (const auto& st : r.steps) l.append(py::make_tuple(st.t_s, st.level_cm));
+      for (const auto& st : r.steps) l.append(py::make_tuple(st.t_s, st.value));
       out.append(l);
     }
     return out;
-  }, "one [(t_s, level_cm), ...] per output channel (a MIMO scenario, e.g. qts_benchmark(), has several)");
+  }, "one [(t_s, value), ...] per output channel (a MIMO scenario, e.g. qts_benchmark(), has several)");
   sc.def_property_readonly("channels", [](const Sc& s) { return s.reference.size(); }, "number of output channels");
   sc.def_property_readonly("disturbances", [](const Sc& s) {
     py::list l;
@@ -231,11 +234,11 @@ void bind_sim(py::module_& m) {
         py::arg("which"),
         "The paper's benchmark 1 (reference 10 -> 17 -> 22 -> 13 cm at 0/200/400/600 s, 800 s) or 2\n"
         "(10 -> 17 -> 20 -> 13 cm, +7 cm of water into tank 2 at 300 s and 500 s).");
-  m.def("paper_rig", [](double delay_s, double noise_std_cm, std::uint64_t seed) {
-    auto r = paper::rig<double>(delay_s, noise_std_cm, seed);
+  m.def("paper_rig", [](double delay_s, double noise_std, std::uint64_t seed) {
+    auto r = paper::rig<double>(delay_s, noise_std, seed);
     rig_keywords().check(RigP::validate(r));
     return r;
-  }, py::arg("delay_s") = 0.0, py::arg("noise_std_cm") = 0.0, py::arg("seed") = 1,
+  }, py::arg("delay_s") = 0.0, py::arg("noise_std") = 0.0, py::arg("seed") = 1,
         "The paper rig (Ts = 0.01 s, 4 RK4 sub-steps, pump 0..12 V) with the given delay [s], noise [cm] and seed.");
 
   bind_trace(m);

@@ -54,19 +54,19 @@ static void def_run_controller(py::module_& m) {
   m.def(
       "run_controller",
       [](C& controller, py::handle benchmark, const RigConfig<double>& rig, py::handle metric_signal,
-         double settling_band_cm, bool keep_trace) {
+         double settling_band, bool keep_trace) {
         const char* w = "run_controller()";
         const int b = int(to_int(benchmark, w, "benchmark"));
         if (b != 1 && b != 2) value_error(w, "benchmark", "must be 1 or 2, got " + std::to_string(b));
         study::RunOptions o;
         o.metric_signal = to_signal(metric_signal, w);
-        o.settling_band_cm = settling_band_cm;
+        o.settling_band = settling_band;
         o.keep_trace = keep_trace;
         py::gil_scoped_release release;
         return study::run_controller(controller, b, rig, o);
       },
       py::arg("controller"), py::arg("benchmark"), py::arg("rig"), py::kw_only(), py::arg("metric_signal") = "measured",
-      py::arg("settling_band_cm") = 0.5, py::arg("keep_trace") = false,
+      py::arg("settling_band") = 0.5, py::arg("keep_trace") = false,
       "One run of a configured controller (from its current state) on paper benchmark 1 or 2 of rig.");
 }
 
@@ -76,7 +76,7 @@ void bind_study(py::module_& m) {
       .def_readonly("indices_truth", &study::RunResult::indices_truth, "ErrorIndices on the true level")
       .def_property_readonly("transients", [](py::object self) { return refs(self.cast<const study::RunResult&>().transients, self); },
                              "Transient per event, on the true level")
-      .def_readonly("total_variation_u_V", &study::RunResult::total_variation_u_V, "total variation of u [V]")
+      .def_readonly("total_variation_command", &study::RunResult::total_variation_command, "total variation of u [V]")
       .def_property_readonly("trace", [](py::object self) -> py::object {
         const auto& r = self.cast<const study::RunResult&>();
         if (r.trace.size() == 0) return py::none();
@@ -113,36 +113,36 @@ void bind_study(py::module_& m) {
       .def(py::init([](py::handle d, py::handle n, py::handle s) {
              study::CalibrationGrid g;
              g.delay_s = to_vector(d, "CalibrationGrid()", "delay_s");
-             g.noise_std_cm = to_vector(n, "CalibrationGrid()", "noise_std_cm");
+             g.noise_std = to_vector(n, "CalibrationGrid()", "noise_std");
              g.seeds = to_seeds(s, "CalibrationGrid()");
              if (g.delay_s.empty()) value_error("CalibrationGrid()", "delay_s", "must not be empty");
-             if (g.noise_std_cm.empty()) value_error("CalibrationGrid()", "noise_std_cm", "must not be empty");
+             if (g.noise_std.empty()) value_error("CalibrationGrid()", "noise_std", "must not be empty");
              return g;
            }),
-           py::kw_only(), py::arg("delay_s"), py::arg("noise_std_cm"), py::arg("seeds") = std::vector<int>{1})
+           py::kw_only(), py::arg("delay_s"), py::arg("noise_std"), py::arg("seeds") = std::vector<int>{1})
       .def_static("standard", &study::CalibrationGrid::standard, "delay 0..3 s step 0.25, noise 0..0.6 cm step 0.05, seeds 1, 2")
       .def_static("quick", &study::CalibrationGrid::quick, "delay 0, 1, 2, 3 s, noise 0, 0.1, 0.2 cm, seed 1 (--quick)")
       .def_property_readonly("delay_s", [](const study::CalibrationGrid& g) { return to_numpy(g.delay_s); }, "[s]")
-      .def_property_readonly("noise_std_cm", [](const study::CalibrationGrid& g) { return to_numpy(g.noise_std_cm); }, "[cm]")
+      .def_property_readonly("noise_std", [](const study::CalibrationGrid& g) { return to_numpy(g.noise_std); }, "[cm]")
       .def_readonly("seeds", &study::CalibrationGrid::seeds)
       .def_property_readonly("jobs", [](const study::CalibrationGrid& g) {
-        return g.delay_s.size() * g.noise_std_cm.size() * 7 * g.seeds.size();
+        return g.delay_s.size() * g.noise_std.size() * 7 * g.seeds.size();
       }, "number of PID runs calibrate() makes")
       .def("__repr__", [](const study::CalibrationGrid& g) {
         return "<nanfsmc.CalibrationGrid " + std::to_string(g.delay_s.size()) + " delays x " +
-               std::to_string(g.noise_std_cm.size()) + " noise levels x " + std::to_string(g.seeds.size()) + " seeds>";
+               std::to_string(g.noise_std.size()) + " noise levels x " + std::to_string(g.seeds.size()) + " seeds>";
       });
 
   py::class_<study::CalibrationPoint>(m, "CalibrationPoint", "One grid point of the calibration.")
       .def_readonly("delay_s", &study::CalibrationPoint::delay_s, "[s]")
-      .def_readonly("noise_std_cm", &study::CalibrationPoint::noise_std_cm, "[cm]")
-      .def_property_readonly("mae_cm", [](const study::CalibrationPoint& p) { return arr7(p.mae_cm); },
+      .def_readonly("noise_std", &study::CalibrationPoint::noise_std, "[cm]")
+      .def_property_readonly("mae", [](const study::CalibrationPoint& p) { return arr7(p.mae); },
                              "MAE [cm] of PID cases 1..7 on benchmark 1, mean over seeds, shape (7,)")
       .def_property_readonly("iae", [](const study::CalibrationPoint& p) { return arr7(p.iae); },
                              "IAE [cm s] of PID cases 1..7, mean over seeds, shape (7,)")
       .def_readonly("objective", &study::CalibrationPoint::objective, "mean over the cases of ln(MAE_ours / MAE_paper)^2")
       .def("__repr__", [](const study::CalibrationPoint& p) {
-        return "CalibrationPoint(delay_s=" + fmt_number(p.delay_s) + ", noise_std_cm=" + fmt_number(p.noise_std_cm) +
+        return "CalibrationPoint(delay_s=" + fmt_number(p.delay_s) + ", noise_std=" + fmt_number(p.noise_std) +
                ", objective=" + fmt_number(p.objective) + ")";
       });
 
@@ -153,7 +153,7 @@ void bind_study(py::module_& m) {
   m.def(
       "run",
       [](py::handle controller, py::handle benchmark, const RigConfig<double>& rig, py::handle pid_case,
-         py::handle metric_signal, double settling_band_cm, bool keep_trace) {
+         py::handle metric_signal, double settling_band, bool keep_trace) {
         const char* w = "run()";
         const auto kind = to_kind(controller, w);
         const int b = int(to_int(benchmark, w, "benchmark"));
@@ -162,13 +162,13 @@ void bind_study(py::module_& m) {
         if (c < 1 || c > 7) value_error(w, "pid_case", "must be a Table II case 1..7, got " + std::to_string(c));
         study::RunOptions o;
         o.metric_signal = to_signal(metric_signal, w);
-        o.settling_band_cm = settling_band_cm;
+        o.settling_band = settling_band;
         o.keep_trace = keep_trace;
         py::gil_scoped_release release;
         return study::run(kind, b, rig, c, o);
       },
       py::arg("controller"), py::arg("benchmark"), py::arg("rig"), py::kw_only(), py::arg("pid_case") = 1,
-      py::arg("metric_signal") = "measured", py::arg("settling_band_cm") = 0.5, py::arg("keep_trace") = false,
+      py::arg("metric_signal") = "measured", py::arg("settling_band") = 0.5, py::arg("keep_trace") = false,
       "One run of the paper preset of controller ('nanfsmc', 'ansmc', 'pid'; PID: Table II case pid_case) on\n"
       "benchmark 1 or 2 of rig. Indices on metric_signal ('measured' or 'truth'); transients on the true level.");
 
@@ -178,7 +178,7 @@ void bind_study(py::module_& m) {
         const unsigned threads = to_threads(threads_h, "calibrate()");
         if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
           type_error("calibrate()", "progress", "a callable progress(done, total) or None", progress);
-        const std::size_t total = grid.delay_s.size() * grid.noise_std_cm.size() * 7 * grid.seeds.size();
+        const std::size_t total = grid.delay_s.size() * grid.noise_std.size() * 7 * grid.seeds.size();
         std::atomic<std::size_t> done{0};
         std::mutex mu;
         std::condition_variable cv;
@@ -240,20 +240,20 @@ void bind_study(py::module_& m) {
 
   m.def(
       "reproduce",
-      [](const RigConfig<double>& rig, py::handle seeds_h, py::handle metric_signal, double settling_band_cm,
+      [](const RigConfig<double>& rig, py::handle seeds_h, py::handle metric_signal, double settling_band,
          bool keep_trace, py::handle threads_h) {
         const char* w = "reproduce()";
         const auto seeds = to_seeds(seeds_h, w);
         study::RunOptions o;
         o.metric_signal = to_signal(metric_signal, w);
-        o.settling_band_cm = settling_band_cm;
+        o.settling_band = settling_band;
         o.keep_trace = keep_trace;
         const unsigned threads = to_threads(threads_h, w);
         py::gil_scoped_release release;
         return study::reproduce(rig, seeds, o, threads);
       },
       py::arg("rig"), py::kw_only(), py::arg("seeds") = std::vector<int>{1, 2, 3, 4, 5},
-      py::arg("metric_signal") = "measured", py::arg("settling_band_cm") = 0.5, py::arg("keep_trace") = true,
+      py::arg("metric_signal") = "measured", py::arg("settling_band") = 0.5, py::arg("keep_trace") = true,
       py::arg("threads") = 0,
       "Runs NANFSMC, ANSMC and PID case 1 on benchmarks 1 and 2 of rig for every seed (rig.seed is replaced).\n"
       "Returns 6 BenchmarkRuns: benchmark 1 (NANFSMC, ANSMC, PID), then benchmark 2 (...).");
@@ -290,11 +290,11 @@ void bind_study(py::module_& m) {
   m.def("improvement_pct", &study::improvement_pct, py::arg("a"), py::arg("b"),
         "Improvement of a over b in percent, 100 (b - a) / b (the paper's improvement of NANFSMC).");
   m.def("calibration_objective", [](py::handle mae) {
-    const auto v = to_vector(mae, "calibration_objective()", "mae_cm", 7);
+    const auto v = to_vector(mae, "calibration_objective()", "mae", 7);
     std::array<double, 7> a{};
     std::copy(v.begin(), v.end(), a.begin());
     return study::calibration_objective(a);
-  }, py::arg("mae_cm"), "mean over the 7 Table II cases of ln(MAE_ours / MAE_paper)^2");
+  }, py::arg("mae"), "mean over the 7 Table II cases of ln(MAE_ours / MAE_paper)^2");
 
   // ---- the published values ----------------------------------------------------------------------
   py::module_ p = m.def_submodule("paper", "The paper's published values (Tables II-V, transients of Sec. IV).");
@@ -316,9 +316,9 @@ void bind_study(py::module_& m) {
   py::list tr;
   for (const auto& x : paper::kTransients) {
     py::dict d;
-    d["benchmark"] = x.benchmark; d["t_event_s"] = x.t_event_s; d["target_cm"] = x.target_cm;
+    d["benchmark"] = x.benchmark; d["t_event_s"] = x.t_event_s; d["target"] = x.target;
     d["controller"] = study::name(static_cast<ControllerKind>(x.controller));
-    d["peak_cm"] = x.peak_cm; d["trough_cm"] = x.trough_cm; d["settling_s"] = x.settling_s; d["at_least"] = x.at_least;
+    d["peak"] = x.peak; d["trough"] = x.trough; d["settling_s"] = x.settling_s; d["at_least"] = x.at_least;
     tr.append(d);
   }
   p.attr("TRANSIENTS") = tr;

@@ -404,15 +404,15 @@ inline const KeywordTable<RigConfig<double>>& rig_keywords() {
   using RigP = RigConfig<double>;
   static const KeywordTable<RigP> t = [] {
     KeywordTable<RigP> k("Rig");
-    k.real("ts_s", "sample time Ts [s] (the paper gives none: 100 Hz).", [](RigP& r) -> double& { return r.Ts_s; }, {"Ts_s"})
+    k.real("Ts_s", "sample time Ts [s] (the paper gives none: 100 Hz).", [](RigP& r) -> double& { return r.Ts_s; })
         .integer("substeps", "RK4 steps per sample (>= 1), input held (zero-order hold).", [](RigP& r) -> int& { return r.substeps; })
         .real("delay_s", "transport delay of the measurement [s], rounded to samples.", [](RigP& r) -> double& { return r.delay_s; })
-        .real("noise_std_cm", "standard deviation of the Gaussian sensor noise [cm].",
-              [](RigP& r) -> double& { return r.noise_std_cm; })
+        .real("noise_std", "standard deviation of the Gaussian sensor noise [cm].",
+              [](RigP& r) -> double& { return r.noise_std; })
         .integer("seed", "seed of the sensor noise (same seed, same trace, C++ or Python).",
                  [](RigP& r) -> std::uint64_t& { return r.seed; })
-        .real("u_min_v", "lower pump limit [V].", [](RigP& r) -> double& { return r.u_min_V; }, {"u_min_V"})
-        .real("u_max_v", "upper pump limit [V].", [](RigP& r) -> double& { return r.u_max_V; }, {"u_max_V"})
+        .real("u_min", "lower pump limit [V].", [](RigP& r) -> double& { return r.u_min; })
+        .real("u_max", "upper pump limit [V].", [](RigP& r) -> double& { return r.u_max; })
         .integer("record_every", "keep every n-th sample in the trace (>= 1).", [](RigP& r) -> int& { return r.record_every; });
     return k;
   }();

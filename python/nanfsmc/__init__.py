@@ -8,7 +8,7 @@ Quick start::
 
     import nanfsmc as nf
     trace = nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), nf.benchmark(1), nf.Rig(delay_s=1.0))
-    trace.t_s, trace.level_true_cm, trace.u_V        # NumPy arrays
+    trace.t_s, trace.output_true, trace.command        # NumPy arrays
 """
 from __future__ import annotations
 

@@ -17,49 +17,59 @@ STATUS_FLAGS: Dict[str, int]
 def is_fault(status: ArrayLike) -> Any: ...
 
 class CoupledTank:
-    def __init__(self, *, a1_cm2: float = ..., a2_cm2: float = ..., b1_cm2: float = ..., b2_cm2: float = ...,
-                 c1: float = ..., c2: float = ..., g_cm_s2: float = ..., kp_cm3_s_v: float = ...,
+    def __init__(self, *, A1_cm2: float = ..., A2_cm2: float = ..., b1_cm2: float = ..., b2_cm2: float = ...,
+                 C1: float = ..., C2: float = ..., g_cm_s2: float = ..., Kp_cm3_s_V: float = ...,
                  height_cm: float = ...) -> None: ...
-    a1_cm2: float
-    a2_cm2: float
+    A1_cm2: float
+    A2_cm2: float
     b1_cm2: float
     b2_cm2: float
-    c1: float
-    c2: float
+    C1: float
+    C2: float
     g_cm_s2: float
-    kp_cm3_s_v: float
+    Kp_cm3_s_V: float
     height_cm: float
     state_dim: int
     @property
     def params(self) -> Dict[str, Any]: ...
     def replace(self, **kwargs: Any) -> "CoupledTank": ...
-    def derivative(self, x: ArrayLike, u_V: float) -> FloatArray: ...
-    def steady_voltage_V(self, level_cm: float) -> float: ...
-    def equilibrium(self, u_V: float) -> FloatArray: ...
+    def derivative(self, x: ArrayLike, u: float) -> FloatArray: ...
+    def steady_voltage_V(self, level2_cm: float) -> float: ...
+    def equilibrium(self, voltage_V: float) -> FloatArray: ...
     def volume_cm3(self, x: ArrayLike) -> float: ...
 
 class Diagnostics:
-    e2_cm: float
-    e2_dot_cm_s: float
+    e2: float
+    e2_dot: float
     S: float
-    u_hat_V: float
-    u_sd_V: float
+    u_hat: float
+    u_sd: float
     delta_bar: float
     Q_inv: float
-    u_V: float
+    command: float
+    status: int
+
+class PidDiagnostics:
+    e2: float
+    e2_dot: float
+    p: float
+    i: float
+    d: float
+    raw_command: float
+    command: float
     status: int
 
 class _Controller:
-    def step(self, reference_cm: float, measurement_cm: float, dt_s: float) -> Tuple[float, int]: ...
+    def step(self, reference: float, measurement: float, dt_s: float) -> Tuple[float, int]: ...
     def reset(self) -> None: ...
     @property
-    def diagnostics(self) -> Diagnostics: ...
-    @property
-    def last_command_V(self) -> float: ...
-    @property
     def params(self) -> Dict[str, Any]: ...
+    @property
+    def last_command(self) -> float: ...
 
 class _Adaptive(_Controller):
+    @property
+    def diagnostics(self) -> Diagnostics: ...
     @property
     def weights(self) -> FloatArray: ...
     @property
@@ -68,47 +78,49 @@ class _Adaptive(_Controller):
     def in_startup(self) -> bool: ...
     def activations(self, e_bar: float, e_bar_dot: float) -> FloatArray: ...
     @overload
-    def delta_bar_of(self, e2_cm: float) -> float: ...
+    def delta_bar_of(self, e2: float) -> float: ...
     @overload
-    def delta_bar_of(self, e2_cm: ArrayLike) -> FloatArray: ...
+    def delta_bar_of(self, e2: ArrayLike) -> FloatArray: ...
 
 class Nanfsmc(_Adaptive):
     def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ...,
                  centres: ArrayLike = ..., rho: Union[float, ArrayLike] = ..., rho2: Union[float, ArrayLike] = ...,
-                 derivative_tau_s: float = ..., q_inv: float = ..., adaptation: Adaptation = ..., w_max: float = ...,
+                 derivative_tau_s: float = ..., Q_inv: float = ..., adaptation: Adaptation = ..., w_max: float = ...,
                  gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ...,
-                 startup_q_inv: float = ..., startup_delta_bar: float = ..., u_min_v: float = ..., u_max_v: float = ...,
+                 startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ...,
                  update_order: UpdateOrder = ..., freeze_adaptation_when_saturated: bool = ...,
-                 e_cm: ArrayLike = ..., delta_bar: ArrayLike = ...) -> None: ...
+                 e: ArrayLike = ..., delta_bar: ArrayLike = ...) -> None: ...
 
 class Ansmc(_Adaptive):
     def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ...,
                  centres: ArrayLike = ..., rho: Union[float, ArrayLike] = ..., rho2: Union[float, ArrayLike] = ...,
-                 derivative_tau_s: float = ..., q_inv: float = ..., adaptation: Adaptation = ..., w_max: float = ...,
+                 derivative_tau_s: float = ..., Q_inv: float = ..., adaptation: Adaptation = ..., w_max: float = ...,
                  gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ...,
-                 startup_q_inv: float = ..., startup_delta_bar: float = ..., u_min_v: float = ..., u_max_v: float = ...,
+                 startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ...,
                  update_order: UpdateOrder = ..., freeze_adaptation_when_saturated: bool = ...,
                  delta_bar: float = ...) -> None: ...
 
 class Pid(_Controller):
     def __init__(self, *, case: int = ..., kp: float = ..., ki: float = ..., kd: float = ..., derivative_tau_s: float = ...,
-                 u_min_v: float = ..., u_max_v: float = ..., anti_windup: AntiWindup = ..., kt: float = ...,
+                 u_min: float = ..., u_max: float = ..., anti_windup: AntiWindup = ..., kt: float = ...,
                  derivative_on: DerivativeOn = ...) -> None: ...
+    @property
+    def diagnostics(self) -> PidDiagnostics: ...
     @property
     def integral(self) -> float: ...
 
 Controller = Union[Nanfsmc, Ansmc, Pid]
 
 class Rig:
-    def __init__(self, *, ts_s: float = ..., substeps: int = ..., delay_s: float = ..., noise_std_cm: float = ...,
-                 seed: int = ..., u_min_v: float = ..., u_max_v: float = ..., record_every: int = ...) -> None: ...
-    ts_s: float
+    def __init__(self, *, Ts_s: float = ..., substeps: int = ..., delay_s: float = ..., noise_std: float = ...,
+                 seed: int = ..., u_min: float = ..., u_max: float = ..., record_every: int = ...) -> None: ...
+    Ts_s: float
     substeps: int
     delay_s: float
-    noise_std_cm: float
+    noise_std: float
     seed: int
-    u_min_v: float
-    u_max_v: float
+    u_min: float
+    u_max: float
     record_every: int
     delay_samples: int
     @property
@@ -132,16 +144,16 @@ class Scenario:
     def reference_at(self, t_s: ArrayLike, channel: int = ...) -> FloatArray: ...
 
 def benchmark(which: int) -> Scenario: ...
-def paper_rig(delay_s: float = ..., noise_std_cm: float = ..., seed: int = ...) -> Rig: ...
+def paper_rig(delay_s: float = ..., noise_std: float = ..., seed: int = ...) -> Rig: ...
 
 class Trace:
     t_s: FloatArray
-    reference_cm: FloatArray
-    level_true_cm: FloatArray
-    level_measured_cm: FloatArray
-    u_V: FloatArray
-    u_hat_V: FloatArray
-    u_sd_V: FloatArray
+    reference: FloatArray
+    output_true: FloatArray
+    output_measured: FloatArray
+    command: FloatArray
+    u_hat: FloatArray
+    u_sd: FloatArray
     S: FloatArray
     delta_bar: FloatArray
     w: FloatArray
@@ -149,6 +161,8 @@ class Trace:
     channels: int
     inputs: int
     n_weights: int
+    output_unit: str
+    input_unit: str
     def __getitem__(self, key: str) -> np.ndarray: ...
     def __contains__(self, key: str) -> bool: ...
     def __len__(self) -> int: ...
@@ -168,26 +182,26 @@ class ErrorIndices:
 
 class Transient:
     t_event_s: float
-    target_cm: float
-    peak_cm: float
-    trough_cm: float
-    overshoot_cm: float
-    undershoot_cm: float
+    target: float
+    peak: float
+    trough: float
+    overshoot: float
+    undershoot: float
     settling_s: float
-    total_variation_u_V: float
-    band_cm: float
+    total_variation_command: float
+    band: float
 
-def error_indices(t_s: ArrayLike, reference_cm: ArrayLike, level_cm: ArrayLike, begin: int = ...,
+def error_indices(t_s: ArrayLike, reference: ArrayLike, output: ArrayLike, begin: int = ...,
                   end: Optional[int] = ...) -> ErrorIndices: ...
-def transients(t_s: ArrayLike, reference_cm: ArrayLike, level_cm: ArrayLike, event_times_s: ArrayLike,
-               band_cm: float = ..., u_V: Optional[ArrayLike] = ...) -> List[Transient]: ...
-def total_variation(u_V: ArrayLike) -> float: ...
+def transients(t_s: ArrayLike, reference: ArrayLike, output: ArrayLike, event_times_s: ArrayLike,
+               band: float = ..., command: Optional[ArrayLike] = ...) -> List[Transient]: ...
+def total_variation(command: ArrayLike) -> float: ...
 
 class RunResult:
     indices: ErrorIndices
     indices_truth: ErrorIndices
     transients: List[Transient]
-    total_variation_u_V: float
+    total_variation_command: float
     trace: Optional[Trace]
 
 class Spread:
@@ -207,20 +221,20 @@ class BenchmarkRuns:
     tv: Spread
 
 class CalibrationGrid:
-    def __init__(self, *, delay_s: ArrayLike, noise_std_cm: ArrayLike, seeds: Sequence[int] = ...) -> None: ...
+    def __init__(self, *, delay_s: ArrayLike, noise_std: ArrayLike, seeds: Sequence[int] = ...) -> None: ...
     @staticmethod
     def standard() -> "CalibrationGrid": ...
     @staticmethod
     def quick() -> "CalibrationGrid": ...
     delay_s: FloatArray
-    noise_std_cm: FloatArray
+    noise_std: FloatArray
     seeds: List[int]
     jobs: int
 
 class CalibrationPoint:
     delay_s: float
-    noise_std_cm: float
-    mae_cm: FloatArray
+    noise_std: float
+    mae: FloatArray
     iae: FloatArray
     objective: float
 
@@ -229,19 +243,19 @@ class CalibrationResult:
     points: List[CalibrationPoint]
 
 def run(controller: Literal["nanfsmc", "ansmc", "pid", "NANFSMC", "ANSMC", "PID"], benchmark: int, rig: Rig, *,
-        pid_case: int = ..., metric_signal: MetricSignal = ..., settling_band_cm: float = ...,
+        pid_case: int = ..., metric_signal: MetricSignal = ..., settling_band: float = ...,
         keep_trace: bool = ...) -> RunResult: ...
 def run_controller(controller: Controller, benchmark: int, rig: Rig, *, metric_signal: MetricSignal = ...,
-                   settling_band_cm: float = ..., keep_trace: bool = ...) -> RunResult: ...
+                   settling_band: float = ..., keep_trace: bool = ...) -> RunResult: ...
 def calibrate(grid: CalibrationGrid = ..., *, threads: int = ...,
               progress: Optional[Callable[[int, int], None]] = ...) -> CalibrationResult: ...
-def reproduce(rig: Rig, *, seeds: Sequence[int] = ..., metric_signal: MetricSignal = ..., settling_band_cm: float = ...,
+def reproduce(rig: Rig, *, seeds: Sequence[int] = ..., metric_signal: MetricSignal = ..., settling_band: float = ...,
               keep_trace: bool = ..., threads: int = ...) -> List[BenchmarkRuns]: ...
 def best_points(calibration: CalibrationResult, n: int) -> List[CalibrationPoint]: ...
 def compare_option_variants(rig: Rig, *, seeds: Sequence[int] = ..., threads: int = ...
                             ) -> List[Tuple[str, Tuple[Tuple[float, float], Tuple[float, float]]]]: ...
 def improvement_pct(a: float, b: float) -> float: ...
-def calibration_objective(mae_cm: ArrayLike) -> float: ...
+def calibration_objective(mae: ArrayLike) -> float: ...
 
 class paper:
     PID_CASES: List[Dict[str, float]]
@@ -265,22 +279,22 @@ QTS_SETTINGS: Tuple[str, str]
 class QuadrupleTank:
     """Johansson's quadruple tank; defaults: geometry + setting P-. Levels [cm], pump voltages [V]."""
     def __init__(self, *, A1_cm2: float = ..., A2_cm2: float = ..., A3_cm2: float = ..., A4_cm2: float = ...,
-                 a1_cm2: float = ..., a2_cm2: float = ..., a3_cm2: float = ..., a4_cm2: float = ...,
-                 k1_cm3_vs: float = ..., k2_cm3_vs: float = ..., gamma1: float = ..., gamma2: float = ...,
-                 kc_v_cm: float = ..., g_cm_s2: float = ..., height_cm: float = ...) -> None: ...
+                 outlet1_cm2: float = ..., outlet2_cm2: float = ..., outlet3_cm2: float = ..., outlet4_cm2: float = ...,
+                 k1_cm3_Vs: float = ..., k2_cm3_Vs: float = ..., gamma1: float = ..., gamma2: float = ...,
+                 kc_V_cm: float = ..., g_cm_s2: float = ..., height_cm: float = ...) -> None: ...
     A1_cm2: float
     A2_cm2: float
     A3_cm2: float
     A4_cm2: float
-    a1_cm2: float
-    a2_cm2: float
-    a3_cm2: float
-    a4_cm2: float
-    k1_cm3_vs: float
-    k2_cm3_vs: float
+    outlet1_cm2: float
+    outlet2_cm2: float
+    outlet3_cm2: float
+    outlet4_cm2: float
+    k1_cm3_Vs: float
+    k2_cm3_Vs: float
     gamma1: float
     gamma2: float
-    kc_v_cm: float
+    kc_V_cm: float
     g_cm_s2: float
     height_cm: float
     state_dim: int
@@ -288,7 +302,7 @@ class QuadrupleTank:
     @property
     def params(self) -> Dict[str, Any]: ...
     def replace(self, **kwargs: Any) -> "QuadrupleTank": ...
-    def derivative(self, x: ArrayLike, u_V: Union[float, ArrayLike]) -> FloatArray: ...
+    def derivative(self, x: ArrayLike, u: Union[float, ArrayLike]) -> FloatArray: ...
     def output(self, x: ArrayLike) -> FloatArray: ...
     def volume_cm3(self, x: ArrayLike) -> float: ...
 
@@ -327,11 +341,11 @@ def quadruple_tank_linearize(params: QuadrupleTank, v0_V: Union[float, ArrayLike
 
 def qts_pairing(setting: QtsSetting = ..., pairing: QtsPairing = ...) -> Tuple[int, int]: ...
 def qts_benchmark(time_scale: float = ...) -> Scenario: ...
-def qts_rig(seed: int = ..., delay_s: float = ..., noise_std_cm: float = ...) -> Rig: ...
+def qts_rig(seed: int = ..., delay_s: float = ..., noise_std: float = ...) -> Rig: ...
 def qts_run(setting: QtsSetting = ..., controller: QtsController = ..., seed: Optional[int] = ...,
             pairing: QtsPairing = ..., *, time_scale: float = ..., rig: Optional[Rig] = ...) -> Trace:
-    """2-channel Trace: reference_cm, level_true_cm, level_measured_cm, u_hat_V, u_sd_V, S, delta_bar (N, 2)
-    [column c = output y_c]; u_V (N, 2) [column i = pump i]; w (N, 2, n_weights) (15, 45 for nanfsmc_cross,
+    """2-channel Trace: reference, output_true, output_measured, u_hat, u_sd, S, delta_bar (N, 2)
+    [column c = output y_c]; command (N, 2) [column i = pump i]; w (N, 2, n_weights) (15, 45 for nanfsmc_cross,
     0 for PID); one row per 0.1 s."""
     ...
 
@@ -340,7 +354,7 @@ class QtsMetrics:
     ise: FloatArray  # [cm^2 s]
     mae: FloatArray  # [cm]
     itae: FloatArray  # [cm s^2]
-    total_variation_u_V: FloatArray  # (2,) of the pump channel c drives [V]
+    total_variation_command: FloatArray  # (2,) of the pump channel c drives [V]
     pairing: Tuple[int, int]
     indices: List[ErrorIndices]
 

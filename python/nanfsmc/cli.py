@@ -89,7 +89,7 @@ def run_paper(out: str, *, seeds: int = 5, quick: bool = False, threads: int = 0
     t_start = time.time()
     os.makedirs(os.path.join(out, "traces"), exist_ok=True)
     grid = _core.CalibrationGrid.quick() if quick else _core.CalibrationGrid.standard()
-    print(f"calibrating on Table III: {len(grid.delay_s)} delays x {len(grid.noise_std_cm)} noise levels x 7 PID cases "
+    print(f"calibrating on Table III: {len(grid.delay_s)} delays x {len(grid.noise_std)} noise levels x 7 PID cases "
           f"x {len(grid.seeds)} seeds", file=sys.stderr)
     bar = tqdm(total=grid.jobs, desc="calibration", unit="run", disable=not progress, file=sys.stderr, leave=True)
 
@@ -100,7 +100,7 @@ def run_paper(out: str, *, seeds: int = 5, quick: bool = False, threads: int = 0
         rep = reproduce_paper(quick=quick, seeds=seeds, threads=threads, calibration_progress=on_progress, grid=grid)
     finally:
         bar.close()
-    print(f"rig: delay {rep.best.delay_s:g} s, noise sigma {rep.best.noise_std_cm:g} cm; benchmarks 1 and 2 over "
+    print(f"rig: delay {rep.best.delay_s:g} s, noise sigma {rep.best.noise_std:g} cm; benchmarks 1 and 2 over "
           f"{seeds} seed(s) done", file=sys.stderr)
 
     written: List[str] = []

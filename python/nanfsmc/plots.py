@@ -6,7 +6,7 @@ min/max thinning of long series and moving means drawn over the noisy delta_bar(
 QTS pump voltages (10 s).
 
 A *trace* argument is a :class:`nanfsmc.Trace` or any mapping with the same keys (``t_s``,
-``reference_cm``, ``level_true_cm``, ``level_measured_cm``, ``u_V``, ``S``, ``delta_bar``, ``w``),
+``reference``, ``output_true``, ``output_measured``, ``command``, ``S``, ``delta_bar``, ``w``),
 e.g. a dict of columns read back from a trace CSV.
 
 Typical use::
@@ -48,7 +48,6 @@ TraceLike = Any  # nanfsmc.Trace or a Mapping[str, np.ndarray]
 COLORS: Dict[str, str] = {"NANFSMC": "#D55E00", "ANSMC": "#0072B2", "PID": "#009E73", "NANFSMC+x": "#CC79A7",
                           "reference": "black"}
 ORDER: Tuple[str, ...] = ("PID", "ANSMC", "NANFSMC")  # NANFSMC drawn last (on top)
-_LEVEL_LABEL = {"true": "true level $y = x_2$ [cm]", "measured": "measured level [cm]"}
 _RC = {
     "font.size": 9,
     "axes.titlesize": 9,
@@ -85,11 +84,38 @@ def _col(trace: TraceLike, key: str) -> np.ndarray:
         raise ValueError(f"trace has no column '{key}'") from e
 
 
+def _units(trace: TraceLike) -> Tuple[str, str]:
+    """(output unit, input unit) of a trace: Trace.output_unit / input_unit (the plant's), or the keys
+    'output_unit' / 'input_unit' of a mapping; the coupled tank's ('cm', 'V') when it names none
+    (e.g. a dict of columns read back from a trace CSV)."""
+    out = getattr(trace, "output_unit", None)
+    inp = getattr(trace, "input_unit", None)
+    if out is None and isinstance(trace, Mapping):
+        out, inp = trace.get("output_unit"), trace.get("input_unit")
+    return (out or "cm", inp or "V")
+
+
+def _ou(trace: TraceLike) -> str:
+    return _units(trace)[0]
+
+
+def _iu(trace: TraceLike) -> str:
+    return _units(trace)[1]
+
+
+def _level_label(trace: TraceLike, signal: str) -> str:
+    if signal == "true":
+        return f"true level $y = x_2$ [{_ou(trace)}]"
+    if signal == "measured":
+        return f"measured level [{_ou(trace)}]"
+    raise ValueError(f"argument 'signal' must be 'true' or 'measured', got {signal!r}")
+
+
 def _level(trace: TraceLike, signal: str) -> np.ndarray:
     if signal == "true":
-        return _col(trace, "level_true_cm")
+        return _col(trace, "output_true")
     if signal == "measured":
-        return _col(trace, "level_measured_cm")
+        return _col(trace, "output_measured")
     raise ValueError(f"argument 'signal' must be 'true' or 'measured', got {signal!r}")
 
 
@@ -242,7 +268,7 @@ def fig10_pid_cases(
     ax.set_xlim(t0[0], _t_end(t0))
     for a in [ax] + zax:
         w = None if a is ax else zooms[zax.index(a)]
-        _plot(a, t0, _col(traces[0], "reference_cm"), window=w, color="black", linestyle="--", linewidth=1.0, zorder=5)
+        _plot(a, t0, _col(traces[0], "reference"), window=w, color="black", linestyle="--", linewidth=1.0, zorder=5)
     for i in reversed(range(len(traces))):  # case 1 (the chosen one) on top
         tr = traces[i]
         t, y = _col(tr, "t_s"), _level(tr, signal)
@@ -251,12 +277,12 @@ def fig10_pid_cases(
         for a, w in zip(zax, zooms):
             _plot(a, t, y, window=w, color=colors[i], linewidth=lw, zorder=3 + (cases[i] == 1))
     _mark_windows(ax, zooms, _letters(len(zooms)))
-    _style(ax, "time $t$ [s]", _LEVEL_LABEL[signal], "Fig. 10 - PID cases of Table II, benchmark 1")
-    ref0 = _col(traces[0], "reference_cm")
+    _style(ax, "time $t$ [s]", _level_label(traces[0], signal), "Fig. 10 - PID cases of Table II, benchmark 1")
+    ref0 = _col(traces[0], "reference")
     for a, w, lab in zip(zax, zooms, _letters(len(zooms))):
         a.set_xlim(*w)
         _style(a, "time $t$ [s]", None, f"{lab} {_event_title(t0, ref0, w)}")
-    zax[0].set_ylabel(_LEVEL_LABEL[signal])
+    zax[0].set_ylabel(_level_label(traces[0], signal))
     handles = [Line2D([], [], color="black", linestyle="--", label="reference $y_d$")]
     for i, c in enumerate(cases):
         g = _core.paper.PID_CASES[c - 1] if 1 <= c <= 7 else None
@@ -288,7 +314,7 @@ def responses(
     ax = fig.add_subplot(gs[0, :])
     zax = [fig.add_subplot(gs[1, i]) for i in range(ncols)]
     t_ref = _col(items[0][1], "t_s")
-    ref = _col(items[0][1], "reference_cm")
+    ref = _col(items[0][1], "reference")
     ax.set_xlim(t_ref[0], _t_end(t_ref))
     for name, tr in items:
         t, y = _col(tr, "t_s"), _level(tr, signal)
@@ -299,7 +325,7 @@ def responses(
         _plot(a, t_ref, ref, window=w, color="black", linestyle="--", linewidth=1.0, zorder=5)
     _mark_windows(ax, zooms, _letters(ncols))
     _mark_disturbances(ax, scenario)
-    _style(ax, "time $t$ [s]", _LEVEL_LABEL[signal], title)
+    _style(ax, "time $t$ [s]", _level_label(items[0][1], signal), title)
     for a, w, lab in zip(zax, zooms, _letters(ncols)):
         a.set_xlim(*w)
         ev = _event_title(t_ref, ref, w, scenario)
@@ -308,7 +334,7 @@ def responses(
             ev = ev.split(" at ")[0] if "→" in ev else ev
         _style(a, "time $t$ [s]", None, f"{lab} {ev}")
     if zax:
-        zax[0].set_ylabel(_LEVEL_LABEL[signal])
+        zax[0].set_ylabel(_level_label(items[0][1], signal))
     _legend_top(fig, _controller_handles([n for n, _ in reversed(items)]))
     return fig
 
@@ -349,7 +375,7 @@ def fig13_delta_bar(
     ax_d = fig.add_subplot(gs[1, :], sharex=ax_y)
     zy = [fig.add_subplot(gs[2, i]) for i in range(nz)]
     zd = [fig.add_subplot(gs[3, i], sharex=zy[i]) for i in range(nz)]
-    t, y, ref, db = _col(nanfsmc, "t_s"), _level(nanfsmc, signal), _col(nanfsmc, "reference_cm"), _col(nanfsmc, "delta_bar")
+    t, y, ref, db = _col(nanfsmc, "t_s"), _level(nanfsmc, signal), _col(nanfsmc, "reference"), _col(nanfsmc, "delta_bar")
     c_n, c_a = COLORS["NANFSMC"], COLORS["ANSMC"]
     _plot(ax_y, t, y, color=c_n, zorder=3)
     _plot(ax_y, t, ref, color="black", linestyle="--", linewidth=1.0, zorder=4)
@@ -361,23 +387,23 @@ def fig13_delta_bar(
         _plot(ax_d, _col(ansmc, "t_s"), _col(ansmc, "delta_bar"), color=c_a, linewidth=1.2)
     _mark_windows(ax_y, zooms, _letters(nz))
     _mark_windows(ax_d, zooms, [""] * nz)
-    _style(ax_y, None, _LEVEL_LABEL[signal], "Fig. 13 - NANFSMC on benchmark 2: response and fuzzy-tuned gain")
-    _style(ax_d, "time $t$ [s]", r"$\bar\delta$ [V]")
+    _style(ax_y, None, _level_label(nanfsmc, signal), "Fig. 13 - NANFSMC on benchmark 2: response and fuzzy-tuned gain")
+    _style(ax_d, "time $t$ [s]", rf"$\bar\delta$ [{_iu(nanfsmc)}]")
     ax_y.tick_params(labelbottom=False)
     for i, (w, lab) in enumerate(zip(zooms, _letters(nz))):
         steady = i == nz - 1 and ansmc is not None
         if steady:  # the steady state: tracking errors of both adaptive controllers
-            e_n = _col(nanfsmc, "reference_cm") - y
+            e_n = _col(nanfsmc, "reference") - y
             ta = _col(ansmc, "t_s")
-            e_a = _col(ansmc, "reference_cm") - _level(ansmc, signal)
+            e_a = _col(ansmc, "reference") - _level(ansmc, signal)
             _plot(zy[i], ta, e_a, window=w, color=c_a, linewidth=0.9)
             _plot(zy[i], t, e_n, window=w, color=c_n, linewidth=0.9)
             zy[i].axhline(0, color="black", linestyle="--", linewidth=0.8)
-            _style(zy[i], None, r"error $e_2 = y_d - y$ [cm]", f"{lab} {w[0]:g}-{w[1]:g} s: steady state")
+            _style(zy[i], None, rf"error $e_2 = y_d - y$ [{_ou(nanfsmc)}]", f"{lab} {w[0]:g}-{w[1]:g} s: steady state")
         else:
             _plot(zy[i], t, y, window=w, color=c_n)
             _plot(zy[i], t, ref, window=w, color="black", linestyle="--", linewidth=1.0)
-            _style(zy[i], None, _LEVEL_LABEL[signal] if i == 0 else None, f"{lab} {w[0]:g}-{w[1]:g} s, after the step at 600 s")
+            _style(zy[i], None, _level_label(nanfsmc, signal) if i == 0 else None, f"{lab} {w[0]:g}-{w[1]:g} s, after the step at 600 s")
         _plot(zd[i], t, db, window=w, color=c_n, linewidth=0.5, alpha=0.35)
         _plot(zd[i], t, db_mean, window=w, color="#7a2e00", linewidth=1.1)
         if ansmc is not None:
@@ -385,7 +411,7 @@ def fig13_delta_bar(
         zy[i].set_xlim(*w)
         zy[i].xaxis.set_major_locator(MaxNLocator(5, integer=True))
         zy[i].tick_params(labelbottom=False)
-        _style(zd[i], "time $t$ [s]", r"$\bar\delta$ [V]" if i == 0 else None)
+        _style(zd[i], "time $t$ [s]", rf"$\bar\delta$ [{_iu(nanfsmc)}]" if i == 0 else None)
     handles = [Line2D([], [], color="black", linestyle="--", label="reference $y_d$"),
                Line2D([], [], color=c_n, label=r"NANFSMC: $\bar\delta$ per sample (Eq. (30))"),
                Line2D([], [], color="#7a2e00", label="NANFSMC: 1 s moving mean")]
@@ -419,7 +445,7 @@ def _plot_weights(ax, t, w, colors, window=None):
 @_styled
 def fig14_control_and_weights(trace: TraceLike, *, title: str = "Fig. 14 - NANFSMC on benchmark 2") -> Figure:
     """Fig. 14: control input u(t) and the RBF output weights w(t) of NANFSMC (benchmark 2)."""
-    t, u, w = _col(trace, "t_s"), _col(trace, "u_V"), _col(trace, "w")
+    t, u, w = _col(trace, "t_s"), _col(trace, "command"), _col(trace, "w")
     if w.ndim != 2 or w.shape[1] == 0:
         raise ValueError("fig14_control_and_weights(): the trace has no RBF weights (a PID trace?)")
     fig = _new_figure(7.2, 4.8)
@@ -427,8 +453,8 @@ def fig14_control_and_weights(trace: TraceLike, *, title: str = "Fig. 14 - NANFS
     _plot(ax_u, t, u, color=COLORS["NANFSMC"], linewidth=0.6)
     colors, cmap = _weights_colors(w.shape[1])
     _plot_weights(ax_w, t, w, colors)
-    _style(ax_u, None, "control input $u$ [V]", title + ": control input and RBF weights")
-    _style(ax_w, "time $t$ [s]", "weights $w_i$ [V]")
+    _style(ax_u, None, f"control input $u$ [{_iu(trace)}]", title + ": control input and RBF weights")
+    _style(ax_w, "time $t$ [s]", f"weights $w_i$ [{_iu(trace)}]")
     ax_u.tick_params(labelbottom=False)
     ax_u.set_xlim(t[0], _t_end(t))
     _weights_colorbar(fig, [ax_u, ax_w], w.shape[1], cmap)
@@ -444,7 +470,7 @@ def fig15_control_zoom(
 ) -> Figure:
     """Fig. 15: zooms of Fig. 14, (a) u rises at a step up, (b) u drops at the step down at 600 s,
     (c), (d) u drops after the disturbances at 300 s and 500 s."""
-    t, u, w, ref = _col(trace, "t_s"), _col(trace, "u_V"), _col(trace, "w"), _col(trace, "reference_cm")
+    t, u, w, ref = _col(trace, "t_s"), _col(trace, "command"), _col(trace, "w"), _col(trace, "reference")
     if w.ndim != 2 or w.shape[1] == 0:
         raise ValueError("fig15_control_zoom(): the trace has no RBF weights (a PID trace?)")
     if scenario is None:
@@ -465,9 +491,9 @@ def fig15_control_zoom(
         event = _event_title(t, ref, win, scenario).replace(" into tank 2", "")
         for t_s, _tank, _delta in scenario.disturbances:
             if win[0] <= t_s <= win[1]:
-                event += f", $y_d$ = {scenario.reference_at(t_s):g} cm"
-        _style(au, None, "$u$ [V]" if c == 0 else None, f"{lab} {event}")
-        _style(aw, "time $t$ [s]", "$w_i$ [V]" if c == 0 else None)
+                event += f", $y_d$ = {scenario.reference_at(t_s):g} {_ou(trace)}"
+        _style(au, None, f"$u$ [{_iu(trace)}]" if c == 0 else None, f"{lab} {event}")
+        _style(aw, "time $t$ [s]", f"$w_i$ [{_iu(trace)}]" if c == 0 else None)
         au.tick_params(labelbottom=False)
         au.set_xlim(*win)
         all_axes += [au, aw]
@@ -498,12 +524,12 @@ def fig16_delta_bar_vs_surface(trace: TraceLike, *, title: str = "Fig. 16 - NANF
                 loc="upper right", ncol=2, fontsize=7, framealpha=0.9)
     ax_d.set_ylim(0, 0.8)
     _style(ax_s, None, "sliding surface $S$ [-]", title + r": $\bar\delta$ and the sliding surface $S$")
-    _style(ax_d, "time $t$ [s]", r"$\bar\delta$ [V]")
+    _style(ax_d, "time $t$ [s]", rf"$\bar\delta$ [{_iu(trace)}]")
     ax_s.tick_params(labelbottom=False)
     ax_s.set_xlim(t[0], _t_end(t))
     step = max(1, len(t) // 20000)
     sc = ax_x.scatter(S[::step], db[::step], c=t[::step], s=2, cmap="viridis", rasterized=True, linewidths=0)
-    _style(ax_x, "sliding surface $S$ [-]", r"$\bar\delta$ [V]", r"$\bar\delta$ against $S$")
+    _style(ax_x, "sliding surface $S$ [-]", rf"$\bar\delta$ [{_iu(trace)}]", r"$\bar\delta$ against $S$")
     q = np.quantile(np.abs(S), 0.995) if len(S) else 1.0
     ax_x.set_xlim(-1.1 * q, 1.1 * q)
     cb = fig.colorbar(sc, ax=ax_x, location="bottom", aspect=25, pad=0.02)
@@ -532,7 +558,7 @@ def metrics_vs_paper(rep) -> Figure:
 
     # (a) Table III MAE
     ax = axes[0, 0]
-    ax.bar(x - wdt / 2, best.mae_cm, wdt, color=gray, **edge)
+    ax.bar(x - wdt / 2, best.mae, wdt, color=gray, **edge)
     ax.bar(x + wdt / 2, [r["mae"] for r in t3], wdt, color=gray, **edge, **hatch)
     ax.set_xticks(x)
     _style(ax, "PID case (Table II)", "MAE [cm]", "(a) Table III, benchmark 1")
@@ -582,7 +608,7 @@ def metrics_vs_paper(rep) -> Figure:
                 Line2D([], [], color=COLORS["PID"], linewidth=1.5, label="PID = 1")]
     fig.legend(handles=handles, loc="outside lower center", ncol=3, frameon=False)
     fig.suptitle(f"Our indices next to the paper's - rig calibrated on Table III: delay {best.delay_s:g} s, "
-                 f"noise σ = {best.noise_std_cm:g} cm; {len(rep.seeds)} seed(s)", fontsize=9)
+                 f"noise σ = {best.noise_std:g} cm; {len(rep.seeds)} seed(s)", fontsize=9)
     return fig
 
 
@@ -622,7 +648,7 @@ def _qts_settings(traces, setting: Optional[str], where: str) -> List[Tuple[str,
         known = [(n, by_ctrl[n]) for n in QTS_ORDER if n in by_ctrl]
         other = [(n, t) for n, t in by_ctrl.items() if n not in QTS_ORDER]
         for _n, tr in known + other:
-            if _col(tr, "reference_cm").ndim != 2:
+            if _col(tr, "reference").ndim != 2:
                 raise ValueError(f"{where}: the traces must have 2 channels (from _core.qts_run)")
         out.append((s, other + known))
     return out
@@ -673,7 +699,7 @@ def qts_responses(
     ``_core.qts_run`` with the given *pairing* (it only labels the columns). *scenario* (default
     ``_core.qts_benchmark()``) marks the disturbance."""
     groups = _qts_settings(traces, setting, "qts_responses()")
-    if signal not in _LEVEL_LABEL:
+    if signal not in ("true", "measured"):
         _level({}, signal)  # raises the ValueError naming 'signal'
     if scenario is None:
         scenario = _core.qts_benchmark()
@@ -682,19 +708,19 @@ def qts_responses(
     drawn = False
     for j, (s, items) in enumerate(groups):
         t_ref = _col(items[0][1], "t_s")
-        ref = _col(items[0][1], "reference_cm")
+        ref = _col(items[0][1], "reference")
         for c in range(2):
             ax = axes[c, j]
             for name, tr in items:
                 t = _col(tr, "t_s")
-                y = _col(tr, "level_true_cm" if signal == "true" else "level_measured_cm")
+                y = _col(tr, "output_true" if signal == "true" else "output_measured")
                 _plot(ax, t, y[:, c], color=COLORS.get(name, "0.3"), zorder=3)
             _plot(ax, t_ref, ref[:, c], color="black", linestyle="--", linewidth=1.0, zorder=5)
             drawn |= _qts_disturbances(ax, t_ref, scenario)
             ax.set_xlim(t_ref[0], _t_end(t_ref))
             what = "measured level" if signal == "measured" else "level"
             _style(ax, "time $t$ [s]" if c == 1 else None,
-                   f"{what} $h_{c + 1}$ (channel $y_{c + 1}$) [cm]" if j == 0 else None,
+                   f"{what} $h_{c + 1}$ (channel $y_{c + 1}$) [{_ou(items[0][1])}]" if j == 0 else None,
                    _qts_title(s, pairing) if c == 0 else None)
             if c == 0:
                 ax.tick_params(labelbottom=False)
@@ -740,16 +766,16 @@ def qts_commands(
                 ax.set_axis_off()
                 continue
             tr = by[name]
-            t, u = _col(tr, "t_s"), _col(tr, "u_V")
+            t, u = _col(tr, "t_s"), _col(tr, "command")
             for p in range(u.shape[1]):
                 _plot(ax, t, u[:, p], color=pump_colors[p], linewidth=0.4, alpha=0.3)
                 _plot(ax, t, _moving_mean(u[:, p], _samples_per(t, mean_s)), color=pump_colors[p], linewidth=1.2)
             drawn |= _qts_disturbances(ax, t, scenario)
             ax.set_xlim(t[0], _t_end(t))
-            ax.set_ylim(-0.3, _core.qts_rig().u_max_v + 0.3)
+            ax.set_ylim(-0.3, _core.qts_rig().u_max + 0.3)
             ax.text(0.99, 0.95, name, transform=ax.transAxes, ha="right", va="top", fontsize=8, fontweight="bold",
                     bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0))
-            _style(ax, "time $t$ [s]" if i == len(ctrls) - 1 else None, "pump voltage [V]" if j == 0 else None,
+            _style(ax, "time $t$ [s]" if i == len(ctrls) - 1 else None, f"pump voltage [{_iu(tr)}]" if j == 0 else None,
                    _qts_title(s, pairing) if i == 0 else None)
             if i < len(ctrls) - 1:
                 ax.tick_params(labelbottom=False)
@@ -805,7 +831,7 @@ def qts_delta_bar(
             drawn |= _qts_disturbances(ax, t, scenario)
             ax.set_xlim(t[0], _t_end(t))
             _style(ax, "time $t$ [s]" if c == 1 else None,
-                   rf"$\bar\delta$ of channel $y_{c + 1}$ [V]" if j == 0 else None,
+                   rf"$\bar\delta$ of channel $y_{c + 1}$ [{_iu(next(iter(by.values())))}]" if j == 0 else None,
                    _qts_title(s, pairing) if c == 0 else None)
             if c == 0:
                 ax.tick_params(labelbottom=False)

@@ -28,15 +28,15 @@ def tables_markdown(rep: Reproduction) -> str:
     w("## Rig calibration on Table III (PID cases only)\n\n")
     w("Grid: delay %g..%g s (%d values), noise sigma %g..%g cm (%d values), seeds %d; objective = mean over the 7 "
       "cases of ln(MAE_ours/MAE_paper)^2 on benchmark 1.\n\n"
-      % (g.delay_s[0], g.delay_s[-1], len(g.delay_s), g.noise_std_cm[0], g.noise_std_cm[-1], len(g.noise_std_cm),
+      % (g.delay_s[0], g.delay_s[-1], len(g.delay_s), g.noise_std[0], g.noise_std[-1], len(g.noise_std),
          len(g.seeds)))
     w("**Calibrated rig: transport delay = %.2f s, sensor noise sigma = %.2f cm** (objective %.4f; C1 = C2 = 0.55, "
-      "Ts = 0.01 s)\n\n" % (b.delay_s, b.noise_std_cm, b.objective))
+      "Ts = 0.01 s)\n\n" % (b.delay_s, b.noise_std, b.objective))
     w("### Table III: PID cases (benchmark 1)\n\n")
     w("| case | kp | ki | kd | MAE ours [cm] | MAE paper | IAE ours [cm s] | IAE paper | IAE ratio to case 1, ours | paper |\n")
     w("|---|---|---|---|---|---|---|---|---|---|\n")
     t3 = _core.paper.TABLE3
-    mae, iae = b.mae_cm, b.iae
+    mae, iae = b.mae, b.iae
     for k in range(7):
         c = _core.paper.PID_CASES[k]
         w("| %d | %g | %g | %g | %.3f | %.3f | %.1f | %.3f | %.3f | %.3f |\n"
@@ -70,7 +70,7 @@ def tables_markdown(rep: Reproduction) -> str:
         wins = sum(r[0].runs[s].indices.iae < r[1].runs[s].indices.iae for s in range(n_seeds))
         w("\nNANFSMC IAE below ANSMC's on %d of %d seeds.\n" % (wins, n_seeds))
 
-        w("\n### Transients, benchmark %d (seed 1, true level; band ±%.1f cm)\n\n" % (bench, rep.settling_band_cm))
+        w("\n### Transients, benchmark %d (seed 1, true level; band ±%.1f cm)\n\n" % (bench, rep.settling_band))
         w("| event t [s] | target [cm] | controller | peak ours [cm] | peak paper | trough ours [cm] | trough paper | settling ours [s] | settling paper |\n")
         w("|---|---|---|---|---|---|---|---|---|\n")
         for c in range(3):
@@ -81,12 +81,12 @@ def tables_markdown(rep: Reproduction) -> str:
                         pt = p
                 pk = tg = st = "-"
                 if pt:
-                    pk = "%.1f" % pt["peak_cm"]
-                    tg = "%.1f" % pt["trough_cm"]
+                    pk = "%.1f" % pt["peak"]
+                    tg = "%.1f" % pt["trough"]
                     st = "%s%.0f" % (">" if pt["at_least"] else "", pt["settling_s"])
                 sv = "not settled" if math.isnan(t.settling_s) else "%.1f" % t.settling_s
                 w("| %.0f | %.0f | %s | %.2f | %s | %.2f | %s | %s | %s |\n"
-                  % (t.t_event_s, t.target_cm, r[c].controller, t.peak_cm, pk, t.trough_cm, tg, sv, st))
+                  % (t.t_event_s, t.target, r[c].controller, t.peak, pk, t.trough, tg, sv, st))
 
     if rep.sensitivity:
         w("\n## Sensitivity to the calibration (the %d best grid points, seeds 1-2, IAE mean)\n\n" % len(rep.sensitivity))
@@ -94,7 +94,7 @@ def tables_markdown(rep: Reproduction) -> str:
         w("|---|---|---|---|---|---|---|---|---|\n")
         for p, rr in rep.sensitivity:
             w("| %.2f | %.2f | %.4f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n"
-              % ((p.delay_s, p.noise_std_cm, p.objective) + tuple(x.iae.mean for x in rr)))
+              % ((p.delay_s, p.noise_std, p.objective) + tuple(x.iae.mean for x in rr)))
     if rep.variants:
         w("\n## NANFSMC options beyond the paper (calibrated rig, seeds 1-%d, means)\n\n" % n_seeds)
         w("| variant | B1 IAE | B1 TV(u) [V] | B2 IAE | B2 TV(u) [V] |\n|---|---|---|---|---|\n")
@@ -117,9 +117,9 @@ def tables_csv(rep: Reproduction) -> str:
 
 def calibration_csv(rep: Reproduction) -> str:
     """calibration.csv: every grid point with its objective and the MAE of PID cases 1..7."""
-    lines = ["delay_s,noise_std_cm,objective" + "".join(",mae_case%d_cm" % k for k in range(1, 8))]
+    lines = ["delay_s,noise_std,objective" + "".join(",mae_case%d_cm" % k for k in range(1, 8))]
     for p in rep.calibration.points:
-        lines.append("%g,%g,%.6g" % (p.delay_s, p.noise_std_cm, p.objective) + "".join(",%.6g" % m for m in p.mae_cm))
+        lines.append("%g,%g,%.6g" % (p.delay_s, p.noise_std, p.objective) + "".join(",%.6g" % m for m in p.mae))
     return "\n".join(lines) + "\n"
 
 

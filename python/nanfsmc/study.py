@@ -24,7 +24,7 @@ class Reproduction:
     seeds: List[int]
     runs: List[_core.BenchmarkRuns]
     pid_cases: List[_core.RunResult] = field(default_factory=list)
-    settling_band_cm: float = 0.5
+    settling_band: float = 0.5
     #: [(CalibrationPoint, 6 BenchmarkRuns over seeds 1, 2)] at the 5 best grid points
     sensitivity: List[Tuple[_core.CalibrationPoint, List[_core.BenchmarkRuns]]] = field(default_factory=list)
     #: [(name, [[IAE, TV] of benchmark 1, [IAE, TV] of benchmark 2])], means over the seeds
@@ -32,7 +32,7 @@ class Reproduction:
 
     @property
     def best(self) -> _core.CalibrationPoint:
-        """The calibrated grid point (delay_s, noise_std_cm)."""
+        """The calibrated grid point (delay_s, noise_std)."""
         return self.calibration.best
 
     def benchmark_runs(self, benchmark: int) -> List[_core.BenchmarkRuns]:
@@ -51,7 +51,7 @@ def reproduce_paper(
     quick: bool = False,
     seeds: int = 5,
     threads: int = 0,
-    settling_band_cm: float = 0.5,
+    settling_band: float = 0.5,
     calibration_progress: Optional[ProgressFn] = None,
     grid: Optional[_core.CalibrationGrid] = None,
 ) -> Reproduction:
@@ -68,20 +68,20 @@ def reproduce_paper(
     if grid is None:
         grid = _core.CalibrationGrid.quick() if quick else _core.CalibrationGrid.standard()
     cal = _core.calibrate(grid, threads=threads, progress=calibration_progress)
-    rig = _core.paper_rig(cal.best.delay_s, cal.best.noise_std_cm, 1)
+    rig = _core.paper_rig(cal.best.delay_s, cal.best.noise_std, 1)
     seed_list = list(range(1, seeds + 1))
-    runs = _core.reproduce(rig, seeds=seed_list, settling_band_cm=settling_band_cm, keep_trace=True, threads=threads)
+    runs = _core.reproduce(rig, seeds=seed_list, settling_band=settling_band, keep_trace=True, threads=threads)
     pid_cases = [
-        _core.run("pid", 1, rig, pid_case=k, settling_band_cm=settling_band_cm, keep_trace=True) for k in range(1, 8)
+        _core.run("pid", 1, rig, pid_case=k, settling_band=settling_band, keep_trace=True) for k in range(1, 8)
     ]
     # the same predictions at the next-best calibration points (the C++ example's section 3)
-    sensitivity = [(p, list(_core.reproduce(_core.paper_rig(p.delay_s, p.noise_std_cm, 1), seeds=[1, 2], keep_trace=False,
+    sensitivity = [(p, list(_core.reproduce(_core.paper_rig(p.delay_s, p.noise_std, 1), seeds=[1, 2], keep_trace=False,
                                             threads=threads)))
                    for p in _core.best_points(cal, 5)]
     # options beyond the paper next to the faithful NANFSMC (section 4)
     variants = [(name, [list(b1), list(b2)])
                 for name, (b1, b2) in _core.compare_option_variants(rig, seeds=seed_list, threads=threads)]
-    return Reproduction(grid, cal, rig, seed_list, list(runs), pid_cases, settling_band_cm, sensitivity, variants)
+    return Reproduction(grid, cal, rig, seed_list, list(runs), pid_cases, settling_band, sensitivity, variants)
 
 
 __all__: Sequence[str] = ["Reproduction", "reproduce_paper"]

@@ -20,7 +20,7 @@ def quick_reproduction():
 
 @pytest.fixture(scope="session")
 def rig_noisy():
-    return nf.Rig(delay_s=1.0, noise_std_cm=0.2, seed=3)
+    return nf.Rig(delay_s=1.0, noise_std=0.2, seed=3)
 
 
 @pytest.fixture(scope="session")

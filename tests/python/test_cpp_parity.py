@@ -46,10 +46,10 @@ def test_numbers_from_the_api_equal_the_cpp_csv(cpp_out):
     rows = list(csv.DictReader(open(cpp_out / "calibration.csv")))
     assert len(rows) == len(cal.points)
     for row, p in zip(rows, cal.points):
-        assert float(row["delay_s"]) == p.delay_s and float(row["noise_std_cm"]) == p.noise_std_cm
+        assert float(row["delay_s"]) == p.delay_s and float(row["noise_std"]) == p.noise_std
         assert row["objective"] == "%.6g" % p.objective
-        assert [row[f"mae_case{k}_cm"] for k in range(1, 8)] == ["%.6g" % m for m in p.mae_cm]
-    rig = nf.paper_rig(cal.best.delay_s, cal.best.noise_std_cm, 1)
+        assert [row[f"mae_case{k}_cm"] for k in range(1, 8)] == ["%.6g" % m for m in p.mae]
+    rig = nf.paper_rig(cal.best.delay_s, cal.best.noise_std, 1)
     runs = nf.reproduce(rig, seeds=[1])
     got = {}
     for b in runs:
@@ -62,11 +62,11 @@ def test_numbers_from_the_api_equal_the_cpp_csv(cpp_out):
 def test_user_level_simulate_equals_cpp_trace(cpp_out):
     """simulate() with Python-made paper-preset objects reproduces the C++ example's trace CSV."""
     cal = nf.calibrate(nf.CalibrationGrid.quick())
-    rig = nf.Rig(delay_s=cal.best.delay_s, noise_std_cm=cal.best.noise_std_cm, seed=1)
+    rig = nf.Rig(delay_s=cal.best.delay_s, noise_std=cal.best.noise_std, seed=1)
     tr = nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), nf.benchmark(2), rig)
     ref = np.genfromtxt(cpp_out / "traces" / "benchmark2_NANFSMC.csv", delimiter=",", names=True)
     assert len(ref) == len(tr)
-    for col in ("level_true_cm", "level_measured_cm", "u_V", "S", "delta_bar", "w_15"):
+    for col in ("output_true", "output_measured", "command", "S", "delta_bar", "w_15"):
         ours = tr.w[:, 14] if col == "w_15" else tr[col]
         np.testing.assert_array_equal(np.array(["%.6g" % v for v in ours[::97]]),
                                       np.array(["%.6g" % v for v in ref[col][::97]]), err_msg=col)

@@ -17,9 +17,9 @@ def test_unknown_keyword(cls):
         (dict(k1="fast"), TypeError, "'k1' must be a real number, got str"),
         (dict(k1=True), TypeError, "'k1' must be a real number, got bool"),
         (dict(k1=-1.0), ValueError, "'k1' = -1: must be finite and > 0"),
-        (dict(q_inv=0.0), ValueError, "'q_inv'"),
-        (dict(startup_q_inv=-1), ValueError, "'startup_q_inv'"),
-        (dict(u_max_v=-1), ValueError, "'u_max_v'"),
+        (dict(Q_inv=0.0), ValueError, "'Q_inv'"),
+        (dict(startup_Q_inv=-1), ValueError, "'startup_Q_inv'"),
+        (dict(u_max=-1), ValueError, "'u_max'"),
         (dict(rho=np.zeros(3)), ValueError, r"'rho' must have shape \(15,\), got shape \(3,\)"),
         (dict(rho=np.array(["a"] * 15)), TypeError, "'rho' must be an array of real numbers, got dtype"),
         (dict(rho=0.0), ValueError, r"'rho\[0\]'"),
@@ -28,7 +28,7 @@ def test_unknown_keyword(cls):
         (dict(centres=np.zeros((2, 15), dtype=complex)), TypeError, "'centres'.*dtype complex"),
         (dict(adaptation="euler"), ValueError, "'adaptation' must be one of 'per_sample', 'continuous'"),
         (dict(adaptation=1), TypeError, "'adaptation' must be a str"),
-        (dict(e_cm=np.arange(16.0)[::-1]), ValueError, "'e_cm"),
+        (dict(e=np.arange(16.0)[::-1]), ValueError, "'e"),
         (dict(delta_bar=np.ones(15)), ValueError, r"'delta_bar' must have shape \(16,\)"),
         (dict(clip_normalized=1), TypeError, "'clip_normalized' must be a bool"),
     ],
@@ -49,14 +49,14 @@ def test_other_classes_bad_values():
         nf.Pid(anti_windup="sometimes")
     with pytest.raises(ValueError, match="'kd'"):
         nf.Pid(kd=-1)
-    with pytest.raises(ValueError, match="'ts_s'"):
-        nf.Rig(ts_s=0)
+    with pytest.raises(ValueError, match="'Ts_s'"):
+        nf.Rig(Ts_s=0)
     with pytest.raises(TypeError, match="'substeps' must be an integer"):
         nf.Rig(substeps=2.5)
     with pytest.raises(ValueError, match="'seed' must be >= 0"):
         nf.Rig(seed=-1)
-    with pytest.raises(ValueError, match="'c2'"):
-        nf.CoupledTank(c2=0)
+    with pytest.raises(ValueError, match="'C2'"):
+        nf.CoupledTank(C2=0)
     with pytest.raises(ValueError, match="'delay_s'"):
         nf.Rig().replace(delay_s=-1)
     with pytest.raises(TypeError):
@@ -64,7 +64,7 @@ def test_other_classes_bad_values():
 
 
 def test_scenario_and_simulate_errors():
-    with pytest.raises(ValueError, match="'reference' must be a sequence of \\(t_s, level_cm\\) pairs"):
+    with pytest.raises(ValueError, match="'reference' must be a sequence of \\(t_s, value\\) pairs"):
         nf.Scenario(reference=[1, 2, 3])
     with pytest.raises(ValueError, match="reference.t_s"):
         nf.Scenario(reference=[(0, 1), (0, 2)])
@@ -85,15 +85,15 @@ def test_scenario_and_simulate_errors():
 
 def test_step_and_metric_argument_errors():
     c = nf.Pid()
-    with pytest.raises(TypeError, match="'measurement_cm' must be a real number"):
+    with pytest.raises(TypeError, match="'measurement' must be a real number"):
         c.step(1.0, "0", 0.01)
-    with pytest.raises(ValueError, match="'level_cm' must have the length of t_s"):
+    with pytest.raises(ValueError, match="'output' must have the length of t_s"):
         nf.error_indices([0, 1, 2], [0, 0, 0], [0, 0])
     with pytest.raises(ValueError, match="'t_s' must be 1-D"):
         nf.error_indices(np.zeros((2, 2)), [0, 0], [0, 0])
-    with pytest.raises(TypeError, match="'reference_cm' must be an array of real numbers"):
+    with pytest.raises(TypeError, match="'reference' must be an array of real numbers"):
         nf.error_indices([0, 1], ["a", "b"], [0, 0])
-    with pytest.raises(TypeError, match="'u_V'"):
+    with pytest.raises(TypeError, match="'command'"):
         nf.total_variation(None)
 
 
@@ -116,4 +116,4 @@ def test_study_argument_errors():
     with pytest.raises(TypeError, match="'progress'"):
         nf.calibrate(nf.CalibrationGrid.quick(), progress=3)
     with pytest.raises(ValueError, match="'delay_s' must not be empty"):
-        nf.CalibrationGrid(delay_s=[], noise_std_cm=[0.0])
+        nf.CalibrationGrid(delay_s=[], noise_std=[0.0])

@@ -44,8 +44,8 @@ def short_runs():
 def test_presets_match_reference(reference, setting):
     r = reference[setting]
     p = _core.quadruple_tank_params(setting)
-    names = {"A1": "A1_cm2", "A2": "A2_cm2", "A3": "A3_cm2", "A4": "A4_cm2", "a1": "a1_cm2", "a2": "a2_cm2",
-             "a3": "a3_cm2", "a4": "a4_cm2", "kc": "kc_v_cm", "g": "g_cm_s2", "k1": "k1_cm3_vs", "k2": "k2_cm3_vs",
+    names = {"A1": "A1_cm2", "A2": "A2_cm2", "A3": "A3_cm2", "A4": "A4_cm2", "a1": "outlet1_cm2", "a2": "outlet2_cm2",
+             "a3": "outlet3_cm2", "a4": "outlet4_cm2", "kc": "kc_V_cm", "g": "g_cm_s2", "k1": "k1_cm3_Vs", "k2": "k2_cm3_Vs",
              "gamma1": "gamma1", "gamma2": "gamma2"}
     for ref_key, py_key in names.items():
         assert getattr(p, py_key) == r["params"][ref_key], py_key
@@ -110,17 +110,17 @@ def test_qts_trace_shapes(short_runs):
     tr = short_runs["P-"]["NANFSMC"]
     n = len(tr)
     assert n == 3600 and tr.channels == 2 and tr.inputs == 2  # 360 s traced every 0.1 s
-    for col in ("reference_cm", "level_true_cm", "level_measured_cm", "u_hat_V", "u_sd_V", "S", "delta_bar"):
+    for col in ("reference", "output_true", "output_measured", "u_hat", "u_sd", "S", "delta_bar"):
         assert tr[col].shape == (n, 2), col
-    assert tr.u_V.shape == (n, 2) and tr.t_s.shape == (n,)
+    assert tr.command.shape == (n, 2) and tr.t_s.shape == (n,)
     assert tr.w.shape == (n, 2, 15)
     assert short_runs["P-"]["NANFSMC+x"].w.shape == (n, 2, 45)
     assert short_runs["P-"]["PID"].w.shape == (n, 2, 0)
     assert tr.t_s[1] - tr.t_s[0] == pytest.approx(0.1)
-    np.testing.assert_array_equal(tr.reference_cm[0], [10, 11])
-    np.testing.assert_array_equal(tr.reference_cm[-1], [9, 14])  # every time scaled: all steps within 360 s
-    assert tr.reference_cm[int(80 / 0.1) - 1, 0] == 10 and tr.reference_cm[int(80 / 0.1), 0] == 13  # 400 s * 0.2
-    assert 0 <= tr.u_V.min() and tr.u_V.max() <= 10
+    np.testing.assert_array_equal(tr.reference[0], [10, 11])
+    np.testing.assert_array_equal(tr.reference[-1], [9, 14])  # every time scaled: all steps within 360 s
+    assert tr.reference[int(80 / 0.1) - 1, 0] == 10 and tr.reference[int(80 / 0.1), 0] == 13  # 400 s * 0.2
+    assert 0 <= tr.command.min() and tr.command.max() <= 10
     sc = _core.qts_benchmark()
     assert sc.channels == 2 and sc.references[1] == [(0.0, 11.0), (800.0, 14.0)]
     assert sc.reference_at(900.0, channel=1) == 14.0 and sc.disturbances == [(1500.0, 2, 5.0)]
@@ -129,11 +129,11 @@ def test_qts_trace_shapes(short_runs):
 def test_qts_run_is_reproducible_and_takes_a_rig():
     a = _core.qts_run("P+", "pid", 3, time_scale=0.05)
     b = _core.qts_run("P+", "PID", seed=3, time_scale=0.05)
-    np.testing.assert_array_equal(a.level_measured_cm, b.level_measured_cm)
+    np.testing.assert_array_equal(a.output_measured, b.output_measured)
     c = _core.qts_run("P+", "pid", rig=_core.qts_rig(seed=3), time_scale=0.05)  # seed taken from the rig
-    np.testing.assert_array_equal(a.level_measured_cm, c.level_measured_cm)
-    quiet = _core.qts_run("P+", "pid", rig=_core.qts_rig(noise_std_cm=0.0, delay_s=0.0), time_scale=0.05)
-    np.testing.assert_array_equal(quiet.level_measured_cm, quiet.level_true_cm)
+    np.testing.assert_array_equal(a.output_measured, c.output_measured)
+    quiet = _core.qts_run("P+", "pid", rig=_core.qts_rig(noise_std=0.0, delay_s=0.0), time_scale=0.05)
+    np.testing.assert_array_equal(quiet.output_measured, quiet.output_true)
     assert _core.qts_pairing("P-") == (0, 1) and _core.qts_pairing("P+") == (1, 0)
     assert _core.qts_pairing("P+", "diagonal") == (0, 1) and _core.qts_pairing("P-", "swapped") == (1, 0)
 
@@ -153,11 +153,11 @@ def test_metrics_equal_the_cpp_table(table1):
         for c in range(2):
             row = rows[i + c]
             assert (m.iae[c], m.mae[c], m.itae[c], m.ise[c]) == (row.iae.mean, row.mae.mean, row.itae.mean, row.ise.mean)
-            assert m.total_variation_u_V[c] == row.tv.mean and row.iae.std == 0.0
+            assert m.total_variation_command[c] == row.tv.mean and row.iae.std == 0.0
             assert row.runs[0].iae[c] == m.iae[c]
-            e = _core.error_indices(tr.t_s, tr.reference_cm[:, c], tr.level_true_cm[:, c])
+            e = _core.error_indices(tr.t_s, tr.reference[:, c], tr.output_true[:, c])
             assert e.iae == m.iae[c] and m.indices[c].itae == e.itae
-            assert _core.total_variation(tr.u_V[:, r.pumps[c]]) == m.total_variation_u_V[c]
+            assert _core.total_variation(tr.command[:, r.pumps[c]]) == m.total_variation_command[c]
     # the published claim of the README table holds for this seed: NANFSMC beats PID in P-
     assert rows[0].iae.mean < rows[4].iae.mean and rows[1].iae.mean < rows[5].iae.mean
 
@@ -294,11 +294,11 @@ def test_qts_bad_options(argv, message, capsys):
     (lambda: _core.qts_run(bogus=1), TypeError, "bogus"),
     (lambda: _core.qts_table([]), ValueError, "argument 'seeds' must not be empty"),
     (lambda: _core.qts_table([1], threads=-1), ValueError, "argument 'threads'"),
-    (lambda: _core.qts_rig(noise_std_cm=-1), ValueError, "'noise_std_cm'"),
+    (lambda: _core.qts_rig(noise_std=-1), ValueError, "'noise_std'"),
     (lambda: _core.qts_benchmark(-1), ValueError, "'time_scale'"),
     (lambda: _core.QuadrupleTank(bogus=1), TypeError, "unexpected keyword argument 'bogus'"),
     (lambda: _core.QuadrupleTank(gamma1=1.5), ValueError, "'gamma1' = 1.5: must be in \\[0, 1\\]"),
-    (lambda: _core.QuadrupleTank(k1_cm3_vs=0), ValueError, "'k1_cm3_vs'"),
+    (lambda: _core.QuadrupleTank(k1_cm3_Vs=0), ValueError, "'k1_cm3_Vs'"),
     (lambda: _core.QuadrupleTank(A1_cm2="x"), TypeError, "'A1_cm2' must be a real number"),
     (lambda: _core.quadruple_tank_params("P"), ValueError, "'setting'"),
     (lambda: _core.quadruple_tank_linearize("P-", 3.0), TypeError, "argument 'params' must be a QuadrupleTank"),
