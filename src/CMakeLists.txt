@@ -22,13 +22,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bind_mimo.cpp)
 endif()
 
 pybind11_add_module(_core MODULE ${NANFSMC_PY_SOURCES})
-target_link_libraries(_core PRIVATE nanfsmc::nanfsmc)
+target_link_libraries(_core PRIVATE nanfsmc::nanfsmc nanfsmc::studies)
 target_compile_options(_core PRIVATE ${NANFSMC_WARNINGS})
+target_compile_definitions(_core PRIVATE NANFSMC_VERSION="${PROJECT_VERSION}")
 if(NANFSMC_PY_MIMO)
   target_compile_definitions(_core PRIVATE NANFSMC_BIND_MIMO)
 endif()
-find_package(Threads REQUIRED)
-target_link_libraries(_core PRIVATE Threads::Threads)
 
 if(SKBUILD)
   # scikit-build-core: the module goes next to python/nanfsmc/*.py in the wheel.

@@ -1,13 +1,12 @@
-// nanfsmc._core: the MIMO quadruple tank (issue 4). Johansson's plant and its two settings, the
-// operating points and the linearization, and the QTS benchmark: one run (a 2-channel Trace), its
-// per-channel metrics and the table of examples/mimo/03_quadruple_tank (studies/qts_study.hpp).
+// nanfsmc._core: the MIMO quadruple tank. Johansson's plant and its two settings, the operating
+// points and the linearization, and one run of the QTS benchmark (a 2-channel Trace). The QTS
+// table is in bind_study.cpp (the study layer).
 // Conversion only; runs release the GIL.
 #include <pybind11/complex.h>
 
 #include <nanfsmc/plants/quadruple_tank.hpp>
 #include <nanfsmc/plants/quadruple_tank_linearization.hpp>
 #include <nanfsmc/presets/quadruple_tank.hpp>
-#include <nanfsmc/studies/qts_study.hpp>
 
 #include <complex>
 
@@ -286,7 +285,7 @@ void bind_mimo(py::module_& m) {
 
   // ---- the QTS benchmark ----
   py::dict names;
-  for (auto c : qts::table_controllers()) names[controller_key(c)] = to_string(c);
+  for (auto c : {QtsController::nanfsmc, QtsController::ansmc, QtsController::pid, QtsController::nanfsmc_cross}) names[controller_key(c)] = to_string(c);
   m.attr("QTS_CONTROLLERS") = names;
   m.attr("QTS_SETTINGS") = py::make_tuple("P-", "P+");
 
@@ -353,96 +352,6 @@ void bind_mimo(py::module_& m) {
       "output_measured, u_hat, u_sd, S, delta_bar of shape (N, 2) [channel c = output y_c]; command (N, 2)\n"
       "[column i = pump i, after the pairing]; w (N, 2, n_weights) (15 per channel, 45 for nanfsmc_cross, 0 for PID).");
 
-  py::class_<qts::RunMetrics>(m, "QtsMetrics",
-                              "Per-channel metrics of one QTS run (index c = output y_c): error indices on the true levels,\n"
-                              "total variation of the pump channel c drives.")
-      .def_property_readonly("iae", [](const qts::RunMetrics& r) { return arr<2>({r.indices[0].IAE, r.indices[1].IAE}); },
-                             "IAE per channel (2,) [cm s]")
-      .def_property_readonly("ise", [](const qts::RunMetrics& r) { return arr<2>({r.indices[0].ISE, r.indices[1].ISE}); },
-                             "ISE per channel (2,) [cm^2 s]")
-      .def_property_readonly("mae", [](const qts::RunMetrics& r) { return arr<2>({r.indices[0].MAE, r.indices[1].MAE}); },
-                             "MAE per channel (2,) [cm]")
-      .def_property_readonly("itae", [](const qts::RunMetrics& r) { return arr<2>({r.indices[0].ITAE, r.indices[1].ITAE}); },
-                             "ITAE per channel (2,) [cm s^2]")
-      .def_property_readonly("total_variation_command", [](const qts::RunMetrics& r) { return arr<2>(r.total_variation_command); },
-                             "total variation of the pump command channel c drives (2,) [V]")
-      .def_property_readonly("pairing", [](const qts::RunMetrics& r) { return py::make_tuple(r.pairing[0], r.pairing[1]); },
-                             "pump (0-based) driven by channel c")
-      .def_property_readonly("indices", [](const qts::RunMetrics& r) {
-        py::list l;
-        for (const auto& e : r.indices) l.append(e);
-        return l;
-      }, "ErrorIndices per channel")
-      .def("__repr__", [](const qts::RunMetrics& r) {
-        return "QtsMetrics(iae=(" + fmt_number(r.indices[0].IAE) + ", " + fmt_number(r.indices[1].IAE) + "), mae=(" +
-               fmt_number(r.indices[0].MAE) + ", " + fmt_number(r.indices[1].MAE) + "), pairing=(" +
-               std::to_string(r.pairing[0]) + ", " + std::to_string(r.pairing[1]) + "))";
-      });
-  m.def(
-      "qts_metrics",
-      [](const Trace<double>& tr, py::handle setting, py::handle pairing) {
-        const char* w = "qts_metrics()";
-        if (tr.channels != qts::kChannels || tr.inputs != qts::kChannels)
-          value_error(w, "trace", "must be a 2-channel QTS trace (qts_run()), got " + std::to_string(tr.channels) +
-                                      " channel(s) and " + std::to_string(tr.inputs) + " input(s)");
-        const auto pr = qts::pairing(to_setting(setting, w), to_pairing(pairing, w));
-        return qts::metrics(tr, pr);
-      },
-      py::arg("trace"), py::arg("setting") = "P-", py::arg("pairing") = "rga",
-      "Per-channel metrics of a qts_run() trace, as the QTS table computes them (qts::metrics): setting and\n"
-      "pairing must be those of the run (they give the pump of each channel for TV(u)).");
-
-  py::class_<qts::TableRow>(m, "QtsTableRow", "One row of the QTS table: one setting, pairing, controller and channel.")
-      .def_property_readonly("setting", [](const qts::TableRow& r) { return std::string(to_string(r.setting)); }, "'P-' or 'P+'")
-      .def_property_readonly("pairing", [](const qts::TableRow& r) { return std::string(to_string(r.pairing_choice)); },
-                             "'rga' or 'diagonal'")
-      .def_property_readonly("pumps", [](const qts::TableRow& r) { return py::make_tuple(r.pairing[0], r.pairing[1]); },
-                             "pump (0-based) driven by y1 and by y2")
-      .def_property_readonly("pairing_label", [](const qts::TableRow& r) { return qts::pairing_label(r.pairing); },
-                             "e.g. 'y1-v2, y2-v1'")
-      .def_property_readonly("controller", [](const qts::TableRow& r) { return std::string(to_string(r.controller)); },
-                             "'NANFSMC', 'ANSMC', 'PID' or 'NANFSMC+x'")
-      .def_property_readonly("controller_key", [](const qts::TableRow& r) { return std::string(controller_key(r.controller)); },
-                             "'nanfsmc', 'ansmc', 'pid' or 'nanfsmc_cross' (the qts_run() argument)")
-      .def_readonly("channel", &qts::TableRow::channel, "0-based (0: y1)")
-      .def_readonly("iae", &qts::TableRow::IAE, "IAE spread over seeds [cm s]")
-      .def_readonly("mae", &qts::TableRow::MAE, "MAE spread [cm]")
-      .def_readonly("itae", &qts::TableRow::ITAE, "ITAE spread [cm s^2]")
-      .def_readonly("ise", &qts::TableRow::ISE, "ISE spread [cm^2 s]")
-      .def_readonly("tv", &qts::TableRow::TV, "total variation of the channel's pump command, spread [V]")
-      .def_readonly("runs", &qts::TableRow::runs, "QtsMetrics per seed (both channels), in seed order")
-      .def("__repr__", [](const qts::TableRow& r) {
-        return "<nanfsmc.QtsTableRow " + std::string(to_string(r.setting)) + " " + qts::pairing_label(r.pairing) + " " +
-               to_string(r.controller) + " y" + std::to_string(r.channel + 1) + ", IAE " + fmt_number(r.IAE.mean) + ">";
-      });
-  py::class_<qts::Table>(m, "QtsTable", "The QTS table of examples/mimo/03_quadruple_tank (studies/qts_study.hpp).")
-      .def_readonly("seeds", &qts::Table::seeds)
-      .def_readonly("rows", &qts::Table::rows,
-                    "QtsTableRow: P- (RGA pairing), P+ (RGA pairing), P+ (diagonal); per case NANFSMC, ANSMC, PID,\n"
-                    "NANFSMC+x; per controller y1, y2")
-      .def("report", &qts::report,
-           "The text the C++ example prints: both linearizations, the benchmark description and the Markdown table.")
-      .def("markdown", &qts::table_markdown, "The Markdown table only.")
-      .def("csv", &qts::table_csv, "The rows as CSV (%.6g): mean and std of IAE, MAE, ITAE, ISE, TV(u).")
-      .def("__repr__", [](const qts::Table& t) {
-        return "<nanfsmc.QtsTable " + std::to_string(t.rows.size()) + " rows, " + std::to_string(t.seeds.size()) + " seed(s)>";
-      });
-  m.def(
-      "qts_table",
-      [](py::handle seeds_h, py::handle threads_h) {
-        const char* w = "qts_table()";
-        const auto seeds = to_seeds(seeds_h, w);
-        const unsigned threads = to_threads(threads_h, w);
-        py::gil_scoped_release release;
-        return qts::table(seeds, threads);
-      },
-      py::arg("seeds") = std::vector<int>{1, 2, 3, 4, 5}, py::kw_only(), py::arg("threads") = 0,
-      "The QTS table (qts::table): P- and P+ with the RGA pairing and P+ with the diagonal one, for NANFSMC, ANSMC,\n"
-      "PID and NANFSMC+x, each on the benchmark with every noise seed; per channel mean +- std over the seeds.\n"
-      "threads = 0 uses every core (the numbers do not depend on it). 12 runs of 1800 s per seed.");
-  m.def("qts_linearization_summary", [](py::handle s) {
-          return qts::linearization_summary(to_setting(s, "qts_linearization_summary()"));
-        }, py::arg("setting"), "The two lines of the example on the linearization of a setting at its v0.");
 }
 
 }  // namespace nanfsmc::bindings

@@ -8,7 +8,8 @@
 #include <nanfsmc/presets/paper.hpp>
 #include <nanfsmc/sim/closed_loop.hpp>
 #include <nanfsmc/sim/trace_csv.hpp>
-#include <nanfsmc/studies/paper_study.hpp>
+#include <nanfsmc/presets/paper_benchmarks.hpp>
+#include <nanfsmc/studies/engine.hpp>
 
 #include <climits>
 
@@ -209,7 +210,7 @@ void bind_sim(py::module_& m) {
     return l;
   }, "[(t_s, tank_index, delta_cm), ...]");
   sc.def_property_readonly("initial_state", [](const Sc& s) { return to_numpy(s.initial_state); }, "[cm] (empty: zeros)");
-  sc.def_property_readonly("event_times_s", [](const Sc& s) { return study::event_times(s); },
+  sc.def_property_readonly("event_times_s", [](const Sc& s) { return studies::event_times(s); },
                            "reference-step and disturbance times [s], sorted (the segments of transients())");
   sc.def("reference_at", [](const Sc& s, py::handle t, py::handle channel) {
            const char* w = "Scenario.reference_at()";

@@ -1,10 +1,13 @@
-// nanfsmc._core: the paper study (calibration of the rig on Table III, reproduction of Tables
-// IV/V) and the published values (submodule `paper`). Long calls release the GIL; calibrate's
-// progress callback runs on the calling thread, polled while the C++ workers run.
-#include <nanfsmc/core/pid.hpp>
-#include <nanfsmc/presets/paper.hpp>
+// nanfsmc._core: the study layer (nanfsmc::studies). Runs as data -- run_batch(list of spec dicts)
+// -> list of row dicts -- the paper reproduction and the QTS table, each computed and rendered in
+// C++; and the published values (submodule `paper`). Long calls run on a C++ thread with the GIL
+// released; this thread reports progress and watches for Ctrl-C, which cancels the batch (the
+// workers stop at the next run) and raises KeyboardInterrupt.
 #include <nanfsmc/presets/paper_tables.hpp>
-#include <nanfsmc/studies/paper_study.hpp>
+#include <nanfsmc/studies/engine.hpp>
+#include <nanfsmc/studies/paper.hpp>
+#include <nanfsmc/studies/params.hpp>
+#include <nanfsmc/studies/qts.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -17,101 +20,279 @@
 
 namespace nanfsmc::bindings {
 
-using study::ControllerKind;
+namespace st = nanfsmc::studies;
+namespace q = nanfsmc::studies::qts_study;
 
-static ControllerKind to_kind(py::handle h, const char* where) {
-  const std::string s = to_str(h, where, "controller");
-  if (s == "nanfsmc" || s == "NANFSMC") return ControllerKind::nanfsmc;
-  if (s == "ansmc" || s == "ANSMC") return ControllerKind::ansmc;
-  if (s == "pid" || s == "PID") return ControllerKind::pid;
-  value_error(where, "controller", "must be one of 'nanfsmc', 'ansmc', 'pid', got '" + s + "'");
+namespace {
+
+/// Runs work(options) on a C++ thread; progress(done, total) and signals are handled on this one.
+template <typename R, typename Work>
+R run_watched(std::size_t total, py::object progress, Work work) {
+  if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
+    type_error("progress", "progress", "a callable progress(done, total) or None", progress);  // names the argument
+  std::atomic<std::size_t> done{0};
+  std::atomic<bool> cancel{false};
+  std::mutex mu;
+  std::condition_variable cv;
+  bool finished = false;
+  R result{};
+  std::exception_ptr err;
+  std::thread worker([&] {
+    try {
+      result = work([&](std::size_t d) { done.store(d); }, &cancel);
+    } catch (...) {
+      err = std::current_exception();
+    }
+    std::lock_guard<std::mutex> lk(mu);
+    finished = true;
+    cv.notify_all();
+  });
+  py::object pending = py::none();  // a Python exception to raise once the workers stopped
+  std::size_t reported = std::size_t(-1);
+  for (;;) {
+    bool fin;
+    {
+      py::gil_scoped_release release;
+      std::unique_lock<std::mutex> lk(mu);
+      cv.wait_for(lk, std::chrono::milliseconds(100), [&] { return finished; });
+      fin = finished;
+    }
+    if (pending.is_none() && PyErr_CheckSignals() != 0) {  // Ctrl-C: stop the batch
+      py::error_already_set e;
+      pending = py::reinterpret_borrow<py::object>(e.value());
+      cancel = true;
+    }
+    const std::size_t d = fin ? total : done.load();
+    if (!progress.is_none() && pending.is_none() && d != reported) {
+      try {
+        progress(d, total);
+      } catch (py::error_already_set& e) {
+        pending = py::reinterpret_borrow<py::object>(e.value());
+        cancel = true;
+      }
+      reported = d;
+    }
+    if (fin) break;
+  }
+  {
+    py::gil_scoped_release release;
+    worker.join();
+  }
+  if (!pending.is_none()) {
+    PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(pending.ptr())), pending.ptr());
+    throw py::error_already_set();
+  }
+  if (err) std::rethrow_exception(err);
+  return result;
 }
 
-static MetricSignal to_signal(py::handle h, const char* where) {
-  const std::string s = to_str(h, where, "metric_signal");
-  if (s == "measured") return MetricSignal::measured;
-  if (s == "truth") return MetricSignal::truth;
-  value_error(where, "metric_signal", "must be 'measured' or 'truth', got '" + s + "'");
+/// A spec dict -> RunSpec; a malformed entry is kept as an error for the row (the batch goes on).
+st::RunSpec to_spec(py::handle h, std::size_t index, std::string& error) {
+  st::RunSpec s;
+  if (!PyDict_Check(h.ptr())) {
+    error = "spec " + std::to_string(index) + " must be a dict, got " + std::string(py::str(py::type::handle_of(h).attr("__name__")));
+    return s;
+  }
+  for (const auto& item : py::reinterpret_borrow<py::dict>(h)) {
+    if (!PyUnicode_Check(item.first.ptr())) {
+      error = "spec keys must be str, got " + repr_str(item.first);
+      return s;
+    }
+    const std::string key = py::str(item.first);
+    py::handle v = item.second;
+    auto word = [&](std::string& dst) {
+      if (!PyUnicode_Check(v.ptr())) error = "spec key '" + key + "' must be a str, got " + repr_str(v);
+      else dst = v.cast<std::string>();
+    };
+    if (key == "plant") word(s.plant);
+    else if (key == "controller") word(s.controller);
+    else if (key == "scenario") word(s.scenario);
+    else if (key == "keep_trace") {
+      if (!is_bool(v)) error = "spec key 'keep_trace' must be a bool, got " + repr_str(v);
+      else s.keep_trace = v.cast<bool>();
+    } else if (PyUnicode_Check(v.ptr())) {
+      s.params.emplace_back(key, st::Value(v.cast<std::string>()));
+    } else if (is_bool(v)) {
+      s.params.emplace_back(key, st::Value(v.cast<bool>() ? 1.0 : 0.0));
+    } else if (PyLong_Check(v.ptr()) || py::isinstance(v, py::module_::import("numpy").attr("integer"))) {
+      // integers exactly: a seed >= 2^53 or an out-of-range count is refused, not rounded
+      int overflow = 0;
+      const long long x = PyLong_AsLongLongAndOverflow(py::reinterpret_steal<py::object>(PyNumber_Index(v.ptr())).ptr(), &overflow);
+      if (overflow || x > (1LL << 53) || x < -(1LL << 53)) error = "spec key '" + key + "': integer out of range: " + repr_str(v);
+      else s.params.emplace_back(key, st::Value(double(x)));
+    } else if (PyFloat_Check(v.ptr()) || py::isinstance(v, py::module_::import("numpy").attr("floating"))) {
+      s.params.emplace_back(key, st::Value(PyFloat_AsDouble(v.ptr())));
+    } else {
+      error = "spec key '" + key + "' must be a number, a bool or a str, got " + repr_str(v);
+    }
+    if (!error.empty()) return s;
+  }
+  return s;
 }
 
-static py::dict published(const paper::PublishedIndices& p) {
+py::dict row_dict(st::RunRow&& r) {
   py::dict d;
-  d["iae"] = p.IAE; d["mae"] = p.MAE; d["itae"] = p.ITAE;
+  d["error"] = r.error;
+  if (r.ok())
+    for (const auto& [k, v] : r.metrics()) d[py::str(k)] = v;
+  else
+    d["wall_s"] = r.wall_s;
+  if (r.trace.size() > 0) d["trace"] = py::cast(std::move(r.trace));
   return d;
 }
 
 template <typename T>
-static py::list refs(const std::vector<T>& v, py::handle parent) {
+py::list refs(const std::vector<T>& v, py::handle parent) {
   py::list l;
   for (const auto& x : v) l.append(py::cast(&x, py::return_value_policy::reference_internal, parent));
   return l;
 }
 
-static py::array_t<double> arr7(const std::array<double, 7>& a) { return to_numpy(a); }
-
-template <typename C>
-static void def_run_controller(py::module_& m) {
-  m.def(
-      "run_controller",
-      [](C& controller, py::handle benchmark, const RigConfig<double>& rig, py::handle metric_signal,
-         double settling_band, bool keep_trace) {
-        const char* w = "run_controller()";
-        const int b = int(to_int(benchmark, w, "benchmark"));
-        if (b != 1 && b != 2) value_error(w, "benchmark", "must be 1 or 2, got " + std::to_string(b));
-        study::RunOptions o;
-        o.metric_signal = to_signal(metric_signal, w);
-        o.settling_band = settling_band;
-        o.keep_trace = keep_trace;
-        py::gil_scoped_release release;
-        return study::run_controller(controller, b, rig, o);
-      },
-      py::arg("controller"), py::arg("benchmark"), py::arg("rig"), py::kw_only(), py::arg("metric_signal") = "measured",
-      py::arg("settling_band") = 0.5, py::arg("keep_trace") = false,
-      "One run of a configured controller (from its current state) on paper benchmark 1 or 2 of rig.");
+py::dict published(const paper::PublishedIndices& p) {
+  py::dict d;
+  d["IAE"] = p.IAE;
+  d["MAE"] = p.MAE;
+  d["ITAE"] = p.ITAE;
+  return d;
 }
 
+QtsSetting to_setting(py::handle h, const char* where) {
+  const std::string s = to_str(h, where, "setting");
+  if (s == "P-") return QtsSetting::minimum_phase;
+  if (s == "P+") return QtsSetting::nonminimum_phase;
+  value_error(where, "setting", "must be one of 'P-', 'P+', got '" + s + "'");
+}
+
+template <typename P>
+py::dict field_docs(const st::FieldTable<P>& t, const std::string& section) {
+  py::dict d;
+  for (const auto& f : t.fields()) d[py::str(section + "." + f.name + (f.size > 1 ? "[i]" : ""))] = f.doc;
+  return d;
+}
+
+}  // namespace
+
 void bind_study(py::module_& m) {
-  py::class_<study::RunResult>(m, "RunResult", "One run of the study: indices, transients and (optionally) the trace.")
-      .def_readonly("indices", &study::RunResult::indices, "ErrorIndices on the metric signal (default: measured level)")
-      .def_readonly("indices_truth", &study::RunResult::indices_truth, "ErrorIndices on the true level")
-      .def_property_readonly("transients", [](py::object self) { return refs(self.cast<const study::RunResult&>().transients, self); },
-                             "Transient per event, on the true level")
-      .def_readonly("total_variation_command", &study::RunResult::total_variation_command, "total variation of u [V]")
+  // ---- the engine -----------------------------------------------------------------------------------
+  m.def(
+      "run_batch",
+      [](py::handle specs_h, py::handle threads_h, py::object progress) {
+        const char* w = "run_batch()";
+        if (!py::isinstance<py::sequence>(specs_h) || PyUnicode_Check(specs_h.ptr()) || PyDict_Check(specs_h.ptr()))
+          type_error(w, "specs", "a sequence of spec dicts", specs_h);
+        const unsigned threads = to_threads(threads_h, w);
+        // malformed specs are not run: their rows carry the conversion error, the others run
+        std::vector<st::RunSpec> specs;
+        std::vector<std::string> errors;
+        std::size_t i = 0;
+        for (py::handle h : py::reinterpret_borrow<py::sequence>(specs_h)) {
+          std::string e;
+          st::RunSpec spec = to_spec(h, i++, e);
+          errors.push_back(e);
+          if (e.empty()) specs.push_back(std::move(spec));
+        }
+        auto rows = run_watched<std::vector<st::RunRow>>(specs.size(), progress, [&](auto on_done, const std::atomic<bool>* cancel) {
+          st::BatchOptions o;
+          o.threads = threads;
+          o.on_done = on_done;
+          o.cancel = cancel;
+          return st::run_batch(specs, o);
+        });
+        py::list out;
+        std::size_t next = 0;
+        for (const auto& e : errors) {
+          if (e.empty()) {
+            out.append(row_dict(std::move(rows[next++])));
+          } else {
+            st::RunRow bad;
+            bad.error = e;
+            out.append(row_dict(std::move(bad)));
+          }
+        }
+        return out;
+      },
+      py::arg("specs"), py::kw_only(), py::arg("threads") = 0, py::arg("progress") = py::none(),
+      "Runs every spec (a dict: 'plant', 'controller', 'scenario', 'keep_trace' and parameter keys such as\n"
+      "'rig.delay_s', 'controller.Q_inv', 'plant.C1') on `threads` C++ threads (0: every core) and returns\n"
+      "one dict per spec, in order: 'error' ('' when the run completed) and the metrics (iae, mae, ...,\n"
+      "iae_measured, ..., ev<j>_peak, ..., tv, max_abs_w, faults, wall_s; see spec_metrics_doc()), plus\n"
+      "'trace' when keep_trace. A bad spec gives a row with its error; the others complete. Each row\n"
+      "depends on its spec alone (the same whatever the threads). progress(done, total) is called on\n"
+      "this thread; Ctrl-C stops the batch within one run and raises KeyboardInterrupt.");
+  m.def("plant_kinds", &st::plant_kinds, "The plants a spec can name.");
+  m.def("controller_kinds", &st::controller_kinds, py::arg("plant"), "The controllers a spec can name with `plant`.");
+  m.def("scenario_kinds", &st::scenario_kinds, py::arg("plant"), "The scenarios a spec can name with `plant`.");
+  m.def("spec_parameters", [](const std::string& plant, const std::string& controller) {
+        py::dict d;
+        auto add = [&](const py::dict& x) {
+          for (auto item : x) d[item.first] = item.second;
+        };
+        if (plant == "coupled_tank") add(field_docs(st::coupled_tank_fields(), "plant"));
+        else if (plant == "dc_motor_arm") add(field_docs(st::dc_motor_arm_fields(), "plant"));
+        else if (plant.rfind("quadruple_tank", 0) == 0) add(field_docs(st::quadruple_tank_fields(), "plant"));
+        else value_error("spec_parameters()", "plant", "must be one of the plant_kinds(), got '" + plant + "'");
+        if (controller == "pid") add(field_docs(st::pid_fields(), "controller"));
+        else if (controller == "ansmc") add(field_docs(st::adaptive_fields<paper::AnsmcController<double>>(), "controller"));
+        else if (controller == "nanfsmc" || controller == "nanfsmc_cross")
+          add(field_docs(st::adaptive_fields<paper::NanfsmcController<double>>(), "controller"));
+        else value_error("spec_parameters()", "controller", "must be one of the controller_kinds(plant), got '" + controller + "'");
+        if (plant.rfind("quadruple_tank", 0) == 0) {
+          d["controller.pairing"] = "which pump each channel drives: 'rga', 'diagonal' or 'swapped'";
+          d["controller.channel[c].<name>"] = "a controller parameter of channel c only";
+        }
+        add(field_docs(st::rig_fields(), "rig"));
+        d["scenario.time_scale"] = "every time of the scenario multiplied (the levels stay)";
+        d["metrics.settling_band"] = "the +-band of the settling times [output unit] (default 0.5)";
+        return d;
+      }, py::arg("plant") = "coupled_tank", py::arg("controller") = "nanfsmc",
+      "Every parameter key a spec with this plant and controller accepts, and its meaning.");
+
+  py::class_<st::ChannelResult>(m, "ChannelResult", "The results of one run on one output channel.")
+      .def_readonly("truth", &st::ChannelResult::truth, "ErrorIndices on the true output")
+      .def_readonly("measured", &st::ChannelResult::measured, "ErrorIndices on the sensor signal")
+      .def_property_readonly("transients", [](py::object self) { return refs(self.cast<const st::ChannelResult&>().transients, self); },
+                             "Transient per event, on the true output");
+  py::class_<st::RunRow>(m, "RunRow", "One run of a study.")
+      .def_readonly("error", &st::RunRow::error)
+      .def_property_readonly("channels", [](py::object self) { return refs(self.cast<const st::RunRow&>().channels, self); })
+      .def_property_readonly("tv", [](const st::RunRow& r) { return to_numpy(r.tv); }, "total variation per plant input")
+      .def_readonly("max_abs_w", &st::RunRow::max_abs_w)
+      .def_readonly("faults", &st::RunRow::faults)
+      .def_readonly("wall_s", &st::RunRow::wall_s)
+      .def_property_readonly("metrics", [](const st::RunRow& r) {
+        py::dict d;
+        for (const auto& [k, v] : r.metrics()) d[py::str(k)] = v;
+        return d;
+      }, "the row as named metrics")
       .def_property_readonly("trace", [](py::object self) -> py::object {
-        const auto& r = self.cast<const study::RunResult&>();
+        const auto& r = self.cast<const st::RunRow&>();
         if (r.trace.size() == 0) return py::none();
         return py::cast(&r.trace, py::return_value_policy::reference_internal, self);
-      }, "the Trace (None unless keep_trace)");
+      }, "the Trace (None unless kept)");
 
-  py::class_<study::Spread>(m, "Spread", "mean, standard deviation (n-1), min and max over seeds")
-      .def_readonly("mean", &study::Spread::mean)
-      .def_readonly("std", &study::Spread::std)
-      .def_readonly("min", &study::Spread::min)
-      .def_readonly("max", &study::Spread::max)
-      .def("__repr__", [](const study::Spread& s) {
+  // ---- the paper reproduction ---------------------------------------------------------------------------
+  py::class_<st::Spread>(m, "Spread", "mean, standard deviation (n - 1), min and max over seeds")
+      .def_readonly("mean", &st::Spread::mean)
+      .def_readonly("std", &st::Spread::std)
+      .def_readonly("min", &st::Spread::min)
+      .def_readonly("max", &st::Spread::max)
+      .def("__repr__", [](const st::Spread& s) {
         return "Spread(mean=" + fmt_number(s.mean) + ", std=" + fmt_number(s.std) + ", min=" + fmt_number(s.min) +
                ", max=" + fmt_number(s.max) + ")";
       });
-
-  py::class_<study::BenchmarkRuns>(m, "BenchmarkRuns", "One controller on one benchmark over seeds.")
-      .def_readonly("benchmark", &study::BenchmarkRuns::benchmark, "1 or 2")
-      .def_property_readonly("controller", [](const study::BenchmarkRuns& b) { return std::string(study::name(b.controller)); },
-                             "'NANFSMC', 'ANSMC' or 'PID'")
-      .def_property_readonly("runs", [](py::object self) { return refs(self.cast<const study::BenchmarkRuns&>().runs, self); },
-                             "RunResult per seed (trace kept for the first seed only)")
-      .def_readonly("iae", &study::BenchmarkRuns::IAE, "IAE spread [cm s]")
-      .def_readonly("mae", &study::BenchmarkRuns::MAE, "MAE spread [cm]")
-      .def_readonly("itae", &study::BenchmarkRuns::ITAE, "ITAE spread [cm s^2]")
-      .def_readonly("ise", &study::BenchmarkRuns::ISE, "ISE spread [cm^2 s]")
-      .def_readonly("tv", &study::BenchmarkRuns::TV, "total variation of u, spread [V]")
-      .def("__repr__", [](const study::BenchmarkRuns& b) {
-        return "<nanfsmc.BenchmarkRuns " + std::string(study::name(b.controller)) + " benchmark " + std::to_string(b.benchmark) +
-               ", " + std::to_string(b.runs.size()) + " seeds, IAE " + fmt_number(b.IAE.mean) + ">";
-      });
-
-  py::class_<study::CalibrationGrid>(m, "CalibrationGrid", "Grid of rig delays [s], noise levels [cm] and seeds.")
+  py::class_<st::BenchmarkRuns>(m, "BenchmarkRuns", "One controller on one benchmark over seeds (indices on the measured level).")
+      .def_readonly("benchmark", &st::BenchmarkRuns::benchmark)
+      .def_readonly("controller", &st::BenchmarkRuns::controller, "'NANFSMC', 'ANSMC' or 'PID'")
+      .def_property_readonly("runs", [](py::object self) { return refs(self.cast<const st::BenchmarkRuns&>().runs, self); },
+                             "RunRow per seed")
+      .def_readonly("IAE", &st::BenchmarkRuns::IAE)
+      .def_readonly("MAE", &st::BenchmarkRuns::MAE)
+      .def_readonly("ITAE", &st::BenchmarkRuns::ITAE)
+      .def_readonly("ISE", &st::BenchmarkRuns::ISE)
+      .def_readonly("TV", &st::BenchmarkRuns::TV);
+  py::class_<st::CalibrationGrid>(m, "CalibrationGrid", "Grid of rig delays [s], noise levels [cm] and seeds.")
       .def(py::init([](py::handle d, py::handle n, py::handle s) {
-             study::CalibrationGrid g;
+             st::CalibrationGrid g;
              g.delay_s = to_vector(d, "CalibrationGrid()", "delay_s");
              g.noise_std = to_vector(n, "CalibrationGrid()", "noise_std");
              g.seeds = to_seeds(s, "CalibrationGrid()");
@@ -120,191 +301,156 @@ void bind_study(py::module_& m) {
              return g;
            }),
            py::kw_only(), py::arg("delay_s"), py::arg("noise_std"), py::arg("seeds") = std::vector<int>{1})
-      .def_static("standard", &study::CalibrationGrid::standard, "delay 0..3 s step 0.25, noise 0..0.6 cm step 0.05, seeds 1, 2")
-      .def_static("quick", &study::CalibrationGrid::quick, "delay 0, 1, 2, 3 s, noise 0, 0.1, 0.2 cm, seed 1 (--quick)")
-      .def_property_readonly("delay_s", [](const study::CalibrationGrid& g) { return to_numpy(g.delay_s); }, "[s]")
-      .def_property_readonly("noise_std", [](const study::CalibrationGrid& g) { return to_numpy(g.noise_std); }, "[cm]")
-      .def_readonly("seeds", &study::CalibrationGrid::seeds)
-      .def_property_readonly("jobs", [](const study::CalibrationGrid& g) {
-        return g.delay_s.size() * g.noise_std.size() * 7 * g.seeds.size();
-      }, "number of PID runs calibrate() makes")
-      .def("__repr__", [](const study::CalibrationGrid& g) {
-        return "<nanfsmc.CalibrationGrid " + std::to_string(g.delay_s.size()) + " delays x " +
-               std::to_string(g.noise_std.size()) + " noise levels x " + std::to_string(g.seeds.size()) + " seeds>";
-      });
-
-  py::class_<study::CalibrationPoint>(m, "CalibrationPoint", "One grid point of the calibration.")
-      .def_readonly("delay_s", &study::CalibrationPoint::delay_s, "[s]")
-      .def_readonly("noise_std", &study::CalibrationPoint::noise_std, "[cm]")
-      .def_property_readonly("mae", [](const study::CalibrationPoint& p) { return arr7(p.mae); },
-                             "MAE [cm] of PID cases 1..7 on benchmark 1, mean over seeds, shape (7,)")
-      .def_property_readonly("iae", [](const study::CalibrationPoint& p) { return arr7(p.iae); },
-                             "IAE [cm s] of PID cases 1..7, mean over seeds, shape (7,)")
-      .def_readonly("objective", &study::CalibrationPoint::objective, "mean over the cases of ln(MAE_ours / MAE_paper)^2")
-      .def("__repr__", [](const study::CalibrationPoint& p) {
+      .def_static("standard", &st::CalibrationGrid::standard, "delay 0..3 s step 0.25, noise 0..0.6 cm step 0.05, seeds 1, 2")
+      .def_static("quick", &st::CalibrationGrid::quick, "delay 0, 1, 2, 3 s, noise 0, 0.1, 0.2 cm, seed 1")
+      .def_property_readonly("delay_s", [](const st::CalibrationGrid& g) { return to_numpy(g.delay_s); })
+      .def_property_readonly("noise_std", [](const st::CalibrationGrid& g) { return to_numpy(g.noise_std); })
+      .def_readonly("seeds", &st::CalibrationGrid::seeds)
+      .def_property_readonly("runs", &st::CalibrationGrid::runs, "number of PID runs calibrate() makes");
+  py::class_<st::CalibrationPoint>(m, "CalibrationPoint", "One grid point of the calibration.")
+      .def_readonly("delay_s", &st::CalibrationPoint::delay_s)
+      .def_readonly("noise_std", &st::CalibrationPoint::noise_std)
+      .def_property_readonly("mae", [](const st::CalibrationPoint& p) { return to_numpy(p.mae); }, "MAE of PID cases 1..7 [cm]")
+      .def_property_readonly("iae", [](const st::CalibrationPoint& p) { return to_numpy(p.iae); }, "IAE of PID cases 1..7 [cm s]")
+      .def_readonly("objective", &st::CalibrationPoint::objective)
+      .def("__repr__", [](const st::CalibrationPoint& p) {
         return "CalibrationPoint(delay_s=" + fmt_number(p.delay_s) + ", noise_std=" + fmt_number(p.noise_std) +
                ", objective=" + fmt_number(p.objective) + ")";
       });
-
-  py::class_<study::CalibrationResult>(m, "CalibrationResult", "The best grid point and every point (delay major).")
-      .def_readonly("best", &study::CalibrationResult::best)
-      .def_property_readonly("points", [](py::object self) { return refs(self.cast<const study::CalibrationResult&>().points, self); });
-
-  m.def(
-      "run",
-      [](py::handle controller, py::handle benchmark, const RigConfig<double>& rig, py::handle pid_case,
-         py::handle metric_signal, double settling_band, bool keep_trace) {
-        const char* w = "run()";
-        const auto kind = to_kind(controller, w);
-        const int b = int(to_int(benchmark, w, "benchmark"));
-        if (b != 1 && b != 2) value_error(w, "benchmark", "must be 1 or 2, got " + std::to_string(b));
-        const int c = int(to_int(pid_case, w, "pid_case"));
-        if (c < 1 || c > 7) value_error(w, "pid_case", "must be a Table II case 1..7, got " + std::to_string(c));
-        study::RunOptions o;
-        o.metric_signal = to_signal(metric_signal, w);
-        o.settling_band = settling_band;
-        o.keep_trace = keep_trace;
-        py::gil_scoped_release release;
-        return study::run(kind, b, rig, c, o);
-      },
-      py::arg("controller"), py::arg("benchmark"), py::arg("rig"), py::kw_only(), py::arg("pid_case") = 1,
-      py::arg("metric_signal") = "measured", py::arg("settling_band") = 0.5, py::arg("keep_trace") = false,
-      "One run of the paper preset of controller ('nanfsmc', 'ansmc', 'pid'; PID: Table II case pid_case) on\n"
-      "benchmark 1 or 2 of rig. Indices on metric_signal ('measured' or 'truth'); transients on the true level.");
-
-  m.def(
-      "calibrate",
-      [](const study::CalibrationGrid& grid, py::handle threads_h, py::object progress) {
+  py::class_<st::CalibrationResult>(m, "CalibrationResult", "The best grid point and every point (delay major).")
+      .def_readonly("grid", &st::CalibrationResult::grid)
+      .def_readonly("best", &st::CalibrationResult::best)
+      .def_property_readonly("points", [](py::object self) { return refs(self.cast<const st::CalibrationResult&>().points, self); })
+      .def("best_points", &st::CalibrationResult::best_points, py::arg("n"), "the n best points, best first");
+  m.def("calibrate", [](const st::CalibrationGrid& grid, py::handle threads_h, py::object progress) {
         const unsigned threads = to_threads(threads_h, "calibrate()");
-        if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
-          type_error("calibrate()", "progress", "a callable progress(done, total) or None", progress);
-        const std::size_t total = grid.delay_s.size() * grid.noise_std.size() * 7 * grid.seeds.size();
-        std::atomic<std::size_t> done{0};
-        std::mutex mu;
-        std::condition_variable cv;
-        bool finished = false;
-        study::CalibrationResult res;
-        std::exception_ptr err;
-        // The study runs on its own thread; this thread (GIL re-acquired between waits) reports
-        // progress, so the Python callback never runs on a C++ worker thread.
-        std::thread worker([&] {
-          try {
-            res = study::calibrate(grid, threads, [&](std::size_t, std::size_t) { done.fetch_add(1); });
-          } catch (...) {
-            err = std::current_exception();
-          }
-          std::lock_guard<std::mutex> lk(mu);
-          finished = true;
-          cv.notify_all();
+        return run_watched<st::CalibrationResult>(grid.runs(), progress, [&](auto on_done, const std::atomic<bool>* cancel) {
+          st::BatchOptions o;
+          o.threads = threads;
+          o.on_done = on_done;
+          o.cancel = cancel;
+          return st::calibrate(grid, o);
         });
-        py::object callback_error = py::none();
-        std::size_t reported = std::size_t(-1);
-        for (;;) {
-          bool fin;
-          {
-            py::gil_scoped_release release;
-            std::unique_lock<std::mutex> lk(mu);
-            cv.wait_for(lk, std::chrono::milliseconds(100), [&] { return finished; });
-            fin = finished;
-          }
-          if (PyErr_CheckSignals() != 0 && callback_error.is_none()) {  // e.g. Ctrl-C: report after the workers end
-            py::error_already_set e;
-            callback_error = py::reinterpret_borrow<py::object>(e.value());
-          }
-          const std::size_t d = fin ? total : done.load();
-          if (!progress.is_none() && callback_error.is_none() && d != reported) {
-            try {
-              progress(d, total);
-            } catch (py::error_already_set& e) {
-              callback_error = py::reinterpret_borrow<py::object>(e.value());
-            }
-            reported = d;
-          }
-          if (fin) break;
-        }
-        {
-          py::gil_scoped_release release;
-          worker.join();
-        }
-        if (err) std::rethrow_exception(err);
-        if (!callback_error.is_none()) {
-          PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(callback_error.ptr())), callback_error.ptr());
-          throw py::error_already_set();
-        }
-        return res;
-      },
-      py::arg("grid") = study::CalibrationGrid::standard(), py::kw_only(), py::arg("threads") = 0,
-      py::arg("progress") = py::none(),
-      "Calibrates the rig's transport delay and sensor noise on Table III (PID cases 1..7, benchmark 1) by a grid\n"
-      "search; threads = 0 uses every core. progress(done, total) is called on this thread about every 0.1 s.");
+      }, py::arg("grid") = st::CalibrationGrid::standard(), py::kw_only(), py::arg("threads") = 0, py::arg("progress") = py::none(),
+      "Calibrates the rig's delay and sensor noise on Table III (PID cases 1..7, benchmark 1) by a grid search.");
 
-  m.def(
-      "reproduce",
-      [](const RigConfig<double>& rig, py::handle seeds_h, py::handle metric_signal, double settling_band,
-         bool keep_trace, py::handle threads_h) {
-        const char* w = "reproduce()";
+  py::class_<st::VariantResult>(m, "VariantResult", "One NANFSMC option on both benchmarks (means over seeds).")
+      .def_readonly("name", &st::VariantResult::name)
+      .def_property_readonly("IAE", [](const st::VariantResult& v) { return to_numpy(v.IAE); }, "[benchmark 1, benchmark 2]")
+      .def_property_readonly("TV", [](const st::VariantResult& v) { return to_numpy(v.TV); }, "[benchmark 1, benchmark 2]");
+  py::class_<st::PaperStudy>(m, "PaperStudy",
+                             "The paper reproduction (run_paper_study): calibration, Tables IV/V, PID cases, sensitivity, options.")
+      .def_readonly("calibration", &st::PaperStudy::calibration)
+      .def_property_readonly("best", [](const st::PaperStudy& s) { return s.calibration.best; }, "the calibrated grid point")
+      .def_readonly("seeds", &st::PaperStudy::seeds)
+      .def_readonly("settling_band", &st::PaperStudy::settling_band)
+      .def_property_readonly("runs", [](py::object self) { return refs(self.cast<const st::PaperStudy&>().runs, self); },
+                             "6 BenchmarkRuns: benchmark 1 (NANFSMC, ANSMC, PID), then benchmark 2")
+      .def("benchmark_runs", [](py::object self, int b) {
+             if (b != 1 && b != 2) value_error("PaperStudy.benchmark_runs()", "benchmark", "must be 1 or 2, got " + std::to_string(b));
+             const auto& s = self.cast<const st::PaperStudy&>();
+             py::list l;
+             for (int c = 0; c < 3; ++c) l.append(py::cast(&s.runs[std::size_t((b - 1) * 3 + c)], py::return_value_policy::reference_internal, self));
+             return l;
+           }, py::arg("benchmark"), "the three BenchmarkRuns (NANFSMC, ANSMC, PID) of benchmark 1 or 2")
+      .def("traces", [](py::object self, int b) {
+             if (b != 1 && b != 2) value_error("PaperStudy.traces()", "benchmark", "must be 1 or 2, got " + std::to_string(b));
+             const auto& s = self.cast<const st::PaperStudy&>();
+             py::dict d;
+             for (int c = 0; c < 3; ++c) {
+               const auto& br = s.runs[std::size_t((b - 1) * 3 + c)];
+               d[py::str(br.controller)] = py::cast(&br.runs.at(0).trace, py::return_value_policy::reference_internal, self);
+             }
+             return d;
+           }, py::arg("benchmark"), "{'NANFSMC': Trace, 'ANSMC': Trace, 'PID': Trace} of seed 1")
+      .def_property_readonly("pid_cases", [](py::object self) {
+        py::list l;
+        for (const auto& r : self.cast<const st::PaperStudy&>().pid_cases)
+          l.append(py::cast(&r.trace, py::return_value_policy::reference_internal, self));
+        return l;
+      }, "Trace of PID cases 1..7 on benchmark 1 of the calibrated rig, seed 1")
+      .def_property_readonly("variants", [](py::object self) { return refs(self.cast<const st::PaperStudy&>().variants, self); })
+      .def("tables_markdown", &st::tables_markdown, "tables.md: what the C++ example prints")
+      .def("tables_csv", &st::tables_csv)
+      .def("calibration_csv", &st::calibration_csv)
+      .def("write", [](const st::PaperStudy& s, const std::string& out) {
+             py::gil_scoped_release release;
+             return st::write_paper_study(s, out);
+           }, py::arg("out_dir"),
+           "Writes tables.md, tables.csv, calibration.csv and traces/*.csv (each complete or not at all); returns the paths.");
+  m.def("paper_study_runs", [](bool quick, int seeds) {
+        st::PaperStudyOptions o;
+        o.quick = quick;
+        o.seeds = seeds;
+        return st::paper_study_runs(o);
+      }, py::kw_only(), py::arg("quick") = false, py::arg("seeds") = 5, "The number of runs paper_study() makes.");
+  m.def("paper_study", [](bool quick, py::handle seeds_h, py::handle threads_h, py::object progress) {
+        const char* w = "paper_study()";
+        const long long seeds = to_int(seeds_h, w, "seeds");
+        if (seeds < 1 || seeds > 1000) value_error(w, "seeds", "must be in 1..1000, got " + std::to_string(seeds));
+        st::PaperStudyOptions o;
+        o.quick = quick;
+        o.seeds = int(seeds);
+        o.batch.threads = to_threads(threads_h, w);
+        const std::size_t total = st::paper_study_runs(o);
+        return run_watched<st::PaperStudy>(total, progress, [&](auto on_done, const std::atomic<bool>* cancel) {
+          o.progress = [&](std::size_t d, std::size_t) { on_done(d); };
+          o.batch.cancel = cancel;
+          return st::run_paper_study(o);
+        });
+      }, py::kw_only(), py::arg("quick") = false, py::arg("seeds") = 5, py::arg("threads") = 0, py::arg("progress") = py::none(),
+      "The paper reproduction, computed in C++ (the function examples/02_paper_reproduction calls): calibration on\n"
+      "Table III, Tables IV and V over seeds 1..seeds, PID cases, sensitivity, options. Returns a PaperStudy.");
+  m.def("improvement_pct", &st::improvement_pct, py::arg("a"), py::arg("b"), "100 (b - a) / b");
+
+  // ---- the QTS table ---------------------------------------------------------------------------------
+  py::class_<q::TableRow>(m, "QtsTableRow", "One row of the QTS table: one setting, pairing, controller and channel.")
+      .def_property_readonly("setting", [](const q::TableRow& r) { return std::string(to_string(r.setting)); }, "'P-' or 'P+'")
+      .def_property_readonly("pairing", [](const q::TableRow& r) { return std::string(to_string(r.pairing_choice)); })
+      .def_property_readonly("pumps", [](const q::TableRow& r) { return py::make_tuple(r.pairing[0], r.pairing[1]); })
+      .def_property_readonly("pairing_label", [](const q::TableRow& r) { return q::pairing_label(r.pairing); })
+      .def_property_readonly("controller", [](const q::TableRow& r) { return std::string(to_string(r.controller)); })
+      .def_readonly("channel", &q::TableRow::channel, "0-based (0: y1)")
+      .def_readonly("IAE", &q::TableRow::IAE)
+      .def_readonly("MAE", &q::TableRow::MAE)
+      .def_readonly("ITAE", &q::TableRow::ITAE)
+      .def_readonly("ISE", &q::TableRow::ISE)
+      .def_readonly("TV", &q::TableRow::TV, "total variation of the channel's pump command");
+  py::class_<q::Table>(m, "QtsTable", "The QTS table (examples/mimo/03_quadruple_tank).")
+      .def_readonly("seeds", &q::Table::seeds)
+      .def_readonly("rows", &q::Table::rows)
+      .def("report", &q::report, "what the C++ example prints: linearizations, benchmark, Markdown table")
+      .def("markdown", &q::table_markdown)
+      .def("csv", &q::table_csv);
+  m.def("qts_table", [](py::handle seeds_h, py::handle threads_h, py::object progress) {
+        const char* w = "qts_table()";
         const auto seeds = to_seeds(seeds_h, w);
-        study::RunOptions o;
-        o.metric_signal = to_signal(metric_signal, w);
-        o.settling_band = settling_band;
-        o.keep_trace = keep_trace;
         const unsigned threads = to_threads(threads_h, w);
-        py::gil_scoped_release release;
-        return study::reproduce(rig, seeds, o, threads);
-      },
-      py::arg("rig"), py::kw_only(), py::arg("seeds") = std::vector<int>{1, 2, 3, 4, 5},
-      py::arg("metric_signal") = "measured", py::arg("settling_band") = 0.5, py::arg("keep_trace") = true,
-      py::arg("threads") = 0,
-      "Runs NANFSMC, ANSMC and PID case 1 on benchmarks 1 and 2 of rig for every seed (rig.seed is replaced).\n"
-      "Returns 6 BenchmarkRuns: benchmark 1 (NANFSMC, ANSMC, PID), then benchmark 2 (...).");
+        const std::size_t total = q::table_cases().size() * q::table_controllers().size() * seeds.size();
+        return run_watched<q::Table>(total, progress, [&](auto on_done, const std::atomic<bool>* cancel) {
+          st::BatchOptions o;
+          o.threads = threads;
+          o.on_done = on_done;
+          o.cancel = cancel;
+          return q::table(seeds, o);
+        });
+      }, py::arg("seeds") = std::vector<int>{1, 2, 3, 4, 5}, py::kw_only(), py::arg("threads") = 0, py::arg("progress") = py::none(),
+      "The QTS table: P- and P+ with the RGA pairing and P+ with the diagonal one, for NANFSMC, ANSMC, PID and\n"
+      "NANFSMC+x over the noise seeds; per channel mean +- std.");
+  m.def("qts_linearization_summary", [](py::handle s) { return q::linearization_summary(to_setting(s, "qts_linearization_summary()")); },
+        py::arg("setting"), "The two lines of the example on the linearization of a setting at its v0.");
 
-  m.def(
-      "compare_option_variants",
-      [](const RigConfig<double>& rig, py::handle seeds_h, py::handle threads_h) {
-        const char* w = "compare_option_variants()";
-        const auto seeds = to_seeds(seeds_h, w);
-        const unsigned threads = to_threads(threads_h, w);
-        std::vector<study::VariantResult> res;
-        {
-          py::gil_scoped_release release;
-          res = study::compare_variants(study::nanfsmc_option_variants(), rig, seeds, threads);
-        }
-        py::list out;
-        for (const auto& v : res)
-          out.append(py::make_tuple(v.name, py::make_tuple(py::make_tuple(v.IAE[0], v.TV[0]), py::make_tuple(v.IAE[1], v.TV[1]))));
-        return out;
-      },
-      py::arg("rig"), py::kw_only(), py::arg("seeds") = std::vector<int>{1, 2, 3, 4, 5}, py::arg("threads") = 0,
-      "NANFSMC options beyond the paper next to the faithful preset (study::nanfsmc_option_variants) on both\n"
-      "benchmarks of rig: [(name, ((IAE, TV(u)) of benchmark 1, (IAE, TV(u)) of benchmark 2))], means over seeds.");
-
-  m.def("best_points", [](const study::CalibrationResult& cal, py::handle n) {
-          const long long k = to_int(n, "best_points()", "n");
-          if (k < 0) value_error("best_points()", "n", "must be >= 0, got " + std::to_string(k));
-          return study::best_points(cal, std::size_t(k));
-        }, py::arg("calibration"), py::arg("n"), "The n best grid points of a calibration, best first.");
-  def_run_controller<paper::NanfsmcController<double>>(m);
-  def_run_controller<paper::AnsmcController<double>>(m);
-  def_run_controller<Pid<double>>(m);
-
-  m.def("improvement_pct", &study::improvement_pct, py::arg("a"), py::arg("b"),
-        "Improvement of a over b in percent, 100 (b - a) / b (the paper's improvement of NANFSMC).");
-  m.def("calibration_objective", [](py::handle mae) {
-    const auto v = to_vector(mae, "calibration_objective()", "mae", 7);
-    std::array<double, 7> a{};
-    std::copy(v.begin(), v.end(), a.begin());
-    return study::calibration_objective(a);
-  }, py::arg("mae"), "mean over the 7 Table II cases of ln(MAE_ours / MAE_paper)^2");
-
-  // ---- the published values ----------------------------------------------------------------------
+  // ---- the published values ----------------------------------------------------------------------------
   py::module_ p = m.def_submodule("paper", "The paper's published values (Tables II-V, transients of Sec. IV).");
   py::list cases;
   for (const auto& g : paper::kPidCases) {
     py::dict d;
-    d["kp"] = g[0]; d["ki"] = g[1]; d["kd"] = g[2];
+    d["kp"] = g[0];
+    d["ki"] = g[1];
+    d["kd"] = g[2];
     cases.append(d);
   }
-  p.attr("PID_CASES") = cases;  // Table II
+  p.attr("PID_CASES") = cases;
   py::list t3, t4, t5;
   for (const auto& x : paper::kTable3) t3.append(published(x));
   for (const auto& x : paper::kTable4) t4.append(published(x));
@@ -314,18 +460,24 @@ void bind_study(py::module_& m) {
   p.attr("TABLE5") = t5;
   p.attr("CONTROLLERS") = py::make_tuple("NANFSMC", "ANSMC", "PID");
   py::list tr;
+  const char* names[3] = {"NANFSMC", "ANSMC", "PID"};
   for (const auto& x : paper::kTransients) {
     py::dict d;
-    d["benchmark"] = x.benchmark; d["t_event_s"] = x.t_event_s; d["target"] = x.target;
-    d["controller"] = study::name(static_cast<ControllerKind>(x.controller));
-    d["peak"] = x.peak; d["trough"] = x.trough; d["settling_s"] = x.settling_s; d["at_least"] = x.at_least;
+    d["benchmark"] = x.benchmark;
+    d["t_event_s"] = x.t_event_s;
+    d["target"] = x.target;
+    d["controller"] = names[x.controller];
+    d["peak"] = x.peak;
+    d["trough"] = x.trough;
+    d["settling_s"] = x.settling_s;
+    d["at_least"] = x.at_least;
     tr.append(d);
   }
   p.attr("TRANSIENTS") = tr;
   p.attr("__doc__") =
       "The paper's published values. PID_CASES: Table II gains (kp [V/cm], ki [V/(cm s)], kd [V s/cm]);\n"
       "TABLE3: PID cases 1..7 on benchmark 1; TABLE4 / TABLE5: benchmark 1 / 2 in the order of CONTROLLERS;\n"
-      "each a dict of iae, mae, itae in the paper's units (see the README on their scale). TRANSIENTS: peak,\n"
+      "each a dict of IAE, MAE, ITAE in the paper's units (see the README on their scale). TRANSIENTS: peak,\n"
       "trough [cm] and settling [s] quoted in Sec. IV.A-B (at_least: 'more than').";
 }
 

@@ -5,6 +5,7 @@
 PYBIND11_MODULE(_core, m) {
   namespace b = nanfsmc::bindings;
   m.doc() = "nanfsmc C++ core: plants, controllers, rig, scenarios, closed-loop simulation, metrics, paper study.";
+  m.attr("__version__") = NANFSMC_VERSION;
   b::bind_plants(m);
   b::bind_controllers(m);
   b::bind_sim(m);

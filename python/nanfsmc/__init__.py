@@ -1,8 +1,8 @@
 """nanfsmc: adaptive neural fuzzy sliding-mode control of a coupled tank (Python interface).
 
 Everything numerical runs in the C++ library (``nanfsmc._core``, pybind11); this package adds
-names, the paper's figures (:mod:`nanfsmc.plots`) and the ``nanfsmc paper`` command
-(:mod:`nanfsmc.cli`), and the quadruple-tank MIMO study (``qts_run``, ``qts_table``, ``nanfsmc qts``).
+names, the paper's figures (:mod:`nanfsmc.plots`), studies on the engine (:mod:`nanfsmc.study`: specs,
+local or Dask executors, Parquet) and the ``nanfsmc paper|qts|study`` commands (:mod:`nanfsmc.cli`).
 
 Quick start::
 
@@ -17,43 +17,51 @@ import enum as _enum
 from . import _core
 from ._core import (
     Ansmc,
-    BenchmarkRuns,
-    CalibrationGrid,
-    CalibrationPoint,
-    CalibrationResult,
     CoupledTank,
     Diagnostics,
     ErrorIndices,
     Nanfsmc,
     Pid,
+    PidDiagnostics,
     Rig,
-    RunResult,
     Scenario,
-    Spread,
     Trace,
     Transient,
     benchmark,
-    best_points,
-    calibrate,
-    calibration_objective,
     error_indices,
-    improvement_pct,
     is_fault,
-    paper,
     paper_rig,
-    reproduce,
-    run,
-    run_controller,
     simulate,
     total_variation,
     transients,
 )
 
-# the quadruple tank (issue 4: MIMO on the same core)
+# the study layer (compiled C++: nanfsmc::studies)
+from ._core import (
+    BenchmarkRuns,
+    CalibrationGrid,
+    CalibrationPoint,
+    CalibrationResult,
+    ChannelResult,
+    PaperStudy,
+    RunRow,
+    Spread,
+    calibrate,
+    controller_kinds,
+    improvement_pct,
+    paper,
+    paper_study,
+    paper_study_runs,
+    plant_kinds,
+    run_batch,
+    scenario_kinds,
+    spec_parameters,
+)
+
+# the quadruple tank (MIMO on the same core)
 from ._core import (
     QTS_CONTROLLERS,
     QTS_SETTINGS,
-    QtsMetrics,
     QtsTable,
     QtsTableRow,
     QuadrupleTank,
@@ -61,7 +69,6 @@ from ._core import (
     QuadrupleTankOperatingPoint,
     qts_benchmark,
     qts_linearization_summary,
-    qts_metrics,
     qts_pairing,
     qts_rig,
     qts_run,
@@ -75,65 +82,10 @@ from ._core import (
     quadruple_tank_v0,
 )
 
-__version__ = "0.1.0"
+__version__: str = _core.__version__  # one place: project(VERSION) in CMakeLists.txt
 
 #: Status bits of one control step (``step`` and ``Trace.status``); values from the C++ enum.
 Status = _enum.IntFlag("Status", dict(_core.STATUS_FLAGS))  # type: ignore[misc]
 Status.__doc__ = "Status bits of one control step (nanfsmc/core/status.hpp)."
 
-__all__ = [
-    "Ansmc",
-    "BenchmarkRuns",
-    "CalibrationGrid",
-    "CalibrationPoint",
-    "CalibrationResult",
-    "CoupledTank",
-    "Diagnostics",
-    "ErrorIndices",
-    "Nanfsmc",
-    "Pid",
-    "Rig",
-    "RunResult",
-    "Scenario",
-    "Spread",
-    "Status",
-    "Trace",
-    "Transient",
-    "benchmark",
-    "best_points",
-    "calibrate",
-    "calibration_objective",
-    "error_indices",
-    "improvement_pct",
-    "is_fault",
-    "paper",
-    "paper_rig",
-    "reproduce",
-    "run",
-    "run_controller",
-    "simulate",
-    "total_variation",
-    "transients",
-    "QTS_CONTROLLERS",
-    "QTS_SETTINGS",
-    "QtsMetrics",
-    "QtsTable",
-    "QtsTableRow",
-    "QuadrupleTank",
-    "QuadrupleTankLinearization",
-    "QuadrupleTankOperatingPoint",
-    "qts_benchmark",
-    "qts_linearization_summary",
-    "qts_metrics",
-    "qts_pairing",
-    "qts_rig",
-    "qts_run",
-    "qts_table",
-    "quadruple_tank_equilibrium",
-    "quadruple_tank_linearize",
-    "quadruple_tank_minimum_phase",
-    "quadruple_tank_nonminimum_phase",
-    "quadruple_tank_operating_point",
-    "quadruple_tank_params",
-    "quadruple_tank_v0",
-]
+__all__ = [name for name in dir() if not name.startswith("_") and name not in ("annotations",)]

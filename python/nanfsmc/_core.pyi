@@ -197,11 +197,30 @@ def transients(t_s: ArrayLike, reference: ArrayLike, output: ArrayLike, event_ti
                band: float = ..., command: Optional[ArrayLike] = ...) -> List[Transient]: ...
 def total_variation(command: ArrayLike) -> float: ...
 
-class RunResult:
-    indices: ErrorIndices
-    indices_truth: ErrorIndices
+# ---- the study layer (nanfsmc::studies) --------------------------------------------------------------
+
+__version__: str
+
+def run_batch(specs: Sequence[Dict[str, Any]], *, threads: int = ...,
+              progress: Optional[Callable[[int, int], None]] = ...) -> List[Dict[str, Any]]: ...
+def plant_kinds() -> List[str]: ...
+def controller_kinds(plant: str) -> List[str]: ...
+def scenario_kinds(plant: str) -> List[str]: ...
+def spec_parameters(plant: str = ..., controller: str = ...) -> Dict[str, str]: ...
+
+class ChannelResult:
+    truth: ErrorIndices
+    measured: ErrorIndices
     transients: List[Transient]
-    total_variation_command: float
+
+class RunRow:
+    error: str
+    channels: List[ChannelResult]
+    tv: FloatArray
+    max_abs_w: float
+    faults: int
+    wall_s: float
+    metrics: Dict[str, float]
     trace: Optional[Trace]
 
 class Spread:
@@ -213,12 +232,12 @@ class Spread:
 class BenchmarkRuns:
     benchmark: int
     controller: str
-    runs: List[RunResult]
-    iae: Spread
-    mae: Spread
-    itae: Spread
-    ise: Spread
-    tv: Spread
+    runs: List[RunRow]
+    IAE: Spread
+    MAE: Spread
+    ITAE: Spread
+    ISE: Spread
+    TV: Spread
 
 class CalibrationGrid:
     def __init__(self, *, delay_s: ArrayLike, noise_std: ArrayLike, seeds: Sequence[int] = ...) -> None: ...
@@ -229,7 +248,7 @@ class CalibrationGrid:
     delay_s: FloatArray
     noise_std: FloatArray
     seeds: List[int]
-    jobs: int
+    runs: int
 
 class CalibrationPoint:
     delay_s: float
@@ -239,23 +258,38 @@ class CalibrationPoint:
     objective: float
 
 class CalibrationResult:
+    grid: CalibrationGrid
     best: CalibrationPoint
     points: List[CalibrationPoint]
+    def best_points(self, n: int) -> List[CalibrationPoint]: ...
 
-def run(controller: Literal["nanfsmc", "ansmc", "pid", "NANFSMC", "ANSMC", "PID"], benchmark: int, rig: Rig, *,
-        pid_case: int = ..., metric_signal: MetricSignal = ..., settling_band: float = ...,
-        keep_trace: bool = ...) -> RunResult: ...
-def run_controller(controller: Controller, benchmark: int, rig: Rig, *, metric_signal: MetricSignal = ...,
-                   settling_band: float = ..., keep_trace: bool = ...) -> RunResult: ...
 def calibrate(grid: CalibrationGrid = ..., *, threads: int = ...,
               progress: Optional[Callable[[int, int], None]] = ...) -> CalibrationResult: ...
-def reproduce(rig: Rig, *, seeds: Sequence[int] = ..., metric_signal: MetricSignal = ..., settling_band: float = ...,
-              keep_trace: bool = ..., threads: int = ...) -> List[BenchmarkRuns]: ...
-def best_points(calibration: CalibrationResult, n: int) -> List[CalibrationPoint]: ...
-def compare_option_variants(rig: Rig, *, seeds: Sequence[int] = ..., threads: int = ...
-                            ) -> List[Tuple[str, Tuple[Tuple[float, float], Tuple[float, float]]]]: ...
+
+class VariantResult:
+    name: str
+    IAE: FloatArray
+    TV: FloatArray
+
+class PaperStudy:
+    calibration: CalibrationResult
+    best: CalibrationPoint
+    seeds: List[int]
+    settling_band: float
+    runs: List[BenchmarkRuns]
+    pid_cases: List[Trace]
+    variants: List[VariantResult]
+    def benchmark_runs(self, benchmark: int) -> List[BenchmarkRuns]: ...
+    def traces(self, benchmark: int) -> Dict[str, Trace]: ...
+    def tables_markdown(self) -> str: ...
+    def tables_csv(self) -> str: ...
+    def calibration_csv(self) -> str: ...
+    def write(self, out_dir: str) -> List[str]: ...
+
+def paper_study_runs(*, quick: bool = ..., seeds: int = ...) -> int: ...
+def paper_study(*, quick: bool = ..., seeds: int = ..., threads: int = ...,
+                progress: Optional[Callable[[int, int], None]] = ...) -> PaperStudy: ...
 def improvement_pct(a: float, b: float) -> float: ...
-def calibration_objective(mae: ArrayLike) -> float: ...
 
 class paper:
     PID_CASES: List[Dict[str, float]]
@@ -265,7 +299,7 @@ class paper:
     CONTROLLERS: Tuple[str, str, str]
     TRANSIENTS: List[Dict[str, Any]]
 
-# ---- MIMO: the quadruple tank and the QTS benchmark (issue 4) -----------------------------------------
+# ---- MIMO: the quadruple tank and the QTS benchmark --------------------------------------------------
 
 ComplexArray = npt.NDArray[np.complex128]
 QtsSetting = Literal["P-", "P+"]
@@ -349,31 +383,18 @@ def qts_run(setting: QtsSetting = ..., controller: QtsController = ..., seed: Op
     0 for PID); one row per 0.1 s."""
     ...
 
-class QtsMetrics:
-    iae: FloatArray  # (2,) per channel [cm s]
-    ise: FloatArray  # [cm^2 s]
-    mae: FloatArray  # [cm]
-    itae: FloatArray  # [cm s^2]
-    total_variation_command: FloatArray  # (2,) of the pump channel c drives [V]
-    pairing: Tuple[int, int]
-    indices: List[ErrorIndices]
-
-def qts_metrics(trace: Trace, setting: QtsSetting = ..., pairing: QtsPairing = ...) -> QtsMetrics: ...
-
 class QtsTableRow:
     setting: str
     pairing: str
     pumps: Tuple[int, int]
     pairing_label: str
     controller: str
-    controller_key: str
     channel: int  # 0-based
-    iae: Spread
-    mae: Spread
-    itae: Spread
-    ise: Spread
-    tv: Spread
-    runs: List[QtsMetrics]
+    IAE: Spread
+    MAE: Spread
+    ITAE: Spread
+    ISE: Spread
+    TV: Spread
 
 class QtsTable:
     seeds: List[int]
@@ -382,5 +403,6 @@ class QtsTable:
     def markdown(self) -> str: ...
     def csv(self) -> str: ...
 
-def qts_table(seeds: Sequence[int] = ..., *, threads: int = ...) -> QtsTable: ...
+def qts_table(seeds: Sequence[int] = ..., *, threads: int = ...,
+              progress: Optional[Callable[[int, int], None]] = ...) -> QtsTable: ...
 def qts_linearization_summary(setting: QtsSetting) -> str: ...

@@ -1,21 +1,20 @@
-"""Command line: ``python -m nanfsmc paper --out DIR`` and ``python -m nanfsmc qts --out DIR`` (also the
-``nanfsmc`` console script).
+"""Command line: ``python -m nanfsmc paper|qts|study`` (also the ``nanfsmc`` console script).
 
-``paper`` runs the reproduction (rig calibration on Table III, then benchmarks 1 and 2 for
-NANFSMC, ANSMC and PID) and writes to DIR:
+``paper --out DIR`` runs the paper reproduction -- the C++ study that ``examples/02_paper_reproduction``
+runs (calibration of the rig on Table III, benchmarks 1 and 2 for NANFSMC, ANSMC and PID over seeds,
+sensitivity, options) -- and writes what it writes (``tables.md``, ``tables.csv``, ``calibration.csv``,
+``traces/*.csv``), then the figures ``fig10_pid_cases`` ... ``fig16_delta_bar_vs_surface`` and
+``metrics_vs_paper``.
 
-- ``tables.md``, ``tables.csv``, ``calibration.csv``: the tables, in the format of the C++ example
-  ``02_paper_reproduction`` (same settings, same files);
-- ``traces/benchmark{1,2}_{NANFSMC,ANSMC,PID}.csv`` and ``traces/pid_case{1..7}.csv``;
-- the figures ``fig10_pid_cases`` ... ``fig16_delta_bar_vs_surface`` and ``metrics_vs_paper``
-  as PNG and PDF.
+``qts --out DIR`` runs the quadruple-tank benchmark table (the C++ study of
+``examples/mimo/03_quadruple_tank``) and writes ``qts_table.md``, ``qts_table.csv`` and the figures
+``qts_responses``, ``qts_commands``, ``qts_delta_bar``.
 
-``qts`` runs the quadruple-tank (QTS) benchmark of issue 4 and writes to DIR:
+``study SPEC.toml --out DIR`` runs the specs of a study file (see :func:`nanfsmc.study.from_file`) on
+the engine, locally or on a Dask cluster, writes the rows as Parquet (resumable: run it again after an
+interruption and only the missing rows are computed) and the study's figures.
 
-- ``qts_table.md``: the text of the C++ example ``03_quadruple_tank`` (linearizations, benchmark,
-  the Markdown table; same library function, same numbers), and ``qts_table.csv``: the same rows;
-- the figures ``qts_responses``, ``qts_commands``, ``qts_delta_bar`` (noise seed 1, RGA pairing)
-  as PNG and PDF.
+Every file is written under a temporary name and renamed when complete.
 """
 from __future__ import annotations
 
@@ -48,102 +47,125 @@ def _formats(s: str) -> List[str]:
     return f
 
 
+def _version() -> str:
+    from . import __version__
+
+    return __version__
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="nanfsmc", description="nanfsmc: the NANFSMC paper reproduction, the QTS benchmark, and their figures.")
+    p = argparse.ArgumentParser(prog="nanfsmc", description="nanfsmc: the paper reproduction, the QTS benchmark, studies.")
+    p.add_argument("--version", action="version", version=f"nanfsmc {_version()}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
+
+    def common(sp, figures_help: str = "no figures"):
+        sp.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
+        sp.add_argument("--threads", type=_int_at_least("--threads", 0, " (0: all cores)"), default=0, metavar="N",
+                        help="worker threads (default 0: all cores)")
+        sp.add_argument("--formats", type=_formats, default=["png", "pdf"], metavar="LIST",
+                        help="figure formats, comma-separated (default: png,pdf)")
+        sp.add_argument("--no-figures", action="store_true", help=figures_help)
+        sp.add_argument("--quiet", action="store_true", help="do not print the tables")
+        sp.add_argument("--no-progress", action="store_true", help="no progress bars")
+
     pp = sub.add_parser("paper", help="run the paper reproduction; write tables, traces and figures",
                         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    pp.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
+    common(pp, "tables and traces only")
     pp.add_argument("--seeds", type=_int_at_least("--seeds", 1), default=5, metavar="N",
                     help="noise seeds 1..N for Tables IV and V (default: 5)")
     pp.add_argument("--quick", action="store_true", help="coarse calibration grid (4 delays x 3 noise levels, 1 seed)")
-    pp.add_argument("--threads", type=_int_at_least("--threads", 0, " (0: all cores)"), default=0, metavar="N", help="worker threads (default 0: all cores)")
-    pp.add_argument("--formats", type=_formats, default=["png", "pdf"], metavar="LIST",
-                    help="figure formats, comma-separated (default: png,pdf)")
-    pp.add_argument("--no-figures", action="store_true", help="tables and traces only")
-    pp.add_argument("--no-progress", action="store_true", help="no progress bars")
-    pp.add_argument("--quiet", action="store_true", help="do not print the tables")
 
     pq = sub.add_parser("qts", help="run the quadruple-tank (QTS) benchmark; write its table and figures",
                         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    pq.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
+    common(pq, "the table only")
     pq.add_argument("--seeds", type=_int_at_least("--seeds", 1), default=5, metavar="N",
                     help="noise seeds 1..N for the table (default: 5); the figures use seed 1")
-    pq.add_argument("--threads", type=_int_at_least("--threads", 0, " (0: all cores)"), default=0, metavar="N", help="worker threads (default 0: all cores)")
-    pq.add_argument("--formats", type=_formats, default=["png", "pdf"], metavar="LIST",
-                    help="figure formats, comma-separated (default: png,pdf)")
-    pq.add_argument("--no-figures", action="store_true", help="the table only")
-    pq.add_argument("--quiet", action="store_true", help="do not print the table")
+
+    ps = sub.add_parser("study", help="run a study file (TOML) on the engine, locally or on Dask; write Parquet and figures",
+                        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ps.add_argument("spec", metavar="SPEC.toml", help="the study file (examples/studies/*.toml)")
+    common(ps)
+    ps.add_argument("--executor", choices=("local", "dask"), default="local",
+                    help="local: this process, all cores (default); dask: a Dask cluster")
+    ps.add_argument("--scheduler", metavar="ADDR", default=None,
+                    help="address of a running Dask scheduler (default: start a LocalCluster here)")
+    ps.add_argument("--workers", type=_int_at_least("--workers", 1), default=2, metavar="N",
+                    help="worker processes of the LocalCluster started without --scheduler (default: 2)")
+    ps.add_argument("--batch-size", type=_int_at_least("--batch-size", 1), default=None, metavar="N",
+                    help="specs per batch (default: about 20 batches)")
     return p
+
+
+def _progress_bar(total: int, desc: str, enabled: bool):
+    """(callback(done, total), close()) for a tqdm bar, or no-ops."""
+    try:
+        from tqdm.auto import tqdm
+    except ModuleNotFoundError:  # the 'plots' extra is not installed
+        enabled = False
+    if not enabled:
+        return None, lambda: None
+
+    bar = tqdm(total=total, desc=desc, unit="run", file=sys.stderr)
+    return (lambda d, t: bar.update(d - bar.n)), bar.close
+
+
+def _write_text(path: str, text: str) -> str:
+    tmp = f"{path}.tmp-{os.getpid()}"
+    try:
+        with open(tmp, "w", encoding="utf-8", newline="\n") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+    return path
+
+
+def _figures(draw, out: str, formats: Sequence[str], count: int, progress: bool) -> List[str]:
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    on, close = _progress_bar(count, "figures", progress)
+    done = [0]
+
+    def step(name: str) -> None:
+        done[0] += 1
+        if on:
+            on(done[0], count)
+
+    try:
+        return draw(out, formats, step)
+    finally:
+        close()
 
 
 def run_paper(out: str, *, seeds: int = 5, quick: bool = False, threads: int = 0, formats: Sequence[str] = ("png", "pdf"),
               figures: bool = True, progress: bool = True, quiet: bool = False) -> List[str]:
     """The ``paper`` command as a function; returns the paths it wrote."""
-    from tqdm.auto import tqdm
+    from . import _core
 
-    from . import _core, report
-    from .study import reproduce_paper
-
-    t_start = time.time()
-    os.makedirs(os.path.join(out, "traces"), exist_ok=True)
-    grid = _core.CalibrationGrid.quick() if quick else _core.CalibrationGrid.standard()
-    print(f"calibrating on Table III: {len(grid.delay_s)} delays x {len(grid.noise_std)} noise levels x 7 PID cases "
-          f"x {len(grid.seeds)} seeds", file=sys.stderr)
-    bar = tqdm(total=grid.jobs, desc="calibration", unit="run", disable=not progress, file=sys.stderr, leave=True)
-
-    def on_progress(done: int, total: int) -> None:
-        bar.update(done - bar.n)
-
+    t0 = time.time()
+    total = _core.paper_study_runs(quick=quick, seeds=seeds)
+    print(f"paper study: calibration on Table III, then benchmarks 1 and 2 over {seeds} seed(s): {total} runs",
+          file=sys.stderr)
+    os.makedirs(out, exist_ok=True)  # fail before the work, not after it
+    on, close = _progress_bar(total, "paper study", progress)
     try:
-        rep = reproduce_paper(quick=quick, seeds=seeds, threads=threads, calibration_progress=on_progress, grid=grid)
+        study = _core.paper_study(quick=quick, seeds=seeds, threads=threads, progress=on)
     finally:
-        bar.close()
-    print(f"rig: delay {rep.best.delay_s:g} s, noise sigma {rep.best.noise_std:g} cm; benchmarks 1 and 2 over "
-          f"{seeds} seed(s) done", file=sys.stderr)
-
-    written: List[str] = []
-
-    def write(name: str, text: str) -> None:
-        path = os.path.join(out, name)
-        with open(path, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        written.append(path)
-
-    md = report.tables_markdown(rep)
-    write("tables.md", md)
-    write("tables.csv", report.tables_csv(rep))
-    write("calibration.csv", report.calibration_csv(rep))
-    for bench in (1, 2):
-        for name, tr in rep.traces(bench).items():
-            path = os.path.join(out, "traces", f"benchmark{bench}_{name}.csv")
-            tr.to_csv(path)
-            written.append(path)
-    for k, r in enumerate(rep.pid_cases, start=1):
-        path = os.path.join(out, "traces", f"pid_case{k}.csv")
-        r.trace.to_csv(path)
-        written.append(path)
+        close()
+    written = list(study.write(out))
     if not quiet:
-        print(md)
-
+        print(study.tables_markdown())
     if figures:
-        import matplotlib
-
-        matplotlib.use("Agg", force=True)
         from . import plots
 
-        fbar = tqdm(total=len(plots.FIGURES), desc="figures", unit="fig", disable=not progress, file=sys.stderr)
-
-        def on_fig(name: str) -> None:
-            fbar.set_postfix_str(name)
-            fbar.update(1)
-
-        try:
-            written += plots.paper_figures(rep, out, formats=formats, progress=on_fig)
-        finally:
-            fbar.close()
-    print(f"wrote {len(written)} files to {out}/ in {time.time() - t_start:.0f} s", file=sys.stderr)
+        written += _figures(lambda o, f, p: plots.paper_figures(study, o, formats=f, progress=p), out, formats,
+                            len(plots.FIGURES), progress)
+    print(f"wrote {len(written)} files to {out}/ in {time.time() - t0:.0f} s", file=sys.stderr)
     return written
 
 
@@ -156,49 +178,89 @@ def qts_traces(seed: int = 1, pairing: str = "rga") -> dict:
 
 
 def run_qts(out: str, *, seeds: int = 5, threads: int = 0, formats: Sequence[str] = ("png", "pdf"),
-            figures: bool = True, quiet: bool = False) -> List[str]:
+            figures: bool = True, progress: bool = True, quiet: bool = False) -> List[str]:
     """The ``qts`` command as a function; returns the paths it wrote."""
     from . import _core
 
-    t_start = time.time()
+    t0 = time.time()
     os.makedirs(out, exist_ok=True)
     print(f"QTS benchmark: 3 cases x 4 controllers x {seeds} seed(s)", file=sys.stderr)
-    table = _core.qts_table(list(range(1, seeds + 1)), threads=threads)
-    written: List[str] = []
-
-    def write(name: str, text: str) -> None:
-        path = os.path.join(out, name)
-        with open(path, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        written.append(path)
-
+    on, close = _progress_bar(12 * seeds, "QTS table", progress)
+    try:
+        table = _core.qts_table(list(range(1, seeds + 1)), threads=threads, progress=on)
+    finally:
+        close()
     text = table.report()
-    write("qts_table.md", text)
-    write("qts_table.csv", table.csv())
+    written = [_write_text(os.path.join(out, "qts_table.md"), text), _write_text(os.path.join(out, "qts_table.csv"), table.csv())]
     if not quiet:
         print(text)
     if figures:
-        import matplotlib
-
-        matplotlib.use("Agg", force=True)
         from . import plots
 
-        written += plots.qts_figures(qts_traces(1), out, formats=formats)
-    print(f"wrote {len(written)} files to {out}/ in {time.time() - t_start:.0f} s", file=sys.stderr)
+        written += _figures(lambda o, f, p: plots.qts_figures(qts_traces(1), o, formats=f, progress=p), out, formats,
+                            len(plots.QTS_FIGURES), progress)
+    print(f"wrote {len(written)} files to {out}/ in {time.time() - t0:.0f} s", file=sys.stderr)
     return written
+
+
+def run_study(spec_file: str, out: str, *, executor: str = "local", scheduler: Optional[str] = None, workers: int = 2,
+              batch_size: Optional[int] = None, threads: int = 0, formats: Sequence[str] = ("png", "pdf"),
+              figures: bool = True, progress: bool = True, quiet: bool = False):
+    """The ``study`` command as a function; returns the DataFrame of the rows."""
+    from . import study
+
+    t0 = time.time()
+    specs, meta = study.from_file(spec_file)
+    print(f"study {meta.get('name', os.path.basename(spec_file))!r}: {len(specs)} runs on the {executor} executor",
+          file=sys.stderr)
+    os.makedirs(out, exist_ok=True)
+    if executor == "dask":
+        from dask.distributed import Client, LocalCluster
+
+        cluster = None
+        if scheduler is None:
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(scheduler or cluster)
+        try:
+            df = study.run(specs, executor=client.get_executor(), out=out, batch_size=batch_size, threads=1,
+                           progress=progress)
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    else:
+        df = study.run(specs, out=out, batch_size=batch_size, threads=threads, progress=progress)
+    errors = df[df["error"] != ""] if "error" in df else df.iloc[0:0]
+    summary = f"{len(df)} rows ({df.attrs.get('computed', 0)} computed now, {len(errors)} with errors) in {out}/results.parquet"
+    if not quiet:
+        cols = [c for c in ("plant", "controller", "scenario") if c in df]
+        if cols and "iae" in df:
+            print(df[df["error"] == ""].groupby(cols)["iae"].describe().to_string())
+        for _, r in errors.head(5).iterrows():
+            print(f"error: {r['error']}", file=sys.stderr)
+    if figures and meta.get("figures"):
+        from . import study_plots
+
+        _figures(lambda o, f, p: study_plots.study_figures(df, meta["figures"], o, formats=f, progress=p), out, formats,
+                 len(meta["figures"]), progress)
+    print(f"{summary}; {time.time() - t0:.0f} s", file=sys.stderr)
+    return df
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     args = build_parser().parse_args(argv)
+    kw = dict(threads=args.threads, formats=args.formats, figures=not args.no_figures, progress=not args.no_progress,
+              quiet=args.quiet)
     if args.command == "paper":
-        run_paper(args.out, seeds=args.seeds, quick=args.quick, threads=args.threads, formats=args.formats,
-                  figures=not args.no_figures, progress=not args.no_progress, quiet=args.quiet)
-        return 0
-    if args.command == "qts":
-        run_qts(args.out, seeds=args.seeds, threads=args.threads, formats=args.formats, figures=not args.no_figures,
-                quiet=args.quiet)
-        return 0
-    return 2  # pragma: no cover (argparse rejects unknown commands)
+        run_paper(args.out, seeds=args.seeds, quick=args.quick, **kw)
+    elif args.command == "qts":
+        run_qts(args.out, seeds=args.seeds, **kw)
+    else:
+        if not os.path.isfile(args.spec):
+            build_parser().error(f"study file {args.spec!r} does not exist")
+        run_study(args.spec, args.out, executor=args.executor, scheduler=args.scheduler, workers=args.workers,
+                  batch_size=args.batch_size, **kw)
+    return 0
 
 
 if __name__ == "__main__":  # pragma: no cover

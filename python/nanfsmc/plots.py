@@ -559,7 +559,7 @@ def metrics_vs_paper(rep) -> Figure:
     # (a) Table III MAE
     ax = axes[0, 0]
     ax.bar(x - wdt / 2, best.mae, wdt, color=gray, **edge)
-    ax.bar(x + wdt / 2, [r["mae"] for r in t3], wdt, color=gray, **edge, **hatch)
+    ax.bar(x + wdt / 2, [r["MAE"] for r in t3], wdt, color=gray, **edge, **hatch)
     ax.set_xticks(x)
     _style(ax, "PID case (Table II)", "MAE [cm]", "(a) Table III, benchmark 1")
     # (b), (c) Tables IV / V MAE
@@ -568,25 +568,25 @@ def metrics_vs_paper(rep) -> Figure:
         runs = rep.benchmark_runs(bench)
         pub = _core.paper.TABLE4 if bench == 1 else _core.paper.TABLE5
         xs = np.arange(3)
-        m = np.array([r.mae.mean for r in runs])
-        err = np.array([[r.mae.mean - r.mae.min for r in runs], [r.mae.max - r.mae.mean for r in runs]])
+        m = np.array([r.MAE.mean for r in runs])
+        err = np.array([[r.MAE.mean - r.MAE.min for r in runs], [r.MAE.max - r.MAE.mean for r in runs]])
         cols = [COLORS[n] for n in names]
         ax.bar(xs - wdt / 2, m, wdt, color=cols, **edge, yerr=err if len(rep.seeds) > 1 else None,
                error_kw={"elinewidth": 0.8, "capsize": 2})
-        ax.bar(xs + wdt / 2, [p["mae"] for p in pub], wdt, color=cols, **edge, **hatch)
+        ax.bar(xs + wdt / 2, [p["MAE"] for p in pub], wdt, color=cols, **edge, **hatch)
         ax.set_xticks(xs, names)
         _style(ax, None, "MAE [cm]", lab)
     # (d) Table III IAE ratio to case 1: points, the differences are a few per cent
     ax = axes[1, 0]
     ax.axhline(1.0, color="black", linewidth=0.8)
     ax.plot(x, np.asarray(best.iae) / best.iae[0], "o-", color="0.2", markersize=4, linewidth=1.0, label="ours")
-    ax.plot(x, [r["iae"] / t3[0]["iae"] for r in t3], "s--", color="0.55", markersize=4, linewidth=1.0,
+    ax.plot(x, [r["IAE"] / t3[0]["IAE"] for r in t3], "s--", color="0.55", markersize=4, linewidth=1.0,
             markerfacecolor="white", label="paper")
     ax.set_xticks(x)
     ax.legend(loc="upper right", fontsize=7, framealpha=0.9)
     _style(ax, "PID case (Table II)", "IAE / IAE of case 1", "(d) Table III, relative to case 1")
     # (e), (f) ratios to PID, bars from 1 (PID)
-    idx = ["iae", "mae", "itae"]
+    idx = ["IAE", "MAE", "ITAE"]
     for bench, ax, lab in ((1, axes[1, 1], "(e) benchmark 1, ratio to PID"), (2, axes[1, 2], "(f) benchmark 2, ratio to PID")):
         runs = rep.benchmark_runs(bench)
         pub = _core.paper.TABLE4 if bench == 1 else _core.paper.TABLE5
@@ -612,7 +612,7 @@ def metrics_vs_paper(rep) -> Figure:
     return fig
 
 
-# ---- QTS: the quadruple-tank benchmark (issue 4) ----------------------------------------------------
+# ---- QTS: the quadruple-tank benchmark ----------------------------------------------------------------
 
 #: Draw order of the QTS controllers (NANFSMC last, on top); keys are the display names of
 #: ``_core.QTS_CONTROLLERS``.
@@ -863,8 +863,15 @@ def save_figure(fig: Figure, path_stem: str, formats: Sequence[str] = ("png", "p
     for f in formats:
         if f not in ("png", "pdf", "svg"):
             raise ValueError(f"save_figure(): argument 'formats' may hold 'png', 'pdf', 'svg', got {f!r}")
+    for f in formats:
         p = f"{path_stem}.{f}"
-        fig.savefig(p, dpi=dpi)
+        tmp = f"{p}.tmp-{os.getpid()}"
+        try:  # complete or not at all: written under a temporary name, then renamed
+            fig.savefig(tmp, dpi=dpi, format=f)
+            os.replace(tmp, p)
+        finally:
+            if os.path.exists(tmp):
+                os.remove(tmp)
         paths.append(p)
     return paths
 
@@ -883,11 +890,11 @@ FIGURES: Tuple[str, ...] = (
 
 
 def paper_figures(rep, out_dir: str, formats: Sequence[str] = ("png", "pdf"), progress=None) -> List[str]:
-    """Draws every figure of a :class:`nanfsmc.study.Reproduction` into out_dir; returns the paths.
+    """Draws every figure of a :class:`nanfsmc.PaperStudy` (``nanfsmc.paper_study()``) into out_dir; returns the paths.
     progress(name) is called after each figure is written."""
     b1, b2 = rep.traces(1), rep.traces(2)
     makers = {
-        "fig10_pid_cases": lambda: fig10_pid_cases([r.trace for r in rep.pid_cases]),
+        "fig10_pid_cases": lambda: fig10_pid_cases(list(rep.pid_cases)),
         "fig11_benchmark1": lambda: fig11_responses_benchmark1(b1),
         "fig12_benchmark2": lambda: fig12_responses_benchmark2(b2),
         "fig13_delta_bar": lambda: fig13_delta_bar(b2["NANFSMC"], b2["ANSMC"]),

@@ -1,87 +1,314 @@
-"""The paper reproduction as one call: calibrate the rig on Table III, then run the benchmarks.
+"""Studies on the C++ engine: specs as data, run locally or on any executor, results as a table.
 
-Orchestration only; every run and every number comes from the C++ study
-(``nanfsmc/studies/paper_study.hpp``), the same functions the C++ example
-``02_paper_reproduction`` calls, so both give the same numbers for the same settings.
+A *spec* is a plain dict that names a plant, a controller and a scenario and changes any parameter by
+key (the same keys in C++ and Python; ``nanfsmc.spec_parameters(plant, controller)`` lists them)::
+
+    {"plant": "coupled_tank", "controller": "nanfsmc", "scenario": "benchmark2",
+     "rig.delay_s": 1.75, "rig.noise_std": 0.55, "rig.seed": 3, "controller.Q_inv": 0.02}
+
+:func:`grid` and :func:`random_draws` build lists of specs; :func:`run` runs them through the C++ engine
+(``nanfsmc._core.run_batch``: all cores, GIL released) or through any :class:`concurrent.futures.Executor`
+-- a Dask ``Client.get_executor()`` or Ray's -- by splitting them into batches, and returns a pandas
+DataFrame with one row per spec: the spec's own columns, ``spec_hash``, ``error`` and the metrics
+(``iae``, ``mae``, ..., ``iae_measured``, ..., ``ev1_peak``, ..., ``tv``, ``max_abs_w``, ``faults``,
+``wall_s``). With ``out=DIR`` every finished batch is written at once as a Parquet file under
+``DIR/rows/`` and the whole table as ``DIR/results.parquet``; a run that was interrupted and started again
+computes only the specs whose content hash is not on disk yet.
+
+The engine is deterministic: a spec gives the same row (``wall_s`` aside) whatever the executor, the
+thread count or the batch split. pandas and pyarrow (and Dask for a cluster) are the ``studies`` extra:
+``pip install .[studies]``.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import Callable, List, Optional, Sequence, Tuple
+import concurrent.futures as _futures
+import hashlib
+import itertools
+import json
+import math
+import numbers
+import os
+import sys
+from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 
 from . import _core
 
-ProgressFn = Callable[[int, int], None]
+Spec = Dict[str, Any]
+
+#: Keys of a spec that are not parameters.
+KIND_KEYS = ("plant", "controller", "scenario")
 
 
-@dataclass
-class Reproduction:
-    """Everything one reproduction produced (input of :mod:`nanfsmc.report` and :mod:`nanfsmc.plots`)."""
+def _version() -> str:
+    from . import __version__
 
-    grid: _core.CalibrationGrid
-    calibration: _core.CalibrationResult
-    rig: _core.Rig
-    seeds: List[int]
-    runs: List[_core.BenchmarkRuns]
-    pid_cases: List[_core.RunResult] = field(default_factory=list)
-    settling_band: float = 0.5
-    #: [(CalibrationPoint, 6 BenchmarkRuns over seeds 1, 2)] at the 5 best grid points
-    sensitivity: List[Tuple[_core.CalibrationPoint, List[_core.BenchmarkRuns]]] = field(default_factory=list)
-    #: [(name, [[IAE, TV] of benchmark 1, [IAE, TV] of benchmark 2])], means over the seeds
-    variants: List[Tuple[str, List[List[float]]]] = field(default_factory=list)
-
-    @property
-    def best(self) -> _core.CalibrationPoint:
-        """The calibrated grid point (delay_s, noise_std)."""
-        return self.calibration.best
-
-    def benchmark_runs(self, benchmark: int) -> List[_core.BenchmarkRuns]:
-        """The three BenchmarkRuns (NANFSMC, ANSMC, PID) of benchmark 1 or 2."""
-        if benchmark not in (1, 2):
-            raise ValueError(f"benchmark must be 1 or 2, got {benchmark!r}")
-        return self.runs[3 * (benchmark - 1): 3 * benchmark]
-
-    def traces(self, benchmark: int) -> dict:
-        """{'NANFSMC': Trace, 'ANSMC': Trace, 'PID': Trace} of seed ``seeds[0]`` on a benchmark."""
-        return {b.controller: b.runs[0].trace for b in self.benchmark_runs(benchmark)}
+    return __version__
 
 
-def reproduce_paper(
-    *,
-    quick: bool = False,
-    seeds: int = 5,
-    threads: int = 0,
-    settling_band: float = 0.5,
-    calibration_progress: Optional[ProgressFn] = None,
-    grid: Optional[_core.CalibrationGrid] = None,
-) -> Reproduction:
-    """Calibrate the rig's delay and noise on Table III, then run NANFSMC, ANSMC and PID case 1 on
-    both benchmarks for seeds 1..``seeds`` (the C++ example's ``--quick``/``--seeds``/``--threads``),
-    and PID cases 1..7 on benchmark 1 of the calibrated rig (seed 1, for Fig. 10).
+# ---- building specs ----------------------------------------------------------------------------------
 
-    calibration_progress(done, total) is called about every 0.1 s during the calibration.
+def _check_spec(spec: Mapping[str, Any], where: str) -> Spec:
+    if not isinstance(spec, Mapping):
+        raise TypeError(f"{where}: a spec must be a dict, got {type(spec).__name__}")
+    out: Spec = {}
+    for k, v in spec.items():
+        if not isinstance(k, str):
+            raise TypeError(f"{where}: spec keys must be str, got {k!r}")
+        if k == "keep_trace":
+            raise ValueError(f"{where}: a study keeps no traces (use nanfsmc.simulate, or _core.run_batch with keep_trace)")
+        if isinstance(v, (bool, str)):
+            out[k] = v
+        elif getattr(getattr(v, "dtype", None), "kind", "") == "b":  # a NumPy bool
+            out[k] = bool(v)
+        elif isinstance(v, numbers.Integral):
+            out[k] = int(v)
+        elif isinstance(v, numbers.Real):
+            out[k] = float(v)
+        else:
+            raise TypeError(f"{where}: spec key {k!r} must be a number, a bool or a str, got {type(v).__name__}")
+    return out
+
+
+def grid(base: Optional[Mapping[str, Any]] = None, axes: Optional[Mapping[str, Sequence[Any]]] = None) -> List[Spec]:
+    """Every combination of the values of *axes* over *base* (the first axis varies slowest).
+
+    >>> grid({"scenario": "benchmark2"}, {"controller": ["nanfsmc", "pid"], "rig.seed": [1, 2]})  # 4 specs
     """
-    if isinstance(seeds, bool) or not isinstance(seeds, int):
-        raise TypeError(f"reproduce_paper(): argument 'seeds' must be an int, got {type(seeds).__name__}")
-    if seeds < 1:
-        raise ValueError(f"reproduce_paper(): argument 'seeds' must be >= 1, got {seeds}")
-    if grid is None:
-        grid = _core.CalibrationGrid.quick() if quick else _core.CalibrationGrid.standard()
-    cal = _core.calibrate(grid, threads=threads, progress=calibration_progress)
-    rig = _core.paper_rig(cal.best.delay_s, cal.best.noise_std, 1)
-    seed_list = list(range(1, seeds + 1))
-    runs = _core.reproduce(rig, seeds=seed_list, settling_band=settling_band, keep_trace=True, threads=threads)
-    pid_cases = [
-        _core.run("pid", 1, rig, pid_case=k, settling_band=settling_band, keep_trace=True) for k in range(1, 8)
-    ]
-    # the same predictions at the next-best calibration points (the C++ example's section 3)
-    sensitivity = [(p, list(_core.reproduce(_core.paper_rig(p.delay_s, p.noise_std, 1), seeds=[1, 2], keep_trace=False,
-                                            threads=threads)))
-                   for p in _core.best_points(cal, 5)]
-    # options beyond the paper next to the faithful NANFSMC (section 4)
-    variants = [(name, [list(b1), list(b2)])
-                for name, (b1, b2) in _core.compare_option_variants(rig, seeds=seed_list, threads=threads)]
-    return Reproduction(grid, cal, rig, seed_list, list(runs), pid_cases, settling_band, sensitivity, variants)
+    base = _check_spec(base or {}, "grid()")
+    axes = dict(axes or {})
+    for k, vals in axes.items():
+        if isinstance(vals, (str, bytes)) or not isinstance(vals, Iterable):
+            raise TypeError(f"grid(): axis {k!r} must be a sequence of values, got {type(vals).__name__}")
+    keys = list(axes)
+    values = [list(axes[k]) for k in keys]
+    for k, v in zip(keys, values):
+        if not v:
+            raise ValueError(f"grid(): axis {k!r} has no values")
+    return [_check_spec({**base, **dict(zip(keys, combo))}, "grid()") for combo in itertools.product(*values)]
 
 
-__all__: Sequence[str] = ["Reproduction", "reproduce_paper"]
+def random_draws(base: Optional[Mapping[str, Any]], distributions: Mapping[str, Sequence[Any]], n: int,
+                 seed: int) -> List[Spec]:
+    """*n* specs over *base*, each key of *distributions* drawn from a seeded NumPy generator:
+    ``("uniform", lo, hi)``, ``("loguniform", lo, hi)``, ``("normal", mean, std)``,
+    ``("integers", lo, hi)`` (hi inclusive), ``("choice", [v1, v2, ...])``, or
+    ``("relative", nominal, spread)`` (uniform on nominal * (1 +- spread)). The same seed gives the same
+    draws on every machine."""
+    import numpy as np
+
+    if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+        raise ValueError(f"random_draws(): argument 'n' must be an integer >= 0, got {n!r}")
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ValueError(f"random_draws(): argument 'seed' must be an integer >= 0, got {seed!r}")
+    rng = np.random.Generator(np.random.PCG64(seed))
+    base = _check_spec(base or {}, "random_draws()")
+    draws: Dict[str, List[Any]] = {}
+    for key, d in distributions.items():
+        if isinstance(d, str) or not isinstance(d, Sequence) or len(d) < 2:
+            raise ValueError(f"random_draws(): distribution of {key!r} must be (kind, ...), got {d!r}")
+        kind = d[0]
+        if kind == "uniform":
+            draws[key] = [float(x) for x in rng.uniform(d[1], d[2], n)]
+        elif kind == "loguniform":
+            if not (d[1] > 0 and d[2] > 0):
+                raise ValueError(f"random_draws(): loguniform bounds of {key!r} must be > 0, got {d[1]!r}, {d[2]!r}")
+            draws[key] = [float(x) for x in np.exp(rng.uniform(math.log(d[1]), math.log(d[2]), n))]
+        elif kind == "normal":
+            draws[key] = [float(x) for x in rng.normal(d[1], d[2], n)]
+        elif kind == "relative":
+            draws[key] = [float(d[1] * (1 + x)) for x in rng.uniform(-d[2], d[2], n)]
+        elif kind == "integers":
+            draws[key] = [int(x) for x in rng.integers(d[1], d[2] + 1, n)]
+        elif kind == "choice":
+            vals = list(d[1])
+            draws[key] = [vals[int(i)] for i in rng.integers(0, len(vals), n)]
+        else:
+            raise ValueError(f"random_draws(): unknown distribution {kind!r} for {key!r} (uniform, loguniform, normal, "
+                             "relative, integers, choice)")
+    return [_check_spec({**base, **{k: v[i] for k, v in draws.items()}}, "random_draws()") for i in range(n)]
+
+
+def spec_hash(spec: Mapping[str, Any]) -> str:
+    """Content hash of a spec (and of the library version, whose engine computes the row): 16 hex digits."""
+    text = json.dumps(_check_spec(spec, "spec_hash()"), sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(f"nanfsmc {_version()}\n{text}".encode()).hexdigest()[:16]
+
+
+# ---- running them ------------------------------------------------------------------------------------
+
+def run_specs(specs: Sequence[Spec], threads: int = 1) -> List[Dict[str, Any]]:
+    """Runs a batch on the C++ engine in this process (what an executor's worker calls): one row dict
+    per spec. Module-level, so executors can pickle it."""
+    return _core.run_batch(list(specs), threads=threads)
+
+
+def _batches(items: List[Any], size: int) -> List[List[Any]]:
+    return [items[i:i + size] for i in range(0, len(items), size)]
+
+
+def _rows_frame(specs: Sequence[Spec], hashes: Sequence[str], rows: Sequence[Mapping[str, Any]]):
+    import pandas as pd
+
+    records = []
+    for s, h, r in zip(specs, hashes, rows):
+        rec: Dict[str, Any] = {"spec_hash": h}
+        rec.update({k: (json.dumps(v) if not isinstance(v, (str, int, float, bool)) else v) for k, v in s.items()})
+        rec.update({k: v for k, v in r.items() if k != "trace"})
+        records.append(rec)
+    df = pd.DataFrame.from_records(records)
+    if "error" in df:
+        df["error"] = df["error"].fillna("").astype(str)
+    return df
+
+
+def _write_parquet(df, path: str) -> None:
+    tmp = f"{path}.tmp-{os.getpid()}"
+    try:
+        df.to_parquet(tmp, index=False)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def load(out: str):
+    """Every row already on disk under *out* (the Parquet files of :func:`run`), as one DataFrame."""
+    import pandas as pd
+
+    rows_dir = os.path.join(out, "rows")
+    parts = sorted(f for f in os.listdir(rows_dir) if f.endswith(".parquet")) if os.path.isdir(rows_dir) else []
+    if not parts:
+        return pd.DataFrame()
+    return pd.concat([pd.read_parquet(os.path.join(rows_dir, f)) for f in parts], ignore_index=True)
+
+
+def run(specs: Sequence[Mapping[str, Any]], *, executor: Optional[_futures.Executor] = None, out: Optional[str] = None,
+        batch_size: Optional[int] = None, threads: int = 0, progress: Any = True,
+        on_batch: Optional[Callable[[int, int], None]] = None):
+    """Runs every spec and returns a DataFrame, one row per spec in the order given.
+
+    executor: None runs in this process on ``threads`` C++ threads (0: every core); any
+        :class:`concurrent.futures.Executor` (``dask.distributed.Client(...).get_executor()``, Ray's, a
+        ``ProcessPoolExecutor``) gets the specs in batches, each run on ``threads`` threads of its worker
+        (0 there means 1).
+    out: a directory for the rows as Parquet (``rows/part-*.parquet``, then ``results.parquet``); specs
+        whose hash is already there are not run again. ``df.attrs["computed"]`` says how many were.
+    batch_size: specs per batch (default: enough for about 20 batches, at least 1).
+    progress: True for a tqdm bar on stderr, False for none, or a callable ``progress(done, total)``.
+    on_batch: called as ``on_batch(done, total)`` after each batch is stored (for tests and logs).
+    """
+    import pandas as pd
+
+    specs = [_check_spec(s, "run()") for s in specs]
+    hashes = [spec_hash(s) for s in specs]
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 0:
+        raise ValueError(f"run(): argument 'threads' must be an integer >= 0, got {threads!r}")
+    done_frames = []
+    if out is not None:
+        os.makedirs(os.path.join(out, "rows"), exist_ok=True)
+        have = load(out)
+        if len(have):
+            done_frames.append(have)
+    have_hashes = set(done_frames[0]["spec_hash"]) if done_frames else set()
+    todo = [i for i, h in enumerate(hashes) if h not in have_hashes]
+    # the same spec given twice is run once
+    seen: Dict[str, int] = {}
+    todo = [i for i in todo if seen.setdefault(hashes[i], i) == i]
+    total = len(todo)
+    if batch_size is None:
+        batch_size = max(1, math.ceil(total / 20))
+    if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
+        raise ValueError(f"run(): argument 'batch_size' must be an integer >= 1, got {batch_size!r}")
+
+    bar = None
+    report: Optional[Callable[[int, int], None]] = None
+    if progress is True and total:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=total, desc="study", unit="run", file=sys.stderr)
+        report = lambda d, t: bar.update(d - bar.n)  # noqa: E731
+    elif callable(progress):
+        report = progress
+
+    new_frames = []
+    finished = 0
+
+    def store(batch_idx: List[int], rows: List[Dict[str, Any]]) -> None:
+        nonlocal finished
+        frame = _rows_frame([specs[i] for i in batch_idx], [hashes[i] for i in batch_idx], rows)
+        if out is not None:
+            _write_parquet(frame, os.path.join(out, "rows", f"part-{hashes[batch_idx[0]]}-{len(batch_idx)}.parquet"))
+        new_frames.append(frame)
+        finished += len(batch_idx)
+        if report:
+            report(finished, total)
+        if on_batch:
+            on_batch(finished, total)
+
+    try:
+        batches = _batches(todo, batch_size)
+        if executor is None:
+            for b in batches:
+                base = finished
+                inner = (lambda d, t, base=base: report(base + d, total)) if report else None
+                store(b, _core.run_batch([specs[i] for i in b], threads=threads, progress=inner))
+        else:
+            futs = {executor.submit(run_specs, [specs[i] for i in b], threads or 1): b for b in batches}
+            try:
+                for f in _futures.as_completed(futs):
+                    store(futs[f], f.result())
+            except BaseException:
+                for f in futs:
+                    f.cancel()
+                raise
+    finally:
+        if bar is not None:
+            bar.close()
+
+    frames = done_frames + new_frames
+    df = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["spec_hash", "error"])
+    order = {h: i for i, h in reversed(list(enumerate(hashes)))}
+    df = df[df["spec_hash"].isin(order)].drop_duplicates("spec_hash")
+    df = df.set_index("spec_hash").loc[hashes].reset_index()  # spec order, repeats included
+    df.attrs["computed"] = finished
+    if out is not None:
+        _write_parquet(df, os.path.join(out, "results.parquet"))
+    return df
+
+
+# ---- spec files ----------------------------------------------------------------------------------------
+
+def _toml_load(path: str) -> Dict[str, Any]:
+    try:
+        import tomllib  # type: ignore[import-not-found]
+    except ModuleNotFoundError:  # Python < 3.11
+        import tomli as tomllib  # type: ignore[no-redef]
+    with open(path, "rb") as f:
+        return tomllib.load(f)
+
+
+def from_file(path: str) -> Tuple[List[Spec], Dict[str, Any]]:
+    """The specs of a study file (TOML) and its other tables (name, figures).
+
+    ``[base]`` holds the keys every spec shares; ``[grid]`` maps keys to lists of values (every
+    combination); ``[random]`` has ``n``, ``seed`` and per key a distribution, e.g.
+    ``"plant.C1" = ["relative", 0.55, 0.3]`` (see :func:`random_draws`); with both, every grid point
+    gets the same n draws. ``[[figures]]`` entries describe the figures (see nanfsmc.study_plots)."""
+    doc = _toml_load(path)
+    unknown = set(doc) - {"name", "description", "base", "grid", "random", "figures"}
+    if unknown:
+        raise ValueError(f"{path}: unknown table(s) {sorted(unknown)} (name, description, base, grid, random, figures)")
+    base = doc.get("base", {})
+    specs = grid(base, doc.get("grid", {}))
+    rnd = dict(doc.get("random", {}))
+    if rnd:
+        n, seed = rnd.pop("n", None), rnd.pop("seed", None)
+        if n is None or seed is None:
+            raise ValueError(f"{path}: [random] needs n and seed")
+        draws = random_draws({}, rnd, int(n), int(seed))
+        specs = [{**s, **d} for s in specs for d in draws]
+    meta = {k: v for k, v in doc.items() if k not in ("base", "grid", "random")}
+    return specs, meta
+
+
+__all__ = ["Spec", "grid", "random_draws", "spec_hash", "run", "run_specs", "load", "from_file"]

@@ -9,13 +9,12 @@ matplotlib.use("Agg", force=True)
 import pytest  # noqa: E402
 
 import nanfsmc as nf  # noqa: E402
-from nanfsmc.study import reproduce_paper  # noqa: E402
 
 
 @pytest.fixture(scope="session")
 def quick_reproduction():
     """The reproduction with the C++ example's --quick --seeds 2 settings."""
-    return reproduce_paper(quick=True, seeds=2)
+    return nf.paper_study(quick=True, seeds=2)
 
 
 @pytest.fixture(scope="session")

@@ -134,17 +134,20 @@ def test_simulate_returns_numpy_columns(rig_noisy):
     assert np.all(pid.u_hat == 0) and np.all(pid.u_sd == 0) and np.all(pid.S == 0) and np.all(pid.delta_bar == 0)
 
 
-def test_simulate_is_deterministic_and_matches_study_run(rig_noisy):
+def test_simulate_is_deterministic_and_matches_the_study_engine(rig_noisy):
     a = nf.simulate(nf.CoupledTank(), nf.Ansmc(), nf.benchmark(1), rig_noisy)
-    b = nf.run("ansmc", 1, rig_noisy, keep_trace=True)
-    np.testing.assert_array_equal(a.command, b.trace.command)
-    np.testing.assert_array_equal(a.output_measured, b.trace.output_measured)
+    b = nf.run_batch([{"controller": "ansmc", "scenario": "benchmark1", "rig.delay_s": 1.0, "rig.noise_std": 0.2,
+                       "rig.seed": 3, "keep_trace": True}])[0]
+    assert b["error"] == ""
+    np.testing.assert_array_equal(a.command, b["trace"].command)
+    np.testing.assert_array_equal(a.output_measured, b["trace"].output_measured)
     m = nf.error_indices(a.t_s, a.reference, a.output_measured)
-    assert (m.iae, m.mae, m.itae, m.ise) == (b.indices.iae, b.indices.mae, b.indices.itae, b.indices.ise)
-    assert nf.total_variation(a.command) == b.total_variation_command
+    assert (m.iae, m.mae, m.itae, m.ise) == (b["iae_measured"], b["mae_measured"], b["itae_measured"], b["ise_measured"])
+    assert nf.total_variation(a.command) == b["tv"]
     tt = nf.transients(a.t_s, a.reference, a.output_true, nf.benchmark(1).event_times_s, 0.5)
-    assert [t.settling_s for t in tt] == [t.settling_s for t in b.transients] or all(
-        math.isnan(x) and math.isnan(y) or x == y for x, y in zip([t.settling_s for t in tt], [t.settling_s for t in b.transients]))
+    ours = [b[f"ev{j + 1}_settling_s"] for j in range(len(tt))]
+    assert all(math.isnan(x) and math.isnan(y) or x == y for x, y in zip([t.settling_s for t in tt], ours))
+    assert f"ev{len(tt) + 1}_t" not in b
 
 
 def test_simulate_continues_from_controller_state():
@@ -164,8 +167,8 @@ def test_metrics_simple():
 
 
 def test_paper_tables():
-    assert nf.paper.TABLE4[0] == {"iae": 444.0404, "mae": 0.7518, "itae": 2.6225e6}
-    assert nf.paper.TABLE5[2]["mae"] == 1.1601 and len(nf.paper.TABLE3) == 7
+    assert nf.paper.TABLE4[0] == {"IAE": 444.0404, "MAE": 0.7518, "ITAE": 2.6225e6}
+    assert nf.paper.TABLE5[2]["MAE"] == 1.1601 and len(nf.paper.TABLE3) == 7
     assert nf.paper.CONTROLLERS == ("NANFSMC", "ANSMC", "PID")
     assert len(nf.paper.TRANSIENTS) == 15 and nf.paper.TRANSIENTS[0]["peak"] == 21.4
 
@@ -178,7 +181,7 @@ def test_calibrate_progress_and_threads():
     assert len(r.points) == 2 and r.best.objective == min(p.objective for p in r.points)
     r1 = nf.calibrate(grid, threads=1)
     assert [p.objective for p in r1.points] == [p.objective for p in r.points]
-    assert r.best.mae.shape == (7,) and nf.calibration_objective(r.best.mae) == r.best.objective
+    assert r.best.mae.shape == (7,) and r.best_points(1)[0].objective == r.best.objective
 
 
 def test_calibrate_progress_exception_propagates():

@@ -98,21 +98,20 @@ def test_step_and_metric_argument_errors():
 
 
 def test_study_argument_errors():
-    rig = nf.Rig()
-    with pytest.raises(ValueError, match="'controller' must be one of"):
-        nf.run("lqr", 1, rig)
-    with pytest.raises(ValueError, match="'benchmark' must be 1 or 2"):
-        nf.run("pid", 3, rig)
-    with pytest.raises(ValueError, match="'pid_case'"):
-        nf.run("pid", 1, rig, pid_case=0)
-    with pytest.raises(ValueError, match="'metric_signal'"):
-        nf.run("pid", 1, rig, metric_signal="noisy")
-    with pytest.raises(ValueError, match="'seeds' must not be empty"):
-        nf.reproduce(rig, seeds=[])
-    with pytest.raises(TypeError, match="'seeds'"):
-        nf.reproduce(rig, seeds=[1.5])
+    rows = nf.run_batch([{"controller": "lqr"}, {"scenario": "benchmark3"}, {"rig.seed": 1.5}, "nanfsmc",
+                         {"rig.delay_s": [1, 2]}, {"controller.rho2": 0.35}])
+    assert "'lqr' is not one of: nanfsmc, ansmc, pid" in rows[0]["error"]
+    assert "benchmark1, benchmark2" in rows[1]["error"]
+    assert "rig.seed" in rows[2]["error"] or "seed = 1.5" in rows[2]["error"]
+    assert "must be a dict" in rows[3]["error"]
+    assert "'rig.delay_s' must be a number" in rows[4]["error"]
+    assert rows[5]["error"] == "" and rows[5]["iae"] > 0  # the others complete
+    with pytest.raises(TypeError, match="'specs'"):
+        nf.run_batch({"controller": "pid"})
     with pytest.raises(ValueError, match="'threads'"):
-        nf.reproduce(rig, seeds=[1], threads=-1)
+        nf.run_batch([], threads=-1)
+    with pytest.raises(ValueError, match="'seeds'"):
+        nf.paper_study(seeds=0)
     with pytest.raises(TypeError, match="'progress'"):
         nf.calibrate(nf.CalibrationGrid.quick(), progress=3)
     with pytest.raises(ValueError, match="'delay_s' must not be empty"):

@@ -1,5 +1,5 @@
-"""The MIMO quadruple tank through the module (issue 4): the linearization against the committed
-reference, qts_run / qts_metrics against the C++ table function, the built C++ example's text,
+"""The MIMO quadruple tank through the module: the linearization against the committed
+reference, qts_run and the engine rows against the C++ table function, the built C++ example's text,
 the QTS figures headless, the ``qts`` CLI command, and bad arguments."""
 import json
 import os
@@ -138,28 +138,28 @@ def test_qts_run_is_reproducible_and_takes_a_rig():
     assert _core.qts_pairing("P+", "diagonal") == (0, 1) and _core.qts_pairing("P-", "swapped") == (1, 0)
 
 
-def test_metrics_equal_the_cpp_table(table1):
-    """qts_run + qts_metrics give the C++ table's numbers for seed 1, digit for digit."""
+def test_engine_rows_equal_the_table(table1):
+    """The table is made of engine rows: the spec of one case run alone gives the table's numbers."""
     rows = table1.rows
     assert len(rows) == 24 and table1.seeds == [1]
     assert [(r.setting, r.pairing) for r in rows[::8]] == [("P-", "rga"), ("P+", "rga"), ("P+", "diagonal")]
     assert [r.controller for r in rows[:8:2]] == ["NANFSMC", "ANSMC", "PID", "NANFSMC+x"]
+    keys = {"NANFSMC": "nanfsmc", "ANSMC": "ansmc", "PID": "pid", "NANFSMC+x": "nanfsmc_cross"}
     for i in (0, 12, 18, 22):  # P- NANFSMC, P+ PID, P+ diagonal ANSMC, P+ diagonal NANFSMC+x
         r = rows[i]
         assert r.channel == 0 and rows[i + 1].channel == 1
-        tr = _core.qts_run(r.setting, r.controller_key, 1, r.pairing)
-        m = _core.qts_metrics(tr, r.setting, r.pairing)
-        assert m.pairing == r.pumps
+        plant = "quadruple_tank_minimum_phase" if r.setting == "P-" else "quadruple_tank_nonminimum_phase"
+        m = _core.run_batch([{"plant": plant, "controller": keys[r.controller], "scenario": "benchmark",
+                              "controller.pairing": r.pairing, "rig.seed": 1}])[0]
+        assert m["error"] == ""
         for c in range(2):
             row = rows[i + c]
-            assert (m.iae[c], m.mae[c], m.itae[c], m.ise[c]) == (row.iae.mean, row.mae.mean, row.itae.mean, row.ise.mean)
-            assert m.total_variation_command[c] == row.tv.mean and row.iae.std == 0.0
-            assert row.runs[0].iae[c] == m.iae[c]
-            e = _core.error_indices(tr.t_s, tr.reference[:, c], tr.output_true[:, c])
-            assert e.iae == m.iae[c] and m.indices[c].itae == e.itae
-            assert _core.total_variation(tr.command[:, r.pumps[c]]) == m.total_variation_command[c]
+            y = f"_y{c + 1}"
+            assert (m["iae" + y], m["mae" + y], m["itae" + y], m["ise" + y]) == (
+                row.IAE.mean, row.MAE.mean, row.ITAE.mean, row.ISE.mean)
+            assert m[f"tv_u{r.pumps[c] + 1}"] == row.TV.mean and row.IAE.std == 0.0
     # the published claim of the README table holds for this seed: NANFSMC beats PID in P-
-    assert rows[0].iae.mean < rows[4].iae.mean and rows[1].iae.mean < rows[5].iae.mean
+    assert rows[0].IAE.mean < rows[4].IAE.mean and rows[1].IAE.mean < rows[5].IAE.mean
 
 
 def test_table_text(table1):
@@ -170,7 +170,7 @@ def test_table_text(table1):
     assert "| P+ | y1-v2, y2-v1 | NANFSMC+x | y2 |" in md
     csv = table1.csv().splitlines()
     assert len(csv) == 25 and csv[0].startswith("setting,pairing,pump_y1,pump_y2,controller,channel,seeds,iae_mean")
-    assert csv[1].startswith("P-,rga,v1,v2,NANFSMC,y1,1,%.6g," % table1.rows[0].iae.mean)
+    assert csv[1].startswith("P-,rga,v1,v2,NANFSMC,y1,1,%.6g," % table1.rows[0].IAE.mean)
     assert _core.qts_linearization_summary("P+") in text
 
 
@@ -307,9 +307,6 @@ def test_qts_bad_options(argv, message, capsys):
     (lambda: _core.quadruple_tank_operating_point(_core.QuadrupleTank(), "10", 10), TypeError, "'h1_cm'"),
     (lambda: _core.QuadrupleTank().derivative([1, 2], 3.0), ValueError, "argument 'x' must have shape \\(4,\\)"),
     (lambda: _core.quadruple_tank_linearize(_core.QuadrupleTank(), 3.0).transfer_matrix("s"), TypeError, "'s'"),
-    (lambda: _core.qts_metrics(_core.simulate(_core.CoupledTank(), _core.Pid(),
-                                              _core.Scenario(reference=[(0, 10)], duration_s=1))),
-     ValueError, "argument 'trace' must be a 2-channel QTS trace"),
     (lambda: _core.qts_benchmark().reference_at(1.0, channel=2), ValueError, "argument 'channel' must be in 0..1"),
 ])
 def test_bad_arguments(call, exc, pattern):

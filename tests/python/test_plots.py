@@ -23,7 +23,7 @@ def _render(fig, tmp_path, name):
 
 
 def test_fig10(quick_reproduction, tmp_path):
-    fig = plots.fig10_pid_cases([r.trace for r in quick_reproduction.pid_cases])
+    fig = plots.fig10_pid_cases(list(quick_reproduction.pid_cases))
     axes = fig.axes
     assert len(axes) == 4  # overview + 3 zooms
     assert _labels(axes[0]) == ("time $t$ [s]", "true level $y = x_2$ [cm]")
