@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(nanfsmc VERSION 0.1.0 LANGUAGES CXX
+project(nanfsmc VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Adaptive neural fuzzy sliding-mode control (header-only C++17)")
 
 if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)

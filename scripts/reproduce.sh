@@ -1,18 +1,15 @@
 #!/usr/bin/env bash
 # The main job: the paper reproduction. Calibrates the rig on Table III, runs both benchmarks for
 # NANFSMC, ANSMC and PID over seeds, prints Tables III-V side by side with the paper's and writes
-# tables (Markdown, CSV), traces (CSV) and the figures to out/ (or $1).
+# tables (Markdown, CSV), traces (CSV) and the figures to out/ (or $1). The study is computed once,
+# in C++ (nanfsmc::studies, through the Python module); Python only draws the figures.
+# The C++ example build/examples/02_paper_reproduction runs the same study without Python.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 out="${1:-out}"
 bash scripts/setup.sh
-build="${BUILD_DIR:-$root/build-repro}"
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DNANFSMC_BUILD_TESTS=OFF >/dev/null
-cmake --build "$build" -j 2 --target 02_paper_reproduction
-"$build/examples/02_paper_reproduction" --out "$out"
-if [ -f pyproject.toml ]; then
-  py="$root/.venv/bin/python"
-  "$py" -m pip install -q --no-build-isolation .
-  "$py" -m nanfsmc paper --out "$out/figs"
-fi
+py="$root/.venv/bin/python"
+# Incremental: scikit-build-core keeps its CMake build in build-py/, so an unchanged tree rebuilds nothing.
+"$py" -m pip install -q --no-build-isolation .
+"$py" -m nanfsmc paper --out "$out"
