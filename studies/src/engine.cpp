@@ -46,17 +46,6 @@ Scenario<double> scale_time(Scenario<double> s, double k) {
   return s;
 }
 
-/// Reference-step times of every channel and disturbance times, sorted, without repeats.
-std::vector<double> event_times(const Scenario<double>& s) {
-  std::vector<double> t;
-  for (const auto& r : s.reference)
-    for (const auto& st : r.steps) t.push_back(st.t_s);
-  for (const auto& d : s.disturbances) t.push_back(d.t_s);
-  std::sort(t.begin(), t.end());
-  t.erase(std::unique(t.begin(), t.end()), t.end());
-  return t;
-}
-
 template <typename C, typename = void>
 struct has_weights : std::false_type {};
 template <typename C>
@@ -308,6 +297,16 @@ RunRow run_quadruple_tank(const RunSpec& spec, QtsSetting setting) {
 }
 
 }  // namespace
+
+std::vector<double> event_times(const Scenario<double>& s) {
+  std::vector<double> t;
+  for (const auto& r : s.reference)
+    for (const auto& st : r.steps) t.push_back(st.t_s);
+  for (const auto& d : s.disturbances) t.push_back(d.t_s);
+  std::sort(t.begin(), t.end());
+  t.erase(std::unique(t.begin(), t.end()), t.end());
+  return t;
+}
 
 std::vector<std::string> plant_kinds() {
   return {"coupled_tank", "quadruple_tank_minimum_phase", "quadruple_tank_nonminimum_phase", "dc_motor_arm"};

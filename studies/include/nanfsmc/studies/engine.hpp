@@ -10,6 +10,7 @@
 #include <functional>
 #include <vector>
 
+#include "nanfsmc/sim/scenario.hpp"
 #include "nanfsmc/studies/spec.hpp"
 
 namespace nanfsmc::studies {
@@ -24,6 +25,10 @@ struct BatchOptions {
 };
 
 std::vector<RunRow> run_batch(const std::vector<RunSpec>& specs, const BatchOptions& options = {});
+
+/// Reference-step times of every channel and disturbance times, sorted, without repeats: the
+/// events whose transients a row reports (ev1, ev2, ...).
+std::vector<double> event_times(const Scenario<double>& s);
 
 /// f(i) for i in [0, n) on up to `threads` threads (0: every core), next index from a shared counter.
 void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, unsigned threads = 0,
