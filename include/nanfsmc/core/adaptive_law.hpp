@@ -2,11 +2,24 @@
 // Adaptive law of the RBF output weights, paper Eq. (26):  w_dot = Q^-1 h S,  w(0) = 0.
 //
 // Two discrete forms (paper-reading note 3):
-//  - continuous: w <- w + Q^-1 h S dt   (Euler integration of Eq. (26) as written)
-//  - per_sample: w <- w + Q^-1 h S      (no dt factor, as usual on microcontrollers)
+//  - continuous: w <- w + Q^-1 (...) dt   (Euler integration of Eq. (26) as written)
+//  - per_sample: w <- w + Q^-1 (...)      (no dt factor, as usual on microcontrollers)
 // per_sample is the same law with an effective continuous gain Q^-1 / Ts. The paper preset uses
 // per_sample: with the continuous form and S ~ 0.02, u_hat would need minutes to reach the ~3 V
 // the pump needs, contradicting the fast start of Figs. 11-12.
+//
+// Eq. (26) is a pure integrator of h S: with noise and delay the weights drift without bound.
+// Bounded-adaptation options (all off by default = the paper's law), combined as
+//   w_dot = Q^-1 (h S - sigma w - nu |S| w)   when |S| > dead_zone, else 0,   then projection:
+//  - sigma-modification (leakage), sigma >= 0: Ioannou & Kokotovic, "Instability analysis and
+//    improvement of robustness of adaptive control", Automatica 20(5), 1984.
+//  - e-modification, nu >= 0 (leakage scaled by |S|): Narendra & Annaswamy, "A new adaptive law
+//    for robust adaptation without persistent excitation", IEEE TAC 32(2), 1987.
+//  - dead zone on |S|: Peterson & Narendra, "Bounds on error expected in adaptive control with
+//    a dead zone", IEEE TAC 27(6), 1982.
+//  - projection onto |w_i| <= w_max (box) or ||w||_2 <= w_max (ball): Ioannou & Sun, "Robust
+//    Adaptive Control", Prentice Hall 1996, Sec. 8.5.
+#include <cmath>
 #include <limits>
 
 #include "nanfsmc/core/config_error.hpp"
@@ -14,27 +27,62 @@
 namespace nanfsmc {
 
 enum class AdaptationForm { continuous, per_sample };
+/// How w_max bounds the weights.
+enum class WeightProjection {
+  box,   ///< |w_i| <= w_max for each i (elementwise clip)
+  ball,  ///< ||w||_2 <= w_max (radial scaling, keeps the direction of w)
+};
 
 template <typename Scalar>
 struct AdaptiveLaw {
   struct Params {
     Scalar Q_inv = Scalar(0.012);  ///< adaptation gain Q^-1 after start-up (> 0)
     AdaptationForm form = AdaptationForm::per_sample;
-    /// Optional bound |w_i| <= w_max (projection); +inf (default) is the paper's law.
+    /// Optional bound on w (projection); +inf (default) is the paper's law.
     Scalar w_max = std::numeric_limits<Scalar>::infinity();
+    WeightProjection projection = WeightProjection::box;
+    Scalar sigma = Scalar(0);      ///< sigma-modification leakage (>= 0); 0 = paper
+    Scalar nu = Scalar(0);         ///< e-modification leakage (>= 0); 0 = paper
+    Scalar dead_zone = Scalar(0);  ///< no adaptation while |S| <= dead_zone (>= 0); 0 = paper
   };
   static ConfigError validate(const Params& p) {
     if (auto e = detail::require_positive("Q_inv", p.Q_inv)) return e;
     if (!(p.w_max > Scalar(0))) return detail::error("w_max", double(p.w_max), "must be > 0 (or +inf)");
+    if (auto e = detail::require_non_negative("sigma", p.sigma)) return e;
+    if (auto e = detail::require_non_negative("nu", p.nu)) return e;
+    if (auto e = detail::require_non_negative("dead_zone", p.dead_zone)) return e;
     return {};
   }
-
+  /// Checks a gain Q_inv (the law's or the start-up one, `startup` says which) against the
+  /// leakage: in the per-sample form the factor Q^-1 sigma must be < 1, or each step would
+  /// overshoot zero and w oscillate.
+  static ConfigError validate_gain(const Params& p, Scalar Q_inv, bool startup) {
+    if (p.form == AdaptationForm::per_sample && !(Q_inv * p.sigma < Scalar(1)))
+      return detail::error("sigma", double(p.sigma),
+                           startup ? "startup.Q_inv * sigma must be < 1 in the per-sample form"
+                                   : "Q_inv * sigma must be < 1 in the per-sample form");
+    return {};
+  }
   /// One update of w with gain Q_inv (which may come from the start-up schedule).
   template <typename Weights, typename Activations>
   static void update(const Params& p, Scalar Q_inv, Weights& w, const Activations& h, Scalar S, Scalar dt_s) {
-    const Scalar step = p.form == AdaptationForm::continuous ? Q_inv * S * dt_s : Q_inv * S;
-    w.noalias() += step * h;
-    if (p.w_max < std::numeric_limits<Scalar>::infinity()) w = w.cwiseMax(-p.w_max).cwiseMin(p.w_max);
+    const Scalar abs_s = std::fabs(S);
+    if (abs_s <= p.dead_zone && p.dead_zone > Scalar(0)) return;  // dead zone
+    const Scalar gain = p.form == AdaptationForm::continuous ? Q_inv * dt_s : Q_inv;
+    const Scalar leak = p.sigma + p.nu * abs_s;
+    if (leak > Scalar(0)) w *= std::fmax(Scalar(1) - gain * leak, Scalar(0));  // never past zero
+    w.noalias() += (gain * S) * h;
+    project(p, w);
+  }
+  template <typename Weights>
+  static void project(const Params& p, Weights& w) {
+    if (!(p.w_max < std::numeric_limits<Scalar>::infinity())) return;
+    if (p.projection == WeightProjection::box) {
+      w = w.cwiseMax(-p.w_max).cwiseMin(p.w_max);
+    } else {
+      const Scalar n = w.norm();
+      if (n > p.w_max) w *= p.w_max / n;
+    }
   }
 };
 

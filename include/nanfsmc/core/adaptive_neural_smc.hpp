@@ -10,10 +10,13 @@
 // normalized error in a MIMO controller).
 //
 // Real-time contract of `step`: no allocation, no exceptions, no I/O, O(Inputs * Neurons) time.
-// A non-finite sample or dt <= 0 leaves the state untouched and returns the last command.
+// A non-finite sample or dt <= 0 leaves the state untouched and returns the last command; so does
+// a measurement the plausibility guards (Params::guard, off by default) reject. A hold longer than
+// guard.hold_timeout_s, and a step before any successful configure(), return the safe command.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "nanfsmc/core/adaptive_law.hpp"
 #include "nanfsmc/core/config_error.hpp"
@@ -24,6 +27,7 @@
 #include "nanfsmc/core/sliding_surface.hpp"
 #include "nanfsmc/core/smc_term.hpp"
 #include "nanfsmc/core/status.hpp"
+#include "nanfsmc/core/step_guard.hpp"
 
 namespace nanfsmc {
 
@@ -62,6 +66,8 @@ class AdaptiveNeuralSmc {
     /// Option (not in the paper): skip the weight update while the command is clipped in the
     /// direction the update would push it (anti-windup of the neural integrator).
     bool freeze_adaptation_when_saturated = false;
+    /// Plausibility guards on measurement and reference, hold time-out (off by default).
+    typename StepGuard<Scalar>::Params guard{};
   };
 
   static ConfigError validate(const Params& p) {
@@ -75,6 +81,49 @@ class AdaptiveNeuralSmc {
     if (auto e = detail::require_finite("u_min", p.u_min)) return e;
     if (auto e = detail::require_positive("u_max", p.u_max)) return e;
     if (!(p.u_max > p.u_min)) return detail::error("u_max", double(p.u_max), "must be > u_min");
+    if (auto e = StepGuard<Scalar>::validate(p.guard)) return e;
+    return validate_operable(p);
+  }
+
+  /// Refuses configurations that validate field by field but cannot work in Scalar:
+  ///  - a width rho_i with 1 / (2 rho_i^2) not finite (h_i would be 0 or NaN everywhere);
+  ///  - widths so small that the network responds nowhere: on a 41 x 41 grid over the normalized
+  ///    range (e_bar, e_bar_dot) in [-1, 1]^2, at least half the points must see some activation
+  ///    h_i (over the first two inputs, an upper bound) above the smallest normal Scalar;
+  ///  - products that overflow: Q^-1 (1 + k1) (the weight step at the corner of the normalized
+  ///    range, |h_i| <= 1), for both gains, and gamma / (2 b_lower^2) (1 + k1);
+  ///  - a per-sample leakage factor Q^-1 sigma >= 1.
+  static ConfigError validate_operable(const Params& p) {
+    using L = std::numeric_limits<Scalar>;
+    for (int i = 0; i < Neurons; ++i) {
+      const Scalar rho = p.rbf.rho(i);
+      if (!detail::finite(Scalar(1) / (Scalar(2) * rho * rho)))
+        return detail::error("rho", double(rho), "too small: 1 / (2 rho^2) overflows", i);
+    }
+    constexpr int kGrid = 41;
+    int alive = 0;
+    for (int a = 0; a < kGrid; ++a)
+      for (int b = 0; b < kGrid; ++b) {
+        const Scalar xa = Scalar(-1) + Scalar(2 * a) / Scalar(kGrid - 1);
+        const Scalar xb = Scalar(-1) + Scalar(2 * b) / Scalar(kGrid - 1);
+        for (int i = 0; i < Neurons; ++i) {
+          const Scalar da = xa - p.rbf.centres(0, i), db = xb - p.rbf.centres(1, i);
+          const Scalar rho = p.rbf.rho(i);
+          if (std::exp(-(da * da + db * db) / (Scalar(2) * rho * rho)) >= L::min()) { ++alive; break; }
+        }
+      }
+    if (2 * alive < kGrid * kGrid)
+      return detail::error("rho", double(p.rbf.rho.maxCoeff()),
+                           "widths so small that the network output underflows over most of the normalized range");
+    const Scalar s_corner = Scalar(1) + p.surface.k1;
+    if (!detail::finite(p.law.Q_inv * s_corner))
+      return detail::error("Q_inv", double(p.law.Q_inv), "Q_inv * (1 + k1) overflows");
+    if (!detail::finite(p.startup.Q_inv * s_corner))
+      return detail::error("startup.Q_inv", double(p.startup.Q_inv), "startup.Q_inv * (1 + k1) overflows");
+    if (!detail::finite(SmcTerm<Scalar>::gain(p.smc) * s_corner))
+      return detail::error("gamma", double(p.smc.gamma), "gamma / (2 b_lower^2) * (1 + k1) overflows");
+    if (auto e = AdaptiveLaw<Scalar>::validate_gain(p.law, p.law.Q_inv, false)) return e;
+    if (auto e = AdaptiveLaw<Scalar>::validate_gain(p.law, p.startup.Q_inv, true)) return e;
     return {};
   }
 
@@ -95,6 +144,7 @@ class AdaptiveNeuralSmc {
     t.u_max = from.u_max;
     t.order = from.order;
     t.freeze_adaptation_when_saturated = from.freeze_adaptation_when_saturated;
+    t.guard = from.guard;
     return t;
   }
 
@@ -110,6 +160,7 @@ class AdaptiveNeuralSmc {
     rbf_.configure(p.rbf);
     derivative_.set_params(p.derivative);
     gain_ = GainPolicy(p.gain);
+    configured_ = true;
     reset();
     return {};
   }
@@ -120,6 +171,7 @@ class AdaptiveNeuralSmc {
     derivative_.reset();
     elapsed_s_ = 0;
     elapsed_carry_ = 0;
+    guard_.reset();
     u_last_ = std::clamp(Scalar(0), p_.u_min, p_.u_max);
     diag_ = Diagnostics{};
     diag_.command = u_last_;
@@ -127,13 +179,14 @@ class AdaptiveNeuralSmc {
 
   /// One control step: reference y_d and measurement y [output unit], dt since last step [s].
   StepResult<Scalar> step(Scalar reference, Scalar measurement, Scalar dt_s, const Extra& extra = Extra::Zero()) noexcept {
-    Status st = Status::ok;
-    if (!(std::isfinite(dt_s) && dt_s > Scalar(0))) st |= Status::dt_invalid;
-    if (!std::isfinite(measurement)) st |= Status::measurement_invalid;
-    if (!std::isfinite(reference)) st |= Status::reference_invalid;
+    if (!configured_) return not_configured();
+    const auto screened = guard_.screen(p_.guard, reference, measurement, dt_s);
+    Status st = screened.status;
     if constexpr (ExtraInputs > 0)
       if (!extra.allFinite()) st |= Status::measurement_invalid;
-    if (is_fault(st)) return reject(st);
+    if (is_fault(st)) return reject(st, dt_s);
+    if (guard_.timed_out(p_.guard)) derivative_.reset();  // back after a timed-out hold: restart e2_dot
+    reference = screened.reference;
 
     const Scalar e2 = reference - measurement;                             // Eq. (17)
     const Scalar e2_dot = derivative_.peek(e2, dt_s);
@@ -154,7 +207,7 @@ class AdaptiveNeuralSmc {
     const Scalar delta_bar = startup ? p_.startup.delta_bar : gain_.delta_bar(e2);  // Eq. (30)
     const Scalar u_sd = SmcTerm<Scalar>::evaluate(p_.smc, delta_bar, sv.S);          // Eq. (28)
     Scalar u = u_hat + u_sd;                                                         // Eq. (13)
-    if (!std::isfinite(u) || !w.allFinite() || !std::isfinite(e2_dot)) return reject(Status::internal_fault);
+    if (!std::isfinite(u) || !w.allFinite() || !std::isfinite(e2_dot)) return reject(Status::internal_fault, dt_s);
 
     if (u > p_.u_max) { u = p_.u_max; st |= Status::saturated_high; }
     if (u < p_.u_min) { u = p_.u_min; st |= Status::saturated_low; }
@@ -163,6 +216,7 @@ class AdaptiveNeuralSmc {
 
     // commit
     derivative_.commit(e2, e2_dot);
+    guard_.accept(measurement, dt_s);
     if (!freeze) rbf_.set_weights(w);
     advance_clock(dt_s);
     u_last_ = u;
@@ -180,10 +234,17 @@ class AdaptiveNeuralSmc {
   bool in_startup() const { return elapsed_s_ < p_.startup.duration_s; }
 
  private:
-  StepResult<Scalar> reject(Status st) {
+  StepResult<Scalar> reject(Status st, Scalar dt_s) {
+    if (guard_.reject(p_.guard, dt_s)) {
+      st |= Status::hold_timeout;
+      u_last_ = StepGuard<Scalar>::safe_command(p_.guard, p_.u_min, p_.u_max);
+    }
     diag_.status = st;
     diag_.command = u_last_;
     return {u_last_, st};
+  }
+  StepResult<Scalar> not_configured() const {
+    return {StepGuard<Scalar>::safe_command(p_.guard, p_.u_min, p_.u_max), Status::not_configured};
   }
   // Compensated (Kahan) sum of dt, so that 1100 steps of 0.01 s end the 11 s start-up exactly.
   void advance_clock(Scalar dt_s) {
@@ -199,6 +260,8 @@ class AdaptiveNeuralSmc {
   Scalar elapsed_s_ = 0, elapsed_carry_ = 0;
   Scalar u_last_ = 0;
   Diagnostics diag_{};
+  StepGuard<Scalar> guard_{};
+  bool configured_ = false;
 };
 
 /// NANFSMC: fuzzy-tuned delta_bar (Breakpoints-entry TS table).

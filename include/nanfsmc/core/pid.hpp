@@ -5,7 +5,8 @@
 //  - none:             the integrator runs free (Eq. (31) as written)
 //  - clamping:         conditional integration: no integration while clipped in the same direction
 //  - back_calculation: int += (e2 + kt (u_sat - u_raw) / ki) dt, tracking gain kt [1/s]
-// Real-time contract as for AdaptiveNeuralSmc: no allocation, no exceptions, bounded time.
+// Real-time contract as for AdaptiveNeuralSmc: no allocation, no exceptions, bounded time; the
+// same plausibility guards (Params::guard, off by default), hold time-out and not_configured status.
 #include <algorithm>
 #include <cmath>
 
@@ -13,6 +14,7 @@
 #include "nanfsmc/core/derivative_filter.hpp"
 #include "nanfsmc/core/diagnostics.hpp"
 #include "nanfsmc/core/status.hpp"
+#include "nanfsmc/core/step_guard.hpp"
 
 namespace nanfsmc {
 
@@ -35,6 +37,8 @@ class Pid {
     AntiWindup anti_windup = AntiWindup::none;
     Scalar kt = Scalar(1);        ///< back-calculation tracking gain [1/s] (> 0)
     DerivativeOn derivative_on = DerivativeOn::error;  ///< Eq. (31): on the error
+    /// Plausibility guards on measurement and reference, hold time-out (off by default).
+    typename StepGuard<Scalar>::Params guard{};
   };
 
   static ConfigError validate(const Params& p) {
@@ -46,6 +50,11 @@ class Pid {
     if (auto e = detail::require_positive("u_max", p.u_max)) return e;
     if (!(p.u_max > p.u_min)) return detail::error("u_max", double(p.u_max), "must be > u_min");
     if (auto e = detail::require_positive("kt", p.kt)) return e;
+    if (p.anti_windup == AntiWindup::back_calculation && p.ki > Scalar(0) && !detail::finite(p.kt / p.ki))
+      return detail::error("ki", double(p.ki), "kt / ki overflows (back-calculation)");
+    // the command at a unit error must be a finite number
+    if (!detail::finite(p.kp + p.ki + p.kd)) return detail::error("kp", double(p.kp), "kp + ki + kd overflows");
+    if (auto e = StepGuard<Scalar>::validate(p.guard)) return e;
     return {};
   }
 
@@ -55,23 +64,26 @@ class Pid {
     if (auto e = validate(p)) return e;
     p_ = p;
     derivative_.set_params(p.derivative);
+    configured_ = true;
     reset();
     return {};
   }
   void reset() {
     integral_ = 0;
     derivative_.reset();
+    guard_.reset();
     u_last_ = std::clamp(Scalar(0), p_.u_min, p_.u_max);
     diag_ = Diagnostics{};
     diag_.command = u_last_;
   }
 
   StepResult<Scalar> step(Scalar reference, Scalar measurement, Scalar dt_s) noexcept {
-    Status st = Status::ok;
-    if (!(std::isfinite(dt_s) && dt_s > Scalar(0))) st |= Status::dt_invalid;
-    if (!std::isfinite(measurement)) st |= Status::measurement_invalid;
-    if (!std::isfinite(reference)) st |= Status::reference_invalid;
-    if (is_fault(st)) return reject(st);
+    if (!configured_) return {StepGuard<Scalar>::safe_command(p_.guard, p_.u_min, p_.u_max), Status::not_configured};
+    const auto screened = guard_.screen(p_.guard, reference, measurement, dt_s);
+    Status st = screened.status;
+    if (is_fault(st)) return reject(st, dt_s);
+    if (guard_.timed_out(p_.guard)) derivative_.reset();  // back after a timed-out hold: restart the derivative
+    reference = screened.reference;
 
     const Scalar e2 = reference - measurement;
     const Scalar d_in = p_.derivative_on == DerivativeOn::error ? e2 : -measurement;
@@ -91,9 +103,10 @@ class Pid {
         if (p_.ki > Scalar(0)) integral += p_.kt * (u - u_raw) / p_.ki * dt_s;
         break;
     }
-    if (!std::isfinite(u_raw) || !std::isfinite(integral)) return reject(Status::internal_fault);
+    if (!std::isfinite(u_raw) || !std::isfinite(integral)) return reject(Status::internal_fault, dt_s);
 
     derivative_.commit(d_in, d);
+    guard_.accept(measurement, dt_s);
     integral_ = integral;
     u_last_ = u;
     diag_ = Diagnostics{e2, p_.derivative_on == DerivativeOn::error ? d : -d, p_.kp * e2, p_.ki * i_prop, p_.kd * d, u_raw, u, st};
@@ -106,7 +119,11 @@ class Pid {
   Scalar last_command() const { return u_last_; }
 
  private:
-  StepResult<Scalar> reject(Status st) {
+  StepResult<Scalar> reject(Status st, Scalar dt_s) {
+    if (guard_.reject(p_.guard, dt_s)) {
+      st |= Status::hold_timeout;
+      u_last_ = StepGuard<Scalar>::safe_command(p_.guard, p_.u_min, p_.u_max);
+    }
     diag_.status = st;
     diag_.command = u_last_;
     return {u_last_, st};
@@ -116,6 +133,8 @@ class Pid {
   Scalar integral_ = 0;
   Scalar u_last_ = 0;
   Diagnostics diag_{};
+  StepGuard<Scalar> guard_{};
+  bool configured_ = false;
 };
 
 }  // namespace nanfsmc

@@ -21,6 +21,11 @@ struct SmcTerm {
     if (auto e = detail::require_non_negative("gamma", p.gamma)) return e;
     if (auto e = detail::require_positive("b_lower", p.b_lower)) return e;
     if (auto e = detail::require_non_negative("boundary_layer", p.boundary_layer)) return e;
+    // gamma / (2 b_lower^2) must be a finite number in Scalar (b_lower^2 may underflow to 0).
+    const Scalar k = p.gamma / (Scalar(2) * p.b_lower * p.b_lower);
+    if (!detail::finite(k)) return detail::error("gamma", double(p.gamma), "gamma / (2 b_lower^2) overflows (or b_lower^2 underflows)");
+    if (p.boundary_layer > Scalar(0) && !detail::finite(Scalar(1) / p.boundary_layer))
+      return detail::error("boundary_layer", double(p.boundary_layer), "1 / boundary_layer overflows");
     return {};
   }
   static Scalar switching(const Params& p, Scalar S) {
@@ -28,6 +33,8 @@ struct SmcTerm {
     return S > Scalar(0) ? Scalar(1) : (S < Scalar(0) ? Scalar(-1) : Scalar(0));
   }
   /// u_sd [input unit], Eq. (28).
+  /// The coefficient gamma / (2 b_lower^2) of |S| in Eq. (28).
+  static Scalar gain(const Params& p) { return p.gamma / (Scalar(2) * p.b_lower * p.b_lower); }
   static Scalar evaluate(const Params& p, Scalar delta_bar, Scalar S) {
     const Scalar abs_s = S < Scalar(0) ? -S : S;
     return (delta_bar + p.gamma / (Scalar(2) * p.b_lower * p.b_lower) * abs_s) * switching(p, S);

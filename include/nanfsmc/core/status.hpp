@@ -4,40 +4,50 @@
 
 namespace nanfsmc {
 
-/// Bit flags reported by every `step()`. Fault bits (`measurement_invalid`,
-/// `reference_invalid`, `dt_invalid`, `internal_fault`) mean the step left the
-/// controller state untouched and returned the last valid command (held).
-/// Saturation bits are information: the command was clipped to the limits.
-enum class Status : std::uint8_t {
+/// Underlying type of Status. Every fault bit lies in the low 8 bits, so a trace that stores the
+/// status in 8 bits still carries every fault; the high byte holds information bits only.
+using StatusBits = std::uint16_t;
+
+/// Bit flags reported by every `step()`. Fault bits (`measurement_invalid`, `reference_invalid`,
+/// `dt_invalid`, `internal_fault`, `measurement_implausible`, `not_configured`) mean the step left
+/// the controller state untouched and returned the held command (or the safe command, see
+/// `hold_timeout` and `not_configured`). The other bits are information: the command was clipped
+/// to its limits, the reference was clamped to its range, or the hold timed out.
+enum class Status : StatusBits {
   ok = 0,
-  measurement_invalid = 1u << 0,  ///< y was NaN/inf: sample rejected
-  reference_invalid = 1u << 1,    ///< y_d was NaN/inf: sample rejected
-  dt_invalid = 1u << 2,           ///< dt_s <= 0 or not finite: sample rejected
-  saturated_low = 1u << 3,        ///< command clipped to u_min
-  saturated_high = 1u << 4,       ///< command clipped to u_max
-  internal_fault = 1u << 5,       ///< a non-finite intermediate value: step discarded
+  measurement_invalid = 1u << 0,      ///< y was NaN/inf: sample rejected
+  reference_invalid = 1u << 1,        ///< y_d was NaN/inf: sample rejected
+  dt_invalid = 1u << 2,               ///< dt_s <= 0 or not finite: sample rejected
+  saturated_low = 1u << 3,            ///< command clipped to u_min
+  saturated_high = 1u << 4,           ///< command clipped to u_max
+  internal_fault = 1u << 5,           ///< a non-finite intermediate value: step discarded
+  measurement_implausible = 1u << 6,  ///< y outside its plausible range or rate: sample rejected
+  not_configured = 1u << 7,           ///< step() before a successful configure(): safe command
+  reference_clamped = 1u << 8,        ///< y_d outside its allowed range: clamped to it, step taken
+  hold_timeout = 1u << 9,             ///< rejected too long: the safe command replaces the held one
 };
 
 constexpr Status operator|(Status a, Status b) {
-  return static_cast<Status>(static_cast<std::uint8_t>(a) | static_cast<std::uint8_t>(b));
+  return static_cast<Status>(static_cast<StatusBits>(static_cast<StatusBits>(a) | static_cast<StatusBits>(b)));
 }
 constexpr Status operator&(Status a, Status b) {
-  return static_cast<Status>(static_cast<std::uint8_t>(a) & static_cast<std::uint8_t>(b));
+  return static_cast<Status>(static_cast<StatusBits>(static_cast<StatusBits>(a) & static_cast<StatusBits>(b)));
 }
 constexpr Status& operator|=(Status& a, Status b) { return a = a | b; }
 constexpr bool has(Status s, Status flag) { return (s & flag) != Status::ok; }
 
-constexpr Status kFaultMask = Status::measurement_invalid | Status::reference_invalid |
-                              Status::dt_invalid | Status::internal_fault;
+constexpr Status kFaultMask = Status::measurement_invalid | Status::reference_invalid | Status::dt_invalid |
+                              Status::internal_fault | Status::measurement_implausible | Status::not_configured;
+static_assert(static_cast<StatusBits>(kFaultMask) <= 0xFFu, "fault bits must fit in the low byte");
 
-/// True when the sample was rejected (state untouched, command held).
+/// True when the sample was rejected (state untouched, command held or safe).
 constexpr bool is_fault(Status s) { return (s & kFaultMask) != Status::ok; }
 
 /// Result of one control step of a single-output controller.
 template <typename Scalar>
 struct StepResult {
-  Scalar command;     ///< command [input unit], always finite
-  Status status;  ///< see Status
+  Scalar command;  ///< command [input unit], always finite
+  Status status;   ///< see Status
   constexpr bool ok() const { return !is_fault(status); }
 };
 

@@ -1,0 +1,109 @@
+#pragma once
+// Run-time plausibility guards shared by the controllers (not in the paper; all off by default):
+//  - a measurement outside [measurement_min, measurement_max], or farther from the last accepted
+//    one than measurement_rate_max times the time since it, is rejected like a NaN
+//    (Status::measurement_implausible), so one spike never enters the derivative filter;
+//  - a reference outside [reference_min, reference_max] is clamped to it (Status::reference_clamped);
+//  - after hold_timeout_s of consecutive rejected samples the held command gives way to
+//    safe_command (Status::hold_timeout) until a sample is accepted again;
+//  - a controller that was never configured returns safe_command (Status::not_configured).
+// The guard also screens the basic faults (NaN/inf samples, dt_s <= 0) and keeps the few numbers
+// the checks need; `screen` is pure, `accept` / `reject` commit.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "nanfsmc/core/config_error.hpp"
+#include "nanfsmc/core/status.hpp"
+
+namespace nanfsmc {
+
+template <typename Scalar>
+class StepGuard {
+  static constexpr Scalar kInf = std::numeric_limits<Scalar>::infinity();
+
+ public:
+  struct Params {
+    Scalar measurement_min = -kInf;       ///< plausible measurement range [output unit]
+    Scalar measurement_max = kInf;
+    Scalar measurement_rate_max = kInf;   ///< plausible |dy/dt| [output unit/s] (> 0)
+    Scalar reference_min = -kInf;         ///< allowed reference range [output unit]
+    Scalar reference_max = kInf;
+    Scalar hold_timeout_s = kInf;         ///< longest hold of the last command [s] (> 0)
+    Scalar safe_command = Scalar(0);      ///< command after a hold time-out [input unit], clipped to the limits
+  };
+
+  static ConfigError validate(const Params& p) {
+    if (std::isnan(p.measurement_min)) return detail::error("measurement_min", double(p.measurement_min), "must not be NaN");
+    if (std::isnan(p.measurement_max)) return detail::error("measurement_max", double(p.measurement_max), "must not be NaN");
+    if (!(p.measurement_max > p.measurement_min))
+      return detail::error("measurement_max", double(p.measurement_max), "must be > measurement_min");
+    if (!(p.measurement_rate_max > Scalar(0)))
+      return detail::error("measurement_rate_max", double(p.measurement_rate_max), "must be > 0 (or +inf)");
+    if (std::isnan(p.reference_min)) return detail::error("reference_min", double(p.reference_min), "must not be NaN");
+    if (std::isnan(p.reference_max)) return detail::error("reference_max", double(p.reference_max), "must not be NaN");
+    if (!(p.reference_max >= p.reference_min))
+      return detail::error("reference_max", double(p.reference_max), "must be >= reference_min");
+    if (!(p.hold_timeout_s > Scalar(0))) return detail::error("hold_timeout_s", double(p.hold_timeout_s), "must be > 0 (or +inf)");
+    if (auto e = detail::require_finite("safe_command", p.safe_command)) return e;
+    return {};
+  }
+
+  struct Screened {
+    Status status;     ///< fault bits and reference_clamped
+    Scalar reference;  ///< the reference, clamped to its range
+  };
+
+  /// Checks one sample; pure.
+  Screened screen(const Params& p, Scalar reference, Scalar measurement, Scalar dt_s) const {
+    Status st = Status::ok;
+    const bool dt_ok = std::isfinite(dt_s) && dt_s > Scalar(0);
+    if (!dt_ok) st |= Status::dt_invalid;
+    if (!std::isfinite(measurement)) {
+      st |= Status::measurement_invalid;
+    } else if (measurement < p.measurement_min || measurement > p.measurement_max) {
+      st |= Status::measurement_implausible;
+    } else if (primed_ && p.measurement_rate_max < kInf && dt_ok) {
+      const Scalar jump = std::fabs(measurement - y_accepted_);
+      if (jump > p.measurement_rate_max * (since_accepted_s_ + dt_s)) st |= Status::measurement_implausible;
+    }
+    if (!std::isfinite(reference)) {
+      st |= Status::reference_invalid;
+    } else if (reference < p.reference_min || reference > p.reference_max) {
+      reference = std::clamp(reference, p.reference_min, p.reference_max);
+      st |= Status::reference_clamped;
+    }
+    return {st, reference};
+  }
+
+  /// The sample was used: it becomes the reference point of the rate check.
+  void accept(Scalar measurement, Scalar dt_s) {
+    y_accepted_ = measurement;
+    since_accepted_s_ = Scalar(0);
+    held_s_ = Scalar(0);
+    last_dt_s_ = dt_s;
+    primed_ = true;
+  }
+  /// The sample was rejected: the hold grows by dt_s (or by the last valid dt when dt_s is bad).
+  /// Returns true when the hold has now lasted hold_timeout_s or longer.
+  bool reject(const Params& p, Scalar dt_s) {
+    const Scalar dt = std::isfinite(dt_s) && dt_s > Scalar(0) ? dt_s : last_dt_s_;
+    since_accepted_s_ = std::min(since_accepted_s_ + dt, std::numeric_limits<Scalar>::max());
+    held_s_ = std::min(held_s_ + dt, std::numeric_limits<Scalar>::max());
+    return timed_out(p);
+  }
+  bool timed_out(const Params& p) const { return held_s_ >= p.hold_timeout_s; }
+  Scalar held_s() const { return held_s_; }
+  static Scalar safe_command(const Params& p, Scalar u_min, Scalar u_max) { return std::clamp(p.safe_command, u_min, u_max); }
+
+  void reset() {
+    y_accepted_ = since_accepted_s_ = held_s_ = last_dt_s_ = Scalar(0);
+    primed_ = false;
+  }
+
+ private:
+  Scalar y_accepted_ = 0, since_accepted_s_ = 0, held_s_ = 0, last_dt_s_ = 0;
+  bool primed_ = false;
+};
+
+}  // namespace nanfsmc
