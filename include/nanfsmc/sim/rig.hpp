@@ -2,6 +2,7 @@
 // The virtual rig: what belongs to the experiment and not to any controller.
 // Sample time Ts, RK4 sub-steps inside it (zero-order hold), a transport delay on the
 // measurement, seeded Gaussian sensor noise, and pump limits [u_min, u_max].
+#include <climits>
 #include <cmath>
 #include <cstdint>
 
@@ -26,12 +27,32 @@ struct RigConfig {
   Scalar u_max = Scalar(12);      ///< not in the paper; figures stay below ~6 V (note 9)
   int record_every = 1;             ///< keep every n-th sample in the trace (>= 1)
 
-  int delay_samples() const { return static_cast<int>(std::lround(delay_s / Ts_s)); }
+  /// delay_s / Ts_s rounded to whole samples; valid after `validate` (which checks it fits an int).
+  int delay_samples() const {
+    const double n = std::round(double(delay_s) / double(Ts_s));
+    return n >= 0 && n <= double(INT_MAX) ? static_cast<int>(n) : 0;
+  }
+
+  /// Number of samples in duration_s (rounded, as the closed loop runs them): an error when
+  /// duration_s is not finite, shorter than one sample, or the count does not fit a long.
+  ConfigError sample_count(Scalar duration_s, long& out) const {
+    out = 0;
+    if (auto e = detail::require_positive("duration_s", duration_s)) return e;
+    if (!(Ts_s > Scalar(0)) || !detail::finite(Ts_s)) return detail::error("Ts_s", double(Ts_s), "must be finite and > 0");
+    if (duration_s < Ts_s) return detail::error("duration_s", double(duration_s), "must be >= Ts_s (at least one sample)");
+    const double n = std::floor(double(duration_s) / double(Ts_s) + 0.5);
+    // LONG_MAX is not exact in double: compare with 2^63 (or 2^31) from below
+    if (!(n < double(LONG_MAX))) return detail::error("duration_s", double(duration_s), "duration_s / Ts_s does not fit a long");
+    out = static_cast<long>(n);
+    return {};
+  }
 
   static ConfigError validate(const RigConfig& r) {
     if (auto e = detail::require_positive("Ts_s", r.Ts_s)) return e;
     if (r.substeps < 1) return detail::error("substeps", r.substeps, "must be >= 1");
     if (auto e = detail::require_non_negative("delay_s", r.delay_s)) return e;
+    if (!(std::round(double(r.delay_s) / double(r.Ts_s)) <= double(INT_MAX)))
+      return detail::error("delay_s", double(r.delay_s), "delay_s / Ts_s does not fit an int (samples)");
     if (auto e = detail::require_non_negative("noise_std", r.noise_std)) return e;
     if (auto e = detail::require_finite("u_min", r.u_min)) return e;
     if (auto e = detail::require_positive("u_max", r.u_max)) return e;

@@ -66,6 +66,24 @@ struct Scenario {
     }
     if (!s.initial_state.empty() && int(s.initial_state.size()) != state_dim)
       return detail::error("initial_state.size", double(s.initial_state.size()), "must be empty or equal the plant state size");
+    for (std::size_t i = 0; i < s.initial_state.size(); ++i)
+      if (auto e = detail::require_finite("initial_state", s.initial_state[i], int(i))) return e;
+    return {};
+  }
+
+  /// validate() plus the plant's range: the initial state must be one that plant.project()
+  /// leaves unchanged (for tanks: every level in [0, height]), so it is not silently clipped.
+  template <typename Plant>
+  static ConfigError validate_for(const Scenario& s, const Plant& plant) {
+    if (auto e = validate(s, Plant::output_dim, Plant::state_dim)) return e;
+    if (s.initial_state.empty()) return {};
+    typename Plant::State x;
+    for (int i = 0; i < Plant::state_dim; ++i) x(i) = s.initial_state[std::size_t(i)];
+    typename Plant::State projected = x;
+    plant.project(projected);
+    for (int i = 0; i < Plant::state_dim; ++i)
+      if (!(projected(i) == x(i)))
+        return detail::error("initial_state", double(x(i)), "outside the plant's range", i);
     return {};
   }
 };
