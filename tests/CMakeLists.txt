@@ -43,3 +43,21 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
   add_subdirectory(python)
 endif()
+
+# Reliability: bounded adaptation, guards, validation of inoperable configurations, soak (1 h).
+nanfsmc_add_gtest(test_reliability
+  core/test_bounded_adaptation.cpp
+  core/test_guards.cpp
+  core/test_operable_config.cpp
+  sim/test_checked_conversions.cpp)
+nanfsmc_add_gtest(test_soak sim/test_soak.cpp)
+target_include_directories(test_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
+# Programs (not tests): the soak benchmark and the robust-preset selection (scripts/soak.sh).
+foreach(prog soak choose_robust)
+  add_executable(${prog} ${PROJECT_SOURCE_DIR}/scripts/${prog}.cpp)
+  target_link_libraries(${prog} PRIVATE nanfsmc::nanfsmc)
+  target_include_directories(${prog} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
+  target_compile_options(${prog} PRIVATE ${NANFSMC_WARNINGS})
+  find_package(Threads REQUIRED)
+  target_link_libraries(${prog} PRIVATE Threads::Threads)
+endforeach()

@@ -1,0 +1,74 @@
+#pragma once
+// The robust preset: the paper's NANFSMC (presets/paper.hpp, unchanged numbers) plus the options
+// this library adds for running it for days on a real rig. Recommended for real use; the paper
+// preset stays the faithful reproduction.
+//  - bounded adaptation (core/adaptive_law.hpp): e-modification leakage, a dead zone on |S|
+//    and projection onto the ball ||w|| <= w_max, so noise and delay cannot make w drift;
+//  - no adaptation while the command is clipped in the direction of the update (anti-windup);
+//  - plausibility guards (core/step_guard.hpp): a level reading outside [-5, 35] cm or jumping
+//    faster than 500 cm/s (5 cm per 10 ms sample) is rejected; the reference is clamped to
+//    [0, 28] cm (the tank is 30 cm high); after 5 s without a usable reading the pump stops.
+// The adaptation settings were chosen by scripts/choose_robust.cpp on a training set of rigs and
+// seeds (delays 1.5, 1.75, 2.0 s; noise 0.4, 0.55 cm; seeds 101-105) and are reported on held-out
+// seeds in README "Reliability".
+#include "nanfsmc/presets/paper.hpp"
+
+namespace nanfsmc::robust {
+
+/// Adaptation settings chosen by scripts/choose_robust.cpp (see README "Reliability").
+constexpr double kNu = 0.05;           ///< e-modification leakage nu
+constexpr double kSigma = 0.0;         ///< sigma-modification leakage
+constexpr double kDeadZone = 0.005;    ///< dead zone on |S|
+constexpr double kWMax = 10.0;         ///< ||w||_2 <= w_max [V]
+
+/// Plausibility guards of the coupled tank (30 cm tanks, level in cm, pump in V).
+template <typename Scalar>
+typename StepGuard<Scalar>::Params coupled_tank_guard() {
+  typename StepGuard<Scalar>::Params g;
+  g.measurement_min = Scalar(-5);
+  g.measurement_max = Scalar(35);
+  g.measurement_rate_max = Scalar(500);
+  g.reference_min = Scalar(0);
+  g.reference_max = Scalar(28);
+  g.hold_timeout_s = Scalar(5);
+  g.safe_command = Scalar(0);
+  return g;
+}
+
+/// Bounded-adaptation options on top of any adaptive controller's parameters.
+template <typename Params>
+void make_robust(Params& p) {
+  using Scalar = decltype(p.u_max);
+  p.law.nu = Scalar(kNu);
+  p.law.sigma = Scalar(kSigma);
+  p.law.dead_zone = Scalar(kDeadZone);
+  p.law.w_max = Scalar(kWMax);
+  p.law.projection = WeightProjection::ball;
+  p.freeze_adaptation_when_saturated = true;
+  p.guard = coupled_tank_guard<Scalar>();
+}
+
+/// NANFSMC with the paper's numbers and the robust options.
+template <typename Scalar>
+typename paper::NanfsmcController<Scalar>::Params nanfsmc() {
+  auto p = paper::nanfsmc<Scalar>();
+  make_robust(p);
+  return p;
+}
+/// ANSMC with the paper's numbers and the robust options.
+template <typename Scalar>
+typename paper::AnsmcController<Scalar>::Params ansmc() {
+  auto p = paper::ansmc<Scalar>();
+  make_robust(p);
+  return p;
+}
+/// PID (Table II case 1) with the guards and clamping anti-windup.
+template <typename Scalar>
+typename Pid<Scalar>::Params pid() {
+  auto p = paper::pid<Scalar>(1);
+  p.anti_windup = AntiWindup::clamping;
+  p.guard = coupled_tank_guard<Scalar>();
+  return p;
+}
+
+}  // namespace nanfsmc::robust
