@@ -61,3 +61,22 @@ foreach(prog soak choose_robust)
   find_package(Threads REQUIRED)
   target_link_libraries(${prog} PRIVATE Threads::Threads)
 endforeach()
+
+# Strict warnings: the controller core, presets and rig compile clean with -Wconversion
+# -Wsign-conversion -Werror under g++ and clang++ (compile-only; scripts/setup.sh installs clang).
+get_target_property(_nanfsmc_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+foreach(_cxx g++ clang++)
+  find_program(_nanfsmc_strict_${_cxx} NAMES ${_cxx})
+  set(_exe "${_nanfsmc_strict_${_cxx}}")
+  if(NOT _exe)
+    set(_exe ${_cxx})  # not found: the test fails and says so
+  endif()
+  set(_isys)
+  foreach(_d ${_nanfsmc_eigen_inc})
+    list(APPEND _isys -isystem ${_d})
+  endforeach()
+  add_test(NAME strict_warnings_${_cxx}
+    COMMAND ${_exe} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Werror
+            -I${PROJECT_SOURCE_DIR}/include ${_isys} ${CMAKE_CURRENT_SOURCE_DIR}/warnings/strict_warnings.cpp)
+  set_tests_properties(strict_warnings_${_cxx} PROPERTIES LABELS warnings)
+endforeach()

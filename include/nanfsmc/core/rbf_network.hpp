@@ -76,19 +76,20 @@ class RbfNetwork {
   // ---- centre layouts (configuration time) -------------------------------------
   /// Grid: the Cartesian product of one axis per input, first input varying slowest.
   /// Needs prod(axis sizes) == Neurons.
-  static ConfigError grid_centres(const std::array<std::vector<Scalar>, Inputs>& axes, Centres& out) {
+  static ConfigError grid_centres(const std::array<std::vector<Scalar>, std::size_t(Inputs)>& axes, Centres& out) {
     long n = 1;
     for (int j = 0; j < Inputs; ++j) {
-      if (axes[j].empty()) return detail::error("grid_axes.size", 0.0, "each axis needs >= 1 value", j);
-      n *= static_cast<long>(axes[j].size());
+      if (axes[std::size_t(j)].empty()) return detail::error("grid_axes.size", 0.0, "each axis needs >= 1 value", j);
+      n *= static_cast<long>(axes[std::size_t(j)].size());
     }
     if (n != Neurons) return detail::error("grid_axes.product", double(n), "product of axis sizes must equal Neurons");
-    std::array<std::size_t, Inputs> idx{};
+    std::array<std::size_t, std::size_t(Inputs)> idx{};
     for (int i = 0; i < Neurons; ++i) {
-      for (int j = 0; j < Inputs; ++j) out(j, i) = axes[j][idx[j]];
+      for (int j = 0; j < Inputs; ++j) out(j, i) = axes[std::size_t(j)][idx[std::size_t(j)]];
       for (int j = Inputs - 1; j >= 0; --j) {  // odometer, last input fastest
-        if (++idx[j] < axes[j].size()) break;
-        idx[j] = 0;
+        const auto ju = std::size_t(j);
+        if (++idx[ju] < axes[ju].size()) break;
+        idx[ju] = 0;
       }
     }
     return {};

@@ -27,17 +27,18 @@ class TsGainTable {
   static constexpr int Breakpoints = Breakpoints_;
 
   struct Params {
-    std::array<Scalar, Breakpoints> e{};        ///< breakpoints on |e|: e_0 = 0 < e_1 < ... [output unit]
-    std::array<Scalar, Breakpoints> delta_bar{};   ///< singleton outputs delta_bar_i (>= 0)
+    std::array<Scalar, std::size_t(Breakpoints)> e{};        ///< breakpoints on |e|: e_0 = 0 < e_1 < ... [output unit]
+    std::array<Scalar, std::size_t(Breakpoints)> delta_bar{};   ///< singleton outputs delta_bar_i (>= 0)
   };
 
   static ConfigError validate(const Params& p) {
     if (!(p.e[0] == Scalar(0))) return detail::error("e", double(p.e[0]), "e_0 must be 0 (table is symmetric in e)", 0);
     for (int i = 0; i < Breakpoints; ++i) {
-      if (auto e = detail::require_finite("e", p.e[i], i)) return e;
-      if (auto e = detail::require_non_negative("delta_bar", p.delta_bar[i], i)) return e;
-      if (i > 0 && !(p.e[i] > p.e[i - 1]))
-        return detail::error("e", double(p.e[i]), "breakpoints must be strictly increasing", i);
+      const auto k = std::size_t(i);
+      if (auto e = detail::require_finite("e", p.e[k], i)) return e;
+      if (auto e = detail::require_non_negative("delta_bar", p.delta_bar[k], i)) return e;
+      if (i > 0 && !(p.e[k] > p.e[k - 1]))
+        return detail::error("e", double(p.e[k]), "breakpoints must be strictly increasing", i);
     }
     return {};
   }
@@ -62,7 +63,7 @@ class TsGainTable {
     Scalar num = 0, den = 0;
     for (int i = 0; i < Breakpoints; ++i) {
       const Scalar mu = firing(i, e);
-      num += mu * p_.delta_bar[i];
+      num += mu * p_.delta_bar[std::size_t(i)];
       den += mu;
     }
     return den > Scalar(0) ? num / den : p_.delta_bar[Breakpoints - 1];
@@ -73,9 +74,10 @@ class TsGainTable {
   Scalar membership(int i, Scalar x) const {
     const auto& e = p_.e;
     if (i == 0) return fuzzy::Triangle<Scalar>{-e[1], Scalar(0), e[1]}(x);
+    const auto k = std::size_t(i);
     if (i == Breakpoints - 1)
-      return fuzzy::Trapezoid<Scalar>{e[i - 1], e[i], fuzzy::Trapezoid<Scalar>::inf(), fuzzy::Trapezoid<Scalar>::inf()}(x);
-    return fuzzy::Triangle<Scalar>{e[i - 1], e[i], e[i + 1]}(x);
+      return fuzzy::Trapezoid<Scalar>{e[k - 1], e[k], fuzzy::Trapezoid<Scalar>::inf(), fuzzy::Trapezoid<Scalar>::inf()}(x);
+    return fuzzy::Triangle<Scalar>{e[k - 1], e[k], e[k + 1]}(x);
   }
   Params p_{};
 };

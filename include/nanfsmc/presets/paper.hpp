@@ -30,7 +30,8 @@ template <typename Scalar>
 typename RbfNetwork<Scalar, 2, kNeurons>::Params rbf() {
   using Rbf = RbfNetwork<Scalar, 2, kNeurons>;
   typename Rbf::Params p;
-  throw_if_error(Rbf::grid_centres({std::vector<Scalar>{-1, -0.5, 0, 0.5, 1}, std::vector<Scalar>{-0.1, 0, 0.1}}, p.centres));
+  throw_if_error(Rbf::grid_centres({std::vector<Scalar>{Scalar(-1), Scalar(-0.5), Scalar(0), Scalar(0.5), Scalar(1)},
+                                  std::vector<Scalar>{Scalar(-0.1), Scalar(0), Scalar(0.1)}}, p.centres));
   p.set_equal_width(std::sqrt(Scalar(0.35)));
   return p;
 }
