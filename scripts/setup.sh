@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Installs what the build and the tests need, if it is missing, and can be run again:
-#  - Debian packages (compiler, CMake, Ninja, Eigen 3.4, GoogleTest, Google Benchmark, Python venv)
+#  - Debian packages (compilers, CMake, Ninja, Eigen 3.4, GoogleTest, Google Benchmark, Python venv,
+#    clang with its sanitizer/fuzzer runtimes)
 #  - a Python virtual environment .venv with the pinned-by-name Python packages
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-debs=(g++ cmake ninja-build libeigen3-dev libgtest-dev libbenchmark-dev libcli11-dev python3-venv python3-dev)
+# clang + libclang-rt-14-dev: the libFuzzer harness and the clang++ strict-warnings check
+debs=(g++ cmake ninja-build libeigen3-dev libgtest-dev libbenchmark-dev libcli11-dev python3-venv python3-dev
+      clang libclang-rt-14-dev)
 missing=()
 for p in "${debs[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

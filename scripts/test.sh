@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: C++ (GoogleTest via ctest, including the install/find_package consumer)
 # and Python (pytest on the package installed from this tree with pip, which builds the module;
-# so the CMake build here leaves NANFSMC_BUILD_PYTHON off). Installs what it lacks.
+# so the CMake build here leaves NANFSMC_BUILD_PYTHON off), then the C++ suite under ASan + UBSan
+# (scripts/sanitize.sh) and the libFuzzer harness (scripts/fuzz.sh). Installs what it lacks.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -24,6 +25,12 @@ fi
 
 status=0
 ctest --test-dir "$build" -j 2 --output-on-failure -LE python || status=1
+# Reliability: the C++ suite under ASan + UBSan (own build dir), then the libFuzzer harness for a
+# bounded time (NANFSMC_FUZZ_SECONDS, default 60). NANFSMC_SKIP_SANITIZERS=1 skips both.
+if [ "${NANFSMC_SKIP_SANITIZERS:-0}" != 1 ]; then
+  bash scripts/sanitize.sh || status=1
+  bash scripts/fuzz.sh "${NANFSMC_FUZZ_SECONDS:-60}" || status=1
+fi
 if [ $have_python -eq 1 ]; then
   export NANFSMC_CPP_REPRODUCTION="$build/examples/02_paper_reproduction"
   "$py" -m pytest -q tests/python || status=1
