@@ -3,7 +3,11 @@
 // minute), faithful paper preset vs robust preset. Writes one CSV row per period and preset:
 //   preset,t0_h,max_w_norm,std_u,share_at_limit,iae,faults
 // and prints the recoveries. Usage: soak [hours=24] [csv=soak.csv] [seed=1]
+// `soak spike` instead measures one sensor spike (1e6 and 1e300 cm at t = 1000 s, 15 cm held for
+// 3000 s, seed 1): the largest change of the true level against the spike-free run, per preset.
 #include <cstdio>
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <thread>
@@ -13,7 +17,38 @@
 
 using namespace nanfsmc;
 
+namespace {
+int spike_report() {
+  const CoupledTank<double> plant(paper::coupled_tank<double>());
+  const auto rig = paper::calibrated_rig<double>(1);
+  for (int robust_preset = 0; robust_preset < 2; ++robust_preset)
+    for (double spike : {1e6, 1e300}) {
+      soak::Schedule s;
+      s.duration_s = 3000;
+      s.period_s = 3000;
+      s.reference = {{0.0, 15.0}};
+      const auto params = robust_preset ? robust::nanfsmc<double>() : paper::nanfsmc<double>();
+      std::vector<double> y0, y1;
+      paper::NanfsmcController<double> c0(params), c1(params);
+      soak::run(c0, plant, rig, s, &y0);
+      s.spikes = {{1000.0, spike}};
+      soak::run(c1, plant, rig, s, &y1);
+      double up = 0, down = 0, last_off = 0;
+      for (std::size_t k = 100000; k < y1.size(); ++k) {
+        const double d = y1[k] - y0[k];
+        up = std::max(up, d);
+        down = std::min(down, d);
+        if (std::fabs(d) > 0.5) last_off = double(k - 100000) * rig.Ts_s;
+      }
+      std::printf("%-8s spike %g cm: true level up to %+.2f / %+.2f cm off the spike-free run, more than 0.5 cm off until %.0f s after\n",
+                  robust_preset ? "robust" : "faithful", spike, up, down, last_off);
+    }
+  return 0;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "spike") return spike_report();
   const int hours = argc > 1 ? std::atoi(argv[1]) : 24;
   const std::string csv = argc > 2 ? argv[2] : "soak.csv";
   const std::uint64_t seed = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 1;

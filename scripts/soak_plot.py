@@ -25,7 +25,10 @@ def main(src: str, dst: str) -> None:
     ]
     for ax, (key, label, log) in zip(axes, panels):
         for preset, rs in rows.items():
-            ax.step([r["t0_h"] for r in rs], [r[key] for r in rs], where="post", label=preset)
+            t = [r["t0_h"] for r in rs]
+            t.append(t[-1] + (t[-1] - t[-2] if len(t) > 1 else 1.0))  # close the last period
+            v = [r[key] for r in rs]
+            ax.step(t, v + v[-1:], where="post", label=preset)
         ax.set_ylabel(label)
         if log:
             ax.set_yscale("log")
