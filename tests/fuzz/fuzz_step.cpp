@@ -15,6 +15,7 @@
 #include <limits>
 #include <vector>
 
+#include "nanfsmc/presets/paper_benchmarks.hpp"
 #include "nanfsmc/presets/robust.hpp"
 
 using namespace nanfsmc;

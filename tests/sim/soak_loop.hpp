@@ -11,7 +11,7 @@
 #include <limits>
 #include <vector>
 
-#include "nanfsmc/nanfsmc.hpp"
+#include "nanfsmc/simulation.hpp"
 
 namespace nanfsmc::soak {
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include "nanfsmc/nanfsmc.hpp"
+#include "nanfsmc/simulation.hpp"
 
 using namespace nanfsmc;
 

@@ -21,6 +21,7 @@
 #include "nanfsmc/plants/coupled_tank.hpp"
 #include "nanfsmc/plants/plant.hpp"
 #include "nanfsmc/presets/paper.hpp"
+#include "nanfsmc/presets/paper_benchmarks.hpp"
 #include "nanfsmc/presets/robust.hpp"
 #include "nanfsmc/sim/gaussian_noise.hpp"
 #include "nanfsmc/sim/rig.hpp"
