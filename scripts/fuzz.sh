@@ -9,7 +9,7 @@ secs="${1:-60}"
 out="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 mkdir -p "$out"
 cxx="${CLANGXX:-clang++}"
-eigen="$(pkg-config --cflags-only-I eigen3 2>/dev/null | sed 's/-I//' || true)"
+eigen="$(pkg-config --cflags-only-I eigen3 2>/dev/null | sed -e 's/-I//' -e 's/[[:space:]]*$//' || true)"
 [ -n "$eigen" ] || eigen=/usr/include/eigen3
 "$cxx" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
   -Iinclude -isystem "$eigen" tests/fuzz/fuzz_step.cpp -o "$out/fuzz_step"

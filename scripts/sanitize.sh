@@ -11,7 +11,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DNANFSMC_BUILD_TESTS=ON -DNANFSMC_BUILD_EXAMPLES=OFF -DNANFSMC_BUILD_BENCHMARKS=OFF \
-  -DNANFSMC_BUILD_PYTHON=OFF -DNANFSMC_INSTALL=OFF >/dev/null
+  -DNANFSMC_BUILD_PYTHON=OFF -DNANFSMC_INSTALL=OFF -DNANFSMC_BUILD_TOOLS=OFF >/dev/null
 cmake --build "$build" -j 2
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

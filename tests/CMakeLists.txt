@@ -53,6 +53,9 @@ nanfsmc_add_gtest(test_reliability
 nanfsmc_add_gtest(test_soak sim/test_soak.cpp)
 target_include_directories(test_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 # Programs (not tests): the soak benchmark and the robust-preset selection (scripts/soak.sh).
+# scripts/sanitize.sh leaves them out (NANFSMC_BUILD_TOOLS=OFF): they add nothing under sanitizers.
+option(NANFSMC_BUILD_TOOLS "Build the soak and robust-preset selection programs" ON)
+if(NANFSMC_BUILD_TOOLS)
 foreach(prog soak choose_robust)
   add_executable(${prog} ${PROJECT_SOURCE_DIR}/scripts/${prog}.cpp)
   target_link_libraries(${prog} PRIVATE nanfsmc::nanfsmc)
@@ -61,6 +64,7 @@ foreach(prog soak choose_robust)
   find_package(Threads REQUIRED)
   target_link_libraries(${prog} PRIVATE Threads::Threads)
 endforeach()
+endif()
 
 # Strict warnings: the controller core, presets and rig compile clean with -Wconversion
 # -Wsign-conversion -Werror under g++ and clang++ (compile-only; scripts/setup.sh installs clang).
