@@ -106,10 +106,12 @@ class AdaptiveNeuralSmc {
   /// Non-throwing configuration; resets the state. Leaves the controller unchanged on error.
   ConfigError configure(const Params& p) {
     if (auto e = validate(p)) return e;
-    p_ = p;
-    rbf_.configure(p.rbf);
+    GainPolicy gain{};
+    if (auto e = gain.configure(p.gain)) return e;
+    p_ = Settings{p.surface, p.law, p.smc, p.startup, p.u_min, p.u_max, p.order, p.freeze_adaptation_when_saturated};
+    (void)rbf_.configure(p.rbf);  // validated above
     derivative_.set_params(p.derivative);
-    gain_ = GainPolicy(p.gain);
+    gain_ = gain;
     reset();
     return {};
   }
@@ -174,10 +176,43 @@ class AdaptiveNeuralSmc {
   const Weights& weights() const { return rbf_.weights(); }
   const Rbf& network() const { return rbf_; }
   const GainPolicy& gain_policy() const { return gain_; }
-  const Params& params() const { return p_; }
+  /// The parameters as configured, rebuilt from the parts that hold them (not stored twice).
+  Params params() const {
+    Params p;
+    p.rbf = rbf_.params();
+    p.surface = p_.surface;
+    p.derivative = derivative_.params();
+    p.law = p_.law;
+    p.smc = p_.smc;
+    p.startup = p_.startup;
+    p.gain = gain_.params();
+    p.u_min = p_.u_min;
+    p.u_max = p_.u_max;
+    p.order = p_.order;
+    p.freeze_adaptation_when_saturated = p_.freeze_adaptation_when_saturated;
+    return p;
+  }
   Scalar elapsed_s() const { return elapsed_s_; }
   Scalar last_command() const { return u_last_; }
   bool in_startup() const { return elapsed_s_ < p_.startup.duration_s; }
+
+  /// Everything step() changes (weights, filter, clock, held command, diagnostics) and nothing it
+  /// only reads: what a caller saves to undo a step (MimoController's all-or-nothing commit).
+  struct State {
+    Weights w;
+    DerivativeFilter<Scalar> derivative;
+    Scalar elapsed_s, elapsed_carry, u_last;
+    Diagnostics diag;
+  };
+  State state() const { return {rbf_.weights(), derivative_, elapsed_s_, elapsed_carry_, u_last_, diag_}; }
+  void restore(const State& s) {
+    rbf_.set_weights(s.w);
+    derivative_ = s.derivative;
+    elapsed_s_ = s.elapsed_s;
+    elapsed_carry_ = s.elapsed_carry;
+    u_last_ = s.u_last;
+    diag_ = s.diag;
+  }
 
  private:
   StepResult<Scalar> reject(Status st) {
@@ -192,7 +227,19 @@ class AdaptiveNeuralSmc {
     elapsed_carry_ = (t - elapsed_s_) - y;
     elapsed_s_ = t;
   }
-  Params p_{};
+  // What step() reads of Params besides the parts held by rbf_, derivative_ and gain_, so that no
+  // part is stored twice (RAM on a microcontroller).
+  struct Settings {
+    typename SlidingSurface<Scalar>::Params surface{};
+    typename AdaptiveLaw<Scalar>::Params law{};
+    typename SmcTerm<Scalar>::Params smc{};
+    StartupSchedule<Scalar> startup{};
+    Scalar u_min = Scalar(0);
+    Scalar u_max = Scalar(12);
+    UpdateOrder order = UpdateOrder::update_then_output;
+    bool freeze_adaptation_when_saturated = false;
+  };
+  Settings p_{};
   Rbf rbf_{};
   DerivativeFilter<Scalar> derivative_{};
   GainPolicy gain_{};

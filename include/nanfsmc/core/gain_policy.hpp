@@ -20,6 +20,11 @@ class FixedGain {
   static ConfigError validate(const Params& p) { return detail::require_non_negative("delta_bar", p.delta_bar); }
   FixedGain() = default;
   explicit FixedGain(const Params& p) : p_(p) {}
+  ConfigError configure(const Params& p) {
+    if (auto e = validate(p)) return e;
+    p_ = p;
+    return {};
+  }
   Scalar delta_bar(Scalar /*e2*/) const { return p_.delta_bar; }
   const Params& params() const { return p_; }
 
@@ -36,6 +41,7 @@ class FuzzyGain {
   static ConfigError validate(const Params& p) { return Table::validate(p); }
   FuzzyGain() = default;
   explicit FuzzyGain(const Params& p) : table_(p) {}
+  ConfigError configure(const Params& p) { return table_.configure(p); }
   Scalar delta_bar(Scalar e2) const { return table_.evaluate(e2); }
   const Params& params() const { return table_.params(); }
   const Table& table() const { return table_; }

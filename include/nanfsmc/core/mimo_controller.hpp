@@ -143,11 +143,20 @@ class MimoController : public detail::neurons_of<Channel_> {
       for (int c = 0; c < channels; ++c)
         e_bar(c) = SlidingSurface<Scalar>::evaluate(p_.channel[std::size_t(c)].surface, reference(c) - measurement(c), Scalar(0)).e_bar;
 
-    std::array<Channel, Channels_> next = channels_;  // stepped copy: commit all or nothing
+    // All or nothing: each channel's step is itself atomic (a fault leaves that channel untouched),
+    // so the channels are stepped in place; the mutable state of a channel is saved before its step
+    // (not its parameters: no per-step copy of centres or tables) unless it is the last channel and
+    // nothing has faulted yet, and restored when any channel faults.
+    std::array<Backup, Channels_> saved;
+    int saved_count = 0;  // channels 0..saved_count-1 are saved
     Result r;
     r.command = u_last_;
     for (int c = 0; c < channels; ++c) {
-      auto& ch = next[std::size_t(c)];
+      auto& ch = channels_[std::size_t(c)];
+      if (c + 1 < channels || is_fault(st)) {
+        saved[std::size_t(c)] = save(ch);
+        saved_count = c + 1;
+      }
       StepResult<Scalar> rc;
       if constexpr (ExtraInputs > 0) {
         typename Channel::Extra extra;
@@ -160,8 +169,10 @@ class MimoController : public detail::neurons_of<Channel_> {
       r.command(p_.pairing[std::size_t(c)]) = rc.command;
       st |= rc.status;
     }
-    if (is_fault(st)) return reject(st, r.channel_status);
-    channels_ = next;
+    if (is_fault(st)) {
+      for (int c = 0; c < saved_count; ++c) restore(channels_[std::size_t(c)], saved[std::size_t(c)]);
+      return reject(st, r.channel_status);
+    }
     for (int c = 0; c < channels; ++c) diag_[std::size_t(c)] = channels_[std::size_t(c)].diagnostics();
     u_last_ = r.command;
     r.status = st;
@@ -188,6 +199,18 @@ class MimoController : public detail::neurons_of<Channel_> {
       diag_[std::size_t(c)].command = u_last_(p_.pairing[std::size_t(c)]);
     }
     return r;
+  }
+  // The state to undo a channel's step: Channel::State when the channel has one, else the channel.
+  template <typename C, typename = void>
+  struct backup_of { using type = C; };
+  template <typename C>
+  struct backup_of<C, std::void_t<typename C::State>> { using type = typename C::State; };
+  using Backup = typename backup_of<Channel>::type;
+  static Backup save(const Channel& ch) {
+    if constexpr (std::is_same_v<Backup, Channel>) return ch; else return ch.state();
+  }
+  static void restore(Channel& ch, const Backup& b) {
+    if constexpr (std::is_same_v<Backup, Channel>) ch = b; else ch.restore(b);
   }
   Params p_{};
   std::array<Channel, Channels_> channels_{};

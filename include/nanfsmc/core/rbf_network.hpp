@@ -3,6 +3,17 @@
 //   h_i(x) = exp(-||x - c_i||^2 / (2 rho_i^2))      Eq. (8)
 //   u_hat  = h(x)^T w                               Eq. (6)
 // Sizes are compile-time; no allocation after construction.
+//
+// Layout for speed (real-time reasons, same equations): the centres are stored per input over
+// `Lanes` >= Neurons slots, Neurons rounded up to a multiple of Eigen's SIMD packet of Scalar (16
+// for the paper's 15 neurons with SSE2/AVX; Lanes = Neurons without SIMD, e.g. on a Cortex-M4).
+// Eq. (8) is then evaluated for all lanes at once with Eigen's packet exp (no libm call, no
+// -ffast-math needed); the padding lanes are zeroed and never reach the output.
+// Accuracy of Eigen's exp (Eigen 3.4, Cephes polynomial/rational forms) against std::exp over the
+// arguments Eq. (8) can produce (tests/core/test_fast_paths.cpp, 10^6 random inputs): <= 1 ulp in
+// float, <= 2 ulp in double; the relative error of h, and so of u_hat, is below 3e-16 / 1.2e-7.
+// `Exp::std_exp` evaluates the same layout with std::exp (the reference path, and what a
+// target without SIMD gets anyway, since Eigen's scalar exp is std::exp).
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
@@ -11,6 +22,12 @@
 #include "nanfsmc/core/config_error.hpp"
 
 namespace nanfsmc {
+
+/// How Eq. (8)'s exponentials are evaluated.
+enum class RbfExp {
+  packet,   ///< Eigen's vectorized exp over all lanes (default; <= 2 ulp from std::exp, 1 in float)
+  std_exp,  ///< std::exp per neuron (reference)
+};
 
 template <typename Scalar_, int Inputs_, int Neurons_>
 class RbfNetwork {
@@ -25,6 +42,10 @@ class RbfNetwork {
   using Activations = Eigen::Matrix<Scalar, Neurons, 1>;  ///< h, Eq. (7)
   using Weights = Eigen::Matrix<Scalar, Neurons, 1>;      ///< w, Eq. (9)
   using Centres = Eigen::Matrix<Scalar, Inputs, Neurons>; ///< column i = c_i
+  /// Neurons rounded up to Eigen's packet size for Scalar (1 without SIMD).
+  static constexpr int Packet = Eigen::internal::packet_traits<Scalar>::size;
+  static constexpr int Lanes = (Neurons + Packet - 1) / Packet * Packet;
+  using LaneArray = Eigen::Array<Scalar, Lanes, 1>;
 
   struct Params {
     Centres centres = Centres::Zero();             ///< c_i, in normalized units
@@ -43,26 +64,38 @@ class RbfNetwork {
     return {};
   }
 
-  RbfNetwork() { update_cache(); }
-  explicit RbfNetwork(const Params& p) : params_(p) {
+  RbfNetwork() { store(Params{}); }
+  explicit RbfNetwork(const Params& p) {
     throw_if_error(validate(p));
-    update_cache();
+    store(p);
   }
   /// Non-throwing configuration; leaves the network unchanged on error.
   ConfigError configure(const Params& p) {
     if (auto e = validate(p)) return e;
-    params_ = p;
-    update_cache();
+    store(p);
     w_.setZero();
     return {};
   }
 
-  /// h(x), Eq. (8).
-  Activations activations(const Input& x) const {
-    Activations h;
-    for (int i = 0; i < Neurons; ++i)
-      h(i) = std::exp(-(x - params_.centres.col(i)).squaredNorm() * inv_two_rho2_(i));
+  /// h(x), Eq. (8), on all lanes (padding lanes are 0).
+  template <RbfExp E = RbfExp::packet>
+  LaneArray lane_activations(const Input& x) const {
+    LaneArray d2 = (c_.col(0) - x(0)).square();
+    for (int j = 1; j < Inputs; ++j) d2 += (c_.col(j) - x(j)).square();
+    LaneArray arg = -d2 * inv_two_rho2_;
+    LaneArray h;
+    if constexpr (E == RbfExp::packet) {
+      h = arg.exp();
+    } else {
+      for (int i = 0; i < Lanes; ++i) h(i) = std::exp(arg(i));
+    }
+    if constexpr (Lanes > Neurons) h.template tail<Lanes - Neurons>().setZero();
     return h;
+  }
+  /// h(x), Eq. (8).
+  template <RbfExp E = RbfExp::packet>
+  Activations activations(const Input& x) const {
+    return lane_activations<E>(x).template head<Neurons>().matrix();
   }
   /// u_hat = h^T w, Eq. (6).
   Scalar output(const Activations& h) const { return h.dot(w_); }
@@ -71,7 +104,13 @@ class RbfNetwork {
   const Weights& weights() const { return w_; }
   void set_weights(const Weights& w) { w_ = w; }
   void reset_weights() { w_.setZero(); }
-  const Params& params() const { return params_; }
+  /// The parameters as configured (rebuilt from the stored layout: centres are not kept twice).
+  Params params() const {
+    Params p;
+    p.centres = c_.template topRows<Neurons>().transpose();
+    p.rho = rho_;
+    return p;
+  }
 
   // ---- centre layouts (configuration time) -------------------------------------
   /// Grid: the Cartesian product of one axis per input, first input varying slowest.
@@ -105,11 +144,16 @@ class RbfNetwork {
   }
 
  private:
-  void update_cache() {
-    for (int i = 0; i < Neurons; ++i) inv_two_rho2_(i) = Scalar(1) / (Scalar(2) * params_.rho(i) * params_.rho(i));
+  void store(const Params& p) {
+    c_.setZero();
+    inv_two_rho2_.setZero();
+    c_.template topRows<Neurons>() = p.centres.transpose();
+    rho_ = p.rho;
+    for (int i = 0; i < Neurons; ++i) inv_two_rho2_(i) = Scalar(1) / (Scalar(2) * p.rho(i) * p.rho(i));
   }
-  Params params_{};
-  Activations inv_two_rho2_ = Activations::Constant(Scalar(0.5));
+  Eigen::Array<Scalar, Lanes, Inputs> c_;  ///< column j: input j of every centre (structure of arrays)
+  LaneArray inv_two_rho2_;                 ///< 1 / (2 rho_i^2); 0 on padding lanes
+  Activations rho_;                        ///< rho_i as given (kept for params())
   Weights w_ = Weights::Zero();
 };
 

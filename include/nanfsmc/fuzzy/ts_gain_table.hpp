@@ -9,14 +9,32 @@
 // inference (MAX over the two mirrored rules of one consequent) and the Sugeno weighted average
 //   delta_bar = sum_i delta_bar_i mu_i / sum_i mu_i                     Eq. (30).
 // With this partition the result equals piecewise-linear interpolation of the table in |e|,
-// held flat beyond e_{N-1} (tested, not assumed).
+// held flat beyond e_{N-1}: on any |e| only the two sets of the neighbouring breakpoints fire, with
+// strengths summing to 1.
+//
+// Inference (Params::inference, a named option; the result is the same function either way):
+//  - max_min:       Eq. (30) as written: 2N-1 memberships, MAX over each mirrored pair, weighted
+//                   average. O(N) with a division.
+//  - interpolation: the two neighbouring breakpoints of |e|: delta_bar_i + (|e| - e_i) s_i with the
+//                   slopes s_i precomputed at configuration. Branch-free segment search, no division,
+//                   no libm call: the real-time path.
+//  - automatic:     interpolation when configure() verifies that the sets form the symmetric
+//                   triangular partition (weighted average == interpolation at every breakpoint, every
+//                   segment midpoint and beyond the last breakpoint, to a few ulp), else max_min. For the
+//                   sets built here from the breakpoints the check passes; it keeps the equivalence
+//                   verified rather than assumed. Default.
+// Interpolation differs from MAX-MIN by rounding only (<= 1e-12 in double on random inputs, tested).
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "nanfsmc/core/config_error.hpp"
 #include "nanfsmc/fuzzy/membership.hpp"
 
 namespace nanfsmc {
+
+/// Inference of the TS gain table (see ts_gain_table.hpp).
+enum class FuzzyInference { automatic, max_min, interpolation };
 
 template <typename Scalar_, int Breakpoints_>
 class TsGainTable {
@@ -29,6 +47,7 @@ class TsGainTable {
   struct Params {
     std::array<Scalar, Breakpoints> e{};        ///< breakpoints on |e|: e_0 = 0 < e_1 < ... [output unit]
     std::array<Scalar, Breakpoints> delta_bar{};   ///< singleton outputs delta_bar_i (>= 0)
+    FuzzyInference inference = FuzzyInference::automatic;  ///< see above; all give Eq. (30)
   };
 
   static ConfigError validate(const Params& p) {
@@ -43,21 +62,45 @@ class TsGainTable {
   }
 
   TsGainTable() = default;
-  explicit TsGainTable(const Params& p) : p_(p) { throw_if_error(validate(p)); }
+  explicit TsGainTable(const Params& p) { throw_if_error(configure(p)); }
   ConfigError configure(const Params& p) {
     if (auto e = validate(p)) return e;
     p_ = p;
+    for (int i = 0; i + 1 < Breakpoints; ++i) slope_[i] = (p.delta_bar[i + 1] - p.delta_bar[i]) / (p.e[i + 1] - p.e[i]);
+    slope_[Breakpoints - 1] = Scalar(0);
+    const bool partition = is_triangular_partition();
+    if (p.inference == FuzzyInference::interpolation && !partition)
+      return detail::error("inference", double(static_cast<int>(p.inference)),
+                           "interpolation needs sets forming the symmetric triangular partition; use max_min");
+    mode_ = p.inference == FuzzyInference::max_min ? FuzzyInference::max_min
+                                                   : (partition ? FuzzyInference::interpolation : FuzzyInference::max_min);
     return {};
   }
   const Params& params() const { return p_; }
+  /// The inference evaluate() uses: max_min or interpolation (automatic resolved at configure()).
+  FuzzyInference inference() const { return mode_; }
 
   /// Firing strength of rule i at e: MAX over the mirrored sets +E_i and -E_i.
   Scalar firing(int i, Scalar e) const {
     return std::fmax(membership(i, e), membership(i, -e));
   }
 
-  /// delta_bar(e), Eq. (30): weighted average of the singleton outputs.
+  /// delta_bar(e), Eq. (30), by the configured inference. A non-finite e gives delta_bar_{N-1}.
   Scalar evaluate(Scalar e) const {
+    return mode_ == FuzzyInference::interpolation ? evaluate_interpolation(e) : evaluate_max_min(e);
+  }
+
+  /// Piecewise-linear interpolation in |e| between the neighbouring breakpoints.
+  Scalar evaluate_interpolation(Scalar e) const {
+    const Scalar x = e < Scalar(0) ? -e : e;
+    if (!(x < p_.e[Breakpoints - 1])) return p_.delta_bar[Breakpoints - 1];  // also NaN
+    int i = 0;  // e_i <= x < e_{i+1}: counting compares vectorizes and never mispredicts
+    for (int k = 1; k < Breakpoints - 1; ++k) i += x >= p_.e[k] ? 1 : 0;
+    return p_.delta_bar[i] + (x - p_.e[i]) * slope_[i];
+  }
+
+  /// Eq. (30) as written: MAX-MIN over the 2N-1 sets, then the weighted average.
+  Scalar evaluate_max_min(Scalar e) const {
     if (!std::isfinite(e)) return p_.delta_bar[Breakpoints - 1];
     Scalar num = 0, den = 0;
     for (int i = 0; i < Breakpoints; ++i) {
@@ -77,7 +120,25 @@ class TsGainTable {
       return fuzzy::Trapezoid<Scalar>{e[i - 1], e[i], fuzzy::Trapezoid<Scalar>::inf(), fuzzy::Trapezoid<Scalar>::inf()}(x);
     return fuzzy::Triangle<Scalar>{e[i - 1], e[i], e[i + 1]}(x);
   }
+  // The configure-time check behind `automatic`: weighted average == interpolation at the
+  // breakpoints, the segment midpoints and beyond the last breakpoint, within a few ulp.
+  bool is_triangular_partition() const {
+    Scalar scale = 0;
+    for (int i = 0; i < Breakpoints; ++i) scale = p_.delta_bar[i] > scale ? p_.delta_bar[i] : scale;
+    const Scalar tol = Scalar(16) * std::numeric_limits<Scalar>::epsilon() * (scale + Scalar(1));
+    auto same = [&](Scalar x) {
+      const Scalar a = evaluate_max_min(x), b = evaluate_interpolation(x);
+      return (a - b <= tol) && (b - a <= tol);
+    };
+    for (int i = 0; i < Breakpoints; ++i) {
+      if (!same(p_.e[i]) || !same(-p_.e[i])) return false;
+      if (i + 1 < Breakpoints && (!same((p_.e[i] + p_.e[i + 1]) / 2) || !same(-(p_.e[i] + p_.e[i + 1]) / 2))) return false;
+    }
+    return same(Scalar(2) * p_.e[Breakpoints - 1]);
+  }
   Params p_{};
+  std::array<Scalar, Breakpoints> slope_{};  ///< (delta_bar_{i+1} - delta_bar_i) / (e_{i+1} - e_i)
+  FuzzyInference mode_ = FuzzyInference::max_min;
 };
 
 }  // namespace nanfsmc
