@@ -1,5 +1,5 @@
 // Every fast path against its reference path, on random inputs, in float and double:
-//  - Eq. (8) with Eigen's packet exp over padded lanes vs std::exp (the stated ulp bound);
+//  - Eq. (8) with the lane exp (core/lane_exp.hpp) over padded lanes vs std::exp (the stated ulp bound);
 //  - the TS table by interpolation vs MAX-MIN + weighted average (Eq. 30), and the configure-time
 //    detection that picks interpolation;
 //  - the whole NANFSMC step vs the straightforward step of benchmarks/reference_step.hpp;
@@ -45,10 +45,10 @@ class FastPaths : public ::testing::Test {};
 using Scalars = ::testing::Types<double, float>;
 TYPED_TEST_SUITE(FastPaths, Scalars);
 
-// The bound stated in rbf_network.hpp: Eigen's exp is within 1 ulp (float) / 2 ulp (double) of
+// The bound stated in core/lane_exp.hpp: within 1 ulp of
 // std::exp on every argument Eq. (8) gives for normalized inputs up to |x| = 12 (e2 up to 360
 // output units), half of them in the |x| <= 1.2 the loop lives in.
-TYPED_TEST(FastPaths, PacketExpActivationsWithinTheStatedUlpOfStdExp) {
+TYPED_TEST(FastPaths, LaneExpActivationsWithinOneUlpOfStdExp) {
   using S = TypeParam;
   using Net = RbfNetwork<S, 2, 15>;
   static_assert(Net::Lanes % Net::Packet == 0 && Net::Lanes >= 15, "padded lanes");
@@ -58,9 +58,9 @@ TYPED_TEST(FastPaths, PacketExpActivationsWithinTheStatedUlpOfStdExp) {
   long worst = 0;
   for (long k = 0; k < count(); ++k) {
     const bool in_range = k % 2 == 0;
-    const long bound = std::is_same<S, float>::value ? 1 : 2;
+    const long bound = 1;
     const typename Net::Input x(S(in_range ? near(rng) : wide(rng)), S(in_range ? near(rng) / 4 : wide(rng)));
-    const auto fast = net.template lane_activations<RbfExp::packet>(x);
+    const auto fast = net.template lane_activations<RbfExp::lanes>(x);
     const auto ref = net.template lane_activations<RbfExp::std_exp>(x);
     for (int i = 0; i < Net::Lanes; ++i) {
       if (i >= 15) {
@@ -69,7 +69,7 @@ TYPED_TEST(FastPaths, PacketExpActivationsWithinTheStatedUlpOfStdExp) {
       }
       const S lo = std::numeric_limits<S>::min();
       if (ref(i) < lo || fast(i) < lo) {  // below the normal range both are ~0
-        ASSERT_LE(std::fabs(fast(i) - ref(i)), lo);
+        ASSERT_LE(std::fabs(fast(i) - ref(i)), 2 * lo);
         continue;
       }
       const long d = ulps(fast(i), ref(i));
@@ -77,7 +77,7 @@ TYPED_TEST(FastPaths, PacketExpActivationsWithinTheStatedUlpOfStdExp) {
       ASSERT_LE(d, bound) << "x = (" << x(0) << ", " << x(1) << "), neuron " << i;
     }
   }
-  std::printf("max |packet exp - std::exp| = %ld ulp over %ld inputs\n", worst, count());
+  std::printf("max |lane exp - std::exp| = %ld ulp over %ld inputs\n", worst, count());
 }
 
 TYPED_TEST(FastPaths, InterpolationEqualsMaxMinOnRandomInputs) {

@@ -37,7 +37,7 @@ inline ConfigError error(const char* parameter, double value, const char* requir
   return ConfigError{parameter, value, requirement, index, -1};
 }
 template <typename S>
-inline bool finite(S x) { return std::isfinite(static_cast<double>(x)); }
+inline bool finite(S x) { return std::isfinite(x); }  // in S: no double arithmetic on a float-only FPU
 // Helpers that return an error when a condition fails; chained with `if (auto e = ...) return e;`
 template <typename S>
 inline ConfigError require_positive(const char* name, S v, int index = -1) {

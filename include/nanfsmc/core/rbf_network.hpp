@@ -6,26 +6,24 @@
 //
 // Layout for speed (real-time reasons, same equations): the centres are stored per input over
 // `Lanes` >= Neurons slots, Neurons rounded up to a multiple of Eigen's SIMD packet of Scalar (16
-// for the paper's 15 neurons with SSE2/AVX; Lanes = Neurons without SIMD, e.g. on a Cortex-M4).
-// Eq. (8) is then evaluated for all lanes at once with Eigen's packet exp (no libm call, no
-// -ffast-math needed); the padding lanes are zeroed and never reach the output.
-// Accuracy of Eigen's exp (Eigen 3.4, Cephes polynomial/rational forms) against std::exp over the
-// arguments Eq. (8) can produce (tests/core/test_fast_paths.cpp, 10^6 random inputs): <= 1 ulp in
-// float, <= 2 ulp in double; the relative error of h, and so of u_hat, is below 3e-16 / 1.2e-7.
-// `Exp::std_exp` evaluates the same layout with std::exp (the reference path, and what a
-// target without SIMD gets anyway, since Eigen's scalar exp is std::exp).
+// for the paper's 15 neurons with SSE2/AVX/AVX-512; Lanes = Neurons without SIMD, e.g. on a
+// Cortex-M4). Eq. (8) is evaluated for all lanes by plain fixed-length loops the compiler
+// vectorizes, with the exp of core/lane_exp.hpp (no libm call, no -ffast-math; <= 1 ulp from
+// std::exp, tested); the padding lanes are zeroed and never reach the output.
+// `RbfExp::std_exp` evaluates the same layout with std::exp (the reference path).
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <vector>
 
 #include "nanfsmc/core/config_error.hpp"
+#include "nanfsmc/core/lane_exp.hpp"
 
 namespace nanfsmc {
 
 /// How Eq. (8)'s exponentials are evaluated.
 enum class RbfExp {
-  packet,   ///< Eigen's vectorized exp over all lanes (default; <= 2 ulp from std::exp, 1 in float)
+  lanes,    ///< core/lane_exp.hpp over all lanes, vectorized (default; <= 1 ulp from std::exp)
   std_exp,  ///< std::exp per neuron (reference)
 };
 
@@ -78,24 +76,38 @@ class RbfNetwork {
   }
 
   /// h(x), Eq. (8), on all lanes (padding lanes are 0).
-  template <RbfExp E = RbfExp::packet>
-  LaneArray lane_activations(const Input& x) const {
-    LaneArray d2 = (c_.col(0) - x(0)).square();
-    for (int j = 1; j < Inputs; ++j) d2 += (c_.col(j) - x(j)).square();
-    LaneArray arg = -d2 * inv_two_rho2_;
-    LaneArray h;
-    if constexpr (E == RbfExp::packet) {
-      h = arg.exp();
-    } else {
-      for (int i = 0; i < Lanes; ++i) h(i) = std::exp(arg(i));
+  template <RbfExp E = RbfExp::lanes>
+  void lane_activations(const Input& x, Scalar (&h)[Lanes]) const {
+    Scalar arg[Lanes];
+    for (int i = 0; i < Lanes; ++i) {
+      const Scalar d = c_[0][i] - x(0);
+      arg[i] = d * d;
     }
-    if constexpr (Lanes > Neurons) h.template tail<Lanes - Neurons>().setZero();
-    return h;
+    for (int j = 1; j < Inputs; ++j)
+      for (int i = 0; i < Lanes; ++i) {
+        const Scalar d = c_[j][i] - x(j);
+        arg[i] += d * d;
+      }
+    for (int i = 0; i < Lanes; ++i) arg[i] = -arg[i] * inv_two_rho2_[i];
+    if constexpr (E == RbfExp::lanes) {
+      detail::lane_exp(arg, h);
+    } else {
+      for (int i = 0; i < Lanes; ++i) h[i] = std::exp(arg[i]);
+    }
+    for (int i = Neurons; i < Lanes; ++i) h[i] = Scalar(0);
+  }
+  template <RbfExp E = RbfExp::lanes>
+  LaneArray lane_activations(const Input& x) const {
+    Scalar h[Lanes];
+    lane_activations<E>(x, h);
+    return Eigen::Map<const LaneArray>(h);
   }
   /// h(x), Eq. (8).
-  template <RbfExp E = RbfExp::packet>
+  template <RbfExp E = RbfExp::lanes>
   Activations activations(const Input& x) const {
-    return lane_activations<E>(x).template head<Neurons>().matrix();
+    Scalar h[Lanes];
+    lane_activations<E>(x, h);
+    return Eigen::Map<const Activations>(h);
   }
   /// u_hat = h^T w, Eq. (6).
   Scalar output(const Activations& h) const { return h.dot(w_); }
@@ -104,11 +116,13 @@ class RbfNetwork {
   const Weights& weights() const { return w_; }
   void set_weights(const Weights& w) { w_ = w; }
   void reset_weights() { w_.setZero(); }
-  /// The parameters as configured (rebuilt from the stored layout: centres are not kept twice).
+  /// The parameters as configured, rebuilt from the stored layout (centres and widths are not kept
+  /// twice; rho_i comes back within 1 ulp).
   Params params() const {
     Params p;
-    p.centres = c_.template topRows<Neurons>().transpose();
-    p.rho = rho_;
+    for (int i = 0; i < Neurons; ++i)
+      for (int j = 0; j < Inputs; ++j) p.centres(j, i) = c_[j][i];
+    for (int i = 0; i < Neurons; ++i) p.rho(i) = std::sqrt(Scalar(0.5) / inv_two_rho2_[i]);  // within 1 ulp of rho_i as given
     return p;
   }
 
@@ -145,15 +159,15 @@ class RbfNetwork {
 
  private:
   void store(const Params& p) {
-    c_.setZero();
-    inv_two_rho2_.setZero();
-    c_.template topRows<Neurons>() = p.centres.transpose();
-    rho_ = p.rho;
-    for (int i = 0; i < Neurons; ++i) inv_two_rho2_(i) = Scalar(1) / (Scalar(2) * p.rho(i) * p.rho(i));
+    for (int i = 0; i < Lanes; ++i) {
+      const bool real = i < Neurons;
+      for (int j = 0; j < Inputs; ++j) c_[j][i] = real ? p.centres(j, i) : Scalar(0);
+      inv_two_rho2_[i] = real ? Scalar(1) / (Scalar(2) * p.rho(i) * p.rho(i)) : Scalar(0);
+    }
   }
-  Eigen::Array<Scalar, Lanes, Inputs> c_;  ///< column j: input j of every centre (structure of arrays)
-  LaneArray inv_two_rho2_;                 ///< 1 / (2 rho_i^2); 0 on padding lanes
-  Activations rho_;                        ///< rho_i as given (kept for params())
+  static constexpr std::size_t kAlign = sizeof(Scalar) * std::size_t(Packet);
+  alignas(kAlign) Scalar c_[Inputs][Lanes];  ///< c_[j][i]: input j of centre i (structure of arrays)
+  alignas(kAlign) Scalar inv_two_rho2_[Lanes]; ///< 1 / (2 rho_i^2); 0 on padding lanes
   Weights w_ = Weights::Zero();
 };
 

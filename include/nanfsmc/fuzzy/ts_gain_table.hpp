@@ -15,9 +15,11 @@
 // Inference (Params::inference, a named option; the result is the same function either way):
 //  - max_min:       Eq. (30) as written: 2N-1 memberships, MAX over each mirrored pair, weighted
 //                   average. O(N) with a division.
-//  - interpolation: the two neighbouring breakpoints of |e|: delta_bar_i + (|e| - e_i) s_i with the
-//                   slopes s_i precomputed at configuration. Branch-free segment search, no division,
-//                   no libm call: the real-time path.
+//  - interpolation: the two neighbouring breakpoints of |e|:
+//                   delta_bar_i + (|e| - e_i) (delta_bar_{i+1} - delta_bar_i) / (e_{i+1} - e_i).
+//                   Branch-free segment search, one division, no libm call: the real-time path. (The
+//                   slopes are not stored: 4 (B-1) bytes of RAM on a microcontroller against one
+//                   division per step.)
 //  - automatic:     interpolation when configure() verifies that the sets form the symmetric
 //                   triangular partition (weighted average == interpolation at every breakpoint, every
 //                   segment midpoint and beyond the last breakpoint, to a few ulp), else max_min. For the
@@ -34,7 +36,7 @@
 namespace nanfsmc {
 
 /// Inference of the TS gain table (see ts_gain_table.hpp).
-enum class FuzzyInference { automatic, max_min, interpolation };
+enum class FuzzyInference : unsigned char { automatic, max_min, interpolation };
 
 template <typename Scalar_, int Breakpoints_>
 class TsGainTable {
@@ -66,8 +68,6 @@ class TsGainTable {
   ConfigError configure(const Params& p) {
     if (auto e = validate(p)) return e;
     p_ = p;
-    for (int i = 0; i + 1 < Breakpoints; ++i) slope_[i] = (p.delta_bar[i + 1] - p.delta_bar[i]) / (p.e[i + 1] - p.e[i]);
-    slope_[Breakpoints - 1] = Scalar(0);
     const bool partition = is_triangular_partition();
     if (p.inference == FuzzyInference::interpolation && !partition)
       return detail::error("inference", double(static_cast<int>(p.inference)),
@@ -94,9 +94,10 @@ class TsGainTable {
   Scalar evaluate_interpolation(Scalar e) const {
     const Scalar x = e < Scalar(0) ? -e : e;
     if (!(x < p_.e[Breakpoints - 1])) return p_.delta_bar[Breakpoints - 1];  // also NaN
-    int i = 0;  // e_i <= x < e_{i+1}: counting compares vectorizes and never mispredicts
-    for (int k = 1; k < Breakpoints - 1; ++k) i += x >= p_.e[k] ? 1 : 0;
-    return p_.delta_bar[i] + (x - p_.e[i]) * slope_[i];
+    int n = 0;  // e_i <= x < e_{i+1} with i = n - 1 (e_0 = 0 <= x counts, e_{N-1} > x does not):
+    for (int k = 0; k < Breakpoints; ++k) n += x >= p_.e[k] ? 1 : 0;  // counting vectorizes, never mispredicts
+    const int i = n - 1;
+    return p_.delta_bar[i] + (x - p_.e[i]) * (p_.delta_bar[i + 1] - p_.delta_bar[i]) / (p_.e[i + 1] - p_.e[i]);
   }
 
   /// Eq. (30) as written: MAX-MIN over the 2N-1 sets, then the weighted average.
@@ -137,7 +138,6 @@ class TsGainTable {
     return same(Scalar(2) * p_.e[Breakpoints - 1]);
   }
   Params p_{};
-  std::array<Scalar, Breakpoints> slope_{};  ///< (delta_bar_{i+1} - delta_bar_i) / (e_{i+1} - e_i)
   FuzzyInference mode_ = FuzzyInference::max_min;
 };
 
