@@ -22,3 +22,4 @@
 #include "nanfsmc/plants/plant.hpp"
 #include "nanfsmc/plants/quadruple_tank.hpp"
 #include "nanfsmc/presets/paper.hpp"
+#include "nanfsmc/presets/paper_constexpr.hpp"

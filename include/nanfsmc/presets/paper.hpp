@@ -9,73 +9,16 @@
 #include "nanfsmc/core/adaptive_neural_smc.hpp"
 #include "nanfsmc/core/pid.hpp"
 #include "nanfsmc/plants/coupled_tank.hpp"
+#include "nanfsmc/presets/paper_constexpr.hpp"
 
 namespace nanfsmc::paper {
 
-constexpr int kNeurons = 15;      ///< Sec. III.A
-constexpr int kBreakpoints = 16;  ///< Sec. III.B: e_0 .. e_15
-
-template <typename Scalar>
-using NanfsmcController = Nanfsmc<Scalar, kNeurons, kBreakpoints>;
-template <typename Scalar>
-using AnsmcController = Ansmc<Scalar, kNeurons>;
+// The controller presets (NanfsmcController, AnsmcController, rbf(), fuzzy_table(), nanfsmc(),
+// ansmc()) and their numbers are in presets/paper_constexpr.hpp, shared with firmware.
 
 /// Table I with C1 = C2 = 0.55 (fitted to the steady voltages of Fig. 15).
 template <typename Scalar>
 typename CoupledTank<Scalar>::Params coupled_tank() { return {}; }
-
-/// RBF centres on a 5 x 3 grid, e_bar in {-1,-0.5,0,0.5,1}, e_bar_dot in {-0.1,0,0.1} (Fig. 5),
-/// equal widths rho^2 = 0.35 (Sec. IV).
-template <typename Scalar>
-typename RbfNetwork<Scalar, 2, kNeurons>::Params rbf() {
-  using Rbf = RbfNetwork<Scalar, 2, kNeurons>;
-  typename Rbf::Params p;
-  throw_if_error(Rbf::grid_centres({std::vector<Scalar>{-1, -0.5, 0, 0.5, 1}, std::vector<Scalar>{-0.1, 0, 0.1}}, p.centres));
-  p.set_equal_width(std::sqrt(Scalar(0.35)));
-  return p;
-}
-
-/// The fuzzy table of Sec. III.B / Fig. 7.
-template <typename Scalar>
-typename TsGainTable<Scalar, kBreakpoints>::Params fuzzy_table() {
-  return {{Scalar(0), Scalar(0.1), Scalar(0.15), Scalar(0.2), Scalar(0.25), Scalar(0.3), Scalar(0.35), Scalar(0.4),
-           Scalar(0.6), Scalar(0.8), Scalar(1.2), Scalar(1.6), Scalar(2), Scalar(2.5), Scalar(3), Scalar(4)},
-          {Scalar(0.04), Scalar(0.06), Scalar(0.08), Scalar(0.1), Scalar(0.2), Scalar(0.23), Scalar(0.24), Scalar(0.25),
-           Scalar(0.26), Scalar(0.3), Scalar(0.34), Scalar(0.38), Scalar(0.42), Scalar(0.46), Scalar(0.5), Scalar(0.6)}};
-}
-
-/// Shared part of NANFSMC and ANSMC (Sec. IV): k1 = 0.1, k = 1/30, rho^2 = 0.35, Q^-1 = 0.012
-/// after an 11 s start-up with Q^-1 = 0.046 and delta_bar = 0.3; per-sample adaptation; gamma = 0;
-/// derivative filter tau = 1 s; pump limits [0, 12] V.
-template <typename Controller>
-typename Controller::Params adaptive_common() {
-  using Scalar = typename Controller::Scalar;
-  typename Controller::Params p;
-  p.rbf = rbf<Scalar>();
-  p.surface = {Scalar(0.1), Scalar(1.0 / 30.0), Scalar(1.0 / 30.0), false};
-  p.derivative.tau_s = Scalar(1);
-  p.law.Q_inv = Scalar(0.012);
-  p.law.form = AdaptationForm::per_sample;
-  p.smc = {Scalar(0), Scalar(1), Scalar(0)};
-  p.startup = {Scalar(11), Scalar(0.046), Scalar(0.3)};
-  p.u_min = Scalar(0);
-  p.u_max = Scalar(12);
-  return p;
-}
-
-template <typename Scalar>
-typename NanfsmcController<Scalar>::Params nanfsmc() {
-  auto p = adaptive_common<NanfsmcController<Scalar>>();
-  p.gain = fuzzy_table<Scalar>();
-  return p;
-}
-
-template <typename Scalar>
-typename AnsmcController<Scalar>::Params ansmc() {
-  auto p = adaptive_common<AnsmcController<Scalar>>();
-  p.gain.delta_bar = Scalar(0.1);
-  return p;
-}
 
 /// Table II gains (kp [V/cm], ki [V/(cm s)], kd [V s/cm]) of cases 1..7; case 1 is the one chosen.
 constexpr std::array<std::array<double, 3>, 7> kPidCases = {{{1.0, 0.0458, 1.2},
