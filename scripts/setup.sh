@@ -1,22 +1,31 @@
 #!/usr/bin/env bash
 # Installs what the build and the tests need, if it is missing, and can be run again:
 #  - Debian packages (compiler, CMake, Ninja, Eigen 3.4, GoogleTest, Google Benchmark, Python venv)
+#  - the Cortex-M4F firmware check (scripts/firmware_size.sh): gcc-arm-none-eabi, newlib, and QEMU
+#    to count instructions (without recommends: the toolchain alone is large)
 #  - a Python virtual environment .venv with the pinned-by-name Python packages
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 debs=(g++ cmake ninja-build libeigen3-dev libgtest-dev libbenchmark-dev libcli11-dev python3-venv python3-dev)
-missing=()
-for p in "${debs[@]}"; do
-  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
+fw_debs=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+updated=0
+install_missing() {  # install_missing <apt options...> -- <packages...>
+  local opts=() missing=()
+  while [ "$1" != "--" ]; do opts+=("$1"); shift; done
+  shift
+  for p in "$@"; do
+    dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+  done
+  [ ${#missing[@]} -gt 0 ] || return 0
   echo "setup: installing Debian packages: ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" -ne 0 ] && sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
-fi
+  if [ $updated -eq 0 ]; then $sudo apt-get update -qq; updated=1; fi
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${opts[@]}" "${missing[@]}"
+}
+install_missing -- "${debs[@]}"
+install_missing --no-install-recommends -- "${fw_debs[@]}"
 
 py="${PYTHON:-python3}"
 venv="$root/.venv"

@@ -29,6 +29,12 @@ nanfsmc_add_gtest(test_fast_paths core/test_fast_paths.cpp)
 nanfsmc_add_gtest(test_no_alloc core/test_no_alloc.cpp common/alloc_counter.cpp)
 target_compile_definitions(test_no_alloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 
+# The Cortex-M4F image (firmware/): builds at -Os and -O2, runs under QEMU, reports flash, RAM and
+# instructions per step. Skips itself (passes with a message) when the ARM toolchain is absent.
+add_test(NAME firmware_size
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/firmware_size.sh --check --out ${CMAKE_BINARY_DIR}/firmware)
+set_tests_properties(firmware_size PROPERTIES TIMEOUT 900 LABELS firmware)
+
 # Consumer project built against the installed package (find_package(nanfsmc)).
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND}

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# Builds the minimal Cortex-M4F image of firmware/ (one SISO NANFSMC controller in float, configured
+# from presets/paper_constexpr.hpp) with Debian's gcc-arm-none-eabi + newlib nano, at -Os and -O2
+# (-fno-exceptions -fno-rtti, no heap), and reports:
+#  - flash (.isr_vector + .text + .rodata + .data init) of the image, and of step + configure: the
+#    image minus the same image whose main() leaves the controller alone (NANFSMC_FW_EMPTY), split
+#    into configure (an image that configures but never steps, minus the empty one) and step;
+#  - RAM (.data + .bss) and the controller object (its symbol size);
+#  - instructions per control step, counted by QEMU (qemu-system-arm, mps2-an386 = Cortex-M4F, one
+#    instruction per translation block, every executed block logged): the difference between two
+#    images that run 1300 and 1500 steps, divided by 200 (steps after the 11 s start-up).
+# Usage: scripts/firmware_size.sh [--check] [--out DIR]   (default DIR: build/firmware)
+#   --check: fail unless the image builds, runs under QEMU (when installed) and exits 0.
+# Exits 0 with a message when the toolchain is not installed (CI installs it via scripts/setup.sh).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+out="$root/build/firmware"
+check=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --check) check=1 ;;
+    --out) out="$2"; shift ;;
+    *) echo "firmware_size: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+if ! command -v arm-none-eabi-g++ >/dev/null 2>&1; then
+  echo "firmware_size: arm-none-eabi-g++ not found (Debian: gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib); skipped"
+  exit 0
+fi
+mkdir -p "$out"
+fw="$root/firmware"
+eigen="$(pkg-config --cflags-only-I eigen3 2>/dev/null || echo -I/usr/include/eigen3)"
+cpu=(-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16)
+common=("${cpu[@]}" -std=c++17 -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections
+        -DNDEBUG -DEIGEN_NO_DEBUG -Wall -Wextra -I"$root/include" $eigen)
+link=("${cpu[@]}" -nostartfiles -T "$fw/link.ld" --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections)
+
+build() {  # build <name> <opt> [defines...]
+  local name="$1" opt="$2"; shift 2
+  local objs=()
+  for src in main startup f2d; do
+    arm-none-eabi-g++ "${common[@]}" "$opt" "$@" -c "$fw/$src.cpp" -o "$out/$name.$src.o"
+    objs+=("$out/$name.$src.o")
+  done
+  arm-none-eabi-g++ "${link[@]}" "${objs[@]}" -Wl,-Map="$out/$name.map" -o "$out/$name.elf"
+}
+section() {  # section <elf> <name> -> size in bytes (0 if absent)
+  arm-none-eabi-size -A "$1" | awk -v s="$2" '$1 == s { print $2; f = 1 } END { if (!f) print 0 }'
+}
+flash() { echo $(( $(section "$1" .isr_vector) + $(section "$1" .text) + $(section "$1" .rodata) + $(section "$1" .data) + $(section "$1" .init_array) + $(section "$1" .ARM.exidx) )); }
+ram() { echo $(( $(section "$1" .data) + $(section "$1" .bss) )); }
+object_size() { arm-none-eabi-nm -S "$1" | awk '$4 == "controller" { print strtonum("0x" $2) }' 2>/dev/null || true; }
+count_instructions() {  # count_instructions <elf> -> executed instructions, or empty without QEMU
+  command -v qemu-system-arm >/dev/null 2>&1 || return 0
+  timeout 300 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -nographic -semihosting -kernel "$1" \
+    -singlestep -d exec,nochain -D /dev/stdout | grep -c '^Trace' || true
+}
+
+json="$out/firmware.json"
+md="$out/firmware.md"
+echo "[" > "$json"
+{
+  echo "| build | image flash [B] | step + configure flash [B] | of which configure [B] | of which step [B] | RAM .data+.bss [B] | controller object [B] | instructions / step |"
+  echo "|---|---|---|---|---|---|---|---|"
+} > "$md"
+first=1
+status=0
+for opt in -Os -O2; do
+  tag="${opt#-}"
+  build "full_$tag" "$opt"
+  build "empty_$tag" "$opt" -DNANFSMC_FW_EMPTY
+  build "configure_$tag" "$opt" -DNANFSMC_FW_CONFIGURE_ONLY
+  build "n1300_$tag" "$opt" -DNANFSMC_FW_STEPS=1300
+  build "n1500_$tag" "$opt" -DNANFSMC_FW_STEPS=1500
+  f_full=$(flash "$out/full_$tag.elf"); f_empty=$(flash "$out/empty_$tag.elf"); f_conf=$(flash "$out/configure_$tag.elf")
+  r=$(ram "$out/full_$tag.elf")
+  obj=$(arm-none-eabi-nm -S "$out/full_$tag.elf" | awk '$4 == "controller" { print $2 }')
+  obj=$((16#${obj:-0}))
+  ipstep="n/a (qemu-system-arm not installed)"
+  if command -v qemu-system-arm >/dev/null 2>&1; then
+    set +e
+    timeout 120 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -nographic -semihosting -kernel "$out/full_$tag.elf"
+    rc=$?
+    set -e
+    if [ $rc -ne 0 ]; then echo "firmware_size: the $opt image exited with $rc under QEMU" >&2; status=1; fi
+    a=$(count_instructions "$out/n1300_$tag.elf"); b=$(count_instructions "$out/n1500_$tag.elf")
+    ipstep=$(( (b - a) / 200 ))
+  fi
+  echo "| $opt | $f_full | $((f_full - f_empty)) | $((f_conf - f_empty)) | $((f_full - f_conf)) | $r | $obj | $ipstep |" >> "$md"
+  [ $first -eq 1 ] || echo "," >> "$json"
+  first=0
+  printf '  {"opt": "%s", "image_flash_bytes": %d, "step_configure_flash_bytes": %d, "configure_flash_bytes": %d, "step_flash_bytes": %d, "ram_bytes": %d, "controller_object_bytes": %d, "instructions_per_step": "%s"}' \
+    "$opt" "$f_full" "$((f_full - f_empty))" "$((f_conf - f_empty))" "$((f_full - f_conf))" "$r" "$obj" "$ipstep" >> "$json"
+done
+echo "" >> "$json"
+echo "]" >> "$json"
+echo "firmware ($(arm-none-eabi-g++ --version | head -1); newlib nano; Cortex-M4F, float):"
+cat "$md"
+echo "largest symbols (-Os):"
+arm-none-eabi-nm -S --size-sort -C "$out/full_Os.elf" | grep -v ' [bBdD] ' | tail -12 | \
+  while read -r addr size type name; do printf '  %6d %s\n' "$((16#$size))" "${name:0:100}"; done
+echo "wrote $md, $json"
+[ $check -eq 0 ] || exit $status
+exit 0
