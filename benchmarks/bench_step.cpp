@@ -1,42 +1,345 @@
-// Cost of one control step (Google Benchmark). Compare as ratios within one run; quote medians:
-//   build/benchmarks/bench_step --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
+// Cost of the control step and of its stages (Google Benchmark). Run by scripts/bench.sh, which
+// builds Release at -O3 -march=native and at -O2, repeats, and turns the medians into the ratio
+// table of docs/benchmarks.md. Compare as ratios within one run; quote medians.
+//
+// Inputs are like a closed loop and rule out subnormals: one recording of benchmark 2 on the
+// calibrated rig (sensor noise 0.55 cm, 1.75 s delay; NANFSMC in double) gives the reference and
+// the measured level of 80 000 samples, replayed to every controller. FTZ/DAZ stay off (the
+// default); main() checks that no controller state or output becomes subnormal on the recording.
+//  - throughput: the next sample does not depend on the command;
+//  - latency: the next measurement carries a data dependence on the command (y + 0 * u, which the
+//    compiler may not fold without -ffast-math), so steps cannot overlap.
+// Peers in the same binary: the straightforward step (reference_step.hpp), the hand floor
+// (hand_floor.hpp), and fuzzylite 6 configured to the same TS table (checked to 1e-12 first).
 #include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include <nanfsmc/simulation.hpp>
 
+#include "hand_floor.hpp"
+#include "reference_step.hpp"
+#if NANFSMC_HAVE_FUZZYLITE
+#include <fl/Headers.h>
+#endif
+
 using namespace nanfsmc;
 
-template <typename Controller, typename Scalar>
-static void run_steps(benchmark::State& state, Controller& c) {
-  Scalar y = 0;
-  for (auto _ : state) {
-    const auto r = c.step(Scalar(10), y, Scalar(0.01));
-    y += Scalar(0.01) * (Scalar(0.3) * r.command - Scalar(0.02) * y);
-    benchmark::DoNotOptimize(r);
+namespace {
+
+constexpr double kTs = 0.01;
+
+template <typename S>
+struct Recording {
+  std::vector<S> reference, measured, e_bar, e_bar_dot, e2;
+};
+
+const Recording<double>& recording_double() {
+  static const Recording<double> rec = [] {
+    const CoupledTank<double> plant;
+    paper::NanfsmcController<double> c(paper::nanfsmc<double>());
+    const auto tr = run_closed_loop(plant, c, paper::benchmark2<double>(), paper::calibrated_rig<double>(7));
+    Recording<double> r;
+    r.reference = tr.reference;
+    r.measured = tr.output_measured;
+    DerivativeFilter<double> d(DerivativeFilter<double>::Params{1.0});
+    for (std::size_t k = 0; k < r.reference.size(); ++k) {
+      const double e2 = r.reference[k] - r.measured[k];
+      r.e2.push_back(e2);
+      r.e_bar.push_back(e2 / 30);
+      r.e_bar_dot.push_back(d.update(e2, kTs) / 30);
+    }
+    return r;
+  }();
+  return rec;
+}
+template <typename S>
+const Recording<S>& recording() {
+  if constexpr (std::is_same<S, double>::value) {
+    return recording_double();
+  } else {
+    static const Recording<S> rec = [] {
+      const auto& d = recording_double();
+      auto conv = [](const std::vector<double>& v) { return std::vector<S>(v.begin(), v.end()); };
+      return Recording<S>{conv(d.reference), conv(d.measured), conv(d.e_bar), conv(d.e_bar_dot), conv(d.e2)};
+    }();
+    return rec;
   }
 }
 
-static void BM_NanfsmcStep_double(benchmark::State& s) { paper::NanfsmcController<double> c(paper::nanfsmc<double>()); run_steps<decltype(c), double>(s, c); }
-static void BM_NanfsmcStep_float(benchmark::State& s) { paper::NanfsmcController<float> c(paper::nanfsmc<float>()); run_steps<decltype(c), float>(s, c); }
-static void BM_AnsmcStep_double(benchmark::State& s) { paper::AnsmcController<double> c(paper::ansmc<double>()); run_steps<decltype(c), double>(s, c); }
-static void BM_PidStep_double(benchmark::State& s) { Pid<double> c(paper::pid<double>(1)); run_steps<decltype(c), double>(s, c); }
-static void BM_TsTable_double(benchmark::State& s) {
-  TsGainTable<double, 16> t(paper::fuzzy_table<double>());
-  double e = 0;
-  for (auto _ : s) { benchmark::DoNotOptimize(t.evaluate(e)); e = e > 5 ? -5 : e + 0.37; }
-}
-static void BM_Benchmark2_closed_loop(benchmark::State& s) {  // a whole 800 s run (80 000 samples)
-  const CoupledTank<double> plant;
-  for (auto _ : s) {
-    paper::NanfsmcController<double> c(paper::nanfsmc<double>());
-    auto tr = run_closed_loop(plant, c, paper::benchmark2<double>(), paper::calibrated_rig<double>());
-    benchmark::DoNotOptimize(tr.t_s.data());
+template <typename R> auto command_of(const R& r) { return r.command; }
+inline double command_of(double u) { return u; }
+inline float command_of(float u) { return u; }
+
+template <typename S, bool Latency, typename C>
+void run_steps(benchmark::State& st, C& c) {
+  const auto& in = recording<S>();
+  const std::size_t n = in.reference.size();
+  std::size_t k = 0;
+  S u = 0;
+  for (auto _ : st) {
+    S y = in.measured[k];
+    if constexpr (Latency) y += u * S(0);
+    u = command_of(c.step(in.reference[k], y, S(kTs)));
+    benchmark::DoNotOptimize(u);
+    if (++k == n) k = 0;
   }
+  st.SetItemsProcessed(st.iterations());
 }
-BENCHMARK(BM_NanfsmcStep_double);
-BENCHMARK(BM_NanfsmcStep_float);
-BENCHMARK(BM_AnsmcStep_double);
-BENCHMARK(BM_PidStep_double);
-BENCHMARK(BM_TsTable_double);
-BENCHMARK(BM_Benchmark2_closed_loop)->Unit(benchmark::kMillisecond);
-BENCHMARK_MAIN();
+
+template <typename S> struct Ctl {
+  using Nanfsmc = paper::NanfsmcController<S>;
+  using Ansmc = paper::AnsmcController<S>;
+};
+
+template <typename S, bool Latency> void bm_nanfsmc(benchmark::State& st) { typename Ctl<S>::Nanfsmc c(paper::nanfsmc<S>()); run_steps<S, Latency>(st, c); }
+template <typename S, bool Latency> void bm_nanfsmc_max_min(benchmark::State& st) {
+  auto p = paper::nanfsmc<S>();
+  p.gain.inference = FuzzyInference::max_min;
+  typename Ctl<S>::Nanfsmc c(p);
+  run_steps<S, Latency>(st, c);
+}
+template <typename S, bool Latency> void bm_ansmc(benchmark::State& st) { typename Ctl<S>::Ansmc c(paper::ansmc<S>()); run_steps<S, Latency>(st, c); }
+template <typename S, bool Latency> void bm_pid(benchmark::State& st) { Pid<S> c(paper::pid<S>(1)); run_steps<S, Latency>(st, c); }
+template <typename S, bool Latency> void bm_straightforward(benchmark::State& st) { bench::ReferenceStep<S, 15, 16> c(paper::nanfsmc<S>()); run_steps<S, Latency>(st, c); }
+template <typename S, bool Latency> void bm_hand_floor(benchmark::State& st) { bench::HandFloor<S, 15, 16> c(paper::nanfsmc<S>()); run_steps<S, Latency>(st, c); }
+
+// ---- stages ---------------------------------------------------------------------------------
+template <typename S, RbfExp E> void bm_rbf(benchmark::State& st) {  // Eq. (8) and (6): h(x), h^T w
+  using Net = RbfNetwork<S, 2, 15>;
+  Net net(paper::rbf<S>());
+  net.set_weights(Net::Weights::LinSpaced(S(-1), S(2)));
+  const auto& in = recording<S>();
+  const std::size_t n = in.e_bar.size();
+  std::size_t k = 0;
+  for (auto _ : st) {
+    const S u = net.output(net.template activations<E>(typename Net::Input(in.e_bar[k], in.e_bar_dot[k])));
+    benchmark::DoNotOptimize(u);
+    if (++k == n) k = 0;
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+template <typename S, FuzzyInference I> void bm_fuzzy(benchmark::State& st) {  // Eq. (30)
+  auto p = paper::fuzzy_table<S>();
+  p.inference = I;
+  const TsGainTable<S, 16> t(p);
+  const auto& in = recording<S>();
+  const std::size_t n = in.e2.size();
+  std::size_t k = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(t.evaluate(in.e2[k]));
+    if (++k == n) k = 0;
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+
+#if NANFSMC_HAVE_FUZZYLITE
+// fuzzylite 6: the same 31 sets (triangles, shoulders flat beyond +-e_15), rule i "if e is P_i or
+// e is N_i then delta_bar is D_i" (OR = Maximum), TS weighted average. Same function as Eq. (30).
+struct FuzzyliteTable {
+  fl::Engine engine;
+  fl::InputVariable* in = nullptr;
+  fl::OutputVariable* out = nullptr;
+  FuzzyliteTable() {
+    const auto p = paper::fuzzy_table<double>();
+    const int B = 16;
+    in = new fl::InputVariable("e", -1e6, 1e6);
+    out = new fl::OutputVariable("delta_bar", 0, 1);
+    out->setDefuzzifier(new fl::WeightedAverage("TakagiSugeno"));
+    out->setAggregation(fl::null);
+    auto name = [](const char* s, int i) { return std::string(s) + std::to_string(i); };
+    for (int i = 0; i < B; ++i) {
+      const double inf = fl::inf;
+      if (i == 0) in->addTerm(new fl::Triangle("P0", -p.e[1], 0, p.e[1]));
+      else if (i == B - 1) {
+        in->addTerm(new fl::Trapezoid(name("P", i), p.e[i - 1], p.e[i], inf, inf));
+        in->addTerm(new fl::Trapezoid(name("N", i), -inf, -inf, -p.e[i], -p.e[i - 1]));
+      } else {
+        in->addTerm(new fl::Triangle(name("P", i), p.e[i - 1], p.e[i], p.e[i + 1]));
+        in->addTerm(new fl::Triangle(name("N", i), -p.e[i + 1], -p.e[i], -p.e[i - 1]));
+      }
+      out->addTerm(new fl::Constant(name("D", i), p.delta_bar[i]));
+    }
+    engine.addInputVariable(in);
+    engine.addOutputVariable(out);
+    auto* rules = new fl::RuleBlock("rules");
+    rules->setConjunction(new fl::Minimum);
+    rules->setDisjunction(new fl::Maximum);
+    rules->setImplication(fl::null);
+    rules->setActivation(new fl::General);
+    for (int i = 0; i < B; ++i) {
+      const std::string ante = i == 0 ? "e is P0" : "e is " + name("P", i) + " or e is " + name("N", i);
+      rules->addRule(fl::Rule::parse("if " + ante + " then delta_bar is " + name("D", i), &engine));
+    }
+    engine.addRuleBlock(rules);
+    std::string status;
+    if (!engine.isReady(&status)) std::fprintf(stderr, "fuzzylite engine not ready: %s\n", status.c_str());
+  }
+  double evaluate(double e) {
+    in->setValue(e);
+    engine.process();
+    return out->getValue();
+  }
+};
+void bm_fuzzylite(benchmark::State& st) {
+  FuzzyliteTable t;
+  const auto& in = recording<double>();
+  const std::size_t n = in.e2.size();
+  std::size_t k = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(t.evaluate(in.e2[k]));
+    if (++k == n) k = 0;
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+// Same outputs to 1e-12 on the recording, the breakpoints and beyond, or the run stops.
+bool fuzzylite_agrees() {
+  FuzzyliteTable fl_table;
+  auto p = paper::fuzzy_table<double>();
+  p.inference = FuzzyInference::max_min;
+  const TsGainTable<double, 16> max_min(p);
+  const TsGainTable<double, 16> fast(paper::fuzzy_table<double>());
+  std::vector<double> es = recording<double>().e2;
+  for (int i = -700; i <= 700; ++i) es.push_back(i * 0.01);
+  for (double e : paper::fuzzy_table<double>().e) { es.push_back(e); es.push_back(-e); }
+  double worst = 0;
+  for (double e : es) {
+    const double a = fl_table.evaluate(e);
+    worst = std::max({worst, std::fabs(a - max_min.evaluate(e)), std::fabs(a - fast.evaluate(e))});
+  }
+  std::printf("fuzzylite vs TsGainTable (MAX-MIN and interpolation): max |difference| = %.3g over %zu inputs\n", worst, es.size());
+  return worst <= 1e-12;
+}
+#endif
+
+// ---- scaling --------------------------------------------------------------------------------
+template <int N, int A0, int A1>
+void bm_neurons(benchmark::State& st) {
+  using C = Nanfsmc<double, N, 16>;
+  static_assert(A0 * A1 == N, "grid");
+  typename C::Rbf::Params rbf;
+  std::vector<double> a0, a1;
+  for (int i = 0; i < A0; ++i) a0.push_back(A0 == 1 ? 0.0 : -1.0 + 2.0 * i / (A0 - 1));
+  for (int i = 0; i < A1; ++i) a1.push_back(A1 == 1 ? 0.0 : -0.1 + 0.2 * i / (A1 - 1));
+  throw_if_error(C::Rbf::grid_centres({a0, a1}, rbf.centres));
+  rbf.set_equal_width(std::sqrt(0.35));
+  C c(C::template with_network<15, 2>(paper::nanfsmc<double>(), rbf));
+  run_steps<double, false>(st, c);
+}
+
+template <int Channels>
+void bm_mimo(benchmark::State& st) {
+  using M = MimoNanfsmc<double, Channels>;
+  typename M::Params p;
+  for (auto& c : p.channel) c = paper::nanfsmc<double>();
+  M m(p);
+  const auto& in = recording<double>();
+  const std::size_t n = in.reference.size();
+  std::size_t k = 0;
+  typename M::Vector r, y;
+  for (auto _ : st) {
+    for (int c = 0; c < Channels; ++c) {
+      const std::size_t j = (k + 997 * std::size_t(c)) % n;
+      r(c) = in.reference[j];
+      y(c) = in.measured[j];
+    }
+    benchmark::DoNotOptimize(m.step(r, y, kTs).command);
+    if (++k == n) k = 0;
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+
+// ---- subnormal check --------------------------------------------------------------------------
+template <typename S>
+bool is_subnormal(S x) { return std::fpclassify(x) == FP_SUBNORMAL; }
+template <typename S>
+long subnormals_on_recording() {
+  const auto& in = recording<S>();
+  typename Ctl<S>::Nanfsmc n(paper::nanfsmc<S>());
+  typename Ctl<S>::Ansmc a(paper::ansmc<S>());
+  Pid<S> p(paper::pid<S>(1));
+  long count = 0;
+  for (std::size_t k = 0; k < in.reference.size(); ++k) {
+    n.step(in.reference[k], in.measured[k], S(kTs));
+    a.step(in.reference[k], in.measured[k], S(kTs));
+    p.step(in.reference[k], in.measured[k], S(kTs));
+    const auto& dn = n.diagnostics();
+    const auto& dp = p.diagnostics();
+    for (S v : {dn.e2, dn.e2_dot, dn.S, dn.u_hat, dn.u_sd, dn.delta_bar, dn.command, a.diagnostics().u_hat, a.diagnostics().e2_dot,
+                dp.e2_dot, dp.i, dp.d, dp.command, p.integral()})
+      count += is_subnormal(v);
+    for (int i = 0; i < 15; ++i) count += is_subnormal(n.weights()(i)) + is_subnormal(a.weights()(i));
+  }
+  return count;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+#if defined(__SSE__)
+  const unsigned csr = _mm_getcsr();
+  const bool ftz = csr & 0x8000u, daz = csr & 0x0040u;
+#else
+  const bool ftz = false, daz = false;
+#endif
+  benchmark::AddCustomContext("ftz_daz", std::string("FTZ ") + (ftz ? "on" : "off") + ", DAZ " + (daz ? "on" : "off"));
+  const long sub = subnormals_on_recording<double>() + subnormals_on_recording<float>();
+  std::printf("subnormal values in controller state/outputs on the recording: %ld (FTZ %s, DAZ %s)\n", sub, ftz ? "on" : "off", daz ? "on" : "off");
+  if (sub != 0) return 1;
+#if NANFSMC_HAVE_FUZZYLITE
+  if (!fuzzylite_agrees()) return 1;
+  benchmark::AddCustomContext("fuzzylite", fl::fuzzylite::version());
+#else
+  std::printf("fuzzylite not found at build time: the fuzzylite peer is skipped\n");
+#endif
+  using benchmark::RegisterBenchmark;
+  RegisterBenchmark("step/nanfsmc/double/throughput", bm_nanfsmc<double, false>);
+  RegisterBenchmark("step/nanfsmc/double/latency", bm_nanfsmc<double, true>);
+  RegisterBenchmark("step/nanfsmc/float/throughput", bm_nanfsmc<float, false>);
+  RegisterBenchmark("step/nanfsmc/float/latency", bm_nanfsmc<float, true>);
+  RegisterBenchmark("step/nanfsmc_max_min/double/throughput", bm_nanfsmc_max_min<double, false>);
+  RegisterBenchmark("step/hand_floor/double/throughput", bm_hand_floor<double, false>);
+  RegisterBenchmark("step/hand_floor/double/latency", bm_hand_floor<double, true>);
+  RegisterBenchmark("step/hand_floor/float/throughput", bm_hand_floor<float, false>);
+  RegisterBenchmark("step/hand_floor/float/latency", bm_hand_floor<float, true>);
+  RegisterBenchmark("step/straightforward/double/throughput", bm_straightforward<double, false>);
+  RegisterBenchmark("step/straightforward/double/latency", bm_straightforward<double, true>);
+  RegisterBenchmark("step/straightforward/float/throughput", bm_straightforward<float, false>);
+  RegisterBenchmark("step/straightforward/float/latency", bm_straightforward<float, true>);
+  RegisterBenchmark("step/ansmc/double/throughput", bm_ansmc<double, false>);
+  RegisterBenchmark("step/ansmc/double/latency", bm_ansmc<double, true>);
+  RegisterBenchmark("step/ansmc/float/throughput", bm_ansmc<float, false>);
+  RegisterBenchmark("step/ansmc/float/latency", bm_ansmc<float, true>);
+  RegisterBenchmark("step/pid/double/throughput", bm_pid<double, false>);
+  RegisterBenchmark("step/pid/double/latency", bm_pid<double, true>);
+  RegisterBenchmark("step/pid/float/throughput", bm_pid<float, false>);
+  RegisterBenchmark("step/pid/float/latency", bm_pid<float, true>);
+  RegisterBenchmark("stage/rbf_lane_exp/double", bm_rbf<double, RbfExp::lanes>);
+  RegisterBenchmark("stage/rbf_std_exp/double", bm_rbf<double, RbfExp::std_exp>);
+  RegisterBenchmark("stage/rbf_lane_exp/float", bm_rbf<float, RbfExp::lanes>);
+  RegisterBenchmark("stage/rbf_std_exp/float", bm_rbf<float, RbfExp::std_exp>);
+  RegisterBenchmark("stage/fuzzy_interpolation/double", bm_fuzzy<double, FuzzyInference::automatic>);
+  RegisterBenchmark("stage/fuzzy_max_min/double", bm_fuzzy<double, FuzzyInference::max_min>);
+  RegisterBenchmark("stage/fuzzy_interpolation/float", bm_fuzzy<float, FuzzyInference::automatic>);
+  RegisterBenchmark("stage/fuzzy_max_min/float", bm_fuzzy<float, FuzzyInference::max_min>);
+#if NANFSMC_HAVE_FUZZYLITE
+  RegisterBenchmark("stage/fuzzylite/double", bm_fuzzylite);
+#endif
+  RegisterBenchmark("neurons/5", bm_neurons<5, 5, 1>);
+  RegisterBenchmark("neurons/15", bm_neurons<15, 5, 3>);
+  RegisterBenchmark("neurons/50", bm_neurons<50, 10, 5>);
+  RegisterBenchmark("neurons/135", bm_neurons<135, 15, 9>);
+  RegisterBenchmark("mimo/1", bm_mimo<1>);
+  RegisterBenchmark("mimo/2", bm_mimo<2>);
+  RegisterBenchmark("mimo/4", bm_mimo<4>);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -2,13 +2,15 @@
 // The hand floor: the same NANFSMC equations as the library's step, written for this one
 // configuration (2 inputs, paper table, gamma = 0, no boundary layer, per-sample law, update then
 // output) with nothing the library does for generality or safety beyond the input checks: the
-// centres on 16 padded lanes and Eigen's packet exp (Eq. 8), interpolation for the table (Eq. 30).
+// centres on 16 padded lanes and the vectorized exp of core/lane_exp.hpp (Eq. 8), interpolation with
+// precomputed slopes for the table (Eq. 30).
 // What is left is the arithmetic of the equations; the benchmark compares the library against it.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
 #include "nanfsmc/core/adaptive_neural_smc.hpp"
+#include "nanfsmc/core/lane_exp.hpp"
 
 namespace nanfsmc::bench {
 
@@ -37,7 +39,11 @@ class HandFloor {
     const S e2_dot = primed_ ? (tau * d_ + (e2 - x_prev_)) / (tau + dt) : S(0);
     const S eb = p_.surface.k_e2 * e2, ebd = p_.surface.k_e2dot * e2_dot;
     const S s = ebd + p_.surface.k1 * eb;
-    const A h = (-((c0_ - eb).square() + (c1_ - ebd).square()) * k_).exp() * mask_;
+    S arg[L], hv[L];
+    Eigen::Map<A> arg_map(arg);
+    arg_map = -((c0_ - eb).square() + (c1_ - ebd).square()) * k_;
+    detail::lane_exp(arg, hv);
+    const A h = Eigen::Map<const A>(hv) * mask_;
     const bool startup = elapsed_ < p_.startup.duration_s;
     const S q = startup ? p_.startup.Q_inv : p_.law.Q_inv;
     const A w = w_ + (q * s) * h;

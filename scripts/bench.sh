@@ -1,0 +1,196 @@
+#!/usr/bin/env bash
+# Benchmarks of the control step: builds bench_step in Release at -O3 -march=native and at -O2,
+# runs each with repetitions, builds the firmware image (scripts/firmware_size.sh) when the ARM
+# toolchain is installed, and writes docs/benchmarks.md (tables, each goal's ratio next to its peer,
+# machine, compiler, flags, peers' versions) and docs/benchmarks.json (the raw medians).
+# Usage: scripts/bench.sh            (BENCH_REPETITIONS=9, BENCH_MIN_TIME=0.2 by default)
+# Ratios are of medians of CPU time, measured in the same run of the same binary.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+reps="${BENCH_REPETITIONS:-9}"
+min_time="${BENCH_MIN_TIME:-0.2}"
+work="$root/build/bench"
+mkdir -p "$work" docs
+bash scripts/setup.sh
+# fuzzylite 6 is the peer of the fuzzy stage: optional for the build (skipped with a message), needed here.
+if ! dpkg -s libfuzzylite-dev >/dev/null 2>&1; then
+  sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq libfuzzylite-dev
+fi
+
+configs=("native|-O3 -march=native" "O2|-O2")
+for cfg in "${configs[@]}"; do
+  tag="${cfg%%|*}"; flags="${cfg#*|}"
+  dir="$root/build/bench-$tag"
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="$flags -DNDEBUG" \
+    -DNANFSMC_BUILD_TESTS=OFF -DNANFSMC_BUILD_EXAMPLES=OFF -DNANFSMC_BUILD_BENCHMARKS=ON \
+    -DNANFSMC_BUILD_PYTHON=OFF -DNANFSMC_INSTALL=OFF >/dev/null
+  cmake --build "$dir" -j 2 --target bench_step
+  echo "bench: $flags ($reps repetitions)"
+  "$dir/benchmarks/bench_step" --benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true \
+    --benchmark_min_time="$min_time" --benchmark_out="$work/bench_$tag.json" --benchmark_out_format=json \
+    | grep -E "median|subnormal|fuzzylite" || true
+done
+
+fw_json=""
+if command -v arm-none-eabi-g++ >/dev/null 2>&1; then
+  bash scripts/firmware_size.sh --out "$root/build/firmware"
+  fw_json="$root/build/firmware/firmware.json"
+fi
+
+export BENCH_WORK="$work" BENCH_FW_JSON="$fw_json" BENCH_REPS="$reps"
+export BENCH_CXX="$(c++ --version | head -1)"
+export BENCH_ARM_CXX="$(arm-none-eabi-g++ --version 2>/dev/null | head -1 || true)"
+export BENCH_CPU="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
+export BENCH_VERSIONS="$(for p in libbenchmark-dev libeigen3-dev libfuzzylite-dev libnewlib-arm-none-eabi qemu-system-arm; do printf '%s %s; ' "$p" "$(dpkg-query -W -f='${Version}' "$p" 2>/dev/null || echo absent)"; done)"
+python3 - <<'PY'
+import json, os, datetime
+
+work = os.environ["BENCH_WORK"]
+def medians(tag):
+    with open(os.path.join(work, f"bench_{tag}.json")) as f:
+        data = json.load(f)
+    out = {}
+    for b in data["benchmarks"]:
+        if b.get("aggregate_name") == "median":
+            out[b["run_name"]] = b["cpu_time"]  # ns
+    return out, data.get("context", {})
+
+runs = {tag: medians(tag) for tag in ("native", "O2")}
+flags = {"native": "-O3 -march=native", "O2": "-O2"}
+
+def fmt(x):
+    return f"{x:.3g}" if x < 100 else f"{x:.0f}"
+
+lines = []
+P = lines.append
+P("# Benchmarks")
+P("")
+P("Produced by `bash scripts/bench.sh` (this whole file; raw medians in `docs/benchmarks.json`).")
+P(f"Medians of CPU time over {os.environ['BENCH_REPS']} repetitions; every ratio is of two medians of the same run of the")
+P("same binary. The machine is shared and noisy: compare ratios, not absolute times.")
+P("")
+P("## Machine, compiler, peers")
+P("")
+ctx = runs["native"][1]
+P(f"- CPU: {os.environ['BENCH_CPU']}; measured {datetime.datetime.utcnow().strftime('%Y-%m-%d %H:%M')} UTC")
+P(f"- compiler: {os.environ['BENCH_CXX']}; flags: `-O3 -march=native -DNDEBUG` and `-O2 -DNDEBUG` (CMake Release, C++17, no -ffast-math)")
+P(f"- packages: {os.environ['BENCH_VERSIONS']}")
+P(f"- fuzzylite: {ctx.get('fuzzylite', 'not built (libfuzzylite-dev absent)')}; denormals: {ctx.get('ftz_daz', '?')} "
+  "(the default; the inputs keep every state normal, which bench_step checks before it runs)")
+P("- inputs: a recording of benchmark 2 on the calibrated rig (noise 0.55 cm, delay 1.75 s), 80 000 samples replayed "
+  "to every controller; throughput = the next sample does not depend on the command, latency = the next "
+  "measurement depends on the command (`y + 0 * u`)")
+P("")
+
+def goal_rows(tag):
+    m, _ = runs[tag]
+    g = []
+    def row(name, ours_key, peer_key, op, target, ratio=None, peer_over_ours=False):
+        if ours_key not in m or peer_key not in m:
+            g.append((name, ours_key, "-", peer_key, "-", "-", "not measured"))
+            return
+        a, b = m[ours_key], m[peer_key]
+        r = b / a if peer_over_ours else a / b
+        ok = (r <= target) if op == "<=" else (r >= target)
+        g.append((name, f"{fmt(a)} ns", ours_key, f"{fmt(b)} ns", peer_key, f"{r:.2f}", f"{op} {target}: {'met' if ok else 'NOT met'}"))
+    for s in ("double", "float"):
+        row(f"NANFSMC step / hand floor ({s})", f"step/nanfsmc/{s}/throughput", f"step/hand_floor/{s}/throughput", "<=", 2)
+        row(f"straightforward step / NANFSMC step ({s})", f"step/nanfsmc/{s}/throughput", f"step/straightforward/{s}/throughput", ">=", 4, peer_over_ours=True)
+    row("fuzzylite 6 / fuzzy stage (double)", "stage/fuzzy_interpolation/double", "stage/fuzzylite/double", ">=", 200, peer_over_ours=True)
+    return g
+
+for tag in ("native", "O2"):
+    P(f"## Goals at `{flags[tag]}`")
+    P("")
+    P("| goal | ours | ours: benchmark | peer | peer: benchmark | ratio | target |")
+    P("|---|---|---|---|---|---|---|")
+    for name, a, ak, b, bk, r, t in goal_rows(tag):
+        if b == "-":
+            P(f"| {name} | - | `{a}` | - | `{ak}` | - | {t} |")
+        else:
+            P(f"| {name} | {a} | `{ak}` | {b} | `{bk}` | {r} | {t} |")
+    m, _ = runs[tag]
+    siso = m.get("step/nanfsmc/double/throughput")
+    if siso:
+        P("")
+        P("MIMO (NANFSMC double, the quadruple-tank controller): overhead per channel over the SISO step (goal <= 10 %):")
+        P("")
+        P("| channels | time [ns] | per channel [ns] | overhead per channel over SISO |")
+        P("|---|---|---|---|")
+        for c in (1, 2, 4):
+            t = m.get(f"mimo/{c}")
+            if t:
+                P(f"| {c} | {fmt(t)} | {fmt(t / c)} | {100 * (t / c / siso - 1):+.1f} % |")
+    ns = [(n, m.get(f"neurons/{n}")) for n in (5, 15, 50, 135)]
+    ns = [(n, t) for n, t in ns if t]
+    if len(ns) >= 2:
+        xs = [n for n, _ in ns]; ys = [t for _, t in ns]
+        k = len(xs); mx = sum(xs) / k; my = sum(ys) / k
+        b = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+        a = my - b * mx
+        ss = sum((y - my) ** 2 for y in ys); res = sum((y - a - b * x) ** 2 for x, y in zip(xs, ys))
+        P("")
+        P(f"Scaling in neurons (NANFSMC double step): least-squares fit t = {a:.1f} ns + {b:.2f} ns x N, R^2 = {1 - res / ss:.4f}:")
+        P("")
+        P("| neurons | time [ns] | fit [ns] | residual |")
+        P("|---|---|---|---|")
+        for x, y in zip(xs, ys):
+            P(f"| {x} | {fmt(y)} | {fmt(a + b * x)} | {100 * (y / (a + b * x) - 1):+.1f} % |")
+    P("")
+
+P("## All medians [ns]")
+P("")
+P("| benchmark | " + " | ".join(f"`{flags[t]}`" for t in runs) + " |")
+P("|---|" + "---|" * len(runs))
+names = list(runs["native"][0].keys())
+for n in names:
+    P(f"| `{n}` | " + " | ".join(fmt(runs[t][0][n]) if n in runs[t][0] else "-" for t in runs) + " |")
+P("")
+P("- `step/*`: one control step. `nanfsmc` is the library (paper preset: interpolation detected for the TS table, "
+  "lane exp for Eq. 8); `nanfsmc_max_min` the same with `FuzzyInference::max_min`; `straightforward` is "
+  "`benchmarks/reference_step.hpp` (a loop of std::exp, the 31-set weighted average); `hand_floor` is "
+  "`benchmarks/hand_floor.hpp` (the same equations for this one configuration, 16 padded lanes, the same lane exp, "
+  "interpolation with precomputed slopes, no generality, no diagnostics). PID is Eq. (31) with the paper's case 1.")
+P("- `stage/*`: Eq. (8) + (6) alone (`rbf_lane_exp`: the library; `rbf_std_exp`: the same layout with std::exp), "
+  "Eq. (30) alone (`fuzzy_interpolation`, `fuzzy_max_min`, `fuzzylite`: fuzzylite 6 `Engine::process()` on the same "
+  "31 sets, checked equal to 1e-12 before the run).")
+P("- `neurons/N`: the NANFSMC double step with N neurons (grids 5x1, 5x3, 10x5, 15x9); `mimo/C`: `MimoNanfsmc<double, C>`.")
+P("")
+
+fw = os.environ.get("BENCH_FW_JSON")
+if fw and os.path.exists(fw):
+    rows = json.load(open(fw))
+    P("## Firmware: Cortex-M4F, float")
+    P("")
+    P(f"`bash scripts/firmware_size.sh` ({os.environ['BENCH_ARM_CXX']}, newlib nano, `-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard "
+      "-fno-exceptions -fno-rtti`, no heap): a minimal image with one SISO NANFSMC controller configured from "
+      "`presets/paper_constexpr.hpp`. Goals: <= 2048 B flash for step + configure, <= 512 B for the controller object.")
+    P("")
+    P("| build | image flash [B] | step + configure flash [B] | of which configure [B] | of which step [B] | RAM .data+.bss [B] | controller object [B] | instructions / step |")
+    P("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        P(f"| `{r['opt']}` | {r['image_flash_bytes']} | {r['step_configure_flash_bytes']} | {r['configure_flash_bytes']} | {r['step_flash_bytes']} | {r['ram_bytes']} | {r['controller_object_bytes']} | {r['instructions_per_step']} |")
+    P("")
+    for r in rows:
+        try:
+            n = int(r["instructions_per_step"])
+        except ValueError:
+            continue
+        lo, hi = n * 1.0, n * 2.0
+        P(f"- `{r['opt']}`: {n} instructions per step. On the paper's TMS320F28379D at 200 MHz in a 100 Hz loop, assuming "
+          f"the same instruction count and 1 to 2 cycles per instruction (a different ISA: an assumption, not a measurement), "
+          f"one step takes {lo / 200:.1f}-{hi / 200:.1f} us, {lo / 200 / 100:.3f}-{hi / 200 / 100:.3f} % of the 10 ms period.")
+    P("")
+
+with open(os.path.join("docs", "benchmarks.md"), "w") as f:
+    f.write("\n".join(lines) + "\n")
+allj = {"medians_ns": {t: runs[t][0] for t in runs}, "context": {t: runs[t][1] for t in runs}}
+if fw and os.path.exists(fw):
+    allj["firmware"] = json.load(open(fw))
+with open(os.path.join("docs", "benchmarks.json"), "w") as f:
+    json.dump(allj, f, indent=1)
+print("\n".join(lines))
+print("wrote docs/benchmarks.md, docs/benchmarks.json")
+PY
