@@ -21,8 +21,15 @@
 
 namespace nanfsmc::detail {
 
+#if defined(__GNUC__)
+#define NANFSMC_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define NANFSMC_ALWAYS_INLINE inline
+#endif
+
+// Always inlined: as a call it costs a third of the step (its arrays go through memory).
 template <typename Scalar, int Lanes>
-inline void lane_exp(const Scalar (&x)[Lanes], Scalar (&y)[Lanes]) {
+NANFSMC_ALWAYS_INLINE void lane_exp(const Scalar (&x)[Lanes], Scalar (&y)[Lanes]) {
   static_assert(std::is_same<Scalar, double>::value || std::is_same<Scalar, float>::value, "lane_exp: float or double");
   constexpr bool dbl = std::is_same<Scalar, double>::value;
   using Bits = std::conditional_t<dbl, std::uint64_t, std::uint32_t>;

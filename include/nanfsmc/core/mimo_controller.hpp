@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <type_traits>
 
 #include "nanfsmc/core/adaptive_neural_smc.hpp"
@@ -128,6 +129,7 @@ class MimoController : public detail::neurons_of<Channel_> {
       diag_[std::size_t(c)] = ch.diagnostics();
       u_last_(p_.pairing[std::size_t(c)]) = ch.last_command();
     }
+    rejected_ = false;
   }
 
   /// One step: references y_d and measurements y per channel [output unit], dt since the last step [s].
@@ -147,14 +149,14 @@ class MimoController : public detail::neurons_of<Channel_> {
     // so the channels are stepped in place; the mutable state of a channel is saved before its step
     // (not its parameters: no per-step copy of centres or tables) unless it is the last channel and
     // nothing has faulted yet, and restored when any channel faults.
-    std::array<Backup, Channels_> saved;
+    std::array<std::optional<Backup>, Channels_> saved;  // constructed only when used
     int saved_count = 0;  // channels 0..saved_count-1 are saved
     Result r;
     r.command = u_last_;
     for (int c = 0; c < channels; ++c) {
       auto& ch = channels_[std::size_t(c)];
       if (c + 1 < channels || is_fault(st)) {
-        saved[std::size_t(c)] = save(ch);
+        saved[std::size_t(c)].emplace(save(ch));
         saved_count = c + 1;
       }
       StepResult<Scalar> rc;
@@ -170,16 +172,18 @@ class MimoController : public detail::neurons_of<Channel_> {
       st |= rc.status;
     }
     if (is_fault(st)) {
-      for (int c = 0; c < saved_count; ++c) restore(channels_[std::size_t(c)], saved[std::size_t(c)]);
+      for (int c = 0; c < saved_count; ++c) restore(channels_[std::size_t(c)], *saved[std::size_t(c)]);
       return reject(st, r.channel_status);
     }
-    for (int c = 0; c < channels; ++c) diag_[std::size_t(c)] = channels_[std::size_t(c)].diagnostics();
+    rejected_ = false;  // diagnostics(c) reads the channels' own
     u_last_ = r.command;
     r.status = st;
     return r;
   }
 
-  const Diagnostics& diagnostics(int c) const { return diag_[std::size_t(c)]; }
+  const Diagnostics& diagnostics(int c) const {
+    return rejected_ ? diag_[std::size_t(c)] : channels_[std::size_t(c)].diagnostics();
+  }
   /// RBF weights of channel c (only for channels that have them).
   template <typename C = Channel>
   const typename C::Weights& weights(int c) const { return channels_[std::size_t(c)].weights(); }
@@ -195,9 +199,11 @@ class MimoController : public detail::neurons_of<Channel_> {
     r.status = st;
     for (int c = 0; c < channels; ++c) {
       r.channel_status[std::size_t(c)] = ch_st[std::size_t(c)] | (st & kFaultMask);
+      if (!rejected_) diag_[std::size_t(c)] = channels_[std::size_t(c)].diagnostics();
       diag_[std::size_t(c)].status = r.channel_status[std::size_t(c)];
       diag_[std::size_t(c)].command = u_last_(p_.pairing[std::size_t(c)]);
     }
+    rejected_ = true;
     return r;
   }
   // The state to undo a channel's step: Channel::State when the channel has one, else the channel.
@@ -214,7 +220,8 @@ class MimoController : public detail::neurons_of<Channel_> {
   }
   Params p_{};
   std::array<Channel, Channels_> channels_{};
-  std::array<Diagnostics, Channels_> diag_{};
+  std::array<Diagnostics, Channels_> diag_{};  ///< what diagnostics(c) reports after a rejected step
+  bool rejected_ = false;                      ///< the last step was rejected
   Vector u_last_ = Vector::Zero();
 };
 
