@@ -7,8 +7,8 @@
 // the measured level of 80 000 samples, replayed to every controller. FTZ/DAZ stay off (the
 // default); main() checks that no controller state or output becomes subnormal on the recording.
 //  - throughput: the next sample does not depend on the command;
-//  - latency: the next measurement carries a data dependence on the command (y + 0 * u, which the
-//    compiler may not fold without -ffast-math), so steps cannot overlap.
+//  - latency: the next measurement carries a data dependence on the command (y + z * u with a z = 0
+//    the compiler cannot see through), so steps cannot overlap.
 // Peers in the same binary: the straightforward step (reference_step.hpp), the hand floor
 // (hand_floor.hpp), and fuzzylite 6 configured to the same TS table (checked to 1e-12 first).
 #include <benchmark/benchmark.h>
@@ -82,10 +82,11 @@ void run_steps(benchmark::State& st, C& c) {
   const auto& in = recording<S>();
   const std::size_t n = in.reference.size();
   std::size_t k = 0;
-  S u = 0;
+  S u = 0, zero = 0;
+  benchmark::DoNotOptimize(zero);  // the compiler cannot know it is 0, so y + zero * u waits for u
   for (auto _ : st) {
     S y = in.measured[k];
-    if constexpr (Latency) y += u * S(0);
+    if constexpr (Latency) y += u * zero;
     u = command_of(c.step(in.reference[k], y, S(kTs)));
     benchmark::DoNotOptimize(u);
     if (++k == n) k = 0;

@@ -4,7 +4,8 @@
 # toolchain is installed, and writes docs/benchmarks.md (tables, each goal's ratio next to its peer,
 # machine, compiler, flags, peers' versions) and docs/benchmarks.json (the raw medians).
 # Usage: scripts/bench.sh            (BENCH_REPETITIONS=9, BENCH_MIN_TIME=0.2 by default)
-# Ratios are of medians of CPU time, measured in the same run of the same binary.
+# Ratios are of medians of CPU time, measured in the same run of the same binary; repetitions of
+# all benchmarks are randomly interleaved, so that a change of load on the machine hits every one.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -29,7 +30,7 @@ for cfg in "${configs[@]}"; do
   cmake --build "$dir" -j 2 --target bench_step
   echo "bench: $flags ($reps repetitions)"
   "$dir/benchmarks/bench_step" --benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true \
-    --benchmark_min_time="$min_time" --benchmark_out="$work/bench_$tag.json" --benchmark_out_format=json \
+    --benchmark_min_time="$min_time" --benchmark_enable_random_interleaving=true --benchmark_out="$work/bench_$tag.json" --benchmark_out_format=json \
     | grep -E "median|subnormal|fuzzylite" || true
 done
 
@@ -81,7 +82,7 @@ P(f"- fuzzylite: {ctx.get('fuzzylite', 'not built (libfuzzylite-dev absent)')}; 
   "(the default; the inputs keep every state normal, which bench_step checks before it runs)")
 P("- inputs: a recording of benchmark 2 on the calibrated rig (noise 0.55 cm, delay 1.75 s), 80 000 samples replayed "
   "to every controller; throughput = the next sample does not depend on the command, latency = the next "
-  "measurement depends on the command (`y + 0 * u`)")
+  "measurement depends on the command (`y + z * u`, z = 0 opaque to the compiler)")
 P("")
 
 def goal_rows(tag):
@@ -144,7 +145,7 @@ P("## All medians [ns]")
 P("")
 P("| benchmark | " + " | ".join(f"`{flags[t]}`" for t in runs) + " |")
 P("|---|" + "---|" * len(runs))
-names = list(runs["native"][0].keys())
+names = sorted(runs["native"][0].keys())
 for n in names:
     P(f"| `{n}` | " + " | ".join(fmt(runs[t][0][n]) if n in runs[t][0] else "-" for t in runs) + " |")
 P("")
