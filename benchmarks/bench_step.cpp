@@ -256,6 +256,16 @@ void bm_mimo(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 
+// ---- a whole 800 s closed-loop run of benchmark 2 (80 000 samples, RK4 x 4), for scale --------
+void bm_closed_loop(benchmark::State& st) {
+  const CoupledTank<double> plant;
+  for (auto _ : st) {
+    paper::NanfsmcController<double> c(paper::nanfsmc<double>());
+    auto tr = run_closed_loop(plant, c, paper::benchmark2<double>(), paper::calibrated_rig<double>());
+    benchmark::DoNotOptimize(tr.t_s.data());
+  }
+}
+
 // ---- subnormal check --------------------------------------------------------------------------
 template <typename S>
 bool is_subnormal(S x) { return std::fpclassify(x) == FP_SUBNORMAL; }
@@ -340,6 +350,7 @@ int main(int argc, char** argv) {
   RegisterBenchmark("mimo/1", bm_mimo<1>);
   RegisterBenchmark("mimo/2", bm_mimo<2>);
   RegisterBenchmark("mimo/4", bm_mimo<4>);
+  RegisterBenchmark("closed_loop/benchmark2", bm_closed_loop)->Unit(benchmark::kMillisecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -55,7 +55,8 @@ def medians(tag):
     out = {}
     for b in data["benchmarks"]:
         if b.get("aggregate_name") == "median":
-            out[b["run_name"]] = b["cpu_time"]  # ns
+            scale = {"ns": 1, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
+            out[b["run_name"]] = b["cpu_time"] * scale  # ns
     return out, data.get("context", {})
 
 runs = {tag: medians(tag) for tag in ("native", "O2")}
@@ -157,7 +158,8 @@ P("- `step/*`: one control step. `nanfsmc` is the library (paper preset: interpo
 P("- `stage/*`: Eq. (8) + (6) alone (`rbf_lane_exp`: the library; `rbf_std_exp`: the same layout with std::exp), "
   "Eq. (30) alone (`fuzzy_interpolation`, `fuzzy_max_min`, `fuzzylite`: fuzzylite 6 `Engine::process()` on the same "
   "31 sets, checked equal to 1e-12 before the run).")
-P("- `neurons/N`: the NANFSMC double step with N neurons (grids 5x1, 5x3, 10x5, 15x9); `mimo/C`: `MimoNanfsmc<double, C>`.")
+P("- `neurons/N`: the NANFSMC double step with N neurons (grids 5x1, 5x3, 10x5, 15x9); `mimo/C`: `MimoNanfsmc<double, C>`; "
+  "`closed_loop/benchmark2`: a whole 800 s run of benchmark 2 on the rig (80 000 samples, RK4 x 4), for scale.")
 P("")
 
 fw = os.environ.get("BENCH_FW_JSON")
