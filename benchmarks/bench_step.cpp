@@ -242,16 +242,17 @@ void bm_mimo(benchmark::State& st) {
   M m(p);
   const auto& in = recording<double>();
   const std::size_t n = in.reference.size();
-  std::size_t k = 0;
+  std::array<std::size_t, Channels> j{};  // channel c replays the recording from 997 c on (no % per step)
+  for (int c = 0; c < Channels; ++c) j[std::size_t(c)] = (997 * std::size_t(c)) % n;
   typename M::Vector r, y;
   for (auto _ : st) {
     for (int c = 0; c < Channels; ++c) {
-      const std::size_t j = (k + 997 * std::size_t(c)) % n;
-      r(c) = in.reference[j];
-      y(c) = in.measured[j];
+      auto& i = j[std::size_t(c)];
+      r(c) = in.reference[i];
+      y(c) = in.measured[i];
+      if (++i == n) i = 0;
     }
     benchmark::DoNotOptimize(m.step(r, y, kTs).command);
-    if (++k == n) k = 0;
   }
   st.SetItemsProcessed(st.iterations());
 }
