@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <type_traits>
 
 #include "nanfsmc/core/adaptive_neural_smc.hpp"
@@ -128,6 +129,7 @@ class MimoController : public detail::neurons_of<Channel_> {
       diag_[std::size_t(c)] = ch.diagnostics();
       u_last_(p_.pairing[std::size_t(c)]) = ch.last_command();
     }
+    rejected_ = false;
   }
 
   /// One step: references y_d and measurements y per channel [output unit], dt since the last step [s].
@@ -143,11 +145,20 @@ class MimoController : public detail::neurons_of<Channel_> {
       for (int c = 0; c < channels; ++c)
         e_bar(c) = SlidingSurface<Scalar>::evaluate(p_.channel[std::size_t(c)].surface, reference(c) - measurement(c), Scalar(0)).e_bar;
 
-    std::array<Channel, Channels_> next = channels_;  // stepped copy: commit all or nothing
+    // All or nothing: each channel's step is itself atomic (a fault leaves that channel untouched),
+    // so the channels are stepped in place; the mutable state of a channel is saved before its step
+    // (not its parameters: no per-step copy of centres or tables) unless it is the last channel and
+    // nothing has faulted yet, and restored when any channel faults.
+    std::array<std::optional<Backup>, Channels_> saved;  // constructed only when used
+    int saved_count = 0;  // channels 0..saved_count-1 are saved
     Result r;
     r.command = u_last_;
     for (int c = 0; c < channels; ++c) {
-      auto& ch = next[std::size_t(c)];
+      auto& ch = channels_[std::size_t(c)];
+      if (c + 1 < channels || is_fault(st)) {
+        saved[std::size_t(c)].emplace(save(ch));
+        saved_count = c + 1;
+      }
       StepResult<Scalar> rc;
       if constexpr (ExtraInputs > 0) {
         typename Channel::Extra extra;
@@ -160,15 +171,19 @@ class MimoController : public detail::neurons_of<Channel_> {
       r.command(p_.pairing[std::size_t(c)]) = rc.command;
       st |= rc.status;
     }
-    if (is_fault(st)) return reject(st, r.channel_status);
-    channels_ = next;
-    for (int c = 0; c < channels; ++c) diag_[std::size_t(c)] = channels_[std::size_t(c)].diagnostics();
+    if (is_fault(st)) {
+      for (int c = 0; c < saved_count; ++c) restore(channels_[std::size_t(c)], *saved[std::size_t(c)]);
+      return reject(st, r.channel_status);
+    }
+    rejected_ = false;  // diagnostics(c) reads the channels' own
     u_last_ = r.command;
     r.status = st;
     return r;
   }
 
-  const Diagnostics& diagnostics(int c) const { return diag_[std::size_t(c)]; }
+  const Diagnostics& diagnostics(int c) const {
+    return rejected_ ? diag_[std::size_t(c)] : channels_[std::size_t(c)].diagnostics();
+  }
   /// RBF weights of channel c (only for channels that have them).
   template <typename C = Channel>
   const typename C::Weights& weights(int c) const { return channels_[std::size_t(c)].weights(); }
@@ -184,14 +199,29 @@ class MimoController : public detail::neurons_of<Channel_> {
     r.status = st;
     for (int c = 0; c < channels; ++c) {
       r.channel_status[std::size_t(c)] = ch_st[std::size_t(c)] | (st & kFaultMask);
+      if (!rejected_) diag_[std::size_t(c)] = channels_[std::size_t(c)].diagnostics();
       diag_[std::size_t(c)].status = r.channel_status[std::size_t(c)];
       diag_[std::size_t(c)].command = u_last_(p_.pairing[std::size_t(c)]);
     }
+    rejected_ = true;
     return r;
+  }
+  // The state to undo a channel's step: Channel::State when the channel has one, else the channel.
+  template <typename C, typename = void>
+  struct backup_of { using type = C; };
+  template <typename C>
+  struct backup_of<C, std::void_t<typename C::State>> { using type = typename C::State; };
+  using Backup = typename backup_of<Channel>::type;
+  static Backup save(const Channel& ch) {
+    if constexpr (std::is_same_v<Backup, Channel>) return ch; else return ch.state();
+  }
+  static void restore(Channel& ch, const Backup& b) {
+    if constexpr (std::is_same_v<Backup, Channel>) ch = b; else ch.restore(b);
   }
   Params p_{};
   std::array<Channel, Channels_> channels_{};
-  std::array<Diagnostics, Channels_> diag_{};
+  std::array<Diagnostics, Channels_> diag_{};  ///< what diagnostics(c) reports after a rejected step
+  bool rejected_ = false;                      ///< the last step was rejected
   Vector u_last_ = Vector::Zero();
 };
 

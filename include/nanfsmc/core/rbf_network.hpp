@@ -3,14 +3,29 @@
 //   h_i(x) = exp(-||x - c_i||^2 / (2 rho_i^2))      Eq. (8)
 //   u_hat  = h(x)^T w                               Eq. (6)
 // Sizes are compile-time; no allocation after construction.
+//
+// Layout for speed (real-time reasons, same equations): the centres are stored per input over
+// `Lanes` >= Neurons slots, Neurons rounded up to a multiple of Eigen's SIMD packet of Scalar (16
+// for the paper's 15 neurons with SSE2/AVX/AVX-512; Lanes = Neurons without SIMD, e.g. on a
+// Cortex-M4). Eq. (8) is evaluated for all lanes by plain fixed-length loops the compiler
+// vectorizes, with the exp of core/lane_exp.hpp (no libm call, no -ffast-math; <= 1 ulp from
+// std::exp, tested); the padding lanes are zeroed and never reach the output.
+// `RbfExp::std_exp` evaluates the same layout with std::exp (the reference path).
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <vector>
 
 #include "nanfsmc/core/config_error.hpp"
+#include "nanfsmc/core/lane_exp.hpp"
 
 namespace nanfsmc {
+
+/// How Eq. (8)'s exponentials are evaluated.
+enum class RbfExp {
+  lanes,    ///< core/lane_exp.hpp over all lanes, vectorized (default; <= 1 ulp from std::exp)
+  std_exp,  ///< std::exp per neuron (reference)
+};
 
 template <typename Scalar_, int Inputs_, int Neurons_>
 class RbfNetwork {
@@ -25,6 +40,10 @@ class RbfNetwork {
   using Activations = Eigen::Matrix<Scalar, Neurons, 1>;  ///< h, Eq. (7)
   using Weights = Eigen::Matrix<Scalar, Neurons, 1>;      ///< w, Eq. (9)
   using Centres = Eigen::Matrix<Scalar, Inputs, Neurons>; ///< column i = c_i
+  /// Neurons rounded up to Eigen's packet size for Scalar (1 without SIMD).
+  static constexpr int Packet = Eigen::internal::packet_traits<Scalar>::size;
+  static constexpr int Lanes = (Neurons + Packet - 1) / Packet * Packet;
+  using LaneArray = Eigen::Array<Scalar, Lanes, 1>;
 
   struct Params {
     Centres centres = Centres::Zero();             ///< c_i, in normalized units
@@ -43,26 +62,52 @@ class RbfNetwork {
     return {};
   }
 
-  RbfNetwork() { update_cache(); }
-  explicit RbfNetwork(const Params& p) : params_(p) {
+  RbfNetwork() { store(Params{}); }
+  explicit RbfNetwork(const Params& p) {
     throw_if_error(validate(p));
-    update_cache();
+    store(p);
   }
   /// Non-throwing configuration; leaves the network unchanged on error.
   ConfigError configure(const Params& p) {
     if (auto e = validate(p)) return e;
-    params_ = p;
-    update_cache();
+    store(p);
     w_.setZero();
     return {};
   }
 
+  /// h(x), Eq. (8), on all lanes (padding lanes are 0).
+  template <RbfExp E = RbfExp::lanes>
+  void lane_activations(const Input& x, Scalar (&h)[Lanes]) const {
+    Scalar arg[Lanes];
+    for (int i = 0; i < Lanes; ++i) {
+      const Scalar d = c_[0][i] - x(0);
+      arg[i] = d * d;
+    }
+    for (int j = 1; j < Inputs; ++j)
+      for (int i = 0; i < Lanes; ++i) {
+        const Scalar d = c_[j][i] - x(j);
+        arg[i] += d * d;
+      }
+    for (int i = 0; i < Lanes; ++i) arg[i] = -arg[i] * inv_two_rho2_[i];
+    if constexpr (E == RbfExp::lanes) {
+      detail::lane_exp(arg, h);
+    } else {
+      for (int i = 0; i < Lanes; ++i) h[i] = std::exp(arg[i]);
+    }
+    for (int i = Neurons; i < Lanes; ++i) h[i] = Scalar(0);
+  }
+  template <RbfExp E = RbfExp::lanes>
+  LaneArray lane_activations(const Input& x) const {
+    Scalar h[Lanes];
+    lane_activations<E>(x, h);
+    return Eigen::Map<const LaneArray>(h);
+  }
   /// h(x), Eq. (8).
+  template <RbfExp E = RbfExp::lanes>
   Activations activations(const Input& x) const {
-    Activations h;
-    for (int i = 0; i < Neurons; ++i)
-      h(i) = std::exp(-(x - params_.centres.col(i)).squaredNorm() * inv_two_rho2_(i));
-    return h;
+    Scalar h[Lanes];
+    lane_activations<E>(x, h);
+    return Eigen::Map<const Activations>(h);
   }
   /// u_hat = h^T w, Eq. (6).
   Scalar output(const Activations& h) const { return h.dot(w_); }
@@ -71,7 +116,15 @@ class RbfNetwork {
   const Weights& weights() const { return w_; }
   void set_weights(const Weights& w) { w_ = w; }
   void reset_weights() { w_.setZero(); }
-  const Params& params() const { return params_; }
+  /// The parameters as configured, rebuilt from the stored layout (centres and widths are not kept
+  /// twice; rho_i comes back within 1 ulp).
+  Params params() const {
+    Params p;
+    for (int i = 0; i < Neurons; ++i)
+      for (int j = 0; j < Inputs; ++j) p.centres(j, i) = c_[j][i];
+    for (int i = 0; i < Neurons; ++i) p.rho(i) = std::sqrt(Scalar(0.5) / inv_two_rho2_[i]);  // within 1 ulp of rho_i as given
+    return p;
+  }
 
   // ---- centre layouts (configuration time) -------------------------------------
   /// Grid: the Cartesian product of one axis per input, first input varying slowest.
@@ -106,11 +159,16 @@ class RbfNetwork {
   }
 
  private:
-  void update_cache() {
-    for (int i = 0; i < Neurons; ++i) inv_two_rho2_(i) = Scalar(1) / (Scalar(2) * params_.rho(i) * params_.rho(i));
+  void store(const Params& p) {
+    for (int i = 0; i < Lanes; ++i) {
+      const bool real = i < Neurons;
+      for (int j = 0; j < Inputs; ++j) c_[j][i] = real ? p.centres(j, i) : Scalar(0);
+      inv_two_rho2_[i] = real ? Scalar(1) / (Scalar(2) * p.rho(i) * p.rho(i)) : Scalar(0);
+    }
   }
-  Params params_{};
-  Activations inv_two_rho2_ = Activations::Constant(Scalar(0.5));
+  static constexpr std::size_t kAlign = sizeof(Scalar) * std::size_t(Packet);
+  alignas(kAlign) Scalar c_[Inputs][Lanes];  ///< c_[j][i]: input j of centre i (structure of arrays)
+  alignas(kAlign) Scalar inv_two_rho2_[Lanes]; ///< 1 / (2 rho_i^2); 0 on padding lanes
   Weights w_ = Weights::Zero();
 };
 
