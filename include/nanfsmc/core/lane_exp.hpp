@@ -15,6 +15,7 @@
 // Accuracy against std::exp, tests/core/test_fast_paths.cpp (10^6 random arguments of Eq. 8):
 // <= 1 ulp in double and in float. Below the normal range (x < -708.39 double, -87.33 float) the
 // result is 0 (std::exp gives a subnormal < 2.3e-308 / 1.2e-38 there). NaN gives NaN.
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
@@ -28,7 +29,7 @@ namespace nanfsmc::detail {
 #endif
 
 // Always inlined: as a call it costs a third of the step (its arrays go through memory).
-template <typename Scalar, int Lanes>
+template <typename Scalar, std::size_t Lanes>
 NANFSMC_ALWAYS_INLINE void lane_exp(const Scalar (&x)[Lanes], Scalar (&y)[Lanes]) {
   static_assert(std::is_same<Scalar, double>::value || std::is_same<Scalar, float>::value, "lane_exp: float or double");
   constexpr bool dbl = std::is_same<Scalar, double>::value;
@@ -43,9 +44,9 @@ NANFSMC_ALWAYS_INLINE void lane_exp(const Scalar (&x)[Lanes], Scalar (&y)[Lanes]
 
   // Branch-free, and the big loop reads locals only: every loop vectorizes at -O2 too.
   Scalar xc[Lanes], keep[Lanes], t[Lanes], p[Lanes];
-  for (int i = 0; i < Lanes; ++i) xc[i] = x[i] < lowest ? lowest : x[i];            // NaN stays NaN
-  for (int i = 0; i < Lanes; ++i) keep[i] = x[i] < lowest ? Scalar(0) : Scalar(1);  // 0 below the normal range
-  for (int i = 0; i < Lanes; ++i) {
+  for (std::size_t i = 0; i < Lanes; ++i) xc[i] = x[i] < lowest ? lowest : x[i];            // NaN stays NaN
+  for (std::size_t i = 0; i < Lanes; ++i) keep[i] = x[i] < lowest ? Scalar(0) : Scalar(1);  // 0 below the normal range
+  for (std::size_t i = 0; i < Lanes; ++i) {
     t[i] = xc[i] * log2e + shifter;
     const Scalar n = t[i] - shifter;
     const Scalar r = (xc[i] - n * ln2_hi) - n * ln2_lo;
@@ -72,10 +73,10 @@ NANFSMC_ALWAYS_INLINE void lane_exp(const Scalar (&x)[Lanes], Scalar (&y)[Lanes]
   std::memcpy(&shifter_bits, &shifter, sizeof shifter_bits);
   Bits b[Lanes];
   std::memcpy(b, t, sizeof b);
-  for (int i = 0; i < Lanes; ++i) b[i] = (b[i] - shifter_bits + bias) << mantissa;  // 2^n, normal since xc >= lowest
+  for (std::size_t i = 0; i < Lanes; ++i) b[i] = (b[i] - shifter_bits + bias) << mantissa;  // 2^n, normal since xc >= lowest
   Scalar s[Lanes];
   std::memcpy(s, b, sizeof s);
-  for (int i = 0; i < Lanes; ++i) y[i] = p[i] * s[i];
+  for (std::size_t i = 0; i < Lanes; ++i) y[i] = p[i] * s[i];
 }
 
 }  // namespace nanfsmc::detail

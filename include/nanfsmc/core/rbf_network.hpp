@@ -44,6 +44,7 @@ class RbfNetwork {
   static constexpr int Packet = Eigen::internal::packet_traits<Scalar>::size;
   static constexpr int Lanes = (Neurons + Packet - 1) / Packet * Packet;
   using LaneArray = Eigen::Array<Scalar, Lanes, 1>;
+  static constexpr std::size_t kLanes = std::size_t(Lanes);  ///< Lanes as an array bound
 
   struct Params {
     Centres centres = Centres::Zero();             ///< c_i, in normalized units
@@ -77,8 +78,8 @@ class RbfNetwork {
 
   /// h(x), Eq. (8), on all lanes (padding lanes are 0).
   template <RbfExp E = RbfExp::lanes>
-  void lane_activations(const Input& x, Scalar (&h)[Lanes]) const {
-    Scalar arg[Lanes];
+  void lane_activations(const Input& x, Scalar (&h)[kLanes]) const {
+    Scalar arg[kLanes];
     for (int i = 0; i < Lanes; ++i) {
       const Scalar d = c_[0][i] - x(0);
       arg[i] = d * d;
@@ -98,14 +99,14 @@ class RbfNetwork {
   }
   template <RbfExp E = RbfExp::lanes>
   LaneArray lane_activations(const Input& x) const {
-    Scalar h[Lanes];
+    Scalar h[kLanes];
     lane_activations<E>(x, h);
     return Eigen::Map<const LaneArray>(h);
   }
   /// h(x), Eq. (8).
   template <RbfExp E = RbfExp::lanes>
   Activations activations(const Input& x) const {
-    Scalar h[Lanes];
+    Scalar h[kLanes];
     lane_activations<E>(x, h);
     return Eigen::Map<const Activations>(h);
   }
@@ -167,8 +168,8 @@ class RbfNetwork {
     }
   }
   static constexpr std::size_t kAlign = sizeof(Scalar) * std::size_t(Packet);
-  alignas(kAlign) Scalar c_[Inputs][Lanes];  ///< c_[j][i]: input j of centre i (structure of arrays)
-  alignas(kAlign) Scalar inv_two_rho2_[Lanes]; ///< 1 / (2 rho_i^2); 0 on padding lanes
+  alignas(kAlign) Scalar c_[std::size_t(Inputs)][kLanes];  ///< c_[j][i]: input j of centre i (structure of arrays)
+  alignas(kAlign) Scalar inv_two_rho2_[kLanes]; ///< 1 / (2 rho_i^2); 0 on padding lanes
   Weights w_ = Weights::Zero();
 };
 

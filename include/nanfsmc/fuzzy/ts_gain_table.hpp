@@ -45,6 +45,7 @@ class TsGainTable {
  public:
   using Scalar = Scalar_;
   static constexpr int Breakpoints = Breakpoints_;
+  static constexpr std::size_t kN = std::size_t(Breakpoints_);  ///< Breakpoints as an index bound
 
   struct Params {
     std::array<Scalar, std::size_t(Breakpoints)> e{};          ///< breakpoints on |e|: e_0 = 0 < e_1 < ... [output unit]
@@ -95,9 +96,9 @@ class TsGainTable {
   Scalar evaluate_interpolation(Scalar e) const {
     const Scalar x = e < Scalar(0) ? -e : e;
     if (!(x < p_.e[Breakpoints - 1])) return p_.delta_bar[Breakpoints - 1];  // also NaN
-    int n = 0;  // e_i <= x < e_{i+1} with i = n - 1 (e_0 = 0 <= x counts, e_{N-1} > x does not):
-    for (int k = 0; k < Breakpoints; ++k) n += x >= p_.e[k] ? 1 : 0;  // counting vectorizes, never mispredicts
-    const int i = n - 1;
+    std::size_t n = 0;  // e_i <= x < e_{i+1} with i = n - 1 (e_0 = 0 <= x counts, e_{N-1} > x does not):
+    for (std::size_t k = 0; k < kN; ++k) n += x >= p_.e[k] ? 1u : 0u;  // counting vectorizes, never mispredicts
+    const std::size_t i = n - 1;
     return p_.delta_bar[i] + (x - p_.e[i]) * (p_.delta_bar[i + 1] - p_.delta_bar[i]) / (p_.e[i + 1] - p_.e[i]);
   }
 
@@ -127,15 +128,15 @@ class TsGainTable {
   // breakpoints, the segment midpoints and beyond the last breakpoint, within a few ulp.
   bool is_triangular_partition() const {
     Scalar scale = 0;
-    for (int i = 0; i < Breakpoints; ++i) scale = p_.delta_bar[i] > scale ? p_.delta_bar[i] : scale;
+    for (std::size_t i = 0; i < kN; ++i) scale = p_.delta_bar[i] > scale ? p_.delta_bar[i] : scale;
     const Scalar tol = Scalar(16) * std::numeric_limits<Scalar>::epsilon() * (scale + Scalar(1));
     auto same = [&](Scalar x) {
       const Scalar a = evaluate_max_min(x), b = evaluate_interpolation(x);
       return (a - b <= tol) && (b - a <= tol);
     };
-    for (int i = 0; i < Breakpoints; ++i) {
+    for (std::size_t i = 0; i < kN; ++i) {
       if (!same(p_.e[i]) || !same(-p_.e[i])) return false;
-      if (i + 1 < Breakpoints && (!same((p_.e[i] + p_.e[i + 1]) / 2) || !same(-(p_.e[i] + p_.e[i + 1]) / 2))) return false;
+      if (i + 1 < kN && (!same((p_.e[i] + p_.e[i + 1]) / 2) || !same(-(p_.e[i] + p_.e[i + 1]) / 2))) return false;
     }
     return same(Scalar(2) * p_.e[Breakpoints - 1]);
   }
