@@ -1,4 +1,4 @@
-# Issue 4: quadruple tank, MIMO controller, plants beyond tanks.
+# The quadruple tank, the MIMO controller, plants beyond tanks.
 set(NANFSMC_MIMO_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../reference")
 
 nanfsmc_add_gtest(test_mimo_linearization test_quadruple_tank_linearization.cpp)

@@ -1,7 +1,7 @@
 #pragma once
 // Adaptive law of the RBF output weights, paper Eq. (26):  w_dot = Q^-1 h S,  w(0) = 0.
 //
-// Two discrete forms (paper-reading note 3):
+// Two discrete forms (the paper does not say which it applies):
 //  - continuous: w <- w + Q^-1 (...) dt   (Euler integration of Eq. (26) as written)
 //  - per_sample: w <- w + Q^-1 (...)      (no dt factor, as usual on microcontrollers)
 // per_sample is the same law with an effective continuous gain Q^-1 / Ts. The paper preset uses

@@ -3,7 +3,7 @@
 //   d_k = (tau d_{k-1} + (x_k - x_{k-1})) / (tau + dt)
 // tau_s = 0 gives the raw backward difference (x_k - x_{k-1}) / dt. The paper does not say how
 // e2_dot is formed; on a noisy level a raw difference at 100 Hz amplifies 0.1 cm of noise to
-// ~14 cm/s, so the presets use tau_s = 1 s (paper-reading note 6).
+// ~14 cm/s, so the presets use tau_s = 1 s.
 #include "nanfsmc/core/config_error.hpp"
 
 namespace nanfsmc {

@@ -6,7 +6,7 @@
 // decentralized PID baseline); nothing of its law is repeated here. When the channel has RBF inputs
 // beyond (e_bar, e_bar_dot) (AdaptiveNeuralSmc with Inputs > 2), extra input j of channel c is the
 // normalized error e_bar of channel cross[c][j], scaled by that channel's own k_e2 (Sec. III.A) --
-// the "other channel's error" option of issue 4.
+// the "other channel's error" option.
 //
 // Pairing: a permutation of 0..Channels-1. Diagonal (identity) suits a setting with RGA_11 > 0.5
 // (quadruple tank P-); the swapped pairing y1 <-> v2, y2 <-> v1 is what the RGA suggests for P+

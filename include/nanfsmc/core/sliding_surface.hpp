@@ -4,7 +4,7 @@
 //   e_bar = k_e2 e2,  e_bar_dot = k_e2dot e2_dot   (k = 1/30 in the paper)
 //   S = e_bar_dot + k1 e_bar                Eq. (16)
 // The text says "normalized to [0, 1]" but the RBF centres span [-1, 1] (Fig. 5): the scaling is
-// signed, optionally clipped to [-1, 1] (paper-reading note 5).
+// signed, optionally clipped to [-1, 1].
 #include <algorithm>
 
 #include "nanfsmc/core/config_error.hpp"

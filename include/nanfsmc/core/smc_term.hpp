@@ -2,7 +2,7 @@
 // Sliding-mode term, paper Eq. (28):
 //   u_sd = (delta_bar + gamma / (2 b_lower^2) |S|) sgn(S)
 // Since |S| sgn(S) = S, the gamma part is linear in S; the paper gives no gamma, so the preset
-// uses gamma = 0 (paper-reading note 7). Optional boundary layer phi > 0 replaces sgn(S) by
+// uses gamma = 0. Optional boundary layer phi > 0 replaces sgn(S) by
 // sat(S / phi) (an improvement option against chattering; phi = 0 is the paper's sgn).
 #include <algorithm>
 

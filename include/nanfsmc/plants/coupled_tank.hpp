@@ -3,8 +3,8 @@
 //   x1_dot = (Kp u - b1 C1 sqrt(2 g x1)) / A1
 //   x2_dot = (b1 C1 sqrt(2 g x1) - b2 C2 sqrt(2 g x2)) / A2,      y = x2
 // x in [cm], u in [V]. The discharge coefficients C1, C2 are the rig's truth and are never seen
-// by the controllers; C1 = C2 = 0.55 fits the steady pump voltages of Fig. 15 (paper-reading
-// note 1). sqrt is taken of max(x, 0): an empty tank has no outflow (and a finite, if steep,
+// by the controllers; C1 = C2 = 0.55 fits the steady pump voltages of Fig. 15
+// (Kp u = b2 C2 sqrt(2 g x2) at 13, 17 and 22 cm). sqrt is taken of max(x, 0): an empty tank has no outflow (and a finite, if steep,
 // derivative); `project` keeps levels in [0, height_cm] (overflow beyond the tank top).
 #include <cmath>
 #include <limits>

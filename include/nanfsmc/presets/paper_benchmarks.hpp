@@ -10,7 +10,8 @@
 
 namespace nanfsmc::paper {
 
-/// Reference steps at 0, 200, 400, 600 s over 800 s (paper-reading note 12).
+/// Reference steps at 0, 200, 400, 600 s over 800 s: the paper's figures run to ~800 s and
+/// every event its text names fits these times.
 template <typename Scalar>
 Scenario<Scalar> benchmark(int which) {
   Scenario<Scalar> s;
@@ -31,7 +32,7 @@ Scenario<Scalar> benchmark(int which) {
 template <typename Scalar> Scenario<Scalar> benchmark1() { return benchmark<Scalar>(1); }
 template <typename Scalar> Scenario<Scalar> benchmark2() { return benchmark<Scalar>(2); }
 
-/// The rig with the sample time of note 2; delay and noise are set by the calibration.
+/// The rig at 100 Hz (the paper gives no sample time); delay and noise are set by the calibration.
 template <typename Scalar>
 RigConfig<Scalar> rig(Scalar delay_s = Scalar(0), Scalar noise_std = Scalar(0), std::uint64_t seed = 1) {
   RigConfig<Scalar> r;

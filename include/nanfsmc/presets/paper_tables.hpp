@@ -1,7 +1,7 @@
 #pragma once
 // The published results (Tables III-V; transients quoted in Sec. IV.A-B from Figs. 11-12),
 // for setting ours side by side. Units as printed in the paper (see metrics/error_indices.hpp on
-// the paper's scale). Also in shared/data/paper-tables.csv.
+// the paper's scale).
 #include <array>
 #include <limits>
 

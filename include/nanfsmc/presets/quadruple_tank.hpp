@@ -165,7 +165,7 @@ typename AnsmcController<Scalar>::Params ansmc(QtsSetting s, QtsPairing pr = Qts
   return p;
 }
 
-/// NANFSMC whose channels also see the other channel's normalized error (issue 4, option):
+/// NANFSMC whose channels also see the other channel's normalized error (an option):
 /// RBF inputs (e_bar, e_bar_dot, e_bar_other), 5 x 3 x 3 = 45 neurons, the third axis at
 /// {-0.5, 0, 0.5}. Q^-1 is halved against nanfsmc(): sum h^2 near the origin doubles with the
 /// third axis, so this keeps the same effective adaptation gain. Otherwise as nanfsmc().

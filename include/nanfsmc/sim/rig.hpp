@@ -18,13 +18,13 @@ enum class MetricSignal {
 
 template <typename Scalar>
 struct RigConfig {
-  Scalar Ts_s = Scalar(0.01);       ///< sample time [s]; the paper gives none: 100 Hz (note 2)
+  Scalar Ts_s = Scalar(0.01);       ///< sample time [s]; the paper gives none: 100 Hz, usual for such a rig
   int substeps = 4;                 ///< RK4 steps per sample (>= 1)
   Scalar delay_s = Scalar(0);       ///< measurement transport delay [s], rounded to samples
   Scalar noise_std = Scalar(0);  ///< sensor noise standard deviation [output unit]
   std::uint64_t seed = 1;           ///< noise seed
   Scalar u_min = Scalar(0);       ///< input limits [input unit]: a pump cannot drain
-  Scalar u_max = Scalar(12);      ///< not in the paper; figures stay below ~6 V (note 9)
+  Scalar u_max = Scalar(12);      ///< not in the paper; the paper's figures stay below ~6 V
   int record_every = 1;             ///< keep every n-th sample in the trace (>= 1)
 
   /// delay_s / Ts_s rounded to whole samples; valid after `validate` (which checks it fits an int).
