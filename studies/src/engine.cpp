@@ -77,7 +77,7 @@ template <typename Plant, typename Controller>
 void simulate(RunRow& row, const Plant& plant, Controller& controller, const Scenario<double>& sc,
               const RigConfig<double>& rig, double band, bool keep_trace) {
   constexpr int ny = Plant::output_dim, nu = Plant::input_dim;
-  validate_run<Plant>(sc, rig);
+  validate_run(plant, sc, rig);
   std::array<int, ny> input_of{};  // the plant input channel c drives (for its transients' TV)
   for (int c = 0; c < ny; ++c) input_of[std::size_t(c)] = c < nu ? c : 0;
   if constexpr (has_pairing<Controller>::value)

@@ -86,11 +86,17 @@ struct LoopSample {
   Status status;
 };
 
-/// Throws std::invalid_argument naming the parameter when the rig or the scenario is invalid.
+/// The number of samples of a run; throws std::invalid_argument naming the parameter when the rig
+/// or the scenario is invalid for the plant (initial state outside its range, a sample count that
+/// does not fit, ...).
 template <typename Plant>
-void validate_run(const Scenario<typename Plant::Scalar>& scenario, const RigConfig<typename Plant::Scalar>& rig) {
+long validate_run(const Plant& plant, const Scenario<typename Plant::Scalar>& scenario,
+                  const RigConfig<typename Plant::Scalar>& rig) {
   throw_if_error(RigConfig<typename Plant::Scalar>::validate(rig));
-  throw_if_error(Scenario<typename Plant::Scalar>::validate(scenario, Plant::output_dim, Plant::state_dim));
+  throw_if_error(Scenario<typename Plant::Scalar>::validate_for(scenario, plant));
+  long n = 0;
+  throw_if_error(rig.sample_count(scenario.duration_s, n));
+  return n;
 }
 
 /// Runs the scenario; observe(const LoopSample<Plant>&, const Controller&) after each step.
@@ -105,7 +111,7 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
   constexpr int ny = Plant::output_dim, nu = Plant::input_dim;
   constexpr bool mimo = detail::is_mimo<Controller>::value;
   if constexpr (!mimo) static_assert(ny == 1 && nu == 1, "run_closed_loop: a SISO controller needs a SISO plant");
-  validate_run<Plant>(scenario, rig);
+  const long n = validate_run(plant, scenario, rig);
 
   State x = State::Zero();
   for (int i = 0; i < int(scenario.initial_state.size()); ++i) x(i) = scenario.initial_state[std::size_t(i)];
@@ -117,7 +123,6 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
   std::stable_sort(disturbances.begin(), disturbances.end(), [](const auto& a, const auto& b) { return a.t_s < b.t_s; });
   std::size_t next_dist = 0;
 
-  const long n = static_cast<long>(std::floor(scenario.duration_s / rig.Ts_s + Scalar(0.5)));
   for (long k = 0; k < n; ++k) {
     const Scalar t = Scalar(k) * rig.Ts_s;
     Output yd, y_meas;
@@ -157,18 +162,17 @@ template <typename Plant, typename Controller>
 class TraceRecorder {
  public:
   using Scalar = typename Plant::Scalar;
-  TraceRecorder(const Plant&, const RigConfig<Scalar>& rig) : every_(rig.record_every > 0 ? rig.record_every : 1) {
+  TraceRecorder(const Plant&, const RigConfig<Scalar>& rig) : rig_(rig), every_(rig.record_every > 0 ? rig.record_every : 1) {
     tr_.channels = Plant::output_dim;
     tr_.inputs = Plant::input_dim;
     tr_.weights = detail::weight_count<Controller>::value;
     tr_.output_unit = Plant::output_unit;
     tr_.input_unit = Plant::input_unit;
-    Ts_ = rig.Ts_s;
   }
   /// Reserves the columns for a run of `scenario` (optional).
   void reserve(const Scenario<Scalar>& scenario) {
-    const long n = static_cast<long>(std::floor(scenario.duration_s / Ts_ + Scalar(0.5)));
-    tr_.reserve(static_cast<std::size_t>(n / every_ + 1));
+    long n = 0;
+    if (rig_.sample_count(scenario.duration_s, n).ok()) tr_.reserve(static_cast<std::size_t>(n / every_ + 1));
   }
   void operator()(const LoopSample<Plant>& s, const Controller& controller) {
     constexpr bool mimo = detail::is_mimo<Controller>::value;
@@ -199,7 +203,7 @@ class TraceRecorder {
 
  private:
   Trace<Scalar> tr_;
-  Scalar Ts_ = 0;
+  RigConfig<Scalar> rig_;
   int every_ = 1;
 };
 
@@ -208,7 +212,7 @@ template <typename Plant, typename Controller>
 Trace<typename Plant::Scalar> run_closed_loop(const Plant& plant, Controller& controller,
                                              const Scenario<typename Plant::Scalar>& scenario,
                                              const RigConfig<typename Plant::Scalar>& rig) {
-  validate_run<Plant>(scenario, rig);
+  validate_run(plant, scenario, rig);
   TraceRecorder<Plant, Controller> recorder(plant, rig);
   recorder.reserve(scenario);
   run_closed_loop(plant, controller, scenario, rig, recorder);
