@@ -21,7 +21,8 @@ nanfsmc_add_gtest(test_core
 nanfsmc_add_gtest(test_plant_sim
   sim/test_coupled_tank.cpp
   sim/test_rig.cpp
-  sim/test_metrics.cpp)
+  sim/test_metrics.cpp
+  sim/test_rig_effects.cpp)
 nanfsmc_add_gtest(test_closed_loop sim/test_closed_loop.cpp)
 nanfsmc_add_gtest(test_studies studies/test_engine.cpp)
 target_link_libraries(test_studies PRIVATE nanfsmc::studies)

@@ -103,7 +103,19 @@ const FieldTable<RigConfig<double>>& rig_fields() {
         .integer("seed", "seed of the sensor noise", [](P& r) -> std::uint64_t& { return r.seed; })
         .real("u_min", "lower actuator limit [command unit]", [](P& r) -> double& { return r.u_min; })
         .real("u_max", "upper actuator limit [command unit]", [](P& r) -> double& { return r.u_max; })
-        .integer("record_every", "keep every n-th sample in a trace", [](P& r) -> int& { return r.record_every; });
+        .integer("record_every", "keep every n-th sample in a trace", [](P& r) -> int& { return r.record_every; })
+        .real("sensor_tau_s", "time constant of the sensor amplifier's first-order low-pass [s] (0: none)",
+              [](P& r) -> double& { return r.sensor_tau_s; })
+        .real("noise_tau_s", "time constant of the coloured noise's first-order filter [s] (0: white)",
+              [](P& r) -> double& { return r.noise_tau_s; })
+        .real("noise_per_output", "extra noise std per output unit of the true output",
+              [](P& r) -> double& { return r.noise_per_output; })
+        .real("noise_per_command", "extra noise std per command unit of the applied command [output unit / command unit]",
+              [](P& r) -> double& { return r.noise_per_command; })
+        .real("quantization", "ADC step of the measurement [output unit] (0: none)", [](P& r) -> double& { return r.quantization; })
+        .real("pump_tau_s", "time constant of the actuator's first-order lag [s] (0: none)",
+              [](P& r) -> double& { return r.pump_tau_s; })
+        .real("pump_dead_zone", "actuator dead zone [command unit] (0: none)", [](P& r) -> double& { return r.pump_dead_zone; });
     return k;
   }();
   return t;

@@ -1,8 +1,10 @@
 #pragma once
 // Closed-loop runner: plant + controller + rig + scenario, one sample at a time.
-// Per sample k (t = k Ts): y_d(t); y = h(x); measurement = delayed y + noise; controller step;
-// input limits; x integrated over [t, t + Ts] by RK4 sub-steps with u held (ZOH); then any
-// disturbance due in (t, t + Ts] is applied to the state.
+// Per sample k (t = k Ts): y_d(t); y = h(x); measurement = the sensor model (sim/sensor.hpp) of
+// the delayed y (by default: delayed y + white noise); controller step; input limits; the
+// actuator model (sim/actuator.hpp; by default the command itself); x integrated over
+// [t, t + Ts] by RK4 sub-steps with the actuator's output held (ZOH); then any disturbance due in
+// (t, t + Ts] is applied to the state. The observer sees the command after the limits.
 //
 // After each sample's control step the runner hands an observer a LoopSample (time, reference,
 // true and measured output, applied command, status) and the controller, so metrics can be
@@ -25,10 +27,12 @@
 #include "nanfsmc/core/config_error.hpp"
 #include "nanfsmc/core/status.hpp"
 #include "nanfsmc/plants/plant.hpp"
+#include "nanfsmc/sim/actuator.hpp"
 #include "nanfsmc/sim/gaussian_noise.hpp"
 #include "nanfsmc/sim/rig.hpp"
 #include "nanfsmc/sim/rk4.hpp"
 #include "nanfsmc/sim/scenario.hpp"
+#include "nanfsmc/sim/sensor.hpp"
 #include "nanfsmc/sim/trace.hpp"
 #include "nanfsmc/sim/transport_delay.hpp"
 
@@ -112,7 +116,9 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
   plant.project(x);
 
   TransportDelay<Output> delay(rig.delay_samples(), plant.output(x));
-  GaussianNoise noise(rig.seed);
+  SensorModel<Output> sensor(rig, plant.output(x));
+  ActuatorModel<Input> actuator(rig, nu);
+  Scalar u_applied_prev = Scalar(0);  // the actuator's output in the previous sample (input 0)
   auto disturbances = scenario.disturbances;
   std::stable_sort(disturbances.begin(), disturbances.end(), [](const auto& a, const auto& b) { return a.t_s < b.t_s; });
   std::size_t next_dist = 0;
@@ -123,9 +129,7 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
     Output yd, y_meas;
     for (int c = 0; c < ny; ++c) yd(c) = scenario.reference[std::size_t(c)].at(t);
     const Output y_true = plant.output(x);
-    y_meas = delay.push(y_true);
-    if (rig.noise_std > Scalar(0))
-      for (int c = 0; c < ny; ++c) y_meas(c) += Scalar(noise(double(rig.noise_std)));
+    y_meas = sensor.measure(delay.push(y_true), y_true, u_applied_prev);
 
     Input u;
     Status st;
@@ -141,7 +145,9 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
     u = u.cwiseMax(rig.u_min).cwiseMin(rig.u_max);  // the rig's input limits
     observe(LoopSample<Plant>{k, t, yd, y_true, y_meas, u, st}, std::as_const(controller));
 
-    x = integrate_zoh(plant, x, u, rig.Ts_s, rig.substeps);
+    const Input u_applied = actuator.apply(u);
+    u_applied_prev = u_applied(0);
+    x = integrate_zoh(plant, x, u_applied, rig.Ts_s, rig.substeps);
     const Scalar t_next = Scalar(k + 1) * rig.Ts_s;
     while (next_dist < disturbances.size() && disturbances[next_dist].t_s <= t_next + Scalar(1e-9)) {
       x(disturbances[next_dist].state_index) += disturbances[next_dist].delta;
@@ -149,7 +155,6 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
       ++next_dist;
     }
   }
-  (void)nu;
 }
 
 /// The observer that records a Trace (every rig.record_every-th sample).

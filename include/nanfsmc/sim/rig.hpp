@@ -27,6 +27,15 @@ struct RigConfig {
   Scalar u_max = Scalar(12);      ///< not in the paper; the paper's figures stay below ~6 V
   int record_every = 1;             ///< keep every n-th sample in the trace (>= 1)
 
+  // Rig effects beyond delay and white noise (sim/sensor.hpp, sim/actuator.hpp); all off at 0.
+  Scalar sensor_tau_s = Scalar(0);       ///< first-order low-pass of the sensor amplifier [s]
+  Scalar noise_tau_s = Scalar(0);        ///< coloured noise: time constant of its first-order filter [s] (0: white)
+  Scalar noise_per_output = Scalar(0);   ///< extra noise std per output unit of |true output| [1]
+  Scalar noise_per_command = Scalar(0);  ///< extra noise std per input unit of |applied command| [output unit / input unit]
+  Scalar quantization = Scalar(0);       ///< ADC step of the measurement [output unit] (0: none)
+  Scalar pump_tau_s = Scalar(0);         ///< first-order lag of the actuator [s]
+  Scalar pump_dead_zone = Scalar(0);     ///< actuator dead zone [input unit]
+
   /// delay_s / Ts_s rounded to whole samples; valid after `validate` (which checks it fits an int).
   int delay_samples() const {
     const double n = std::round(double(delay_s) / double(Ts_s));
@@ -58,6 +67,19 @@ struct RigConfig {
     if (auto e = detail::require_positive("u_max", r.u_max)) return e;
     if (!(r.u_max > r.u_min)) return detail::error("u_max", double(r.u_max), "must be > u_min");
     if (r.record_every < 1) return detail::error("record_every", r.record_every, "must be >= 1");
+    if (auto e = validate_effects(r)) return e;
+    return {};
+  }
+
+  /// The rig effects of sim/sensor.hpp and sim/actuator.hpp: each finite and >= 0.
+  static ConfigError validate_effects(const RigConfig& r) {
+    if (auto e = detail::require_non_negative("sensor_tau_s", r.sensor_tau_s)) return e;
+    if (auto e = detail::require_non_negative("noise_tau_s", r.noise_tau_s)) return e;
+    if (auto e = detail::require_non_negative("noise_per_output", r.noise_per_output)) return e;
+    if (auto e = detail::require_non_negative("noise_per_command", r.noise_per_command)) return e;
+    if (auto e = detail::require_non_negative("quantization", r.quantization)) return e;
+    if (auto e = detail::require_non_negative("pump_tau_s", r.pump_tau_s)) return e;
+    if (auto e = detail::require_non_negative("pump_dead_zone", r.pump_dead_zone)) return e;
     return {};
   }
 };
