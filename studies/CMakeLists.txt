@@ -7,7 +7,8 @@ add_library(nanfsmc_studies STATIC
   src/io.cpp
   src/paper.cpp
   src/params.cpp
-  src/qts.cpp)
+  src/qts.cpp
+  src/verdict.cpp)
 add_library(nanfsmc::studies ALIAS nanfsmc_studies)
 set_target_properties(nanfsmc_studies PROPERTIES EXPORT_NAME studies POSITION_INDEPENDENT_CODE ON)
 target_include_directories(nanfsmc_studies PUBLIC

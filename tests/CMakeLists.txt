@@ -24,7 +24,7 @@ nanfsmc_add_gtest(test_plant_sim
   sim/test_metrics.cpp
   sim/test_rig_effects.cpp)
 nanfsmc_add_gtest(test_closed_loop sim/test_closed_loop.cpp)
-nanfsmc_add_gtest(test_studies studies/test_engine.cpp)
+nanfsmc_add_gtest(test_studies studies/test_engine.cpp studies/test_verdict.cpp)
 target_link_libraries(test_studies PRIVATE nanfsmc::studies)
 nanfsmc_add_gtest(test_fast_paths core/test_fast_paths.cpp)
 nanfsmc_add_gtest(test_no_alloc core/test_no_alloc.cpp common/alloc_counter.cpp)
