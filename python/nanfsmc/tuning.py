@@ -39,6 +39,13 @@ Evaluate = Callable[[List[Spec]], List[Row]]
 
 #: The rig the tuning runs on: the preset rig (delay and white noise calibrated on Table III's MAE).
 DEFAULT_RIG: Dict[str, float] = {"rig.delay_s": 1.75, "rig.noise_std": 0.55}
+#: The best delay x white-noise rig of each reading of the paper's indices, as the verdict study
+#: (build/examples/05_verdict) finds them: MAE in cm, IAE in cm s, scale-free evidence.
+READING_RIGS: Dict[str, Dict[str, float]] = {
+    "mae_cm": {"rig.delay_s": 1.75, "rig.noise_std": 0.55},
+    "iae_cm_s": {"rig.delay_s": 1.25, "rig.noise_std": 0.35},
+    "scale_free": {"rig.delay_s": 1.5, "rig.noise_std": 0.25},
+}
 #: The preset plant's values the draws scale (plants/coupled_tank.hpp, presets/paper.hpp).
 NOMINAL_PLANT: Dict[str, float] = {"plant.C1": 0.55, "plant.C2": 0.55, "plant.Kp_cm3_s_V": 10.42}
 #: Relative half-widths of the plant draws.
@@ -329,7 +336,7 @@ def _plot_tuning(out: str, res: Dict) -> None:
         ax.set_title(f"held-out IAE, {title}", fontsize=9)
     axes[0].set_ylabel("IAE [cm s]")
     axes[0].legend(fontsize=8)
-    fig.savefig(os.path.join(out, "tuning.png"), dpi=130)
+    fig.savefig(os.path.join(out, "tuning.png"), dpi=100)
     plt.close(fig)
 
 
@@ -339,7 +346,7 @@ def robustness(out: str, evaluate: Optional[Evaluate] = None, *, executor=None, 
                rigs: Optional[Sequence[Dict[str, float]]] = None, seed: int = 7,
                params: Optional[Dict[str, Dict[str, float]]] = None, extra: Optional[Dict[str, object]] = None) -> Dict:
     """NANFSMC against ANSMC and PID over random plant draws (C1, C2 +-30 %, Kp +-20 %) on each rig
-    of ``rigs`` (default: the preset rig and the two neighbours of its calibration valley), both
+    of ``rigs`` (default: READING_RIGS, the best rig of each reading of the paper's indices), both
     benchmarks. ``params`` overrides a controller's parameters (e.g. the optimizer-tuned ones);
     default the presets. Writes robustness.csv (per draw) and robustness.png; returns a summary:
     per rig and benchmark the share of draws where NANFSMC's measured IAE is below the other's."""
@@ -347,9 +354,7 @@ def robustness(out: str, evaluate: Optional[Evaluate] = None, *, executor=None, 
     if executor is not None:
         evaluate = executor_evaluator(evaluate, executor)
     os.makedirs(out, exist_ok=True)
-    rigs = list(rigs) if rigs is not None else [
-        {"rig.delay_s": 1.75, "rig.noise_std": 0.55}, {"rig.delay_s": 1.5, "rig.noise_std": 0.6},
-        {"rig.delay_s": 2.0, "rig.noise_std": 0.4}]
+    rigs = list(rigs) if rigs is not None else [dict(r) for r in READING_RIGS.values()]
     params = params or {}
     pd = plant_draws(draws, seed)
     records = []
@@ -426,5 +431,40 @@ def _plot_robustness(out: str, records: List[Dict], rigs) -> None:
         ax.axhline(0, color="k", lw=0.8)
         ax.set_ylabel("IAE improvement of NANFSMC [%]")
         ax.set_title(f"vs {o.upper()} over plant draws (above 0: NANFSMC better)", fontsize=9)
-    fig.savefig(os.path.join(out, "robustness.png"), dpi=130)
+    fig.savefig(os.path.join(out, "robustness.png"), dpi=100)
     plt.close(fig)
+
+
+def _main(argv: Optional[Sequence[str]] = None) -> int:
+    """Command line for the two studies (until ``python -m nanfsmc study tune|robustness`` wires them):
+    ``python python/nanfsmc/tuning.py tune --out out/tuning`` or ``... robustness --out out/robustness``."""
+    import argparse
+
+    ap = argparse.ArgumentParser(description="Fair tuning and robustness of NANFSMC, ANSMC and PID on the study engine.")
+    ap.add_argument("study", choices=("tune", "robustness"))
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--trials", type=int, default=40, help="optimizer trials per controller (tune)")
+    ap.add_argument("--sampler", choices=("tpe", "cmaes"), default="tpe")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--delay", type=float, default=None, help="rig transport delay [s] (default: the preset rig)")
+    ap.add_argument("--noise", type=float, default=None, help="rig white-noise sigma [cm] (default: the preset rig)")
+    ap.add_argument("--draws", type=int, default=20, help="plant draws per rig (robustness)")
+    ap.add_argument("--program", default=None, help="the 06_run_specs program (default: found next to the build)")
+    ap.add_argument("--threads", type=int, default=0)
+    a = ap.parse_args(argv)
+    ev = subprocess_evaluator(a.program, a.threads) if a.program else default_evaluator(a.threads)
+    rig = None
+    if a.delay is not None or a.noise is not None:
+        rig = {"rig.delay_s": DEFAULT_RIG["rig.delay_s"] if a.delay is None else a.delay,
+               "rig.noise_std": DEFAULT_RIG["rig.noise_std"] if a.noise is None else a.noise}
+    if a.study == "tune":
+        tune(a.out, ev, trials=a.trials, sampler=a.sampler, seed=a.seed, rig=rig)
+        print(open(os.path.join(a.out, "tuning.md")).read())
+    else:
+        robustness(a.out, ev, draws=a.draws, rigs=[rig] if rig else None, seed=7 + a.seed)
+        print(open(os.path.join(a.out, "robustness.md")).read())
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(_main())

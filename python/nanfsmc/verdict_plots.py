@@ -36,6 +36,7 @@ READING_STYLE = {
     "iae_cm_s": dict(color="tab:orange", linestyle="--", marker="s", offset=0.0, label="region: IAE in cm s"),
     "scale_free": dict(color="tab:green", linestyle=":", marker="^", offset=0.3, label="region: scale-free"),
 }
+DPI = 100  # figures go into docs/: small files
 CSV_FILES = ("calibration.csv", "effects.csv", "plant_map.csv", "plausible.csv", "claims.csv")
 
 
@@ -130,7 +131,7 @@ def plot_calibration(d, out_dir: str, plt) -> str:
         ax.set_xlabel("white-noise sigma [cm]")
     axes[0].set_ylabel("transport delay [s]")
     path = os.path.join(out_dir, "verdict_calibration.png")
-    fig.savefig(path, dpi=130)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return path
 
@@ -156,7 +157,7 @@ def plot_rig_maps(d, out_dir: str, plt) -> List[str]:
             fig.get_layout_engine().set(rect=(0, 0.07, 1, 0.93))
             _legend(fig)
             path = os.path.join(out_dir, f"verdict_rig_vs_{other}_b{b}.png")
-            fig.savefig(path, dpi=130)
+            fig.savefig(path, dpi=DPI)
             plt.close(fig)
             paths.append(path)
     return paths
@@ -174,7 +175,7 @@ def plot_overshoot(d, out_dir: str, plt) -> str:
     ax.set_ylabel("transport delay [s]")
     ax.set_title("NANFSMC, benchmark 2 (paper: no overshoot)", fontsize=9)
     path = os.path.join(out_dir, "verdict_overshoot.png")
-    fig.savefig(path, dpi=130)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return path
 
@@ -203,7 +204,7 @@ def plot_plant_maps(p, out_dir: str, plt) -> List[str]:
                     ax.set_ylabel(f"{ykey.replace('_scale', '')} / nominal")
         fig.suptitle(f"NANFSMC vs {other.upper()}: IAE improvement on the measured level (blue: NANFSMC better; black: crossover)", fontsize=10)
         path = os.path.join(out_dir, f"verdict_plant_vs_{other}.png")
-        fig.savefig(path, dpi=110)
+        fig.savefig(path, dpi=DPI)
         plt.close(fig)
         paths.append(path)
     return paths
@@ -228,7 +229,7 @@ def plot_effects(e, out_dir: str, plt) -> str:
     ax.set_title("Rig effects in the calibration (below 1: the effect improves the fit)", fontsize=10)
     ax.legend(fontsize=8)
     path = os.path.join(out_dir, "verdict_effects.png")
-    fig.savefig(path, dpi=130)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return path
 

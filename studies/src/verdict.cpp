@@ -245,8 +245,8 @@ Regions calibrate_readings(const VerdictGrid& grid, bool with_controllers, const
 
 std::vector<EffectSpec> standard_effects() {
   return {
-      {"coloured noise", "rig.noise_tau_s", {0.3, 1.0}, {}},
-      {"sensor low-pass (amplifier)", "rig.sensor_tau_s", {0.3, 1.0}, {}},
+      {"coloured noise", "rig.noise_tau_s", {0.3, 1.0, 3.0}, {}},
+      {"sensor low-pass (amplifier)", "rig.sensor_tau_s", {0.3, 1.0, 3.0}, {}},
       {"ADC quantization", "rig.quantization", {0.1, 0.2}, {}},
       {"pump lag", "rig.pump_tau_s", {0.5, 2.0}, {}},
       {"pump dead zone", "rig.pump_dead_zone", {0.3, 0.8}, {}},
