@@ -435,6 +435,16 @@ def _plot_robustness(out: str, records: List[Dict], rigs) -> None:
     plt.close(fig)
 
 
+def load_tuned(tuning_dir: str) -> Dict[str, Dict[str, float]]:
+    """The optimizer-tuned parameters per controller from a tune() output directory's tuning.csv."""
+    out: Dict[str, Dict[str, float]] = {}
+    with open(os.path.join(tuning_dir, "tuning.csv"), newline="") as f:
+        for r in csv.DictReader(f):
+            if r["tuning"] == "optimizer":
+                out[r["controller"]] = {k: float(v) for k, v in json.loads(r["params"]).items()}
+    return out
+
+
 def _main(argv: Optional[Sequence[str]] = None) -> int:
     """Command line for the two studies (until ``python -m nanfsmc study tune|robustness`` wires them):
     ``python python/nanfsmc/tuning.py tune --out out/tuning`` or ``... robustness --out out/robustness``."""
@@ -450,6 +460,7 @@ def _main(argv: Optional[Sequence[str]] = None) -> int:
     ap.add_argument("--noise", type=float, default=None, help="rig white-noise sigma [cm] (default: the preset rig)")
     ap.add_argument("--draws", type=int, default=20, help="plant draws per rig (robustness)")
     ap.add_argument("--program", default=None, help="the 06_run_specs program (default: found next to the build)")
+    ap.add_argument("--tuned", default=None, help="robustness: use the optimizer-tuned parameters of DIR/tuning.csv")
     ap.add_argument("--threads", type=int, default=0)
     a = ap.parse_args(argv)
     ev = subprocess_evaluator(a.program, a.threads) if a.program else default_evaluator(a.threads)
@@ -461,7 +472,8 @@ def _main(argv: Optional[Sequence[str]] = None) -> int:
         tune(a.out, ev, trials=a.trials, sampler=a.sampler, seed=a.seed, rig=rig)
         print(open(os.path.join(a.out, "tuning.md")).read())
     else:
-        robustness(a.out, ev, draws=a.draws, rigs=[rig] if rig else None, seed=7 + a.seed)
+        params = load_tuned(a.tuned) if a.tuned else None
+        robustness(a.out, ev, draws=a.draws, rigs=[rig] if rig else None, seed=7 + a.seed, params=params)
         print(open(os.path.join(a.out, "robustness.md")).read())
     return 0
 
