@@ -15,10 +15,11 @@ the result is validated on held-out seeds and held-out draws on benchmarks 1 and
 
 Runs go through an ``evaluate(specs) -> rows`` function taken as an argument: ``specs`` is a list of
 dicts with "plant", "controller", "scenario" and parameter keys ("rig.delay_s", ...); each row a
-dict with "error" and the metric names of ``studies/spec.hpp``. Use :func:`default_evaluator`
-(``nanfsmc._core.run_batch`` when the module has it, else the C++ program ``06_run_specs`` in a
-subprocess), or pass the study engine's local or Dask runner; :func:`executor_evaluator` spreads
-any ``evaluate`` over a ``concurrent.futures.Executor``.
+dict with "error" and the metric names of ``studies/spec.hpp``. Without one, :func:`tune` and
+:func:`robustness` use :func:`default_evaluator` (``nanfsmc._core.run_batch`` when the module has
+it, else the C++ program ``06_run_specs`` in a subprocess), or, given ``executor=``,
+:func:`study_evaluator` (``nanfsmc.study.run`` on that executor, e.g. Dask's);
+:func:`executor_evaluator` spreads any ``evaluate`` over an executor.
 
 Entry points: :func:`tune` and :func:`robustness`, each writing CSV, Markdown and a figure.
 """
@@ -137,6 +138,23 @@ def default_evaluator(threads: int = 0) -> Evaluate:
         return core_evaluator(threads)
     except Exception:  # noqa: BLE001 (no extension, or one without run_batch)
         return subprocess_evaluator(threads=threads)
+
+
+def study_evaluator(executor=None, threads: int = 0) -> Evaluate:
+    """evaluate(specs) through ``nanfsmc.study.run``: local C++ threads, or any
+    ``concurrent.futures.Executor`` (e.g. ``dask.distributed.Client(...).get_executor()``)."""
+    from nanfsmc import study  # noqa: PLC0415
+
+    def evaluate(specs: List[Spec]) -> List[Row]:
+        return study.run(list(specs), executor=executor, threads=threads, progress=False).to_dict("records")
+
+    return evaluate
+
+
+def _resolve(evaluate: Optional[Evaluate], executor) -> Evaluate:
+    if evaluate is None:
+        return study_evaluator(executor) if executor is not None else default_evaluator()
+    return executor_evaluator(evaluate, executor) if executor is not None else evaluate
 
 
 def executor_evaluator(evaluate: Evaluate, executor, chunks: int = 8) -> Evaluate:
@@ -265,9 +283,7 @@ def tune(out: str, evaluate: Optional[Evaluate] = None, *, executor=None, trials
     """Tunes every controller with the same budget, validates paper-tuned and optimizer-tuned on held-out
     seeds and plant draws (plus the nominal plant) on benchmarks 1 and 2, and writes tuning.csv,
     tuning.md and tuning.png to ``out``. Returns the results as a dict."""
-    evaluate = evaluate or default_evaluator()
-    if executor is not None:
-        evaluate = executor_evaluator(evaluate, executor)
+    evaluate = _resolve(evaluate, executor)
     os.makedirs(out, exist_ok=True)
     train = plant_draws(n_train_draws, seed=1000 + seed)
     test = [dict(NOMINAL_PLANT)] + plant_draws(n_test_draws, seed=2000 + seed)
@@ -350,9 +366,7 @@ def robustness(out: str, evaluate: Optional[Evaluate] = None, *, executor=None, 
     benchmarks. ``params`` overrides a controller's parameters (e.g. the optimizer-tuned ones);
     default the presets. Writes robustness.csv (per draw) and robustness.png; returns a summary:
     per rig and benchmark the share of draws where NANFSMC's measured IAE is below the other's."""
-    evaluate = evaluate or default_evaluator()
-    if executor is not None:
-        evaluate = executor_evaluator(evaluate, executor)
+    evaluate = _resolve(evaluate, executor)
     os.makedirs(out, exist_ok=True)
     rigs = list(rigs) if rigs is not None else [dict(r) for r in READING_RIGS.values()]
     params = params or {}

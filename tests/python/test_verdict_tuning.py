@@ -107,3 +107,19 @@ def test_verdict_quick_writes_the_csvs_and_every_figure(tmp_path):
     mtime = (tmp_path / "calibration.csv").stat().st_mtime
     verdict_plots.verdict(str(tmp_path), program=prog)
     assert (tmp_path / "calibration.csv").stat().st_mtime == mtime
+
+
+def test_study_evaluator_on_an_executor_gives_the_engines_rows():
+    pytest.importorskip("pandas")
+    try:
+        from nanfsmc import _core  # noqa: F401
+    except ImportError:
+        pytest.skip("the extension is not built")
+    specs = tuning.make_specs("nanfsmc", {"controller.Q_inv": 0.02}, 2, (1, 2), [dict(tuning.NOMINAL_PLANT)],
+                              extra={"scenario.time_scale": 0.05})
+    local = tuning.core_evaluator()(specs)
+    with ThreadPoolExecutor(2) as ex:
+        rows = tuning.study_evaluator(ex)(specs)
+    for a, b in zip(local, rows):
+        assert a["error"] == b["error"] == ""
+        assert a["iae_measured"] == b["iae_measured"] and a["ev3_peak"] == b["ev3_peak"]
