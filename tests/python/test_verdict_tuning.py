@@ -122,4 +122,4 @@ def test_study_evaluator_on_an_executor_gives_the_engines_rows():
         rows = tuning.study_evaluator(ex)(specs)
     for a, b in zip(local, rows):
         assert a["error"] == b["error"] == ""
-        assert a["iae_measured"] == b["iae_measured"] and a["ev3_peak"] == b["ev3_peak"]
+        assert a["iae_measured"] == b["iae_measured"] and a["iae"] == b["iae"] and a["tv"] == b["tv"]
