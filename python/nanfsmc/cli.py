@@ -14,6 +14,12 @@ sensitivity, options) -- and writes what it writes (``tables.md``, ``tables.csv`
 the engine, locally or on a Dask cluster, writes the rows as Parquet (resumable: run it again after an
 interruption and only the missing rows are computed) and the study's figures.
 
+``study verdict|robustness|tune --out DIR`` runs the studies of the paper's claims: the calibration of
+the rig under each reading of the paper's indices and the verdict maps (``verdict``, the C++ program
+``05_verdict``), the controllers over random plant draws on each reading's best rig (``robustness``),
+and the seeded fair tuning of every controller (``tune``, optuna); the last two run on the engine,
+locally or through the Dask executor.
+
 Every file is written under a temporary name and renamed when complete.
 """
 from __future__ import annotations
@@ -84,7 +90,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     ps = sub.add_parser("study", help="run a study file (TOML) on the engine, locally or on Dask; write Parquet and figures",
                         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ps.add_argument("spec", metavar="SPEC.toml", help="the study file (examples/studies/*.toml)")
+    ps.add_argument("spec", metavar="SPEC.toml|verdict|robustness|tune",
+                    help="a study file (examples/studies/*.toml), or one of the studies of the paper's claims")
     common(ps)
     ps.add_argument("--executor", choices=("local", "dask"), default="local",
                     help="local: this process, all cores (default); dask: a Dask cluster")
@@ -94,6 +101,13 @@ def build_parser() -> argparse.ArgumentParser:
                     help="worker processes of the LocalCluster started without --scheduler (default: 2)")
     ps.add_argument("--batch-size", type=_int_at_least("--batch-size", 1), default=None, metavar="N",
                     help="specs per batch (default: about 20 batches)")
+    ps.add_argument("--trials", type=_int_at_least("--trials", 1), default=40, metavar="N",
+                    help="tune: optimizer trials per controller (default: 40)")
+    ps.add_argument("--draws", type=_int_at_least("--draws", 1), default=20, metavar="N",
+                    help="robustness: plant draws per rig (default: 20)")
+    ps.add_argument("--tuned", metavar="DIR", default=None,
+                    help="robustness: use the optimizer-tuned parameters of a tune run in DIR")
+    ps.add_argument("--quick", action="store_true", help="verdict: the coarse grids")
     return p
 
 
@@ -203,6 +217,61 @@ def run_qts(out: str, *, seeds: int = 5, threads: int = 0, formats: Sequence[str
     return written
 
 
+class _executor:
+    """``with _executor("dask", None, 2) as ex``: a Dask executor on a LocalCluster started here (or on
+    the scheduler at ADDR), shut down on exit; None for the local engine."""
+
+    def __init__(self, kind: str, scheduler: Optional[str], workers: int):
+        self.kind, self.scheduler, self.workers = kind, scheduler, workers
+        self.cluster = self.client = None
+
+    def __enter__(self):
+        if self.kind != "dask":
+            return None
+        from dask.distributed import Client, LocalCluster
+
+        if self.scheduler is None:
+            self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True, dashboard_address=None)
+        self.client = Client(self.scheduler or self.cluster)
+        return self.client.get_executor()
+
+    def __exit__(self, *exc):
+        if self.client is not None:
+            self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
+        return False
+
+
+def run_claims_study(name: str, out: str, *, executor: str = "local", scheduler: Optional[str] = None, workers: int = 2,
+                     threads: int = 0, trials: int = 40, draws: int = 20, tuned: Optional[str] = None,
+                     quick: bool = False, quiet: bool = False) -> List[str]:
+    """``study verdict|robustness|tune`` as a function; returns the paths it wrote."""
+    t0 = time.time()
+    os.makedirs(out, exist_ok=True)
+    if name == "verdict":
+        from . import verdict_plots
+
+        written = verdict_plots.verdict(out, quick=quick, threads=threads)
+        md = os.path.join(out, "verdict.md")
+    else:
+        from . import tuning
+
+        with _executor(executor, scheduler, workers) as ex:
+            if name == "tune":
+                tuning.tune(out, executor=ex, trials=trials)
+                md = os.path.join(out, "tuning.md")
+            else:
+                params = tuning.load_tuned(tuned) if tuned else None
+                tuning.robustness(out, executor=ex, draws=draws, params=params)
+                md = os.path.join(out, "robustness.md")
+        written = sorted(os.path.join(out, f) for f in os.listdir(out))
+    if not quiet and os.path.isfile(md):
+        print(open(md, encoding="utf-8").read())
+    print(f"study {name}: {len(written)} files in {out}/ in {time.time() - t0:.0f} s", file=sys.stderr)
+    return written
+
+
 def run_study(spec_file: str, out: str, *, executor: str = "local", scheduler: Optional[str] = None, workers: int = 2,
               batch_size: Optional[int] = None, threads: int = 0, formats: Sequence[str] = ("png", "pdf"),
               figures: bool = True, progress: bool = True, quiet: bool = False):
@@ -214,22 +283,11 @@ def run_study(spec_file: str, out: str, *, executor: str = "local", scheduler: O
     print(f"study {meta.get('name', os.path.basename(spec_file))!r}: {len(specs)} runs on the {executor} executor",
           file=sys.stderr)
     os.makedirs(out, exist_ok=True)
-    if executor == "dask":
-        from dask.distributed import Client, LocalCluster
-
-        cluster = None
-        if scheduler is None:
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
-        client = Client(scheduler or cluster)
-        try:
-            df = study.run(specs, executor=client.get_executor(), out=out, batch_size=batch_size, threads=1,
-                           progress=progress)
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
-    else:
-        df = study.run(specs, out=out, batch_size=batch_size, threads=threads, progress=progress)
+    with _executor(executor, scheduler, workers) as ex:
+        if ex is None:
+            df = study.run(specs, out=out, batch_size=batch_size, threads=threads, progress=progress)
+        else:
+            df = study.run(specs, executor=ex, out=out, batch_size=batch_size, threads=1, progress=progress)
     errors = df[df["error"] != ""] if "error" in df else df.iloc[0:0]
     summary = f"{len(df)} rows ({df.attrs.get('computed', 0)} computed now, {len(errors)} with errors) in {out}/results.parquet"
     if not quiet:
@@ -255,6 +313,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         run_paper(args.out, seeds=args.seeds, quick=args.quick, **kw)
     elif args.command == "qts":
         run_qts(args.out, seeds=args.seeds, **kw)
+    elif args.spec in ("verdict", "robustness", "tune"):
+        run_claims_study(args.spec, args.out, executor=args.executor, scheduler=args.scheduler, workers=args.workers,
+                         threads=args.threads, trials=args.trials, draws=args.draws, tuned=args.tuned, quick=args.quick,
+                         quiet=args.quiet)
     else:
         if not os.path.isfile(args.spec):
             build_parser().error(f"study file {args.spec!r} does not exist")

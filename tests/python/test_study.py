@@ -185,3 +185,14 @@ def test_paper_command_and_cpp_example_call_the_same_study(cpp_example, tmp_path
     assert r.returncode == 0, r.stderr
     for name in ("tables.md", "tables.csv", "calibration.csv", "traces/benchmark2_NANFSMC.csv"):
         assert (cpp / name).read_bytes() == (py / name).read_bytes(), name
+
+
+def test_claims_studies_run_from_the_command_line(tmp_path):
+    out = tmp_path / "rob"
+    r = subprocess.run([sys.executable, "-m", "nanfsmc", "study", "robustness", "--out", str(out), "--draws", "1",
+                        "--quiet"], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert (out / "robustness.csv").stat().st_size > 0 and "study robustness" in r.stderr
+    r = subprocess.run([sys.executable, "-m", "nanfsmc", "study", "nothing.toml", "--out", str(out)],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "does not exist" in r.stderr
