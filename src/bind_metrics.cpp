@@ -25,19 +25,19 @@ Series series(py::handle t, py::handle ref, py::handle y, const char* where, con
 void bind_metrics(py::module_& m) {
   py::class_<ErrorIndices>(m, "ErrorIndices",
                            "Error-based indices, standard definitions in seconds on e = y_d - y (rectangle rule).")
-      .def_readonly("iae", &ErrorIndices::IAE, "IAE = sum |e| Ts [cm s]")
-      .def_readonly("ise", &ErrorIndices::ISE, "ISE = sum e^2 Ts [cm^2 s]")
-      .def_readonly("mae", &ErrorIndices::MAE, "MAE = mean |e| [cm]")
-      .def_readonly("itae", &ErrorIndices::ITAE, "ITAE = sum t |e| Ts [cm s^2]")
+      .def_readonly("IAE", &ErrorIndices::IAE, "IAE = sum |e| Ts [output unit s]")
+      .def_readonly("ISE", &ErrorIndices::ISE, "ISE = sum e^2 Ts [output unit^2 s]")
+      .def_readonly("MAE", &ErrorIndices::MAE, "MAE = mean |e| [output unit]")
+      .def_readonly("ITAE", &ErrorIndices::ITAE, "ITAE = sum t |e| Ts [output unit s^2]")
       .def_readonly("samples", &ErrorIndices::samples, "number of samples")
       .def("as_dict", [](const ErrorIndices& e) {
         py::dict d;
-        d["iae"] = e.IAE; d["ise"] = e.ISE; d["mae"] = e.MAE; d["itae"] = e.ITAE; d["samples"] = e.samples;
+        d["IAE"] = e.IAE; d["ISE"] = e.ISE; d["MAE"] = e.MAE; d["ITAE"] = e.ITAE; d["samples"] = e.samples;
         return d;
       })
       .def("__repr__", [](const ErrorIndices& e) {
-        return "ErrorIndices(iae=" + fmt_number(e.IAE) + ", ise=" + fmt_number(e.ISE) + ", mae=" + fmt_number(e.MAE) +
-               ", itae=" + fmt_number(e.ITAE) + ", samples=" + std::to_string(e.samples) + ")";
+        return "ErrorIndices(IAE=" + fmt_number(e.IAE) + ", ISE=" + fmt_number(e.ISE) + ", MAE=" + fmt_number(e.MAE) +
+               ", ITAE=" + fmt_number(e.ITAE) + ", samples=" + std::to_string(e.samples) + ")";
       });
 
   py::class_<Transient>(m, "Transient", "Transient figures of one event (reference step or disturbance).")

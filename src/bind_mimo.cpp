@@ -10,7 +10,7 @@
 
 #include <complex>
 
-#include "bindings.hpp"
+#include "bind_concepts.hpp"
 
 namespace nanfsmc::bindings {
 
@@ -18,32 +18,6 @@ using QT = QuadrupleTank<double>;
 using QTP = QT::Params;
 using QTLin = QuadrupleTankLinearization<double>;
 using QTOp = QuadrupleTankOperatingPoint<double>;
-
-static const KeywordTable<QTP>& quadruple_tank_keywords() {
-  static const KeywordTable<QTP> t = [] {
-    KeywordTable<QTP> k("QuadrupleTank");
-    k.real("A1_cm2", "cross-section A1 of lower tank 1 [cm^2].", [](QTP& p) -> double& { return p.A1_cm2; })
-        .real("A2_cm2", "cross-section A2 of lower tank 2 [cm^2].", [](QTP& p) -> double& { return p.A2_cm2; })
-        .real("A3_cm2", "cross-section A3 of upper tank 3 [cm^2].", [](QTP& p) -> double& { return p.A3_cm2; })
-        .real("A4_cm2", "cross-section A4 of upper tank 4 [cm^2].", [](QTP& p) -> double& { return p.A4_cm2; })
-        .real("outlet1_cm2", "outlet hole a1 of tank 1 [cm^2].", [](QTP& p) -> double& { return p.outlet1_cm2; })
-        .real("outlet2_cm2", "outlet hole a2 of tank 2 [cm^2].", [](QTP& p) -> double& { return p.outlet2_cm2; })
-        .real("outlet3_cm2", "outlet hole a3 of tank 3 [cm^2].", [](QTP& p) -> double& { return p.outlet3_cm2; })
-        .real("outlet4_cm2", "outlet hole a4 of tank 4 [cm^2].", [](QTP& p) -> double& { return p.outlet4_cm2; })
-        .real("k1_cm3_Vs", "pump 1 gain k1 [cm^3/(V s)].", [](QTP& p) -> double& { return p.k1_cm3_Vs; })
-        .real("k2_cm3_Vs", "pump 2 gain k2 [cm^3/(V s)].", [](QTP& p) -> double& { return p.k2_cm3_Vs; })
-        .real("gamma1", "valve 1: fraction of pump 1's flow into tank 1 (the rest into tank 4), in [0, 1].",
-              [](QTP& p) -> double& { return p.gamma1; })
-        .real("gamma2", "valve 2: fraction of pump 2's flow into tank 2 (the rest into tank 3), in [0, 1].",
-              [](QTP& p) -> double& { return p.gamma2; })
-        .real("kc_V_cm", "level sensor gain kc [V/cm] (only the linearization's C uses it).",
-              [](QTP& p) -> double& { return p.kc_V_cm; }, {"kc_V_cm"})
-        .real("g_cm_s2", "gravity g [cm/s^2].", [](QTP& p) -> double& { return p.g_cm_s2; })
-        .real("height_cm", "tank height, overflow level [cm].", [](QTP& p) -> double& { return p.height_cm; });
-    return k;
-  }();
-  return t;
-}
 
 // ---- argument conversions ----------------------------------------------------------------------------
 
@@ -120,39 +94,12 @@ static py::array_t<double> arr(const std::array<double, N>& a) { return to_numpy
 // ---- bind --------------------------------------------------------------------------------------------
 
 void bind_mimo(py::module_& m) {
-  const auto& kw = quadruple_tank_keywords();
-  py::class_<QTP> cls(m, "QuadrupleTank",
-                      ("Johansson's quadruple-tank process (IEEE TCST 2000, Eq. (1)): levels x = (h1, h2, h3, h4) [cm]\n"
-                       "(1, 2 lower, 3, 4 upper), pump voltages u = (v1, v2) [V], output y = (h1, h2) [cm]. Pump 1 feeds\n"
-                       "tank 1 (gamma1) and tank 4; pump 2 feeds tank 2 (gamma2) and tank 3; tank 3 drains into 1, 4 into 2.\n\n"
-                       "Keyword arguments (defaults: Johansson's geometry with the minimum-phase setting P-):\n" +
-                       kw.doc(QTP{}))
-                          .c_str());
-  cls.def(py::init([](py::kwargs k) {
-            const auto& t = quadruple_tank_keywords();
-            auto p = t.parse(QTP{}, k);
-            t.check(QT::validate(p));
-            return p;
-          }),
-          "QuadrupleTank(**params): the P- plant with the given parameters changed.");
-  add_keyword_properties(cls, kw, [](const QTP& p) { return QT::validate(p); });
-  cls.def_property_readonly_static("state_dim", [](py::object) { return QT::state_dim; }, "number of states (4)");
-  cls.def_property_readonly_static("input_dim", [](py::object) { return QT::input_dim; }, "number of inputs (2)");
-  cls.def(
-      "derivative",
-      [](const QTP& p, py::handle x, py::handle u) {
-        const char* w = "QuadrupleTank.derivative()";
-        const auto d = QT(p).derivative(to_levels(x, w), to_voltages(u, w, "u"));
-        return to_numpy(std::vector<double>{d(0), d(1), d(2), d(3)});
-      },
-      py::arg("x"), py::arg("u"), "dx/dt [cm/s] at levels x (4,) [cm] and pump voltages u (2,) [V], Eq. (1).");
-  cls.def(
-      "output",
-      [](const QTP& p, py::handle x) {
-        const auto y = QT(p).output(to_levels(x, "QuadrupleTank.output()"));
-        return to_numpy(std::vector<double>{y(0), y(1)});
-      },
-      py::arg("x"), "y = (h1, h2) [cm] at levels x (4,) [cm].");
+  auto cls = bind_plant<QT>(m, "QuadrupleTank",
+                            "Johansson's quadruple-tank process (IEEE TCST 2000, Eq. (1)): levels x = (h1, h2, h3, h4) [cm]\n"
+                            "(1, 2 lower, 3, 4 upper), pump voltages u = (v1, v2) [V], output y = (h1, h2) [cm]. Pump 1 feeds\n"
+                            "tank 1 (gamma1) and tank 4; pump 2 feeds tank 2 (gamma2) and tank 3; tank 3 drains into 1, 4 into 2.\n"
+                            "Defaults: Johansson's geometry with the minimum-phase setting P-.",
+                            st::quadruple_tank_fields(), [] { return QTP{}; });
   cls.def(
       "volume_cm3", [](const QTP& p, py::handle x) { return QT(p).volume_cm3(to_levels(x, "QuadrupleTank.volume_cm3()")); },
       py::arg("x"), "Stored water volume [cm^3] at levels x (4,) [cm].");
@@ -308,7 +255,7 @@ void bind_mimo(py::module_& m) {
           const long long s = to_int(seed, w, "seed");
           if (s < 0) value_error(w, "seed", "must be >= 0, got " + std::to_string(s));
           auto r = qts::rig<double>(std::uint64_t(s), to_double(delay, w, "delay_s"), to_double(noise, w, "noise_std"));
-          rig_keywords().check(RigConfig<double>::validate(r));
+          check(RigConfig<double>::validate(r), "qts_rig");
           return r;
         }, py::arg("seed") = 1, py::arg("delay_s") = 1.0, py::arg("noise_std") = 0.1,
         "The QTS rig: Ts = 0.01 s, 4 RK4 sub-steps, pumps [0, 10] V, measurement delay [s], sensor noise [cm],\n"

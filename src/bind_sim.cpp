@@ -9,11 +9,15 @@
 #include <nanfsmc/sim/closed_loop.hpp>
 #include <nanfsmc/sim/trace_csv.hpp>
 #include <nanfsmc/presets/paper_benchmarks.hpp>
+#include <nanfsmc/presets/dc_motor_arm.hpp>
+#include <nanfsmc/presets/quadruple_tank.hpp>
+#include <nanfsmc/plants/dc_motor_arm.hpp>
+#include <nanfsmc/plants/quadruple_tank.hpp>
 #include <nanfsmc/studies/engine.hpp>
 
 #include <climits>
 
-#include "bindings.hpp"
+#include "bind_concepts.hpp"
 
 namespace nanfsmc::bindings {
 
@@ -135,40 +139,11 @@ static void bind_trace(py::module_& m) {
   });
 }
 
-// ---- simulate --------------------------------------------------------------------------------------
-
-template <typename C>
-void def_simulate(py::module_& m) {
-  m.def(
-      "simulate",
-      [](const CoupledTank<double>::Params& plant, C& controller, const Sc& scenario, const RigP& rig) {
-        const CoupledTank<double> p(plant);
-        Tr tr;
-        {
-          py::gil_scoped_release release;
-          tr = run_closed_loop(p, controller, scenario, rig);
-        }
-        return tr;
-      },
-      py::arg("plant"), py::arg("controller"), py::arg("scenario"), py::arg("rig") = paper::rig<double>(),
-      "Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace.\n"
-      "The controller runs from its current state (a new controller is fresh; call reset() to restart)\n"
-      "and keeps its final state. Do not use the controller from another thread meanwhile.");
-}
-
 void bind_sim(py::module_& m) {
-  const auto& kw = rig_keywords();
-  py::class_<RigP> rig(m, "Rig",
-                       ("The virtual rig: sample time, RK4 sub-steps, measurement delay, sensor noise, pump limits.\n\n"
-                        "Keyword arguments (defaults: the paper rig, no delay and no noise):\n" + kw.doc(paper::rig<double>()))
-                           .c_str());
-  rig.def(py::init([](py::kwargs k) {
-    const auto& t = rig_keywords();
-    auto r = t.parse(paper::rig<double>(), k);
-    t.check(RigP::validate(r));
-    return r;
-  }));
-  add_keyword_properties(rig, kw, [](const RigP& r) { return RigP::validate(r); });
+  auto rig = bind_params<RigP>(m, "Rig",
+                               "The virtual rig: sample time, RK4 sub-steps, measurement delay, sensor noise, actuator limits\n"
+                               "(defaults: the paper rig, no delay and no noise).",
+                               st::rig_fields(), [] { return paper::rig<double>(); }, [](const RigP& r) { return RigP::validate(r); });
   rig.def_property_readonly("delay_samples", &RigP::delay_samples, "the delay in whole samples");
 
   py::class_<Sc> sc(m, "Scenario",
@@ -237,27 +212,25 @@ void bind_sim(py::module_& m) {
         "(10 -> 17 -> 20 -> 13 cm, +7 cm of water into tank 2 at 300 s and 500 s).");
   m.def("paper_rig", [](double delay_s, double noise_std, std::uint64_t seed) {
     auto r = paper::rig<double>(delay_s, noise_std, seed);
-    rig_keywords().check(RigP::validate(r));
+    check(RigP::validate(r), "paper_rig");
     return r;
   }, py::arg("delay_s") = 0.0, py::arg("noise_std") = 0.0, py::arg("seed") = 1,
         "The paper rig (Ts = 0.01 s, 4 RK4 sub-steps, pump 0..12 V) with the given delay [s], noise [cm] and seed.");
 
   bind_trace(m);
-  def_simulate<paper::NanfsmcController<double>>(m);
-  def_simulate<paper::AnsmcController<double>>(m);
-  def_simulate<Pid<double>>(m);
-
-  py::dict flags;
-  flags["ok"] = int(Status::ok);
-  flags["measurement_invalid"] = int(Status::measurement_invalid);
-  flags["reference_invalid"] = int(Status::reference_invalid);
-  flags["dt_invalid"] = int(Status::dt_invalid);
-  flags["saturated_low"] = int(Status::saturated_low);
-  flags["saturated_high"] = int(Status::saturated_high);
-  flags["internal_fault"] = int(Status::internal_fault);
-  m.attr("STATUS_FLAGS") = flags;
-  m.def("is_fault", py::vectorize([](std::uint8_t s) { return is_fault(static_cast<Status>(s)); }), py::arg("status"),
-        "True where the status bits mark a rejected sample (state untouched, command held).");
+  using Tank = CoupledTank<double>;
+  using Arm = DcMotorArm<double>;
+  using QT = QuadrupleTank<double>;
+  def_simulate<Tank, paper::NanfsmcController<double>>(m);
+  def_simulate<Tank, paper::AnsmcController<double>>(m);
+  def_simulate<Tank, Pid<double>>(m);
+  def_simulate<Arm, paper::NanfsmcController<double>>(m);
+  def_simulate<Arm, paper::AnsmcController<double>>(m);
+  def_simulate<Arm, Pid<double>>(m);
+  def_simulate<QT, qts::NanfsmcController<double>>(m);
+  def_simulate<QT, qts::AnsmcController<double>>(m);
+  def_simulate<QT, qts::PidController<double>>(m);
+  def_simulate<QT, qts::NanfsmcCrossController<double>>(m);
 }
 
 }  // namespace nanfsmc::bindings

@@ -2,12 +2,10 @@
 // Helpers shared by the binding sources of nanfsmc._core. Conversion only: every number the
 // module computes comes from the C++ headers.
 //  - strict conversions of Python values that name the offending argument in TypeError/ValueError;
-//  - KeywordTable<P>: the keyword arguments of one parameter struct P (name, unit doc, accessor),
-//    used to parse **kwargs over the paper preset, to list them in docstrings, to expose them as
-//    read-only properties and as a `params` dict, and to translate ConfigError names back to
-//    Python keyword names.
-// One bind_*.cpp per area; each exposes a `void bind_xxx(py::module_&)` declared below, so a new
-// area (e.g. the MIMO quadruple tank, src/bind_mimo.cpp) is one new file plus one call in module.cpp.
+//  - bind_params<P>: a parameter struct bound from its field table (studies/params.hpp), the one
+//    declaration of its keywords, docs and checks;
+//  - one binding template per concept (controller, MIMO controller, plant, trace) in binding
+//    templates (bind_concepts.hpp), so that each class is a few lines.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -23,6 +21,7 @@
 #include <nanfsmc/core/config_error.hpp>
 #include <nanfsmc/sim/rig.hpp>
 #include <nanfsmc/sim/trace.hpp>
+#include <nanfsmc/studies/params.hpp>
 
 namespace nanfsmc::bindings {
 
@@ -194,229 +193,198 @@ inline std::string fmt_number(double v) {
   return b;
 }
 
-// ---- keyword tables ---------------------------------------------------------------------------------
+// ---- parameters: one declaration, the field tables of nanfsmc::studies ------------------------------
+// A parameter struct P is bound from its FieldTable<P> (studies/params.hpp): the keyword arguments
+// of the constructor, their type checks, the docstring, the read-only properties, `params`,
+// `replace`, `repr` and `inspect.signature` all follow from that one table.
 
+namespace st = nanfsmc::studies;
+
+/// Python enums made from the words of choice fields ("form" -> AdaptationForm), by field name.
+inline py::dict& choice_enums() {
+  static py::dict* d = new py::dict();  // lives as long as the interpreter (never destroyed)
+  return *d;
+}
+/// Registers `cls_name` as a str-valued Python Enum of the words of choice field `field`.
 template <typename P>
-struct Keyword {
-  std::string name;                        ///< Python keyword (snake_case)
-  std::string doc;                         ///< meaning and unit
-  std::vector<std::string> cpp_names;      ///< ConfigError::parameter names it maps to
-  std::function<py::object(const P&)> get;
-  std::function<void(P&, py::handle, const std::string& where)> set;
-  std::string alias_of{};                  ///< another spelling of that keyword (not in `params`)
-};
-
-template <typename P>
-class KeywordTable {
- public:
-  explicit KeywordTable(std::string owner) : owner_(std::move(owner)) {}
-  const std::string& owner() const { return owner_; }
-  const std::vector<Keyword<P>>& keywords() const { return kw_; }
-
-  /// A real scalar field.
-  template <typename Acc>
-  KeywordTable& real(const char* name, const char* doc, Acc acc, std::vector<std::string> cpp = {}) {
-    kw_.push_back({name, doc, std::move(cpp), [acc](const P& p) { return py::object(py::float_(double(acc(const_cast<P&>(p))))); },
-                   [acc, name](P& p, py::handle h, const std::string& w) { acc(p) = to_double(h, w, name); }});
-    return *this;
-  }
-  template <typename Acc>
-  KeywordTable& integer(const char* name, const char* doc, Acc acc, std::vector<std::string> cpp = {}) {
-    kw_.push_back({name, doc, std::move(cpp), [acc](const P& p) { return py::object(py::int_(acc(const_cast<P&>(p)))); },
-                   [acc, name](P& p, py::handle h, const std::string& w) {
-                     using T = std::decay_t<decltype(acc(p))>;
-                     const long long v = to_int(h, w, name);
-                     if (std::is_unsigned_v<T> && v < 0) value_error(w, name, "must be >= 0, got " + std::to_string(v));
-                     acc(p) = static_cast<T>(v);
-                   }});
-    return *this;
-  }
-  template <typename Acc>
-  KeywordTable& flag(const char* name, const char* doc, Acc acc) {
-    kw_.push_back({name, doc, {}, [acc](const P& p) { return py::object(py::bool_(acc(const_cast<P&>(p)))); },
-                   [acc, name](P& p, py::handle h, const std::string& w) { acc(p) = to_bool(h, w, name); }});
-    return *this;
-  }
-  /// A string choice mapped onto an enum.
-  template <typename E, typename Acc>
-  KeywordTable& choice(const char* name, const char* doc, Acc acc, std::vector<std::pair<const char*, E>> values) {
-    kw_.push_back({name, doc, {},
-                   [acc, values](const P& p) {
-                     for (const auto& v : values)
-                       if (v.second == acc(const_cast<P&>(p))) return py::object(py::str(v.first));
-                     return py::object(py::none());
-                   },
-                   [acc, values, name](P& p, py::handle h, const std::string& w) {
-                     const std::string s = to_str(h, w, name);
-                     std::string allowed;
-                     for (const auto& v : values) {
-                       if (s == v.first) { acc(p) = v.second; return; }
-                       allowed += (allowed.empty() ? "'" : ", '") + std::string(v.first) + "'";
-                     }
-                     value_error(w, name, "must be one of " + allowed + ", got '" + s + "'");
-                   }});
-    return *this;
-  }
-  /// A fixed-size real vector (Eigen vector or std::array); `broadcast` accepts a scalar too.
-  template <typename Acc>
-  KeywordTable& vector(const char* name, const char* doc, Acc acc, long size, bool broadcast,
-                       std::vector<std::string> cpp = {}) {
-    kw_.push_back({name, doc, std::move(cpp),
-                   [acc](const P& p) { return py::object(to_numpy(acc(const_cast<P&>(p)))); },
-                   [acc, name, size, broadcast](P& p, py::handle h, const std::string& w) {
-                     auto& dst = acc(p);
-                     using T = std::decay_t<decltype(dst[0])>;
-                     if (broadcast && !py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h)) {
-                       const double v = to_double(h, w, name);
-                       for (long i = 0; i < size; ++i) dst[i] = T(v);
-                       return;
-                     }
-                     const auto v = to_vector(h, w, name, size);
-                     for (long i = 0; i < size; ++i) dst[i] = T(v[std::size_t(i)]);
-                   }});
-    return *this;
-  }
-  /// A fixed-size real matrix (Eigen).
-  template <typename Acc>
-  KeywordTable& matrix(const char* name, const char* doc, Acc acc, std::vector<std::string> cpp = {}) {
-    kw_.push_back({name, doc, std::move(cpp),
-                   [acc](const P& p) {
-                     const auto& m = acc(const_cast<P&>(p));
-                     py::array_t<double> a({py::ssize_t(m.rows()), py::ssize_t(m.cols())});
-                     for (long i = 0; i < m.rows(); ++i)
-                       for (long j = 0; j < m.cols(); ++j) a.mutable_at(i, j) = double(m(i, j));
-                     return py::object(a);
-                   },
-                   [acc, name](P& p, py::handle h, const std::string& w) {
-                     auto& m = acc(p);
-                     m = to_matrix(h, w, name, m.rows(), m.cols()).template cast<typename std::decay_t<decltype(m)>::Scalar>();
-                   }});
-    return *this;
-  }
-  /// Anything else: custom getter and setter.
-  KeywordTable& custom(Keyword<P> k) {
-    kw_.push_back(std::move(k));
-    return *this;
-  }
-
-  /// base with every keyword of kw applied; unknown keywords raise TypeError.
-  P parse(P base, const py::dict& kw) const {
-    const std::string where = owner_ + "()";
-    for (const auto& k : kw_)
-      if (!k.alias_of.empty() && kw.contains(k.name) && kw.contains(k.alias_of))
-        throw py::type_error(where + " got both '" + k.alias_of + "' and '" + k.name + "'; give one of them");
-    for (const auto& item : kw) {
-      const std::string key = py::str(item.first);
-      const Keyword<P>* k = find(key);
-      if (!k) {
-        throw py::type_error(where + " got an unexpected keyword argument '" + key + "' (valid: " + names() + ")");
-      }
-      k->set(base, item.second, where);
-    }
-    return base;
-  }
-
-  py::dict to_dict(const P& p) const {
-    py::dict d;
-    for (const auto& k : kw_)
-      if (k.alias_of.empty()) d[py::str(k.name)] = k.get(p);
-    return d;
-  }
-
-  /// "name: doc (default ...)" lines for the docstring, defaults taken from `defaults`.
-  std::string doc(const P& defaults) const {
-    std::string s;
-    for (const auto& k : kw_) {
-      std::string def = repr_str(k.get(defaults));
-      if (def.size() > 60) def = "the paper preset";
-      s += "    " + k.name + ": " + k.doc + " Default: " + def + ".\n";
-    }
-    return s;
-  }
-
-  std::string names() const {
-    std::string s;
-    for (const auto& k : kw_) s += (s.empty() ? "" : ", ") + k.name;
-    return s;
-  }
-
-  /// Python keyword for a ConfigError parameter name (the C++ name when there is none).
-  std::string python_name(const char* cpp) const {
-    if (!cpp) return "";
-    for (const auto& k : kw_) {
-      if (k.name == cpp) return k.name;
-      for (const auto& c : k.cpp_names)
-        if (c == cpp) return k.name;
-    }
-    return cpp;
-  }
-
-  /// Raises ValueError naming the Python keyword when e holds an error.
-  void check(const ConfigError& e) const {
-    if (e.ok()) return;
-    std::string name = python_name(e.parameter);
-    if (e.index >= 0) name += "[" + std::to_string(e.index) + "]";
-    throw py::value_error(owner_ + "(): invalid argument '" + name + "' = " + fmt_number(e.value) + ": " + e.requirement);
-  }
-
- private:
-  const Keyword<P>* find(const std::string& key) const {
-    for (const auto& k : kw_)
-      if (k.name == key) return &k;
-    return nullptr;
-  }
-  std::string owner_;
-  std::vector<Keyword<P>> kw_;
-};
-
-/// Exposes every keyword of t as a read-only property of cls, plus `params` (a dict) and
-/// `replace(**kwargs)` (a copy with some keywords changed, validated).
-template <typename P, typename Cls, typename Validate>
-void add_keyword_properties(Cls& cls, const KeywordTable<P>& t, Validate validate) {
-  for (const auto& k : t.keywords()) {
-    auto get = k.get;
-    cls.def_property_readonly(k.name.c_str(), [get](const P& p) { return get(p); }, k.doc.c_str());
-  }
-  cls.def_property_readonly("params", [&t](const P& p) { return t.to_dict(p); },
-                            "Every keyword argument and its value, as a dict (P(**x.params) makes an equal object).");
-  cls.def("replace", [&t, validate](const P& p, py::kwargs kw) {
-        P q = t.parse(p, kw);
-        t.check(validate(q));
-        return q;
-      }, "A copy with the given keyword arguments changed (validated).");
-  cls.def("__repr__", [&t](const P& p) {
-    std::string s = t.owner() + "(";
-    bool first = true;
-    for (const auto& k : t.keywords()) {
-      const std::string v = repr_str(k.get(p));
-      if (v.size() > 40) continue;
-      s += (first ? "" : ", ") + k.name + "=" + v;
-      first = false;
-    }
-    return s + ")";
-  });
+void bind_choice(py::module_& m, const char* cls_name, const st::FieldTable<P>& t, const char* field, const char* doc) {
+  const st::Field<P>* f = t.find(field);
+  py::list members;
+  for (const auto& w : f->words) members.append(py::make_tuple(w, w));
+  py::object e = py::module_::import("enum").attr("Enum")(cls_name, members, py::arg("module") = "nanfsmc._core",
+                                                         py::arg("type") = py::module_::import("builtins").attr("str"));
+  e.attr("__doc__") = doc;
+  m.attr(cls_name) = e;
+  choice_enums()[field] = e;
 }
 
-// ---- the rig ---------------------------------------------------------------------------------------
+inline std::string config_name(const ConfigError& e) {
+  std::string name = e.parameter ? e.parameter : "";
+  for (auto& ch : name)
+    if (ch == '.') ch = '_';  // startup.Q_inv -> startup_Q_inv: the field tables' flattening
+  if (e.index >= 0) name += "[" + std::to_string(e.index) + "]";
+  if (e.channel >= 0) name = "channel[" + std::to_string(e.channel) + "]." + name;
+  return name;
+}
+/// Raises ValueError naming the keyword when e holds an error.
+inline void check(const ConfigError& e, const std::string& owner) {
+  if (e.ok()) return;
+  throw py::value_error(owner + "(): invalid argument '" + config_name(e) + "' = " + fmt_number(e.value) + ": " + e.requirement);
+}
 
-/// Keyword arguments of nanfsmc.Rig (RigConfig<double>); shared by every binding that makes a rig.
-inline const KeywordTable<RigConfig<double>>& rig_keywords() {
-  using RigP = RigConfig<double>;
-  static const KeywordTable<RigP> t = [] {
-    KeywordTable<RigP> k("Rig");
-    k.real("Ts_s", "sample time Ts [s] (the paper gives none: 100 Hz).", [](RigP& r) -> double& { return r.Ts_s; })
-        .integer("substeps", "RK4 steps per sample (>= 1), input held (zero-order hold).", [](RigP& r) -> int& { return r.substeps; })
-        .real("delay_s", "transport delay of the measurement [s], rounded to samples.", [](RigP& r) -> double& { return r.delay_s; })
-        .real("noise_std", "standard deviation of the Gaussian sensor noise [cm].",
-              [](RigP& r) -> double& { return r.noise_std; })
-        .integer("seed", "seed of the sensor noise (same seed, same trace, C++ or Python).",
-                 [](RigP& r) -> std::uint64_t& { return r.seed; })
-        .real("u_min", "lower pump limit [V].", [](RigP& r) -> double& { return r.u_min; })
-        .real("u_max", "upper pump limit [V].", [](RigP& r) -> double& { return r.u_max; })
-        .integer("record_every", "keep every n-th sample in the trace (>= 1).", [](RigP& r) -> int& { return r.record_every; });
-    return k;
-  }();
-  return t;
+template <typename P>
+void set_field(const st::Field<P>& f, P& p, py::handle h, const std::string& where) {
+  const std::string& n = f.name;
+  auto apply = [&](int i, const st::Value& v) {
+    const std::string e = f.set(p, i, v);
+    if (!e.empty()) value_error(where, n, e);
+  };
+  switch (f.kind) {
+    case st::FieldKind::real: apply(-1, to_double(h, where, n)); return;
+    case st::FieldKind::derived: apply(-1, to_double(h, where, n)); return;
+    case st::FieldKind::integer: {
+      if (is_bool(h) || PyFloat_Check(h.ptr()) || !py::hasattr(h, "__index__")) type_error(where, n, "an integer", h);
+      const auto idx = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
+      apply(-1, PyLong_AsDouble(idx.ptr()));  // the table checks the range of the member's type
+      return;
+    }
+    case st::FieldKind::flag: apply(-1, to_bool(h, where, n) ? 1.0 : 0.0); return;
+    case st::FieldKind::choice: {
+      if (!PyUnicode_Check(h.ptr())) type_error(where, n, "a str (or nanfsmc enum member)", h);
+      apply(-1, st::Value(h.cast<std::string>()));  // a str-valued enum member is a str
+      return;
+    }
+    case st::FieldKind::array: {
+      if (!py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h)) {  // a number for every element
+        apply(-1, to_double(h, where, n));
+        return;
+      }
+      const auto a = to_real_array(h, where, n);
+      const long cols = f.size / f.rows;
+      const bool ok = f.rows > 1 ? (a.ndim() == 2 && a.shape(0) == f.rows && a.shape(1) == cols) : (a.ndim() == 1 && a.shape(0) == f.size);
+      if (!ok)
+        value_error(where, n, "must have shape (" + std::to_string(f.rows > 1 ? f.rows : f.size) +
+                                  (f.rows > 1 ? ", " + std::to_string(cols) + ")" : ",)") + ", got shape " + shape_str(a));
+      for (int i = 0; i < f.size; ++i) apply(i, a.data()[i]);
+      return;
+    }
+  }
+}
+
+template <typename P>
+py::object get_field(const st::Field<P>& f, const P& p) {
+  switch (f.kind) {
+    case st::FieldKind::integer: return py::int_((long long)f.get(p, 0).number);
+    case st::FieldKind::flag: return py::bool_(f.get(p, 0).number != 0);
+    case st::FieldKind::choice: {
+      py::str w(f.get(p, 0).word);
+      return choice_enums().contains(f.name) ? choice_enums()[py::str(f.name)](w) : py::object(w);
+    }
+    case st::FieldKind::array: {
+      py::array_t<double> a(f.rows > 1 ? std::vector<py::ssize_t>{f.rows, f.size / f.rows} : std::vector<py::ssize_t>{f.size});
+      for (int i = 0; i < f.size; ++i) a.mutable_data()[i] = f.get(p, i).number;
+      return std::move(a);
+    }
+    default: return py::float_(f.get(p, 0).number);
+  }
+}
+
+/// base with every keyword of kw applied (None for a derived keyword: not given).
+template <typename P>
+P parse_kwargs(const st::FieldTable<P>& t, P base, const py::dict& kw, const std::string& owner) {
+  const std::string where = owner + "()";
+  for (const auto& f : t.fields())
+    if (!f.writes.empty() && kw.contains(f.name) && !kw[py::str(f.name)].is_none() && kw.contains(f.writes))
+      throw py::type_error(where + " got both '" + f.writes + "' and '" + f.name + "'; give one of them");
+  for (const auto& item : kw) {
+    const std::string key = py::str(item.first);
+    const st::Field<P>* f = t.find(key);
+    if (!f) throw py::type_error(where + " got an unexpected keyword argument '" + key + "' (valid: " + t.names() + ")");
+    if (f->kind == st::FieldKind::derived && item.second.is_none()) continue;
+    set_field(*f, base, item.second, where);
+  }
+  return base;
+}
+
+template <typename P>
+py::dict to_dict(const st::FieldTable<P>& t, const P& p) {
+  py::dict d;
+  for (const auto& f : t.fields())
+    if (f.kind != st::FieldKind::derived) d[py::str(f.name)] = get_field(f, p);
+  return d;
+}
+
+template <typename P>
+std::string kwargs_doc(const st::FieldTable<P>& t, const P& defaults) {
+  std::string s;
+  for (const auto& f : t.fields()) {
+    std::string def = f.kind == st::FieldKind::derived ? "None" : repr_str(get_field(f, defaults));
+    if (def.size() > 60) def = "the preset";
+    s += "    " + f.name + ": " + f.doc + ". Default: " + def + ".\n";
+  }
+  return s;
+}
+
+/// "Owner(k1=0.1, ...)": every scalar field (arrays are shown by shape).
+template <typename P>
+std::string params_repr(const st::FieldTable<P>& t, const P& p, const std::string& owner) {
+  std::string s = owner + "(";
+  bool first = true;
+  for (const auto& f : t.fields()) {
+    if (f.kind == st::FieldKind::derived) continue;
+    const std::string v = f.kind == st::FieldKind::array    ? "<" + std::to_string(f.size) + " values>"
+                          : f.kind == st::FieldKind::choice ? "'" + f.get(p, 0).word + "'"
+                                                            : repr_str(get_field(f, p));
+    s += (first ? "" : ", ") + f.name + "=" + v;
+    first = false;
+  }
+  return s + ")";
+}
+
+/// cls.__signature__: keyword-only parameters with the preset's defaults (inspect.signature(cls)).
+template <typename P, typename Cls>
+void set_signature(Cls& cls, const st::FieldTable<P>& t, const P& defaults, py::list extra = py::list()) {
+  py::object inspect = py::module_::import("inspect");
+  py::object Param = inspect.attr("Parameter");
+  py::list params = extra;
+  for (const auto& f : t.fields())
+    params.append(Param(f.name, Param.attr("KEYWORD_ONLY"),
+                        py::arg("default") = f.kind == st::FieldKind::derived ? py::none() : get_field(f, defaults)));
+  cls.attr("__signature__") = inspect.attr("Signature")(params);
+}
+
+/// Binds a parameter struct P as a Python class: P(**kwargs) over preset(), read-only properties
+/// named after the fields, `params`, `replace(**kwargs)`, repr, pickle and inspect.signature.
+template <typename P, typename Validate>
+py::class_<P> bind_params(py::module_& m, const char* name, const char* what, const st::FieldTable<P>& t, P (*preset)(),
+                          Validate validate) {
+  const std::string doc = std::string(what) + "\n\nKeyword arguments (defaults: the preset):\n" + kwargs_doc(t, preset());
+  py::class_<P> cls(m, name, doc.c_str());
+  const std::string owner = name;
+  cls.def(py::init([&t, preset, validate, owner](py::kwargs k) {
+    P p = parse_kwargs(t, preset(), k, owner);
+    check(validate(p), owner);
+    return p;
+  }));
+  for (const auto& f : t.fields())
+    if (f.kind != st::FieldKind::derived)
+      cls.def_property_readonly(f.name.c_str(), [&f](const P& p) { return get_field(f, p); }, f.doc.c_str());
+  cls.def_property_readonly("params", [&t](const P& p) { return to_dict(t, p); },
+                            "Every keyword argument and its value, as a dict (type(x)(**x.params) makes an equal object).");
+  cls.def("replace", [&t, validate, owner](const P& p, py::kwargs kw) {
+        P q = parse_kwargs(t, p, kw, owner);
+        check(validate(q), owner);
+        return q;
+      }, "A copy with the given keyword arguments changed (validated).");
+  cls.def("__repr__", [&t, owner](const P& p) { return params_repr(t, p, owner); });
+  cls.def(py::pickle([&t](const P& p) { return to_dict(t, p); },
+                     [&t, preset, validate, owner](const py::dict& d) {
+                       P p = parse_kwargs(t, preset(), d, owner);
+                       check(validate(p), owner);
+                       return p;
+                     }));
+  set_signature(cls, t, preset());
+  return cls;
 }
 
 // ---- traces -----------------------------------------------------------------------------------------

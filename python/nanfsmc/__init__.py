@@ -12,22 +12,35 @@ Quick start::
 """
 from __future__ import annotations
 
-import enum as _enum
-
 from . import _core
 from ._core import (
+    AdaptationForm,
     Ansmc,
+    AntiWindup,
     CoupledTank,
+    DcMotorArm,
+    DecentralizedPid,
+    DerivativeOn,
     Diagnostics,
     ErrorIndices,
+    MimoAnsmc,
+    MimoNanfsmc,
+    MimoNanfsmcCross,
     Nanfsmc,
     Pid,
     PidDiagnostics,
     Rig,
     Scenario,
+    Status,
     Trace,
     Transient,
+    UpdateOrder,
     benchmark,
+    dc_motor_arm_ansmc,
+    dc_motor_arm_benchmark,
+    dc_motor_arm_nanfsmc,
+    dc_motor_arm_pid,
+    dc_motor_arm_rig,
     error_indices,
     is_fault,
     paper_rig,
@@ -83,9 +96,5 @@ from ._core import (
 )
 
 __version__: str = _core.__version__  # one place: project(VERSION) in CMakeLists.txt
-
-#: Status bits of one control step (``step`` and ``Trace.status``); values from the C++ enum.
-Status = _enum.IntFlag("Status", dict(_core.STATUS_FLAGS))  # type: ignore[misc]
-Status.__doc__ = "Status bits of one control step (nanfsmc/core/status.hpp)."
 
 __all__ = [name for name in dir() if not name.startswith("_") and name not in ("annotations",)]

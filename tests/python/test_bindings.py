@@ -12,7 +12,7 @@ import nanfsmc as nf
 def test_nanfsmc_defaults_are_the_paper_preset():
     p = nf.Nanfsmc().params
     assert p["k1"] == 0.1 and p["k_e2"] == pytest.approx(1 / 30) and p["k_e2dot"] == pytest.approx(1 / 30)
-    assert p["Q_inv"] == 0.012 and p["adaptation"] == "per_sample"
+    assert p["Q_inv"] == 0.012 and p["form"] == "per_sample" and p["form"] is nf.AdaptationForm.per_sample
     assert p["startup_duration_s"] == 11 and p["startup_Q_inv"] == 0.046 and p["startup_delta_bar"] == 0.3
     np.testing.assert_allclose(p["rho"] ** 2, np.full(15, 0.35))
     assert p["centres"].shape == (2, 15)
@@ -36,9 +36,9 @@ def test_ansmc_and_pid_defaults():
 
 
 def test_params_round_trip_and_keywords():
-    c = nf.Nanfsmc(k1=0.2, rho2=0.5, adaptation="continuous", boundary_layer=0.01, update_order="output_then_update")
+    c = nf.Nanfsmc(k1=0.2, rho2=0.5, form="continuous", boundary_layer=0.01, order=nf.UpdateOrder.output_then_update)
     p = c.params
-    assert p["k1"] == 0.2 and p["adaptation"] == "continuous" and p["update_order"] == "output_then_update"
+    assert p["k1"] == 0.2 and p["form"] == "continuous" and p["order"] == "output_then_update"
     np.testing.assert_allclose(p["rho"], np.sqrt(0.5))
     d = nf.Nanfsmc(**p)
     for k, v in p.items():
@@ -142,7 +142,7 @@ def test_simulate_is_deterministic_and_matches_the_study_engine(rig_noisy):
     np.testing.assert_array_equal(a.command, b["trace"].command)
     np.testing.assert_array_equal(a.output_measured, b["trace"].output_measured)
     m = nf.error_indices(a.t_s, a.reference, a.output_measured)
-    assert (m.iae, m.mae, m.itae, m.ise) == (b["iae_measured"], b["mae_measured"], b["itae_measured"], b["ise_measured"])
+    assert (m.IAE, m.MAE, m.ITAE, m.ISE) == (b["iae_measured"], b["mae_measured"], b["itae_measured"], b["ise_measured"])
     assert nf.total_variation(a.command) == b["tv"]
     tt = nf.transients(a.t_s, a.reference, a.output_true, nf.benchmark(1).event_times_s, 0.5)
     ours = [b[f"ev{j + 1}_settling_s"] for j in range(len(tt))]
@@ -160,7 +160,7 @@ def test_simulate_continues_from_controller_state():
 def test_metrics_simple():
     t = np.arange(5) * 0.5
     m = nf.error_indices(t, np.ones(5), np.zeros(5))
-    assert (m.iae, m.ise, m.mae, m.itae, m.samples) == (2.5, 2.5, 1.0, 2.5, 5)
+    assert (m.IAE, m.ISE, m.MAE, m.ITAE, m.samples) == (2.5, 2.5, 1.0, 2.5, 5)
     assert nf.error_indices(t, np.ones(5), np.zeros(5), begin=1, end=3).samples == 2
     assert nf.total_variation([0, 1, 0, 2]) == 4.0
     assert nf.improvement_pct(90, 100) == pytest.approx(10)

@@ -26,8 +26,8 @@ def test_unknown_keyword(cls):
         (dict(rho=0.5, rho2=0.25), TypeError, "both 'rho' and 'rho2'"),
         (dict(centres=np.zeros((15, 2))), ValueError, r"'centres' must have shape \(2, 15\)"),
         (dict(centres=np.zeros((2, 15), dtype=complex)), TypeError, "'centres'.*dtype complex"),
-        (dict(adaptation="euler"), ValueError, "'adaptation' must be one of 'per_sample', 'continuous'"),
-        (dict(adaptation=1), TypeError, "'adaptation' must be a str"),
+        (dict(form="euler"), ValueError, "'form' must be one of 'per_sample', 'continuous'"),
+        (dict(form=1), TypeError, "'form' must be a str"),
         (dict(e=np.arange(16.0)[::-1]), ValueError, "'e"),
         (dict(delta_bar=np.ones(15)), ValueError, r"'delta_bar' must have shape \(16,\)"),
         (dict(clip_normalized=1), TypeError, "'clip_normalized' must be a bool"),
@@ -53,7 +53,7 @@ def test_other_classes_bad_values():
         nf.Rig(Ts_s=0)
     with pytest.raises(TypeError, match="'substeps' must be an integer"):
         nf.Rig(substeps=2.5)
-    with pytest.raises(ValueError, match="'seed' must be >= 0"):
+    with pytest.raises(ValueError, match="'seed' is out of range"):
         nf.Rig(seed=-1)
     with pytest.raises(ValueError, match="'C2'"):
         nf.CoupledTank(C2=0)

@@ -13,6 +13,15 @@
 // A non-finite sample or dt <= 0 leaves the state untouched and returns the last command; so does
 // a measurement the plausibility guards (Params::guard, off by default) reject. A hold longer than
 // guard.hold_timeout_s, and a step before any successful configure(), return the safe command.
+//
+// State as data: the controller is (Params, State) with State = (w, derivative filter memory
+// (e2_{k-1}, e2_dot_{k-1}, primed), start-up clock t_k (with its compensation term), last command
+// u_{k-1}, the guard's memory (last accepted measurement, time since it, hold time, last valid dt));
+// everything else (the RBF cache, the gain table) is a function of Params. `state()` /
+// `set_state()` read and write it (set_state validates: every value finite, u_last within the
+// limits). The functional step is `next(s, y_d, y, dt) -> {result, state, diagnostics}`:
+//   (u_k, s_{k+1}) = f(Params, s_k, y_d,k, y_k, dt),
+// the same arithmetic as `step` (it runs `step` on a copy), const and allocation-free.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -224,6 +233,62 @@ class AdaptiveNeuralSmc {
     u_last_ = u;
     diag_ = Diagnostics{e2, e2_dot, sv.S, u_hat, u_sd, delta_bar, Q_inv, u, st};
     return {u, st};
+  }
+
+  /// Everything a step changes (see the header comment).
+  struct State {
+    Weights w = Weights::Zero();                               ///< RBF output weights, Eq. (9)
+    typename DerivativeFilter<Scalar>::State derivative{};     ///< memory of the e2_dot filter
+    Scalar elapsed_s = 0;                                      ///< start-up clock [s]
+    Scalar elapsed_carry = 0;                                  ///< compensation term of that clock's sum
+    Scalar u_last = 0;                                         ///< last command [input unit]
+    typename StepGuard<Scalar>::State guard{};                 ///< memory of the plausibility guards
+  };
+  /// The result, next state and diagnostics of one functional step.
+  struct Transition {
+    StepResult<Scalar> result;
+    State state;
+    Diagnostics diagnostics;
+  };
+
+  State state() const { return {rbf_.weights(), derivative_.state(), elapsed_s_, elapsed_carry_, u_last_, guard_.state()}; }
+  /// Non-throwing; leaves the controller unchanged on error (a non-finite value, u_last outside
+  /// [u_min, u_max], a negative clock).
+  ConfigError validate_state(const State& s) const {
+    for (int i = 0; i < Neurons; ++i)
+      if (auto e = detail::require_finite("w", s.w(i), i)) return e;
+    if (auto e = DerivativeFilter<Scalar>::validate_state(s.derivative)) return e;
+    if (auto e = StepGuard<Scalar>::validate_state(s.guard)) return e;
+    if (auto e = detail::require_non_negative("elapsed_s", s.elapsed_s)) return e;
+    if (auto e = detail::require_finite("elapsed_carry", s.elapsed_carry)) return e;
+    if (!(s.u_last >= p_.u_min && s.u_last <= p_.u_max)) return detail::error("u_last", double(s.u_last), "must be within [u_min, u_max]");
+    return {};
+  }
+  ConfigError set_state(const State& s) {
+    if (auto e = validate_state(s)) return e;
+    rbf_.set_weights(s.w);
+    derivative_.set_state(s.derivative);
+    guard_.set_state(s.guard);
+    elapsed_s_ = s.elapsed_s;
+    elapsed_carry_ = s.elapsed_carry;
+    u_last_ = s.u_last;
+    diag_ = Diagnostics{};
+    diag_.command = u_last_;
+    return {};
+  }
+  /// The functional step: `step` from state s on a copy of this controller; this one is unchanged.
+  /// s must be valid (validate_state); no allocation, no exceptions.
+  Transition next(const State& s, Scalar reference, Scalar measurement, Scalar dt_s,
+                  const Extra& extra = Extra::Zero()) const noexcept {
+    AdaptiveNeuralSmc c = *this;
+    c.rbf_.set_weights(s.w);
+    c.derivative_.set_state(s.derivative);
+    c.guard_.set_state(s.guard);
+    c.elapsed_s_ = s.elapsed_s;
+    c.elapsed_carry_ = s.elapsed_carry;
+    c.u_last_ = s.u_last;
+    const auto r = c.step(reference, measurement, dt_s, extra);
+    return {r, c.state(), c.diag_};
   }
 
   const Diagnostics& diagnostics() const { return diag_; }

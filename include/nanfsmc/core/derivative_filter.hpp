@@ -39,6 +39,24 @@ class DerivativeFilter {
   Scalar value() const { return d_; }
   void reset() { primed_ = false; d_ = Scalar(0); x_prev_ = Scalar(0); }
 
+  /// The filter's whole memory: the last input x_{k-1}, the last derivative d_{k-1}, and whether
+  /// there is a last sample (before the first one the derivative is 0).
+  struct State {
+    Scalar x_prev = 0;
+    Scalar d = 0;
+    bool primed = false;
+  };
+  State state() const { return {x_prev_, d_, primed_}; }
+  static ConfigError validate_state(const State& s) {
+    if (auto e = detail::require_finite("derivative_x_prev", s.x_prev)) return e;
+    return detail::require_finite("derivative_d", s.d);
+  }
+  void set_state(const State& s) {
+    x_prev_ = s.x_prev;
+    d_ = s.d;
+    primed_ = s.primed;
+  }
+
  private:
   Params p_{};
   Scalar x_prev_ = 0, d_ = 0;

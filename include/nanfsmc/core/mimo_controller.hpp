@@ -181,6 +181,50 @@ class MimoController : public detail::neurons_of<Channel_> {
     return r;
   }
 
+  /// State as data: the channels' states (the last command vector follows from them and the pairing).
+  struct State {
+    std::array<typename Channel::State, Channels_> channel{};
+  };
+  State state() const {
+    State s;
+    for (int c = 0; c < channels; ++c) s.channel[std::size_t(c)] = channels_[std::size_t(c)].state();
+    return s;
+  }
+  ConfigError validate_state(const State& s) const {
+    for (int c = 0; c < channels; ++c)
+      if (auto e = channels_[std::size_t(c)].validate_state(s.channel[std::size_t(c)])) {
+        e.channel = c;
+        return e;
+      }
+    return {};
+  }
+  /// Non-throwing, all channels or none; leaves the controller unchanged on error.
+  ConfigError set_state(const State& s) {
+    if (auto e = validate_state(s)) return e;
+    for (int c = 0; c < channels; ++c) {
+      auto& ch = channels_[std::size_t(c)];
+      (void)ch.set_state(s.channel[std::size_t(c)]);
+      diag_[std::size_t(c)] = ch.diagnostics();
+      u_last_(p_.pairing[std::size_t(c)]) = ch.last_command();
+    }
+    rejected_ = false;  // diagnostics from the channels
+    return {};
+  }
+  struct Transition {
+    Result result;
+    State state;
+  };
+  /// The functional step: `step` from state s on a copy; this controller is unchanged.
+  Transition next(const State& s, const Vector& reference, const Vector& measurement, Scalar dt_s) const noexcept {
+    MimoController c = *this;
+    for (int k = 0; k < channels; ++k) {
+      (void)c.channels_[std::size_t(k)].set_state(s.channel[std::size_t(k)]);
+      c.u_last_(p_.pairing[std::size_t(k)]) = c.channels_[std::size_t(k)].last_command();
+    }
+    const auto r = c.step(reference, measurement, dt_s);
+    return {r, c.state()};
+  }
+
   const Diagnostics& diagnostics(int c) const {
     return rejected_ ? diag_[std::size_t(c)] : channels_[std::size_t(c)].diagnostics();
   }

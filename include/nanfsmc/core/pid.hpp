@@ -7,6 +7,8 @@
 //  - back_calculation: int += (e2 + kt (u_sat - u_raw) / ki) dt, tracking gain kt [1/s]
 // Real-time contract as for AdaptiveNeuralSmc: no allocation, no exceptions, bounded time; the
 // same plausibility guards (Params::guard, off by default), hold time-out and not_configured status.
+// State as data, as for AdaptiveNeuralSmc: State = (int e2 dt, derivative filter memory, last
+// command, guard memory); `next(s, y_d, y, dt)` is the functional step (u_k, s_{k+1}) = f(Params, s_k, ...).
 #include <algorithm>
 #include <cmath>
 
@@ -111,6 +113,47 @@ class Pid {
     u_last_ = u;
     diag_ = Diagnostics{e2, p_.derivative_on == DerivativeOn::error ? d : -d, p_.kp * e2, p_.ki * i_prop, p_.kd * d, u_raw, u, st};
     return {u, st};
+  }
+
+  struct State {
+    Scalar integral = 0;                                    ///< int e2 dt [output unit s]
+    typename DerivativeFilter<Scalar>::State derivative{};  ///< memory of the derivative filter
+    Scalar u_last = 0;                                      ///< last command [input unit]
+    typename StepGuard<Scalar>::State guard{};              ///< memory of the plausibility guards
+  };
+  struct Transition {
+    StepResult<Scalar> result;
+    State state;
+    Diagnostics diagnostics;
+  };
+  State state() const { return {integral_, derivative_.state(), u_last_, guard_.state()}; }
+  ConfigError validate_state(const State& s) const {
+    if (auto e = detail::require_finite("integral", s.integral)) return e;
+    if (auto e = DerivativeFilter<Scalar>::validate_state(s.derivative)) return e;
+    if (auto e = StepGuard<Scalar>::validate_state(s.guard)) return e;
+    if (!(s.u_last >= p_.u_min && s.u_last <= p_.u_max)) return detail::error("u_last", double(s.u_last), "must be within [u_min, u_max]");
+    return {};
+  }
+  /// Non-throwing; leaves the controller unchanged on error.
+  ConfigError set_state(const State& s) {
+    if (auto e = validate_state(s)) return e;
+    integral_ = s.integral;
+    derivative_.set_state(s.derivative);
+    guard_.set_state(s.guard);
+    u_last_ = s.u_last;
+    diag_ = Diagnostics{};
+    diag_.command = u_last_;
+    return {};
+  }
+  /// The functional step: `step` from state s on a copy; this controller is unchanged.
+  Transition next(const State& s, Scalar reference, Scalar measurement, Scalar dt_s) const noexcept {
+    Pid c = *this;
+    c.integral_ = s.integral;
+    c.derivative_.set_state(s.derivative);
+    c.guard_.set_state(s.guard);
+    c.u_last_ = s.u_last;
+    const auto r = c.step(reference, measurement, dt_s);
+    return {r, c.state(), c.diag_};
   }
 
   const Diagnostics& diagnostics() const { return diag_; }

@@ -101,6 +101,29 @@ class StepGuard {
     primed_ = false;
   }
 
+  /// The guard's memory (part of a controller's State).
+  struct State {
+    Scalar y_accepted = 0;        ///< last accepted measurement [output unit]
+    Scalar since_accepted_s = 0;  ///< time since it [s]
+    Scalar held_s = 0;            ///< length of the current hold [s]
+    Scalar last_dt_s = 0;         ///< last valid dt [s]
+    bool primed = false;          ///< a measurement was accepted
+  };
+  State state() const { return {y_accepted_, since_accepted_s_, held_s_, last_dt_s_, primed_}; }
+  static ConfigError validate_state(const State& s) {
+    if (auto e = detail::require_finite("guard_y_accepted", s.y_accepted)) return e;
+    if (auto e = detail::require_non_negative("guard_since_accepted_s", s.since_accepted_s)) return e;
+    if (auto e = detail::require_non_negative("guard_held_s", s.held_s)) return e;
+    return detail::require_non_negative("guard_last_dt_s", s.last_dt_s);
+  }
+  void set_state(const State& s) {
+    y_accepted_ = s.y_accepted;
+    since_accepted_s_ = s.since_accepted_s;
+    held_s_ = s.held_s;
+    last_dt_s_ = s.last_dt_s;
+    primed_ = s.primed;
+  }
+
  private:
   Scalar y_accepted_ = 0, since_accepted_s_ = 0, held_s_ = 0, last_dt_s_ = 0;
   bool primed_ = false;

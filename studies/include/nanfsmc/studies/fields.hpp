@@ -31,6 +31,9 @@ struct Value {
   std::string text() const;  ///< the word, or the number printed with %.17g
 };
 
+/// What a field holds (front-ends convert and type-check by it: Python keywords, stubs).
+enum class FieldKind { real, integer, flag, choice, array, derived };
+
 template <typename P>
 struct Field {
   std::string name;  ///< spec key within its section (C++ member name)
@@ -40,10 +43,20 @@ struct Field {
   std::function<std::string(P&, int index, const Value& v)> set;
   /// Reads element `index` (0 for scalars).
   std::function<Value(const P&, int index)> get;
+  FieldKind kind = FieldKind::derived;  ///< derived: writes other fields (rho2 -> rho), not a member itself
+  int rows = 1;                         ///< array fields: a rows x (size / rows) matrix, row-major
+  std::vector<std::string> words{};     ///< choice fields: the allowed words
+  std::string writes{};                 ///< derived fields: the field it sets (rho2 -> "rho")
 };
 
 namespace detail {
 std::string format_number(double v);
+template <typename E>
+std::vector<std::string> choice_words(const std::vector<std::pair<const char*, E>>& w) {
+  std::vector<std::string> out;
+  for (const auto& x : w) out.emplace_back(x.first);
+  return out;
+}
 /// Splits "name[3]" into ("name", 3); "name" into ("name", -1); ("", -2) when malformed.
 std::pair<std::string, int> split_index(const std::string& key);
 }  // namespace detail
@@ -67,7 +80,7 @@ class FieldTable {
                          acc(p) = static_cast<T>(v.number);
                          return {};
                        },
-                       [acc](const P& p, int) { return Value(double(acc(const_cast<P&>(p)))); }});
+                       [acc](const P& p, int) { return Value(double(acc(const_cast<P&>(p)))); }, FieldKind::real});
     return *this;
   }
   /// An integer member (int, std::uint64_t, ...): whole numbers within the type's range only.
@@ -84,7 +97,7 @@ class FieldTable {
                          acc(p) = static_cast<T>(x);
                          return {};
                        },
-                       [acc](const P& p, int) { return Value(double(acc(const_cast<P&>(p)))); }});
+                       [acc](const P& p, int) { return Value(double(acc(const_cast<P&>(p)))); }, FieldKind::integer});
     return *this;
   }
   /// A bool member (0 or 1).
@@ -96,7 +109,7 @@ class FieldTable {
                          acc(p) = v.number != 0;
                          return {};
                        },
-                       [acc](const P& p, int) { return Value(acc(const_cast<P&>(p)) ? 1.0 : 0.0); }});
+                       [acc](const P& p, int) { return Value(acc(const_cast<P&>(p)) ? 1.0 : 0.0); }, FieldKind::flag});
     return *this;
   }
   /// An enum member given by a word.
@@ -115,7 +128,7 @@ class FieldTable {
                          for (const auto& w : words)
                            if (w.second == acc(const_cast<P&>(p))) return Value(w.first);
                          return Value("?");
-                       }});
+                       }, FieldKind::choice, 1, detail::choice_words(words)});
     return *this;
   }
   /// A fixed-size real array member (Eigen vector or std::array).
@@ -129,7 +142,22 @@ class FieldTable {
                          for (int k = (i < 0 ? 0 : i); k < (i < 0 ? size : i + 1); ++k) a[k] = T(v.number);
                          return {};
                        },
-                       [acc](const P& p, int i) { return Value(double(acc(const_cast<P&>(p))[i])); }});
+                       [acc](const P& p, int i) { return Value(double(acc(const_cast<P&>(p))[i])); }, FieldKind::array});
+    return *this;
+  }
+  /// A fixed-size real matrix member (Eigen), elements row-major: name[r * cols + c].
+  template <typename Acc>
+  FieldTable& matrix(const char* name, const char* doc, int rows, int cols, Acc acc) {
+    fields_.push_back({name, doc, rows * cols,
+                       [acc, rows, cols](P& p, int i, const Value& v) -> std::string {
+                         if (v.is_word) return "must be a number, got '" + v.word + "'";
+                         auto& m = acc(p);
+                         using T = std::decay_t<decltype(m(0, 0))>;
+                         for (int k = (i < 0 ? 0 : i); k < (i < 0 ? rows * cols : i + 1); ++k) m(k / cols, k % cols) = T(v.number);
+                         return {};
+                       },
+                       [acc, cols](const P& p, int i) { return Value(double(acc(const_cast<P&>(p))(i / cols, i % cols))); },
+                       FieldKind::array, rows});
     return *this;
   }
   /// Anything else.
@@ -144,7 +172,8 @@ class FieldTable {
       auto set = f.set;
       auto get = f.get;
       fields_.push_back({f.name, f.doc, f.size, [set, acc](P& p, int i, const Value& v) { return set(acc(p), i, v); },
-                         [get, acc](const P& p, int i) { return get(acc(const_cast<P&>(p)), i); }});
+                         [get, acc](const P& p, int i) { return get(acc(const_cast<P&>(p)), i); }, f.kind, f.rows, f.words,
+                         f.writes});
     }
     return *this;
   }

@@ -38,7 +38,7 @@ void add_gain_fields(FieldTable<P>& t, const FuzzyGain<double, B>*) {
                  for (auto& d : p.gain.delta_bar) d *= v.number;
                  return {};
                },
-               [](const P&, int) { return Value(1.0); }});
+               [](const P&, int) { return Value(1.0); }, FieldKind::derived, 1, {}, "delta_bar"});
 }
 }  // namespace detail
 
@@ -52,6 +52,8 @@ const FieldTable<typename Controller::Params>& adaptive_fields() {
         .real("k_e2", "normalization gain of e2 [1/output unit]", [](P& p) -> double& { return p.surface.k_e2; })
         .real("k_e2dot", "normalization gain of e2_dot [s/output unit]", [](P& p) -> double& { return p.surface.k_e2dot; })
         .flag("clip_normalized", "clip e_bar, e_bar_dot to [-1, 1]", [](P& p) -> bool& { return p.surface.clip_normalized; })
+        .matrix("centres", "RBF centres c_i, one column per neuron: row 0 e_bar, row 1 e_bar_dot [normalized units], Fig. 5",
+                Controller::Inputs, Controller::Neurons, [](P& p) -> auto& { return p.rbf.centres; })
         .array("rho", "RBF widths rho_i, Eq. (8) [normalized units]", Controller::Neurons, [](P& p) -> auto& { return p.rbf.rho; })
         .custom({"rho2", "squared RBF widths rho_i^2 (every neuron)", 1,
                  [](P& p, int, const Value& v) -> std::string {
@@ -59,7 +61,7 @@ const FieldTable<typename Controller::Params>& adaptive_fields() {
                    p.rbf.rho.setConstant(std::sqrt(v.number));
                    return {};
                  },
-                 [](const P& p, int) { return Value(double(p.rbf.rho(0) * p.rbf.rho(0))); }})
+                 [](const P& p, int) { return Value(double(p.rbf.rho(0) * p.rbf.rho(0))); }, FieldKind::derived, 1, {}, "rho"})
         .real("derivative_tau_s", "time constant of the filtered derivative of e2 [s] (0: raw difference)",
               [](P& p) -> double& { return p.derivative.tau_s; })
         .real("Q_inv", "adaptation gain Q^-1 of Eq. (26) after the start-up", [](P& p) -> double& { return p.law.Q_inv; })

@@ -1,0 +1,430 @@
+#pragma once
+// One binding template per concept, so that binding a class is a few lines (bind_*.cpp):
+//   bind_controller<C>       a SISO controller (AdaptiveNeuralSmc of any gain policy, Pid)
+//   bind_mimo_controller<C>  a MimoController of any channel
+//   bind_plant<Plant>        a plant, bound as its Params (plants are values: Params -> Plant)
+//   def_simulate<Plant, C>   simulate(plant, controller, scenario, rig) for one pair that fits
+// Every controller: keyword arguments from its field table, `params`, repr with the parameters,
+// step -> (command, Status), reset, state() / set_state() (dicts of NumPy arrays and numbers),
+// the functional step next(state, ...) -> (command, status, state'), copy, deepcopy and pickle.
+#include <nanfsmc/core/adaptive_neural_smc.hpp>
+#include <nanfsmc/core/mimo_controller.hpp>
+#include <nanfsmc/core/pid.hpp>
+#include <nanfsmc/presets/paper.hpp>
+#include <nanfsmc/presets/paper_benchmarks.hpp>
+#include <nanfsmc/sim/closed_loop.hpp>
+
+#include "bindings.hpp"
+
+namespace nanfsmc::bindings {
+
+/// nanfsmc.Status (an enum.IntFlag declared from the C++ enum in bind_controllers.cpp).
+py::object status_of(Status s);
+
+// ---- state <-> dict ------------------------------------------------------------------------------
+
+template <typename C>
+struct StateIO;
+
+inline double state_real(const py::dict& d, const char* key, const std::string& where) {
+  if (!d.contains(key)) value_error(where, "state", std::string("lacks '") + key + "'");
+  return to_double(d[key], where, std::string("state['") + key + "']");
+}
+inline void check_keys(const py::dict& d, std::initializer_list<const char*> keys, const std::string& where) {
+  for (const auto& item : d) {
+    const std::string k = py::str(item.first);
+    bool known = false;
+    for (const char* x : keys) known = known || k == x;
+    if (!known) value_error(where, "state", "has an unknown key '" + k + "'");
+  }
+}
+template <typename S>
+void put_derivative(py::dict& d, const typename DerivativeFilter<S>::State& f) {
+  d["derivative_x_prev"] = f.x_prev;
+  d["derivative_d"] = f.d;
+  d["derivative_primed"] = f.primed;
+}
+template <typename S>
+typename DerivativeFilter<S>::State get_derivative(const py::dict& d, const std::string& w) {
+  typename DerivativeFilter<S>::State f;
+  f.x_prev = S(state_real(d, "derivative_x_prev", w));
+  f.d = S(state_real(d, "derivative_d", w));
+  if (!d.contains("derivative_primed")) value_error(w, "state", "lacks 'derivative_primed'");
+  f.primed = to_bool(d["derivative_primed"], w, "state['derivative_primed']");
+  return f;
+}
+
+template <typename S, int N, typename G, int I>
+struct StateIO<AdaptiveNeuralSmc<S, N, G, I>> {
+  using C = AdaptiveNeuralSmc<S, N, G, I>;
+  static py::dict to_py(const typename C::State& s) {
+    py::dict d;
+    d["w"] = to_numpy(s.w);
+    put_derivative<S>(d, s.derivative);
+    d["elapsed_s"] = s.elapsed_s;
+    d["elapsed_carry"] = s.elapsed_carry;
+    d["u_last"] = s.u_last;
+    return d;
+  }
+  static typename C::State from_py(const py::dict& d, const std::string& w) {
+    check_keys(d, {"w", "derivative_x_prev", "derivative_d", "derivative_primed", "elapsed_s", "elapsed_carry", "u_last"}, w);
+    typename C::State s;
+    if (!d.contains("w")) value_error(w, "state", "lacks 'w'");
+    const auto v = to_vector(d["w"], w, "state['w']", N);
+    for (int i = 0; i < N; ++i) s.w(i) = S(v[std::size_t(i)]);
+    s.derivative = get_derivative<S>(d, w);
+    s.elapsed_s = S(state_real(d, "elapsed_s", w));
+    s.elapsed_carry = S(state_real(d, "elapsed_carry", w));
+    s.u_last = S(state_real(d, "u_last", w));
+    return s;
+  }
+};
+
+template <typename S>
+struct StateIO<Pid<S>> {
+  static py::dict to_py(const typename Pid<S>::State& s) {
+    py::dict d;
+    d["integral"] = s.integral;
+    put_derivative<S>(d, s.derivative);
+    d["u_last"] = s.u_last;
+    return d;
+  }
+  static typename Pid<S>::State from_py(const py::dict& d, const std::string& w) {
+    check_keys(d, {"integral", "derivative_x_prev", "derivative_d", "derivative_primed", "u_last"}, w);
+    typename Pid<S>::State s;
+    s.integral = S(state_real(d, "integral", w));
+    s.derivative = get_derivative<S>(d, w);
+    s.u_last = S(state_real(d, "u_last", w));
+    return s;
+  }
+};
+
+template <typename Ch, int N>
+struct StateIO<MimoController<Ch, N>> {
+  using C = MimoController<Ch, N>;
+  static py::dict to_py(const typename C::State& s) {
+    py::list l;
+    for (const auto& c : s.channel) l.append(StateIO<Ch>::to_py(c));
+    py::dict d;
+    d["channel"] = l;
+    return d;
+  }
+  static typename C::State from_py(const py::dict& d, const std::string& w) {
+    check_keys(d, {"channel"}, w);
+    if (!d.contains("channel") || !py::isinstance<py::sequence>(d["channel"]) || py::len(d["channel"]) != std::size_t(N))
+      value_error(w, "state", "must hold 'channel': a list of " + std::to_string(N) + " channel states");
+    typename C::State s;
+    const auto l = py::reinterpret_borrow<py::sequence>(d["channel"]);
+    for (int c = 0; c < N; ++c) {
+      if (!py::isinstance<py::dict>(l[std::size_t(c)])) value_error(w, "state['channel'][" + std::to_string(c) + "]", "must be a dict");
+      s.channel[std::size_t(c)] = StateIO<Ch>::from_py(l[std::size_t(c)].template cast<py::dict>(), w);
+    }
+    return s;
+  }
+};
+
+template <typename C>
+typename C::State state_from(const C& c, py::handle h, const std::string& where) {
+  if (!py::isinstance<py::dict>(h)) type_error(where, "state", "a dict (as state() returns)", h);
+  const auto s = StateIO<C>::from_py(h.cast<py::dict>(), where);
+  if (const ConfigError e = c.validate_state(s))
+    throw py::value_error(where + ": invalid state '" + config_name(e) + "' = " + fmt_number(e.value) + ": " + e.requirement);
+  return s;
+}
+
+// ---- what every controller has ---------------------------------------------------------------------
+
+template <typename C, typename Cls>
+void add_state_interface(Cls& cls, const std::string& name) {
+  cls.def("state", [](const C& c) { return StateIO<C>::to_py(c.state()); },
+          "The whole internal state as a dict of NumPy arrays and numbers (a copy; see the C++ State).");
+  cls.def("set_state", [name](C& c, py::handle s) { (void)c.set_state(state_from(c, s, name + ".set_state()")); },
+          py::arg("state"), "Restores a state() (validated: keys, shapes, finite values, u_last within the limits).");
+  cls.def("reset", &C::reset, "Restart from the initial state (weights 0, filters and start-up clock restarted).");
+  cls.def("__copy__", [](const C& c) { return C(c); });
+  cls.def("__deepcopy__", [](const C& c, py::dict) { return C(c); }, py::arg("memo"));
+}
+
+template <typename C, typename ParamsToDict, typename DictToParams>
+void add_pickle(py::class_<C>& cls, ParamsToDict to_d, DictToParams from_d, const std::string& name) {
+  cls.def(py::pickle(
+      [to_d](const C& c) { return py::make_tuple(to_d(c.params()), StateIO<C>::to_py(c.state())); },
+      [from_d, name](const py::tuple& t) {
+        if (t.size() != 2) throw py::value_error(name + ".__setstate__(): expected (params, state)");
+        C c(from_d(t[0].cast<py::dict>()));
+        (void)c.set_state(state_from(c, t[1], name + ".__setstate__()"));
+        return c;
+      }));
+}
+
+/// A SISO controller C configured by keyword arguments over preset(kwargs) (which may take
+/// keywords of its own, e.g. Pid's `case`), checked by its field table `t`.
+template <typename C, typename Preset>
+py::class_<C> bind_controller(py::module_& m, const char* name, const std::string& what,
+                              const st::FieldTable<typename C::Params>& t, Preset preset, py::list extra_sig = py::list()) {
+  using P = typename C::Params;
+  py::dict none;
+  const P defaults = preset(none);
+  const std::string owner = name;
+  py::class_<C> cls(m, name, (what + "\n\nKeyword arguments (defaults: the paper preset):\n" + kwargs_doc(t, defaults)).c_str());
+  auto make = [&t, preset, owner](py::dict k) {
+    P p = preset(k);  // takes its own keywords out of k
+    p = parse_kwargs(t, p, k, owner);
+    check(C::validate(p), owner);
+    return p;
+  };
+  cls.def(py::init([make](py::kwargs k) {
+    py::dict d(k);
+    return C(make(d));
+  }));
+  set_signature(cls, t, defaults, extra_sig);
+  cls.def_property_readonly("params", [&t](const C& c) { return to_dict(t, c.params()); },
+                            "Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).");
+  cls.def("__repr__", [&t, owner](const C& c) { return params_repr(t, c.params(), owner); });
+  cls.def(
+      "step",
+      [](C& c, py::handle yd, py::handle y, py::handle dt) {
+        const auto r = c.step(to_double(yd, "step()", "reference"), to_double(y, "step()", "measurement"),
+                              to_double(dt, "step()", "dt_s"));
+        return py::make_tuple(r.command, status_of(r.status));
+      },
+      py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
+      "One control step: reference y_d and measurement y [output unit], time since the last step [s].\n"
+      "Returns (command, status): the command [input unit] and a nanfsmc.Status. A non-finite input or\n"
+      "dt_s <= 0 leaves the state untouched and returns the last command with a fault bit set.");
+  cls.def(
+      "next",
+      [owner](const C& c, py::handle s, py::handle yd, py::handle y, py::handle dt) {
+        const std::string w = owner + ".next()";
+        const auto tr = c.next(state_from(c, s, w), to_double(yd, w, "reference"), to_double(y, w, "measurement"),
+                               to_double(dt, w, "dt_s"));
+        return py::make_tuple(tr.result.command, status_of(tr.result.status), StateIO<C>::to_py(tr.state));
+      },
+      py::arg("state"), py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
+      "The functional step: (command, status, next_state) from `state`, as step() would give from it;\n"
+      "this controller is not changed.");
+  cls.def_property_readonly("diagnostics", [](const C& c) { return c.diagnostics(); },
+                            "What the last step computed: Diagnostics (NANFSMC, ANSMC) or PidDiagnostics (PID).");
+  cls.def_property_readonly("last_command", &C::last_command, "the last command [input unit]");
+  add_state_interface<C>(cls, owner);
+  add_pickle(cls, [&t](const P& p) { return to_dict(t, p); }, [make](py::dict d) { return make(d); }, owner);
+  return cls;
+}
+
+/// What an adaptive controller has besides: weights, the start-up clock, the network and the gain.
+template <typename C>
+void add_adaptive_interface(py::class_<C>& cls) {
+  cls.def_property_readonly("weights", [](const C& c) { return to_numpy(c.weights()); }, "RBF output weights w (a copy).");
+  cls.def_property_readonly("elapsed_s", &C::elapsed_s, "time since configuration or reset [s]");
+  cls.def_property_readonly("in_startup", &C::in_startup, "True while the start-up schedule applies");
+  cls.def(
+      "activations",
+      [](const C& c, double e_bar, double e_bar_dot) {
+        typename C::Rbf::Input x = C::Rbf::Input::Zero();
+        x(0) = e_bar;
+        x(1) = e_bar_dot;
+        return to_numpy(c.network().activations(x));
+      },
+      py::arg("e_bar"), py::arg("e_bar_dot"), "RBF activations h(x), Eq. (8), at normalized inputs.");
+  cls.def("delta_bar_of", [](const C& c, py::handle e2) {
+            return map_real(e2, "delta_bar_of()", "e2", [&c](double e) { return c.gain_policy().delta_bar(e); });
+          },
+          py::arg("e2"), "delta_bar [input unit] the gain policy gives for the tracking error e2 after the start-up.");
+}
+
+// ---- MIMO controllers --------------------------------------------------------------------------------
+
+template <int N>
+py::tuple int_tuple(const std::array<int, N>& a) {
+  py::tuple t(N);
+  for (int i = 0; i < N; ++i) t[std::size_t(i)] = a[std::size_t(i)];
+  return t;
+}
+
+template <typename C, int N = C::channels>
+Eigen::Matrix<double, N, 1> to_fixed(py::handle h, const std::string& where, const char* arg) {
+  Eigen::Matrix<double, N, 1> v;
+  const auto x = to_vector(h, where, arg, N);
+  for (int i = 0; i < N; ++i) v(i) = x[std::size_t(i)];
+  return v;
+}
+
+/// A MimoController C: `channel` (a list of one keyword dict per channel, or one dict for every
+/// channel), `pairing` (the plant input of each channel) and, with cross inputs, `cross`, over
+/// preset(kwargs) (which may take keywords of its own, e.g. `setting`).
+template <typename C, typename Preset>
+py::class_<C> bind_mimo_controller(py::module_& m, const char* name, const std::string& what,
+                                   const st::FieldTable<typename C::ChannelParams>& t, Preset preset) {
+  using P = typename C::Params;
+  constexpr int N = C::channels;
+  const std::string owner = name;
+  auto make = [&t, preset, owner](py::dict k) {
+    P p = preset(k);
+    for (const auto& item : k) {
+      const std::string key = py::str(item.first);
+      const std::string w = owner + "()";
+      if (key == "channel") {
+        const bool one = py::isinstance<py::dict>(item.second);
+        if (!one && (!py::isinstance<py::sequence>(item.second) || py::len(item.second) != std::size_t(N)))
+          type_error(w, "channel", "a dict of channel keywords or a list of " + std::to_string(N) + " of them", item.second);
+        for (int c = 0; c < N; ++c) {
+          py::object d = one ? py::reinterpret_borrow<py::object>(item.second) : py::reinterpret_borrow<py::sequence>(item.second)[std::size_t(c)];
+          if (!py::isinstance<py::dict>(d)) type_error(w, "channel[" + std::to_string(c) + "]", "a dict", d);
+          p.channel[std::size_t(c)] = parse_kwargs(t, p.channel[std::size_t(c)], d.cast<py::dict>(), owner + ".channel[" + std::to_string(c) + "]");
+        }
+      } else if (key == "pairing") {
+        const auto v = to_vector(item.second, w, "pairing", N);
+        for (int c = 0; c < N; ++c) p.pairing[std::size_t(c)] = int(v[std::size_t(c)]);
+      } else if (key == "cross" && C::ExtraInputs > 0) {
+        const auto a = to_real_array(item.second, w, "cross");
+        if (a.ndim() != 2 || a.shape(0) != N || a.shape(1) != C::ExtraInputs)
+          value_error(w, "cross", "must have shape (" + std::to_string(N) + ", " + std::to_string(C::ExtraInputs) + "), got " + shape_str(a));
+        for (int c = 0; c < N; ++c)
+          for (int j = 0; j < C::ExtraInputs; ++j) p.cross[std::size_t(c)][std::size_t(j)] = int(a.at(c, j));
+      } else {
+        throw py::type_error(w + " got an unexpected keyword argument '" + key + "' (valid: channel, pairing" +
+                             (C::ExtraInputs > 0 ? ", cross" : "") + ", setting)");
+      }
+    }
+    check(C::validate(p), owner);
+    return p;
+  };
+  auto to_d = [&t](const P& p) {
+    py::list ch;
+    for (const auto& c : p.channel) ch.append(to_dict(t, c));
+    py::dict d;
+    d["channel"] = ch;
+    d["pairing"] = int_tuple<N>(p.pairing);
+    if constexpr (C::ExtraInputs > 0) {
+      py::list x;
+      for (const auto& row : p.cross) x.append(int_tuple<C::CrossSlots>(row));
+      d["cross"] = x;
+    }
+    return d;
+  };
+  py::class_<C> cls(m, name, (what + "\n\nKeywords: channel (a dict of channel keywords, or one per channel:\n" +
+                              kwargs_doc(t, [&] { py::dict none; return preset(none); }().channel[0]) + "), pairing (plant input per channel)" +
+                              (C::ExtraInputs > 0 ? ", cross (the channels whose e_bar feed each RBF)" : "") + ".")
+                                 .c_str());
+  cls.def(py::init([make](py::kwargs k) {
+    py::dict d(k);
+    return C(make(d));
+  }));
+  cls.def_property_readonly("params", to_d, "channel (list of dicts), pairing (and cross): type(c)(**c.params) is equal.");
+  cls.def("__repr__", [&t, owner](const C& c) {
+    std::string s = owner + "(pairing=" + repr_str(int_tuple<N>(c.params().pairing)) + ", channel=[";
+    for (int k = 0; k < N; ++k) s += (k ? ", " : "") + params_repr(t, c.params().channel[std::size_t(k)], "dict");
+    return s + "])";
+  });
+  cls.def_property_readonly_static("channels", [](py::object) { return N; }, "number of channels");
+  cls.def(
+      "step",
+      [owner](C& c, py::handle yd, py::handle y, py::handle dt) {
+        const std::string w = owner + ".step()";
+        const auto r = c.step(to_fixed<C>(yd, w, "reference"), to_fixed<C>(y, w, "measurement"), to_double(dt, w, "dt_s"));
+        py::tuple chs(N);
+        for (int k = 0; k < N; ++k) chs[std::size_t(k)] = status_of(r.channel_status[std::size_t(k)]);
+        return py::make_tuple(to_numpy(r.command), status_of(r.status), chs);
+      },
+      py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
+      "One step: references and measurements per channel (N,), dt [s]. Returns (command per plant input (N,),\n"
+      "Status, per-channel Status). Atomic: a fault on any channel leaves every channel untouched.");
+  cls.def(
+      "next",
+      [owner](const C& c, py::handle s, py::handle yd, py::handle y, py::handle dt) {
+        const std::string w = owner + ".next()";
+        const auto tr = c.next(state_from(c, s, w), to_fixed<C>(yd, w, "reference"), to_fixed<C>(y, w, "measurement"),
+                               to_double(dt, w, "dt_s"));
+        return py::make_tuple(to_numpy(tr.result.command), status_of(tr.result.status), StateIO<C>::to_py(tr.state));
+      },
+      py::arg("state"), py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
+      "The functional step: (command, status, next_state) from `state`; this controller is not changed.");
+  cls.def("diagnostics", [](const C& c, int k) {
+    if (k < 0 || k >= N) throw py::index_error("diagnostics(): channel out of range");
+    return c.diagnostics(k);
+  }, py::arg("channel"), "What the last step computed on channel `channel`.");
+  cls.def_property_readonly("last_command", [](const C& c) { return to_numpy(c.last_command()); }, "last command per plant input");
+  if constexpr (detail::weight_count<C>::value > 0)
+    cls.def("weights", [](const C& c, int k) {
+      if (k < 0 || k >= N) throw py::index_error("weights(): channel out of range");
+      return to_numpy(c.weights(k));
+    }, py::arg("channel"), "RBF weights of channel `channel` (a copy).");
+  add_state_interface<C>(cls, owner);
+  add_pickle(cls, to_d, [make](py::dict d) { return make(d); }, owner);
+  return cls;
+}
+
+// ---- plants ----------------------------------------------------------------------------------------------
+
+template <int N>
+Eigen::Matrix<double, N, 1> to_fixed_vec(py::handle h, const std::string& where, const char* arg, bool broadcast) {
+  Eigen::Matrix<double, N, 1> v;
+  if (broadcast && !py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h)) {
+    v.setConstant(to_double(h, where, arg));
+    return v;
+  }
+  const auto x = to_vector(h, where, arg, N);
+  for (int i = 0; i < N; ++i) v(i) = x[std::size_t(i)];
+  return v;
+}
+
+/// A plant, bound as its Params (a value), with its dimensions, units, derivative and output.
+template <typename Plant>
+py::class_<typename Plant::Params> bind_plant(py::module_& m, const char* name, const char* what,
+                                             const st::FieldTable<typename Plant::Params>& t,
+                                             typename Plant::Params (*preset)()) {
+  using P = typename Plant::Params;
+  auto cls = bind_params<P>(m, name, what, t, preset, [](const P& p) { return Plant::validate(p); });
+  cls.def_property_readonly_static("state_dim", [](py::object) { return Plant::state_dim; }, "number of states");
+  cls.def_property_readonly_static("input_dim", [](py::object) { return Plant::input_dim; }, "number of inputs");
+  cls.def_property_readonly_static("output_dim", [](py::object) { return Plant::output_dim; }, "number of outputs");
+  cls.def_property_readonly_static("output_unit", [](py::object) { return Plant::output_unit; }, "unit of y");
+  cls.def_property_readonly_static("input_unit", [](py::object) { return Plant::input_unit; }, "unit of u");
+  const std::string n = name;
+  cls.def(
+      "derivative",
+      [n](const P& p, py::handle x, py::handle u) {
+        const std::string w = n + ".derivative()";
+        return to_numpy(Plant(p).derivative(to_fixed_vec<Plant::state_dim>(x, w, "x", false),
+                                            to_fixed_vec<Plant::input_dim>(u, w, "u", true)));
+      },
+      py::arg("x"), py::arg("u"), "dx/dt at state x and input u (a number: every input).");
+  cls.def(
+      "output", [n](const P& p, py::handle x) { return to_numpy(Plant(p).output(to_fixed_vec<Plant::state_dim>(x, n + ".output()", "x", false))); },
+      py::arg("x"), "y = h(x) [output unit].");
+  cls.def(
+      "step_zoh",
+      [n](const P& p, py::handle x, py::handle u, double dt_s, int substeps) {
+        const std::string w = n + ".step_zoh()";
+        if (!(dt_s > 0) || substeps < 1) value_error(w, "dt_s", "must be > 0 with substeps >= 1");
+        return to_numpy(integrate_zoh(Plant(p), typename Plant::State(to_fixed_vec<Plant::state_dim>(x, w, "x", false)),
+                                      typename Plant::Input(to_fixed_vec<Plant::input_dim>(u, w, "u", true)), dt_s, substeps));
+      },
+      py::arg("x"), py::arg("u"), py::arg("dt_s"), py::arg("substeps") = 4,
+      "The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's integrator.");
+  return cls;
+}
+
+// ---- simulate ---------------------------------------------------------------------------------------------
+
+template <typename Plant, typename C>
+void def_simulate(py::module_& m) {
+  m.def(
+      "simulate",
+      [](const typename Plant::Params& plant, C& controller, const Scenario<double>& scenario, const RigConfig<double>& rig) {
+        const Plant p(plant);
+        Trace<double> tr;
+        {
+          py::gil_scoped_release release;
+          tr = run_closed_loop(p, controller, scenario, rig);
+        }
+        return tr;
+      },
+      py::arg("plant"), py::arg("controller"), py::arg("scenario"), py::arg("rig") = paper::rig<double>(),
+      "Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is\n"
+      "CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.\n"
+      "The controller runs from its current state (a new controller is fresh; call reset() to restart)\n"
+      "and keeps its final state. Do not use the controller from another thread meanwhile.");
+}
+
+}  // namespace nanfsmc::bindings
