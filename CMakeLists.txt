@@ -12,25 +12,35 @@ option(NANFSMC_BUILD_TESTS "Build the GoogleTest suite" ${NANFSMC_TOP_LEVEL})
 option(NANFSMC_BUILD_EXAMPLES "Build the example programs" ${NANFSMC_TOP_LEVEL})
 option(NANFSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${NANFSMC_TOP_LEVEL})
 # The Python module is on by default only when top-level *and* the interpreter (NANFSMC_PYTHON, or
-# the python3 on PATH) has pybind11: a plain C++ build never fails for lack of it. pip install .
-# (scikit-build-core) turns it on explicitly.
+# the python3 on PATH) has pybind11 and its C headers: a plain C++ build never fails for lack of
+# them. pip install . (scikit-build-core) turns it on explicitly.
 set(_nanfsmc_python_default OFF)
 if(NANFSMC_TOP_LEVEL AND NOT DEFINED NANFSMC_BUILD_PYTHON)
-  set(_nanfsmc_probe_python "${NANFSMC_PYTHON}")
-  if(NOT _nanfsmc_probe_python)
-    find_program(_nanfsmc_probe_python NAMES python3 python)
+  if(NANFSMC_PYTHON)
+    set(_nanfsmc_probe_python "${NANFSMC_PYTHON}")
+  else()
+    find_program(_nanfsmc_found_python NAMES python3 python)
+    set(_nanfsmc_probe_python "${_nanfsmc_found_python}")
   endif()
   if(_nanfsmc_probe_python)
-    execute_process(COMMAND "${_nanfsmc_probe_python}" -m pybind11 --cmakedir
+    execute_process(COMMAND "${_nanfsmc_probe_python}" -c
+                    "import os, sysconfig, pybind11; assert os.path.isfile(os.path.join(sysconfig.get_paths()['include'], 'Python.h'))"
                     RESULT_VARIABLE _nanfsmc_pybind11_rc OUTPUT_QUIET ERROR_QUIET)
     if(_nanfsmc_pybind11_rc EQUAL 0)
       set(_nanfsmc_python_default ON)
+    else()
+      message(STATUS "nanfsmc: Python module off (${_nanfsmc_probe_python} lacks pybind11 or Python.h); -DNANFSMC_BUILD_PYTHON=ON to force")
     endif()
   endif()
 endif()
 option(NANFSMC_BUILD_PYTHON "Build the pybind11 module" ${_nanfsmc_python_default})
+# install: headers + the package config of the header-only nanfsmc::nanfsmc under share/ (one
+# config for every architecture); with the studies also nanfsmc::studies, a static library, as the
+# separate package nanfsmc_studies under lib/ (architecture-dependent).
 option(NANFSMC_INSTALL "Generate the install target" ${NANFSMC_TOP_LEVEL})
-option(NANFSMC_BUILD_STUDIES "Build the compiled study layer nanfsmc::studies (threads, files)" ON)
+# Default on only when top-level: a project that adds nanfsmc as a subdirectory or with
+# FetchContent gets the header-only library and compiles nothing of it.
+option(NANFSMC_BUILD_STUDIES "Build the compiled study layer nanfsmc::studies (threads, files)" ${NANFSMC_TOP_LEVEL})
 
 if(NANFSMC_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -55,15 +65,15 @@ if(NANFSMC_INSTALL)
   include(CMakePackageConfigHelpers)
   install(TARGETS nanfsmc EXPORT nanfsmcTargets)
   install(DIRECTORY include/nanfsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(EXPORT nanfsmcTargets NAMESPACE nanfsmc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/nanfsmc)
+  install(EXPORT nanfsmcTargets NAMESPACE nanfsmc:: DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/nanfsmc)
   configure_package_config_file(cmake/nanfsmcConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/nanfsmcConfig.cmake
-    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/nanfsmc)
+    INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/nanfsmc)
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/nanfsmcConfigVersion.cmake
     COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/nanfsmcConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/nanfsmcConfigVersion.cmake
-          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/nanfsmc)
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/nanfsmc)
 endif()
 
 if(NANFSMC_TOP_LEVEL)

@@ -25,8 +25,13 @@ int main(int argc, char** argv) {
   unsigned threads = 0;
   bool quick = false;
   app.add_option("--out", out_dir, "output directory (created if missing)");
-  app.add_option("--seeds", seeds, "noise seeds 1..N for Tables IV and V")->check(CLI::Range(1, 1000));
-  app.add_option("--threads", threads, "worker threads (0: every core)")->check(CLI::Range(0u, 1024u));
+  // integer first, then range: "--seeds abc" says it is not an integer, "--threads -1" that it is out of range
+  app.add_option("--seeds", seeds, "noise seeds 1..N for Tables IV and V")
+      ->check(CLI::TypeValidator<int>("an integer"))
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--threads", threads, "worker threads (0: every core)")
+      ->check(CLI::TypeValidator<long>("an integer"))
+      ->check(CLI::Range(0L, 1024L));
   app.add_flag("--quick", quick, "coarse calibration grid (4 delays x 3 noise levels, 1 seed)");
   CLI11_PARSE(app, argc, argv);
 

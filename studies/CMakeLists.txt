@@ -17,6 +17,16 @@ target_link_libraries(nanfsmc_studies PUBLIC nanfsmc::nanfsmc Threads::Threads)
 target_compile_options(nanfsmc_studies PRIVATE ${NANFSMC_WARNINGS})
 
 if(NANFSMC_INSTALL)
-  install(TARGETS nanfsmc_studies EXPORT nanfsmcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  # a package of its own under lib/: the library is architecture-dependent, nanfsmc's config is not
+  include(CMakePackageConfigHelpers)
+  install(TARGETS nanfsmc_studies EXPORT nanfsmc_studiesTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY include/nanfsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  set(_dir ${CMAKE_INSTALL_LIBDIR}/cmake/nanfsmc_studies)
+  install(EXPORT nanfsmc_studiesTargets NAMESPACE nanfsmc:: DESTINATION ${_dir})
+  configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/nanfsmc_studiesConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/nanfsmc_studiesConfig.cmake INSTALL_DESTINATION ${_dir})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/nanfsmc_studiesConfigVersion.cmake
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/nanfsmc_studiesConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/nanfsmc_studiesConfigVersion.cmake DESTINATION ${_dir})
 endif()

@@ -35,14 +35,21 @@ add_test(NAME firmware_size
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/firmware_size.sh --check --out ${CMAKE_BINARY_DIR}/firmware)
 set_tests_properties(firmware_size PROPERTIES TIMEOUT 900 LABELS firmware)
 
-# Consumer project built against the installed package (find_package(nanfsmc)).
-add_test(NAME install_consumer
-  COMMAND ${CMAKE_COMMAND}
-    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
-    -DGENERATOR=${CMAKE_GENERATOR}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
-set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 LABELS install)
+# A consumer project built three ways: against the installed package (find_package), and from the
+# source tree by add_subdirectory and by FetchContent (local SOURCE_DIR, no network).
+foreach(_mode find_package add_subdirectory fetchcontent)
+  set(_name consumer_${_mode})
+  if(_mode STREQUAL "find_package")
+    set(_name install_consumer)
+  endif()
+  add_test(NAME ${_name}
+    COMMAND ${CMAKE_COMMAND}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DMODE=${_mode}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${_name}
+      -DGENERATOR=${CMAKE_GENERATOR}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+  set_tests_properties(${_name} PROPERTIES TIMEOUT 600 LABELS install)
+endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mimo/CMakeLists.txt)
   add_subdirectory(mimo)
@@ -91,3 +98,12 @@ foreach(_cxx g++ clang++)
             -I${PROJECT_SOURCE_DIR}/include ${_isys} ${CMAKE_CURRENT_SOURCE_DIR}/warnings/strict_warnings.cpp)
   set_tests_properties(strict_warnings_${_cxx} PROPERTIES LABELS warnings)
 endforeach()
+
+# The example's command line: clear errors and exit codes (no study is run).
+if(TARGET 02_paper_reproduction)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cli_blocker "a file, so that a directory cannot be made under it\n")
+  add_test(NAME cli_02_paper_reproduction
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:02_paper_reproduction>
+                   -DBLOCKER=${CMAKE_CURRENT_BINARY_DIR}/cli_blocker -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_test.cmake)
+  set_tests_properties(cli_02_paper_reproduction PROPERTIES TIMEOUT 120)
+endif()

@@ -1,5 +1,6 @@
-# Installs nanfsmc from SOURCE_DIR into WORK_DIR/prefix, then configures, builds and runs the
-# consumer project against it with find_package(nanfsmc).
+# Builds and runs the consumer project (tests/consumer) against nanfsmc from SOURCE_DIR, the way
+# MODE says: find_package (install into WORK_DIR/prefix first; the config must land in
+# share/cmake/nanfsmc, architecture-independent), add_subdirectory or fetchcontent.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 function(run)
@@ -8,11 +9,16 @@ function(run)
     message(FATAL_ERROR "failed (${rc}): ${ARGN}")
   endif()
 endfunction()
-run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/lib -G ${GENERATOR}
-    -DNANFSMC_BUILD_TESTS=OFF -DNANFSMC_BUILD_EXAMPLES=OFF -DNANFSMC_BUILD_BENCHMARKS=OFF -DNANFSMC_BUILD_STUDIES=OFF
-    -DCMAKE_INSTALL_PREFIX=${prefix})
-run(${CMAKE_COMMAND} --install ${WORK_DIR}/lib)
+if(MODE STREQUAL "find_package")
+  run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/lib -G ${GENERATOR}
+      -DNANFSMC_BUILD_TESTS=OFF -DNANFSMC_BUILD_EXAMPLES=OFF -DNANFSMC_BUILD_BENCHMARKS=OFF -DNANFSMC_BUILD_STUDIES=OFF
+      -DNANFSMC_BUILD_PYTHON=OFF -DCMAKE_INSTALL_PREFIX=${prefix})
+  run(${CMAKE_COMMAND} --install ${WORK_DIR}/lib)
+  if(NOT EXISTS ${prefix}/share/cmake/nanfsmc/nanfsmcConfig.cmake)
+    message(FATAL_ERROR "the package config is not under share/cmake/nanfsmc")
+  endif()
+endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/app -G ${GENERATOR}
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release -DNANFSMC_CONSUME=${MODE} -DNANFSMC_SOURCE_DIR=${SOURCE_DIR})
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/app)
 run(${WORK_DIR}/app/consumer)

@@ -12,7 +12,14 @@ endif()
 set(NANFSMC_PYTHON "${_nanfsmc_default_python}" CACHE FILEPATH
     "Python interpreter whose environment has nanfsmc installed (pip install .) and pytest")
 if(NOT NANFSMC_PYTHON)
-  message(WARNING "nanfsmc: no Python interpreter (set NANFSMC_PYTHON); the pytest suite is not registered")
+  message(STATUS "nanfsmc: no Python interpreter (set NANFSMC_PYTHON); the pytest suite is not registered")
+  return()
+endif()
+execute_process(COMMAND "${NANFSMC_PYTHON}" -c "import nanfsmc, pytest"
+                RESULT_VARIABLE _nanfsmc_py_rc OUTPUT_QUIET ERROR_QUIET)
+if(NOT _nanfsmc_py_rc EQUAL 0)
+  message(STATUS "nanfsmc: the pytest suite is not registered: ${NANFSMC_PYTHON} cannot import nanfsmc and pytest "
+                 "(pip install . pytest into it, or set NANFSMC_PYTHON, then re-run cmake)")
   return()
 endif()
 
