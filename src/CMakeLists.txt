@@ -15,7 +15,8 @@ if(NOT DEFINED pybind11_DIR AND NOT SKBUILD)
 endif()
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
-set(NANFSMC_PY_SOURCES module.cpp bind_plants.cpp bind_controllers.cpp bind_sim.cpp bind_metrics.cpp bind_study.cpp)
+set(NANFSMC_PY_SOURCES module.cpp bind_plants.cpp bind_controllers.cpp bind_sim.cpp bind_python_plant.cpp bind_metrics.cpp
+                       bind_study.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bind_mimo.cpp)
   list(APPEND NANFSMC_PY_SOURCES bind_mimo.cpp)
   set(NANFSMC_PY_MIMO ON)

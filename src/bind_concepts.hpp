@@ -310,7 +310,7 @@ py::class_<C> bind_mimo_controller(py::module_& m, const char* name, const std::
     py::dict d(k);
     return C(make(d));
   }));
-  cls.def_property_readonly("params", to_d, "channel (list of dicts), pairing (and cross): type(c)(**c.params) is equal.");
+  cls.def_property_readonly("params", [to_d](const C& c) { return to_d(c.params()); }, "channel (list of dicts), pairing (and cross): type(c)(**c.params) is equal.");
   cls.def("__repr__", [&t, owner](const C& c) {
     std::string s = owner + "(pairing=" + repr_str(int_tuple<N>(c.params().pairing)) + ", channel=[";
     for (int k = 0; k < N; ++k) s += (k ? ", " : "") + params_repr(t, c.params().channel[std::size_t(k)], "dict");

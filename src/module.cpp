@@ -9,6 +9,7 @@ PYBIND11_MODULE(_core, m) {
   b::bind_plants(m);
   b::bind_controllers(m);
   b::bind_sim(m);
+  b::bind_python_plant(m);
   b::bind_metrics(m);
   b::bind_study(m);
 #ifdef NANFSMC_BIND_MIMO

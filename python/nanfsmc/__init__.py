@@ -29,6 +29,7 @@ from ._core import (
     Nanfsmc,
     Pid,
     PidDiagnostics,
+    PythonPlant,
     Rig,
     Scenario,
     Status,
@@ -94,6 +95,38 @@ from ._core import (
     quadruple_tank_params,
     quadruple_tank_v0,
 )
+
+
+
+def _trace_to_pandas(self):  # type: ignore[no-untyped-def]
+    """The trace as a pandas DataFrame indexed by t_s (the ``studies`` extra: pandas).
+
+    One column per channel-wise column (``reference``; ``reference_0``, ``reference_1`` for several
+    channels), ``command`` per plant input likewise, the weights as ``w0`` .. ``w14`` (several
+    channels: ``w0_0`` .. , channel first), ``status`` as integers.
+    """
+    import pandas as pd
+
+    cols = {}
+    for key in self.keys():
+        if key == "t_s":
+            continue
+        a = self[key]
+        if key == "w":
+            if a.ndim == 2:
+                cols.update({f"w{j}": a[:, j] for j in range(a.shape[1])})
+            elif a.ndim == 3:
+                cols.update({f"w{c}_{j}": a[:, c, j] for c in range(a.shape[1]) for j in range(a.shape[2])})
+        elif a.ndim == 1:
+            cols[key] = a
+        else:
+            cols.update({f"{key}_{c}": a[:, c] for c in range(a.shape[1])})
+    df = pd.DataFrame(cols, index=pd.Index(self.t_s, name="t_s"))
+    df.attrs.update(output_unit=self.output_unit, input_unit=self.input_unit)
+    return df
+
+
+Trace.to_pandas = _trace_to_pandas  # type: ignore[attr-defined]
 
 __version__: str = _core.__version__  # one place: project(VERSION) in CMakeLists.txt
 

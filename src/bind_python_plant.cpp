@@ -1,0 +1,121 @@
+// nanfsmc._core: a plant written in Python (two callables), integrated by the same rig as the C++
+// plants (RK4 in C++, calling back into Python for every derivative), for prototyping. Its state
+// lives in a fixed vector of kMaxStates entries; only the first state_dim are the plant's, the
+// others stay 0 (their derivative is 0), so one C++ instantiation serves every size.
+#include <nanfsmc/presets/quadruple_tank.hpp>
+
+#include "bind_concepts.hpp"
+
+namespace nanfsmc::bindings {
+
+constexpr int kMaxStates = 8;
+
+struct PythonPlantSpec {
+  py::object rhs, output;
+  int state_dim = 1, input_dim = 1, output_dim = 1;
+  std::string output_unit, input_unit;
+};
+
+/// The plant interface (plants/plant.hpp) over Python callables; the GIL must be held.
+template <int NU, int NY>
+class PythonPlant : public PlantTypes<double, kMaxStates, NU, NY> {
+ public:
+  using Base = PlantTypes<double, kMaxStates, NU, NY>;
+  using State = typename Base::State;
+  using Input = typename Base::Input;
+  using Output = typename Base::Output;
+  using Params = PythonPlantSpec;
+  static constexpr const char* output_unit = "";  // the spec's units are set on the trace
+  static constexpr const char* input_unit = "";
+  explicit PythonPlant(const Params& p) : p_(p) {}
+  static ConfigError validate(const Params&) { return {}; }
+
+  State derivative(const State& x, const Input& u) const {
+    const auto d = to_vector(p_.rhs(head(x), to_numpy(u)), "PythonPlant.rhs", "return value", p_.state_dim);
+    State out = State::Zero();
+    for (int i = 0; i < p_.state_dim; ++i) out(i) = d[std::size_t(i)];
+    return out;
+  }
+  Output output(const State& x) const {
+    py::object y = p_.output(head(x));
+    Output out;
+    if (NY == 1 && !py::isinstance<py::sequence>(y) && !py::isinstance<py::array>(y)) {
+      out(0) = to_double(y, "PythonPlant.output", "return value");
+      return out;
+    }
+    const auto v = to_vector(y, "PythonPlant.output", "return value", NY);
+    for (int i = 0; i < NY; ++i) out(i) = v[std::size_t(i)];
+    return out;
+  }
+  void project(State&) const {}
+
+ private:
+  py::array_t<double> head(const State& x) const {
+    py::array_t<double> a(p_.state_dim);
+    for (int i = 0; i < p_.state_dim; ++i) a.mutable_at(i) = x(i);
+    return a;
+  }
+  Params p_;
+};
+
+template <typename Plant, typename C>
+void def_simulate_python(py::module_& m) {
+  m.def(
+      "simulate",
+      [](const PythonPlantSpec& plant, C& controller, const Scenario<double>& scenario, const RigConfig<double>& rig) {
+        if (plant.input_dim != Plant::input_dim || plant.output_dim != Plant::output_dim)
+          throw py::type_error("simulate(): the PythonPlant's inputs/outputs do not fit this controller");
+        if (int(scenario.initial_state.size()) > plant.state_dim)
+          value_error("simulate()", "scenario.initial_state", "has more entries than the plant's state_dim");
+        for (const auto& d : scenario.disturbances)
+          if (d.state_index >= plant.state_dim) value_error("simulate()", "scenario.disturbances", "names a state beyond state_dim");
+        Trace<double> tr = run_closed_loop(Plant(plant), controller, scenario, rig);  // holds the GIL: it calls Python
+        tr.output_unit = plant.output_unit;
+        tr.input_unit = plant.input_unit;
+        return tr;
+      },
+      py::arg("plant"), py::arg("controller"), py::arg("scenario"), py::arg("rig") = paper::rig<double>());
+}
+
+void bind_python_plant(py::module_& m) {
+  py::class_<PythonPlantSpec> cls(
+      m, "PythonPlant",
+      "A plant given as Python callables, simulated by the rig like the C++ plants (RK4 in C++):\n"
+      "  rhs(x, u) -> dx/dt (state_dim,), output(x) -> y (a float, or (output_dim,)),\n"
+      "x a float64 array (state_dim,), u (input_dim,). For prototyping: every derivative is a Python call.");
+  cls.def(py::init([](py::object rhs, py::object output, int state_dim, int input_dim, int output_dim, std::string ou,
+                      std::string iu) {
+            const char* w = "PythonPlant()";
+            if (!PyCallable_Check(rhs.ptr())) type_error(w, "rhs", "a callable rhs(x, u)", rhs);
+            if (!PyCallable_Check(output.ptr())) type_error(w, "output", "a callable output(x)", output);
+            if (state_dim < 1 || state_dim > kMaxStates)
+              value_error(w, "state_dim", "must be in 1.." + std::to_string(kMaxStates) + ", got " + std::to_string(state_dim));
+            if (!((input_dim == 1 && output_dim == 1) || (input_dim == 2 && output_dim == 2)))
+              value_error(w, "input_dim", "and output_dim must be 1 and 1 (SISO) or 2 and 2 (the MIMO controllers)");
+            return PythonPlantSpec{rhs, output, state_dim, input_dim, output_dim, ou, iu};
+          }),
+          py::arg("rhs"), py::arg("output"), py::kw_only(), py::arg("state_dim"), py::arg("input_dim") = 1,
+          py::arg("output_dim") = 1, py::arg("output_unit") = "", py::arg("input_unit") = "");
+  cls.def_readonly("state_dim", &PythonPlantSpec::state_dim);
+  cls.def_readonly("input_dim", &PythonPlantSpec::input_dim);
+  cls.def_readonly("output_dim", &PythonPlantSpec::output_dim);
+  cls.def_readonly("output_unit", &PythonPlantSpec::output_unit);
+  cls.def_readonly("input_unit", &PythonPlantSpec::input_unit);
+  cls.def("__repr__", [](const PythonPlantSpec& p) {
+    return "PythonPlant(state_dim=" + std::to_string(p.state_dim) + ", input_dim=" + std::to_string(p.input_dim) +
+           ", output_dim=" + std::to_string(p.output_dim) + ", output_unit='" + p.output_unit + "', input_unit='" +
+           p.input_unit + "')";
+  });
+
+  using Siso = PythonPlant<1, 1>;
+  using Mimo = PythonPlant<2, 2>;
+  def_simulate_python<Siso, paper::NanfsmcController<double>>(m);
+  def_simulate_python<Siso, paper::AnsmcController<double>>(m);
+  def_simulate_python<Siso, Pid<double>>(m);
+  def_simulate_python<Mimo, qts::NanfsmcController<double>>(m);
+  def_simulate_python<Mimo, qts::AnsmcController<double>>(m);
+  def_simulate_python<Mimo, qts::PidController<double>>(m);
+  def_simulate_python<Mimo, qts::NanfsmcCrossController<double>>(m);
+}
+
+}  // namespace nanfsmc::bindings
