@@ -6,6 +6,7 @@ function(nanfsmc_add_example name)
 endfunction()
 
 nanfsmc_add_example(01_single_step 01_single_step.cpp)
+nanfsmc_add_example(03_warm_start 03_warm_start.cpp)
 # The reproduction's command line uses CLI11 (Debian: libcli11-dev; scripts/setup.sh installs it).
 find_package(CLI11 CONFIG QUIET)
 if(CLI11_FOUND)

@@ -107,3 +107,10 @@ if(TARGET 02_paper_reproduction)
                    -DBLOCKER=${CMAKE_CURRENT_BINARY_DIR}/cli_blocker -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_test.cmake)
   set_tests_properties(cli_02_paper_reproduction PROPERTIES TIMEOUT 120)
 endif()
+
+# The C++ examples that stand alone run as tests (their exit code checks what they print).
+foreach(_example 01_single_step 03_warm_start)
+  if(TARGET ${_example})
+    add_test(NAME example_${_example} COMMAND ${_example})
+  endif()
+endforeach()
