@@ -72,10 +72,6 @@ static QT::Input to_voltages(py::handle h, const char* where, const char* arg) {
   return v;
 }
 
-static QT::State to_levels(py::handle h, const char* where) {
-  const auto x = to_vector(h, where, "x", 4);
-  return QT::State(x[0], x[1], x[2], x[3]);
-}
 
 /// A complex (or real) scalar, or an array-like of them (complex128).
 static bool is_complex_scalar(py::handle h) {
@@ -94,16 +90,6 @@ static py::array_t<double> arr(const std::array<double, N>& a) { return to_numpy
 // ---- bind --------------------------------------------------------------------------------------------
 
 void bind_mimo(py::module_& m) {
-  auto cls = bind_plant<QT>(m, "QuadrupleTank",
-                            "Johansson's quadruple-tank process (IEEE TCST 2000, Eq. (1)): levels x = (h1, h2, h3, h4) [cm]\n"
-                            "(1, 2 lower, 3, 4 upper), pump voltages u = (v1, v2) [V], output y = (h1, h2) [cm]. Pump 1 feeds\n"
-                            "tank 1 (gamma1) and tank 4; pump 2 feeds tank 2 (gamma2) and tank 3; tank 3 drains into 1, 4 into 2.\n"
-                            "Defaults: Johansson's geometry with the minimum-phase setting P-.",
-                            st::quadruple_tank_fields(), [] { return QTP{}; });
-  cls.def(
-      "volume_cm3", [](const QTP& p, py::handle x) { return QT(p).volume_cm3(to_levels(x, "QuadrupleTank.volume_cm3()")); },
-      py::arg("x"), "Stored water volume [cm^3] at levels x (4,) [cm].");
-
   m.def("quadruple_tank_minimum_phase", &quadruple_tank_minimum_phase<double>,
         "Setting P- (Johansson Table 2): k1 = 3.33, k2 = 3.35 cm^3/(V s), gamma1 = 0.70, gamma2 = 0.60.");
   m.def("quadruple_tank_nonminimum_phase", &quadruple_tank_nonminimum_phase<double>,

@@ -2,6 +2,7 @@
 // arm; the quadruple tank is in bind_mimo.cpp. Each is bound as its Params over bind_plant.
 #include <nanfsmc/plants/coupled_tank.hpp>
 #include <nanfsmc/plants/dc_motor_arm.hpp>
+#include <nanfsmc/plants/quadruple_tank.hpp>
 #include <nanfsmc/presets/dc_motor_arm.hpp>
 #include <nanfsmc/presets/paper.hpp>
 
@@ -30,6 +31,21 @@ void bind_plants(py::module_& m) {
                   "DC motor driving a pendulum arm against gravity and friction: state (theta [deg], omega [deg/s], ...),\n"
                   "armature voltage u [V], output y = theta [deg].",
                   st::dc_motor_arm_fields(), &dc_motor_arm::plant<double>);
+  using QT = QuadrupleTank<double>;
+  auto qt = bind_plant<QT>(m, "QuadrupleTank",
+                           "Johansson's quadruple-tank process (IEEE TCST 2000, Eq. (1)): levels x = (h1, h2, h3, h4) [cm]\n"
+                           "(1, 2 lower, 3, 4 upper), pump voltages u = (v1, v2) [V], output y = (h1, h2) [cm]. Pump 1 feeds\n"
+                           "tank 1 (gamma1) and tank 4; pump 2 feeds tank 2 (gamma2) and tank 3; tank 3 drains into 1, 4 into 2.\n"
+                           "Defaults: Johansson's geometry with the minimum-phase setting P-.",
+                           st::quadruple_tank_fields(), [] { return QT::Params{}; });
+  qt.def("volume_cm3", [](const QT::Params& p, py::handle x) {
+           return QT(p).volume_cm3(to_fixed_vec<4>(x, "QuadrupleTank.volume_cm3()", "x", false));
+         },
+         py::arg("x"), "Stored water volume [cm^3] at levels x (4,) [cm].");
+}
+
+/// The arm's presets (after the rig, the scenario and the controllers are bound).
+void bind_plant_presets(py::module_& m) {
   m.def("dc_motor_arm_benchmark", [](double k) { return dc_motor_arm::benchmark<double>(k); }, py::arg("time_scale") = 1.0,
         "theta_d 30 -> 90 (5 s) -> 60 (10 s) -> -45 deg (15 s), 20 s, a knock at 17.5 s (omega += 200 deg/s).");
   m.def("dc_motor_arm_rig", [](std::uint64_t seed, double delay_s, double noise_std) {

@@ -218,6 +218,10 @@ void bind_sim(py::module_& m) {
         "The paper rig (Ts = 0.01 s, 4 RK4 sub-steps, pump 0..12 V) with the given delay [s], noise [cm] and seed.");
 
   bind_trace(m);
+}
+
+/// After the plants and controllers are bound (their Python names then appear in the signatures).
+void bind_simulate(py::module_& m) {
   using Tank = CoupledTank<double>;
   using Arm = DcMotorArm<double>;
   using QT = QuadrupleTank<double>;

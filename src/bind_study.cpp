@@ -331,7 +331,7 @@ void bind_study(py::module_& m) {
           o.cancel = cancel;
           return st::calibrate(grid, o);
         });
-      }, py::arg("grid") = st::CalibrationGrid::standard(), py::kw_only(), py::arg("threads") = 0, py::arg("progress") = py::none(),
+      }, py::arg_v("grid", st::CalibrationGrid::standard(), "CalibrationGrid.standard()"), py::kw_only(), py::arg("threads") = 0, py::arg("progress") = py::none(),
       "Calibrates the rig's delay and sensor noise on Table III (PID cases 1..7, benchmark 1) by a grid search.");
 
   py::class_<st::VariantResult>(m, "VariantResult", "One NANFSMC option on both benchmarks (means over seeds).")

@@ -30,6 +30,8 @@ namespace py = pybind11;
 void bind_plants(py::module_& m);
 void bind_controllers(py::module_& m);
 void bind_sim(py::module_& m);
+void bind_simulate(py::module_& m);
+void bind_plant_presets(py::module_& m);
 void bind_python_plant(py::module_& m);
 void bind_metrics(py::module_& m);
 void bind_study(py::module_& m);

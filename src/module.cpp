@@ -6,10 +6,13 @@ PYBIND11_MODULE(_core, m) {
   namespace b = nanfsmc::bindings;
   m.doc() = "nanfsmc C++ core: plants, controllers, rig, scenarios, closed-loop simulation, metrics, paper study.";
   m.attr("__version__") = NANFSMC_VERSION;
+  // order: types before the functions whose signatures name them (stubs name Python classes)
+  b::bind_sim(m);  // Rig, Scenario, Trace
   b::bind_plants(m);
   b::bind_controllers(m);
-  b::bind_sim(m);
+  b::bind_simulate(m);
   b::bind_python_plant(m);
+  b::bind_plant_presets(m);
   b::bind_metrics(m);
   b::bind_study(m);
 #ifdef NANFSMC_BIND_MIMO
