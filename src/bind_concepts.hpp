@@ -45,6 +45,26 @@ void put_derivative(py::dict& d, const typename DerivativeFilter<S>::State& f) {
   d["derivative_primed"] = f.primed;
 }
 template <typename S>
+void put_guard(py::dict& d, const typename StepGuard<S>::State& g) {
+  d["guard_y_accepted"] = g.y_accepted;
+  d["guard_since_accepted_s"] = g.since_accepted_s;
+  d["guard_held_s"] = g.held_s;
+  d["guard_last_dt_s"] = g.last_dt_s;
+  d["guard_primed"] = g.primed;
+}
+template <typename S>
+typename StepGuard<S>::State get_guard(const py::dict& d, const std::string& w) {
+  typename StepGuard<S>::State g;
+  g.y_accepted = S(state_real(d, "guard_y_accepted", w));
+  g.since_accepted_s = S(state_real(d, "guard_since_accepted_s", w));
+  g.held_s = S(state_real(d, "guard_held_s", w));
+  g.last_dt_s = S(state_real(d, "guard_last_dt_s", w));
+  if (!d.contains("guard_primed")) value_error(w, "state", "lacks 'guard_primed'");
+  g.primed = to_bool(d["guard_primed"], w, "state['guard_primed']");
+  return g;
+}
+#define NANFSMC_GUARD_KEYS "guard_y_accepted", "guard_since_accepted_s", "guard_held_s", "guard_last_dt_s", "guard_primed"
+template <typename S>
 typename DerivativeFilter<S>::State get_derivative(const py::dict& d, const std::string& w) {
   typename DerivativeFilter<S>::State f;
   f.x_prev = S(state_real(d, "derivative_x_prev", w));
@@ -64,10 +84,12 @@ struct StateIO<AdaptiveNeuralSmc<S, N, G, I>> {
     d["elapsed_s"] = s.elapsed_s;
     d["elapsed_carry"] = s.elapsed_carry;
     d["u_last"] = s.u_last;
+    put_guard<S>(d, s.guard);
     return d;
   }
   static typename C::State from_py(const py::dict& d, const std::string& w) {
-    check_keys(d, {"w", "derivative_x_prev", "derivative_d", "derivative_primed", "elapsed_s", "elapsed_carry", "u_last"}, w);
+    check_keys(d, {"w", "derivative_x_prev", "derivative_d", "derivative_primed", "elapsed_s", "elapsed_carry", "u_last",
+                   NANFSMC_GUARD_KEYS}, w);
     typename C::State s;
     if (!d.contains("w")) value_error(w, "state", "lacks 'w'");
     const auto v = to_vector(d["w"], w, "state['w']", N);
@@ -76,6 +98,7 @@ struct StateIO<AdaptiveNeuralSmc<S, N, G, I>> {
     s.elapsed_s = S(state_real(d, "elapsed_s", w));
     s.elapsed_carry = S(state_real(d, "elapsed_carry", w));
     s.u_last = S(state_real(d, "u_last", w));
+    s.guard = get_guard<S>(d, w);
     return s;
   }
 };
@@ -87,14 +110,16 @@ struct StateIO<Pid<S>> {
     d["integral"] = s.integral;
     put_derivative<S>(d, s.derivative);
     d["u_last"] = s.u_last;
+    put_guard<S>(d, s.guard);
     return d;
   }
   static typename Pid<S>::State from_py(const py::dict& d, const std::string& w) {
-    check_keys(d, {"integral", "derivative_x_prev", "derivative_d", "derivative_primed", "u_last"}, w);
+    check_keys(d, {"integral", "derivative_x_prev", "derivative_d", "derivative_primed", "u_last", NANFSMC_GUARD_KEYS}, w);
     typename Pid<S>::State s;
     s.integral = S(state_real(d, "integral", w));
     s.derivative = get_derivative<S>(d, w);
     s.u_last = S(state_real(d, "u_last", w));
+    s.guard = get_guard<S>(d, w);
     return s;
   }
 };

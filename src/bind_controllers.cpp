@@ -26,6 +26,10 @@ static void bind_status(py::module_& m) {
       {"saturated_low", Status::saturated_low},
       {"saturated_high", Status::saturated_high},
       {"internal_fault", Status::internal_fault},
+      {"measurement_implausible", Status::measurement_implausible},
+      {"not_configured", Status::not_configured},
+      {"reference_clamped", Status::reference_clamped},
+      {"hold_timeout", Status::hold_timeout},
   };
   py::list members;
   py::dict as_dict;
@@ -40,7 +44,7 @@ static void bind_status(py::module_& m) {
       "the command was clipped.";
   m.attr("Status") = status_class();
   m.attr("STATUS_FLAGS") = as_dict;
-  m.def("is_fault", py::vectorize([](std::uint8_t s) { return is_fault(static_cast<Status>(s)); }), py::arg("status"),
+  m.def("is_fault", py::vectorize([](StatusBits s) { return is_fault(static_cast<Status>(s)); }), py::arg("status"),
         "True where the status bits mark a rejected sample (state untouched, command held).");
 }
 

@@ -125,6 +125,7 @@ const FieldTable<Pid<double>::Params>& pid_fields() {
         .real("kt", "back-calculation tracking gain [1/s]", [](P& p) -> double& { return p.kt; })
         .choice<DerivativeOn>("derivative_on", "what the derivative acts on", [](P& p) -> DerivativeOn& { return p.derivative_on; },
                               {{"error", DerivativeOn::error}, {"measurement", DerivativeOn::measurement}});
+    detail::add_guard_fields(k);
     return k;
   }();
   return t;

@@ -41,7 +41,7 @@ def test_controller_system_state_round_trip():
     c.step(10.0, 1.0, 0.01)
     sys = nfc.controller_iosystem(c, 0.01)
     x0 = nfc.initial_state(sys)
-    assert sys.nstates == len(x0) == 15 + 3 + 3 and sys.ninputs == 2 and sys.noutputs == 1
+    assert sys.nstates == len(x0) == 15 + 3 + 3 + 5 and sys.ninputs == 2 and sys.noutputs == 1
     layout = nfc.state_layout(c.state())
     back = nfc.unpack(x0, layout, c.state())
     for k, v in c.state().items():

@@ -53,10 +53,12 @@ def test_next_is_the_step_without_side_effects(cls):
     assert isinstance(st, nf.Status)
     assert (u, st) == a.step(12.0, 4.0, 0.01)
     same_state(a.state(), s1)
-    # a rejected sample: the same state back, the last command held
+    # a rejected sample: the control state back, the last command held; the guard counts the hold
     u2, st2, s2 = a.next(s1, 12.0, float("nan"), 0.01)
     assert nf.Status.measurement_invalid in st2 and u2 == u
-    same_state(s2, s1)
+    same_state({k: v for k, v in s2.items() if not k.startswith("guard_")},
+               {k: v for k, v in s1.items() if not k.startswith("guard_")})
+    assert s2["guard_held_s"] == s1["guard_held_s"] + 0.01
 
 
 @pytest.mark.parametrize("cls", SISO + MIMO)

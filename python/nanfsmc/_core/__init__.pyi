@@ -620,6 +620,10 @@ the command was clipped."""
     saturated_low = 8
     saturated_high = 16
     internal_fault = 32
+    measurement_implausible = 64
+    not_configured = 128
+    reference_clamped = 256
+    hold_timeout = 512
 class AdaptationForm(str, enum.Enum):
     """Discrete form of the adaptive law, Eq. (26)."""
     per_sample = 'per_sample'
@@ -726,6 +730,9 @@ class Nanfsmc:
         Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Default: 0.012.
         form: discrete form of Eq. (26). Default: <AdaptationForm.per_sample: 'per_sample'>.
         w_max: bound |w_i| <= w_max (inf: the paper's law). Default: inf.
+        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
+        nu: e-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
+        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Default: 0.0.
         gamma: gamma of Eq. (28). Default: 0.0.
         b_lower: lower bound of b(x) in Eq. (28). Default: 1.0.
         boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Default: 0.0.
@@ -739,6 +746,13 @@ class Nanfsmc:
         e: breakpoints e_0 = 0 < e_1 < ... of the fuzzy gain table on |e2| [output unit], Sec. III.B. Default: the preset.
         delta_bar: singleton outputs delta_bar_i of the fuzzy table [command unit], Eq. (30). Default: the preset.
         delta_bar_scale: multiplies every delta_bar_i of the fuzzy table (a scale of the table). Default: None.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Nanfsmc:
@@ -747,7 +761,7 @@ class Nanfsmc:
         ...
     def __getstate__(self) -> tuple[dict, dict]:
         ...
-    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., e: float | numpy.typing.ArrayLike = ..., delta_bar: float | numpy.typing.ArrayLike = ..., delta_bar_scale: float | None = ...) -> None:
+    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., e: float | numpy.typing.ArrayLike = ..., delta_bar: float | numpy.typing.ArrayLike = ..., delta_bar_scale: float | None = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -830,6 +844,9 @@ class Ansmc:
         Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Default: 0.012.
         form: discrete form of Eq. (26). Default: <AdaptationForm.per_sample: 'per_sample'>.
         w_max: bound |w_i| <= w_max (inf: the paper's law). Default: inf.
+        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
+        nu: e-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
+        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Default: 0.0.
         gamma: gamma of Eq. (28). Default: 0.0.
         b_lower: lower bound of b(x) in Eq. (28). Default: 1.0.
         boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Default: 0.0.
@@ -841,6 +858,13 @@ class Ansmc:
         order: order of the weight update and the output in a step. Default: <UpdateOrder.update_then_output: 'update_then_output'>.
         freeze_adaptation_when_saturated: skip the weight update while clipped in its direction. Default: False.
         delta_bar: fixed robustness gain delta_bar of Eq. (28) after the start-up [command unit]. Default: 0.1.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Ansmc:
@@ -849,7 +873,7 @@ class Ansmc:
         ...
     def __getstate__(self) -> tuple[dict, dict]:
         ...
-    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., delta_bar: float = ...) -> None:
+    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., delta_bar: float = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -930,6 +954,13 @@ class Pid:
         anti_windup: anti-windup of the integrator. Default: <AntiWindup.none: 'none'>.
         kt: back-calculation tracking gain [1/s]. Default: 1.0.
         derivative_on: what the derivative acts on. Default: <DerivativeOn.error: 'error'>.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Pid:
@@ -938,7 +969,7 @@ class Pid:
         ...
     def __getstate__(self) -> tuple[dict, dict]:
         ...
-    def __init__(self, *, case: int = ..., kp: float = ..., ki: float = ..., kd: float = ..., derivative_tau_s: float = ..., u_min: float = ..., u_max: float = ..., anti_windup: AntiWindup | str = ..., kt: float = ..., derivative_on: DerivativeOn | str = ...) -> None:
+    def __init__(self, *, case: int = ..., kp: float = ..., ki: float = ..., kd: float = ..., derivative_tau_s: float = ..., u_min: float = ..., u_max: float = ..., anti_windup: AntiWindup | str = ..., kt: float = ..., derivative_on: DerivativeOn | str = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1003,6 +1034,9 @@ class MimoNanfsmc:
         Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Default: 0.024.
         form: discrete form of Eq. (26). Default: <AdaptationForm.per_sample: 'per_sample'>.
         w_max: bound |w_i| <= w_max (inf: the paper's law). Default: inf.
+        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
+        nu: e-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
+        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Default: 0.0.
         gamma: gamma of Eq. (28). Default: 0.0.
         b_lower: lower bound of b(x) in Eq. (28). Default: 1.0.
         boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Default: 0.0.
@@ -1016,6 +1050,13 @@ class MimoNanfsmc:
         e: breakpoints e_0 = 0 < e_1 < ... of the fuzzy gain table on |e2| [output unit], Sec. III.B. Default: the preset.
         delta_bar: singleton outputs delta_bar_i of the fuzzy table [command unit], Eq. (30). Default: the preset.
         delta_bar_scale: multiplies every delta_bar_i of the fuzzy table (a scale of the table). Default: None.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     ), pairing (plant input per channel).
     """
     channels: typing.ClassVar[int] = 2
@@ -1086,6 +1127,9 @@ class MimoAnsmc:
         Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Default: 0.024.
         form: discrete form of Eq. (26). Default: <AdaptationForm.per_sample: 'per_sample'>.
         w_max: bound |w_i| <= w_max (inf: the paper's law). Default: inf.
+        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
+        nu: e-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
+        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Default: 0.0.
         gamma: gamma of Eq. (28). Default: 0.0.
         b_lower: lower bound of b(x) in Eq. (28). Default: 1.0.
         boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Default: 0.0.
@@ -1097,6 +1141,13 @@ class MimoAnsmc:
         order: order of the weight update and the output in a step. Default: <UpdateOrder.update_then_output: 'update_then_output'>.
         freeze_adaptation_when_saturated: skip the weight update while clipped in its direction. Default: True.
         delta_bar: fixed robustness gain delta_bar of Eq. (28) after the start-up [command unit]. Default: 0.1.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     ), pairing (plant input per channel).
     """
     channels: typing.ClassVar[int] = 2
@@ -1165,6 +1216,13 @@ class DecentralizedPid:
         anti_windup: anti-windup of the integrator. Default: <AntiWindup.clamping: 'clamping'>.
         kt: back-calculation tracking gain [1/s]. Default: 1.0.
         derivative_on: what the derivative acts on. Default: <DerivativeOn.error: 'error'>.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     ), pairing (plant input per channel).
     """
     channels: typing.ClassVar[int] = 2
@@ -1231,6 +1289,9 @@ class MimoNanfsmcCross:
         Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Default: 0.012.
         form: discrete form of Eq. (26). Default: <AdaptationForm.per_sample: 'per_sample'>.
         w_max: bound |w_i| <= w_max (inf: the paper's law). Default: inf.
+        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
+        nu: e-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
+        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Default: 0.0.
         gamma: gamma of Eq. (28). Default: 0.0.
         b_lower: lower bound of b(x) in Eq. (28). Default: 1.0.
         boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Default: 0.0.
@@ -1244,6 +1305,13 @@ class MimoNanfsmcCross:
         e: breakpoints e_0 = 0 < e_1 < ... of the fuzzy gain table on |e2| [output unit], Sec. III.B. Default: the preset.
         delta_bar: singleton outputs delta_bar_i of the fuzzy table [command unit], Eq. (30). Default: the preset.
         delta_bar_scale: multiplies every delta_bar_i of the fuzzy table (a scale of the table). Default: None.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     ), pairing (plant input per channel), cross (the channels whose e_bar feed each RBF).
     """
     channels: typing.ClassVar[int] = 2
@@ -1873,7 +1941,7 @@ def improvement_pct(a: typing.SupportsFloat | typing.SupportsIndex, b: typing.Su
     """
     100 (b - a) / b
     """
-def is_fault(status: typing.Annotated[numpy.typing.ArrayLike, numpy.uint8]) -> typing.Any:
+def is_fault(status: typing.Annotated[numpy.typing.ArrayLike, numpy.uint16]) -> typing.Any:
     """
     True where the status bits mark a rejected sample (state untouched, command held).
     """
@@ -2089,5 +2157,5 @@ def transients(t_s: typing.Any, reference: typing.Any, output: typing.Any, event
     """
 QTS_CONTROLLERS: dict = {'nanfsmc': 'NANFSMC', 'ansmc': 'ANSMC', 'pid': 'PID', 'nanfsmc_cross': 'NANFSMC+x'}
 QTS_SETTINGS: tuple = ('P-', 'P+')
-STATUS_FLAGS: dict = {'ok': 0, 'measurement_invalid': 1, 'reference_invalid': 2, 'dt_invalid': 4, 'saturated_low': 8, 'saturated_high': 16, 'internal_fault': 32}
+STATUS_FLAGS: dict = {'ok': 0, 'measurement_invalid': 1, 'reference_invalid': 2, 'dt_invalid': 4, 'saturated_low': 8, 'saturated_high': 16, 'internal_fault': 32, 'measurement_implausible': 64, 'not_configured': 128, 'reference_clamped': 256, 'hold_timeout': 512}
 __version__: str = '0.2.0'

@@ -21,6 +21,22 @@ const FieldTable<RigConfig<double>>& rig_fields();
 const FieldTable<Pid<double>::Params>& pid_fields();
 
 namespace detail {
+/// The plausibility guards of a controller (Params::guard, StepGuard), flattened as guard_*.
+template <typename P>
+void add_guard_fields(FieldTable<P>& t) {
+  t.real("guard_measurement_min", "lowest plausible measurement [output unit] (-inf: no guard)",
+         [](P& p) -> auto& { return p.guard.measurement_min; })
+      .real("guard_measurement_max", "highest plausible measurement [output unit] (inf: no guard)",
+            [](P& p) -> auto& { return p.guard.measurement_max; })
+      .real("guard_measurement_rate_max", "highest plausible |dy/dt| [output unit/s] (inf: no guard)",
+            [](P& p) -> auto& { return p.guard.measurement_rate_max; })
+      .real("guard_reference_min", "lowest allowed reference [output unit] (clamped)", [](P& p) -> auto& { return p.guard.reference_min; })
+      .real("guard_reference_max", "highest allowed reference [output unit] (clamped)", [](P& p) -> auto& { return p.guard.reference_max; })
+      .real("guard_hold_timeout_s", "longest hold of the last command [s] before the safe command (inf: forever)",
+            [](P& p) -> auto& { return p.guard.hold_timeout_s; })
+      .real("guard_safe_command", "command after a hold time-out or before configuration [command unit]",
+            [](P& p) -> auto& { return p.guard.safe_command; });
+}
 template <typename P>
 void add_gain_fields(FieldTable<P>& t, const FixedGain<double>*) {
   t.real("delta_bar", "fixed robustness gain delta_bar of Eq. (28) after the start-up [command unit]",
@@ -68,6 +84,9 @@ const FieldTable<typename Controller::Params>& adaptive_fields() {
         .template choice<AdaptationForm>("form", "discrete form of Eq. (26)", [](P& p) -> AdaptationForm& { return p.law.form; },
                                          {{"per_sample", AdaptationForm::per_sample}, {"continuous", AdaptationForm::continuous}})
         .real("w_max", "bound |w_i| <= w_max (inf: the paper's law)", [](P& p) -> double& { return p.law.w_max; })
+        .real("sigma", "sigma-modification leakage of the adaptive law (0: the paper's law)", [](P& p) -> double& { return p.law.sigma; })
+        .real("nu", "e-modification leakage of the adaptive law (0: the paper's law)", [](P& p) -> double& { return p.law.nu; })
+        .real("dead_zone", "no adaptation while |S| <= dead_zone (0: the paper's law)", [](P& p) -> double& { return p.law.dead_zone; })
         .real("gamma", "gamma of Eq. (28)", [](P& p) -> double& { return p.smc.gamma; })
         .real("b_lower", "lower bound of b(x) in Eq. (28)", [](P& p) -> double& { return p.smc.b_lower; })
         .real("boundary_layer", "boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28))",
@@ -84,6 +103,7 @@ const FieldTable<typename Controller::Params>& adaptive_fields() {
         .flag("freeze_adaptation_when_saturated", "skip the weight update while clipped in its direction",
               [](P& p) -> bool& { return p.freeze_adaptation_when_saturated; });
     detail::add_gain_fields(t, static_cast<const typename Controller::GainPolicy*>(nullptr));
+    detail::add_guard_fields(t);
     return t;
   }();
   return table;
