@@ -17,7 +17,8 @@ nanfsmc_add_gtest(test_core
   core/test_ts_gain_table.cpp
   core/test_surface_and_law.cpp
   core/test_controllers.cpp
-  core/test_config_errors.cpp)
+  core/test_config_errors.cpp
+  core/test_state.cpp)
 nanfsmc_add_gtest(test_plant_sim
   sim/test_coupled_tank.cpp
   sim/test_rig.cpp
