@@ -176,3 +176,9 @@ def test_signatures_and_reprs():
     assert nf.Pid(anti_windup=nf.AntiWindup.clamping).params["anti_windup"] == "clamping"
     st = nf.Pid().step(1.0, float("nan"), 0.01)[1]
     assert st == nf.Status.measurement_invalid and nf.is_fault(int(st))
+
+
+def test_no_two_keywords_differ_only_by_case():
+    for cls in (nf.Nanfsmc, nf.Ansmc, nf.Pid, nf.Rig, nf.CoupledTank, nf.QuadrupleTank, nf.DcMotorArm):
+        names = list(inspect.signature(cls).parameters)
+        assert len({n.lower() for n in names}) == len(names), cls
