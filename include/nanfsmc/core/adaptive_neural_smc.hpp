@@ -317,16 +317,17 @@ class AdaptiveNeuralSmc {
   bool in_startup() const { return elapsed_s_ < p_.startup.duration_s; }
 
   /// Everything step() changes (weights, filter, clock, held command, diagnostics) and nothing it
-  /// only reads: what a caller saves to undo a step (MimoController's all-or-nothing commit).
-  struct State {
+  /// only reads: what a caller saves to undo a step (MimoController's all-or-nothing commit). Unlike
+  /// State it also holds the diagnostics, and it is restored unchecked.
+  struct Backup {
     Weights w;
     DerivativeFilter<Scalar> derivative;
     Scalar elapsed_s, elapsed_carry, u_last;
     Diagnostics diag;
     StepGuard<Scalar> guard;  ///< the plausibility guards' memory (last accepted sample, hold clock)
   };
-  State state() const { return {rbf_.weights(), derivative_, elapsed_s_, elapsed_carry_, u_last_, diag_, guard_}; }
-  void restore(const State& s) {
+  Backup backup() const { return {rbf_.weights(), derivative_, elapsed_s_, elapsed_carry_, u_last_, diag_, guard_}; }
+  void restore(const Backup& s) {
     rbf_.set_weights(s.w);
     derivative_ = s.derivative;
     elapsed_s_ = s.elapsed_s;

@@ -250,14 +250,14 @@ class MimoController : public detail::neurons_of<Channel_> {
     rejected_ = true;
     return r;
   }
-  // The state to undo a channel's step: Channel::State when the channel has one, else the channel.
+  // The state to undo a channel's step: Channel::Backup when the channel has one, else the channel.
   template <typename C, typename = void>
   struct backup_of { using type = C; };
   template <typename C>
-  struct backup_of<C, std::void_t<typename C::State>> { using type = typename C::State; };
+  struct backup_of<C, std::void_t<typename C::Backup>> { using type = typename C::Backup; };
   using Backup = typename backup_of<Channel>::type;
   static Backup save(const Channel& ch) {
-    if constexpr (std::is_same_v<Backup, Channel>) return ch; else return ch.state();
+    if constexpr (std::is_same_v<Backup, Channel>) return ch; else return ch.backup();
   }
   static void restore(Channel& ch, const Backup& b) {
     if constexpr (std::is_same_v<Backup, Channel>) ch = b; else ch.restore(b);
