@@ -12,22 +12,36 @@ Quick start::
 """
 from __future__ import annotations
 
-import enum as _enum
-
 from . import _core
 from ._core import (
+    AdaptationForm,
     Ansmc,
+    AntiWindup,
     CoupledTank,
+    DcMotorArm,
+    DecentralizedPid,
+    DerivativeOn,
     Diagnostics,
     ErrorIndices,
+    MimoAnsmc,
+    MimoNanfsmc,
+    MimoNanfsmcCross,
     Nanfsmc,
     Pid,
     PidDiagnostics,
+    PythonPlant,
     Rig,
     Scenario,
+    Status,
     Trace,
     Transient,
+    UpdateOrder,
     benchmark,
+    dc_motor_arm_ansmc,
+    dc_motor_arm_benchmark,
+    dc_motor_arm_nanfsmc,
+    dc_motor_arm_pid,
+    dc_motor_arm_rig,
     error_indices,
     is_fault,
     paper_rig,
@@ -82,10 +96,38 @@ from ._core import (
     quadruple_tank_v0,
 )
 
-__version__: str = _core.__version__  # one place: project(VERSION) in CMakeLists.txt
 
-#: Status bits of one control step (``step`` and ``Trace.status``); values from the C++ enum.
-Status = _enum.IntFlag("Status", dict(_core.STATUS_FLAGS))  # type: ignore[misc]
-Status.__doc__ = "Status bits of one control step (nanfsmc/core/status.hpp)."
+
+def _trace_to_pandas(self):  # type: ignore[no-untyped-def]
+    """The trace as a pandas DataFrame indexed by t_s (the ``studies`` extra: pandas).
+
+    One column per channel-wise column (``reference``; ``reference_0``, ``reference_1`` for several
+    channels), ``command`` per plant input likewise, the weights as ``w0`` .. ``w14`` (several
+    channels: ``w0_0`` .. , channel first), ``status`` as integers.
+    """
+    import pandas as pd
+
+    cols = {}
+    for key in self.keys():
+        if key == "t_s":
+            continue
+        a = self[key]
+        if key == "w":
+            if a.ndim == 2:
+                cols.update({f"w{j}": a[:, j] for j in range(a.shape[1])})
+            elif a.ndim == 3:
+                cols.update({f"w{c}_{j}": a[:, c, j] for c in range(a.shape[1]) for j in range(a.shape[2])})
+        elif a.ndim == 1:
+            cols[key] = a
+        else:
+            cols.update({f"{key}_{c}": a[:, c] for c in range(a.shape[1])})
+    df = pd.DataFrame(cols, index=pd.Index(self.t_s, name="t_s"))
+    df.attrs.update(output_unit=self.output_unit, input_unit=self.input_unit)
+    return df
+
+
+Trace.to_pandas = _trace_to_pandas  # type: ignore[attr-defined]
+
+__version__: str = _core.__version__  # one place: project(VERSION) in CMakeLists.txt
 
 __all__ = [name for name in dir() if not name.startswith("_") and name not in ("annotations",)]

@@ -181,6 +181,50 @@ class MimoController : public detail::neurons_of<Channel_> {
     return r;
   }
 
+  /// State as data: the channels' states (the last command vector follows from them and the pairing).
+  struct State {
+    std::array<typename Channel::State, Channels_> channel{};
+  };
+  State state() const {
+    State s;
+    for (int c = 0; c < channels; ++c) s.channel[std::size_t(c)] = channels_[std::size_t(c)].state();
+    return s;
+  }
+  ConfigError validate_state(const State& s) const {
+    for (int c = 0; c < channels; ++c)
+      if (auto e = channels_[std::size_t(c)].validate_state(s.channel[std::size_t(c)])) {
+        e.channel = c;
+        return e;
+      }
+    return {};
+  }
+  /// Non-throwing, all channels or none; leaves the controller unchanged on error.
+  ConfigError set_state(const State& s) {
+    if (auto e = validate_state(s)) return e;
+    for (int c = 0; c < channels; ++c) {
+      auto& ch = channels_[std::size_t(c)];
+      (void)ch.set_state(s.channel[std::size_t(c)]);
+      diag_[std::size_t(c)] = ch.diagnostics();
+      u_last_(p_.pairing[std::size_t(c)]) = ch.last_command();
+    }
+    rejected_ = false;  // diagnostics from the channels
+    return {};
+  }
+  struct Transition {
+    Result result;
+    State state;
+  };
+  /// The functional step: `step` from state s on a copy; this controller is unchanged.
+  Transition next(const State& s, const Vector& reference, const Vector& measurement, Scalar dt_s) const noexcept {
+    MimoController c = *this;
+    for (int k = 0; k < channels; ++k) {
+      (void)c.channels_[std::size_t(k)].set_state(s.channel[std::size_t(k)]);
+      c.u_last_(p_.pairing[std::size_t(k)]) = c.channels_[std::size_t(k)].last_command();
+    }
+    const auto r = c.step(reference, measurement, dt_s);
+    return {r, c.state()};
+  }
+
   const Diagnostics& diagnostics(int c) const {
     return rejected_ ? diag_[std::size_t(c)] : channels_[std::size_t(c)].diagnostics();
   }
@@ -206,14 +250,14 @@ class MimoController : public detail::neurons_of<Channel_> {
     rejected_ = true;
     return r;
   }
-  // The state to undo a channel's step: Channel::State when the channel has one, else the channel.
+  // The state to undo a channel's step: Channel::Backup when the channel has one, else the channel.
   template <typename C, typename = void>
   struct backup_of { using type = C; };
   template <typename C>
-  struct backup_of<C, std::void_t<typename C::State>> { using type = typename C::State; };
+  struct backup_of<C, std::void_t<typename C::Backup>> { using type = typename C::Backup; };
   using Backup = typename backup_of<Channel>::type;
   static Backup save(const Channel& ch) {
-    if constexpr (std::is_same_v<Backup, Channel>) return ch; else return ch.state();
+    if constexpr (std::is_same_v<Backup, Channel>) return ch; else return ch.backup();
   }
   static void restore(Channel& ch, const Backup& b) {
     if constexpr (std::is_same_v<Backup, Channel>) ch = b; else ch.restore(b);
