@@ -23,11 +23,18 @@ class Rig:
         u_min: lower actuator limit [command unit]. Default: 0.0.
         u_max: upper actuator limit [command unit]. Default: 12.0.
         record_every: keep every n-th sample in a trace. Default: 1.
+        sensor_tau_s: time constant of the sensor amplifier's first-order low-pass [s] (0: none). Default: 0.0.
+        noise_tau_s: time constant of the coloured noise's first-order filter [s] (0: white). Default: 0.0.
+        noise_per_output: extra noise std per output unit of the true output. Default: 0.0.
+        noise_per_command: extra noise std per command unit of the applied command [output unit / command unit]. Default: 0.0.
+        quantization: ADC step of the measurement [output unit] (0: none). Default: 0.0.
+        pump_tau_s: time constant of the actuator's first-order lag [s] (0: none). Default: 0.0.
+        pump_dead_zone: actuator dead zone [command unit] (0: none). Default: 0.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, Ts_s: float = ..., substeps: int = ..., delay_s: float = ..., noise_std: float = ..., seed: int = ..., u_min: float = ..., u_max: float = ..., record_every: int = ...) -> None:
+    def __init__(self, *, Ts_s: float = ..., substeps: int = ..., delay_s: float = ..., noise_std: float = ..., seed: int = ..., u_min: float = ..., u_max: float = ..., record_every: int = ..., sensor_tau_s: float = ..., noise_tau_s: float = ..., noise_per_output: float = ..., noise_per_command: float = ..., quantization: float = ..., pump_tau_s: float = ..., pump_dead_zone: float = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -53,14 +60,44 @@ class Rig:
         the delay in whole samples
         """
     @property
+    def noise_per_command(self) -> typing.Any:
+        """
+        extra noise std per command unit of the applied command [output unit / command unit]
+        """
+    @property
+    def noise_per_output(self) -> typing.Any:
+        """
+        extra noise std per output unit of the true output
+        """
+    @property
     def noise_std(self) -> typing.Any:
         """
         standard deviation of the sensor noise [output unit]
         """
     @property
+    def noise_tau_s(self) -> typing.Any:
+        """
+        time constant of the coloured noise's first-order filter [s] (0: white)
+        """
+    @property
     def params(self) -> dict:
         """
         Every keyword argument and its value, as a dict (type(x)(**x.params) makes an equal object).
+        """
+    @property
+    def pump_dead_zone(self) -> typing.Any:
+        """
+        actuator dead zone [command unit] (0: none)
+        """
+    @property
+    def pump_tau_s(self) -> typing.Any:
+        """
+        time constant of the actuator's first-order lag [s] (0: none)
+        """
+    @property
+    def quantization(self) -> typing.Any:
+        """
+        ADC step of the measurement [output unit] (0: none)
         """
     @property
     def record_every(self) -> typing.Any:
@@ -71,6 +108,11 @@ class Rig:
     def seed(self) -> typing.Any:
         """
         seed of the sensor noise
+        """
+    @property
+    def sensor_tau_s(self) -> typing.Any:
+        """
+        time constant of the sensor amplifier's first-order low-pass [s] (0: none)
         """
     @property
     def substeps(self) -> typing.Any:
