@@ -176,6 +176,20 @@ void validate_or_throw(const typename C::Params& p, const std::string& what) {
   if (!e.ok()) throw SpecError(what + ": " + e.message());
 }
 
+/// Validates the plant, the rig and the controller (the error names the section and the
+/// parameter), then runs the scenario, its times scaled, into row.
+template <typename Plant, typename Controller>
+void run_validated(RunRow& row, const typename Plant::Params& pp, const typename Controller::Params& cp, const Common& common,
+                   const Scenario<double>& sc, bool keep_trace) {
+  if (const ConfigError e = Plant::validate(pp); !e.ok()) throw SpecError("plant: " + e.message());
+  if (const ConfigError e = RigConfig<double>::validate(common.rig); !e.ok()) throw SpecError("rig: " + e.message());
+  validate_or_throw<Controller>(cp, "controller");
+  const Plant plant(pp);
+  Controller controller(cp);
+  const auto scaled = common.time_scale == 1 ? sc : scale_time(sc, common.time_scale);
+  simulate(row, plant, controller, scaled, common.rig, common.band, keep_trace);
+}
+
 // ---- plant families ------------------------------------------------------------------------------
 
 /// A SISO plant family: the plant's params, its controllers' presets, its scenarios and rig.
@@ -196,13 +210,7 @@ RunRow run_siso(const RunSpec& spec, Family family) {
       else if (section == "controller") apply_channel(table, &cp, 1, k, v);
       else if (!apply_common(common, section, k, v)) throw SpecError("unknown section '" + section + "' in '" + key + "'");
     }
-    if (const ConfigError e = Plant::validate(pp); !e.ok()) throw SpecError("plant: " + e.message());
-    if (const ConfigError e = RigConfig<double>::validate(common.rig); !e.ok()) throw SpecError("rig: " + e.message());
-    validate_or_throw<C>(cp, "controller");
-    const Plant plant(pp);
-    C controller(cp);
-    const auto scaled = common.time_scale == 1 ? sc : scale_time(sc, common.time_scale);
-    simulate(row, plant, controller, scaled, common.rig, common.band, spec.keep_trace);
+    run_validated<Plant, C>(row, pp, cp, common, sc, spec.keep_trace);
   };
   family.dispatch(spec.controller, with_controller);
   return row;
@@ -280,13 +288,7 @@ RunRow run_quadruple_tank(const RunSpec& spec, QtsSetting setting) {
         throw SpecError("unknown section '" + section + "' in '" + key + "'");
       }
     }
-    if (const ConfigError e = Plant::validate(pp); !e.ok()) throw SpecError("plant: " + e.message());
-    if (const ConfigError e = RigConfig<double>::validate(common.rig); !e.ok()) throw SpecError("rig: " + e.message());
-    validate_or_throw<C>(cp, "controller");
-    const Plant plant(pp);
-    C controller(cp);
-    const auto scaled = common.time_scale == 1 ? sc : scale_time(sc, common.time_scale);
-    simulate(row, plant, controller, scaled, common.rig, common.band, spec.keep_trace);
+    run_validated<Plant, C>(row, pp, cp, common, sc, spec.keep_trace);
   };
   if (spec.controller == "nanfsmc") go(qts::nanfsmc<double>(setting), Tag<qts::NanfsmcController<double>>{});
   else if (spec.controller == "ansmc") go(qts::ansmc<double>(setting), Tag<qts::AnsmcController<double>>{});
