@@ -18,8 +18,11 @@ install_missing() {  # install_missing <apt options...> -- <packages...>
   local opts=() missing=()
   while [ "$1" != "--" ]; do opts+=("$1"); shift; done
   shift
+  # one dpkg-query for the whole list (a no-op run then costs one process, not one per package)
+  local have
+  have=" $(dpkg-query -W -f='${Package} ${db:Status-Abbrev}\n' "$@" 2>/dev/null | awk '$2 == "ii" {printf "%s ", $1}')"
   for p in "$@"; do
-    dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+    [[ "$have" == *" $p "* ]] || missing+=("$p")
   done
   [ ${#missing[@]} -gt 0 ] || return 0
   echo "setup: installing Debian packages: ${missing[*]}"
