@@ -10,6 +10,7 @@ cd "$root"
 out="${1:-out}"
 bash scripts/setup.sh
 py="$root/.venv/bin/python"
-# Incremental: scikit-build-core keeps its CMake build in build-py/, so an unchanged tree rebuilds nothing.
-"$py" -m pip install -q --no-build-isolation .
+# pip only when the package's sources changed since the last install (scripts/install_package.sh);
+# then incremental: scikit-build-core keeps its CMake build in build-py/.
+bash scripts/install_package.sh
 "$py" -m nanfsmc paper --out "$out"

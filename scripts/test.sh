@@ -19,8 +19,8 @@ cmake --build "$build" -j 2
 have_python=0
 if [ -f pyproject.toml ]; then
   have_python=1
-  echo "test: pip install . (builds the pybind11 module with scikit-build-core)"
-  "$py" -m pip install -q --no-build-isolation .
+  echo "test: pip install . (builds the pybind11 module with scikit-build-core; skipped when the sources are unchanged)"
+  bash scripts/install_package.sh
 fi
 
 status=0
