@@ -257,7 +257,7 @@ void bm_mimo(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 
-// ---- a whole 800 s closed-loop run of benchmark 2 (80 000 samples, RK4 x 4), for scale --------
+// ---- a whole 800 s closed-loop run of benchmark 2 (80 000 samples, the paper rig), for scale ---
 void bm_closed_loop(benchmark::State& st) {
   const CoupledTank<double> plant;
   for (auto _ : st) {

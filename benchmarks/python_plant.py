@@ -1,6 +1,6 @@
 """Cost of a plant written in Python (nf.PythonPlant) against the C++ plant, same scenario, same
 controller, same rig: the coupled tank of Eq. (1) in NumPy-free Python, benchmark 2 (800 s, 80 000
-samples, 4 RK4 sub-steps: 16 rhs calls per sample). Prints the median of `repeats` runs of each,
+samples, the paper rig: 4 rhs calls per RK4 sub-step). Prints the median of `repeats` runs of each,
 interleaved, and their ratio.
 
     python benchmarks/python_plant.py [repeats]

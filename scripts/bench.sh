@@ -159,7 +159,7 @@ P("- `stage/*`: Eq. (8) + (6) alone (`rbf_lane_exp`: the library; `rbf_std_exp`:
   "Eq. (30) alone (`fuzzy_interpolation`, `fuzzy_max_min`, `fuzzylite`: fuzzylite 6 `Engine::process()` on the same "
   "31 sets, checked equal to 1e-12 before the run).")
 P("- `neurons/N`: the NANFSMC double step with N neurons (grids 5x1, 5x3, 10x5, 15x9); `mimo/C`: `MimoNanfsmc<double, C>`; "
-  "`closed_loop/benchmark2`: a whole 800 s run of benchmark 2 on the rig (80 000 samples, RK4 x 4), for scale.")
+  "`closed_loop/benchmark2`: a whole 800 s run of benchmark 2 on the paper rig (80 000 samples, paper::kRigSubsteps RK4 steps each), for scale.")
 P("")
 
 fw = os.environ.get("BENCH_FW_JSON")

@@ -244,7 +244,7 @@ void bind_mimo(py::module_& m) {
           check(RigConfig<double>::validate(r), "qts_rig");
           return r;
         }, py::arg("seed") = 1, py::arg("delay_s") = 1.0, py::arg("noise_std") = 0.1,
-        "The QTS rig: Ts = 0.01 s, 4 RK4 sub-steps, pumps [0, 10] V, measurement delay [s], sensor noise [cm],\n"
+        "The QTS rig: Ts = 0.01 s, 1 RK4 step per sample, pumps [0, 10] V, measurement delay [s], sensor noise [cm],\n"
         "noise seed; every 10th sample traced (0.1 s).");
 
   m.def(

@@ -215,7 +215,7 @@ void bind_sim(py::module_& m) {
     check(RigP::validate(r), "paper_rig");
     return r;
   }, py::arg("delay_s") = 0.0, py::arg("noise_std") = 0.0, py::arg("seed") = 1,
-        "The paper rig (Ts = 0.01 s, 4 RK4 sub-steps, pump 0..12 V) with the given delay [s], noise [cm] and seed.");
+        "The paper rig (Ts = 0.01 s, 1 RK4 step per sample, pump 0..12 V) with the given delay [s], noise [cm] and seed.");
 
   bind_trace(m);
 }

@@ -32,12 +32,17 @@ Scenario<Scalar> benchmark(int which) {
 template <typename Scalar> Scenario<Scalar> benchmark1() { return benchmark<Scalar>(1); }
 template <typename Scalar> Scenario<Scalar> benchmark2() { return benchmark<Scalar>(2); }
 
+/// RK4 sub-steps per sample of the paper rig. One suffices: against 64 sub-steps the level differs by
+/// < 3e-5 cm on both benchmarks, open and closed loop (largest at the empty-tank start, where
+/// sqrt(x) is not smooth), the tolerance being 1e-4 cm (tests/sim/test_rig_substeps.cpp).
+constexpr int kRigSubsteps = 1;
+
 /// The rig at 100 Hz (the paper gives no sample time); delay and noise are set by the calibration.
 template <typename Scalar>
 RigConfig<Scalar> rig(Scalar delay_s = Scalar(0), Scalar noise_std = Scalar(0), std::uint64_t seed = 1) {
   RigConfig<Scalar> r;
   r.Ts_s = Scalar(0.01);
-  r.substeps = 4;
+  r.substeps = kRigSubsteps;
   r.delay_s = delay_s;
   r.noise_std = noise_std;
   r.seed = seed;

@@ -107,7 +107,7 @@ Scenario<Scalar> benchmark(Scalar time_scale = Scalar(1)) {
   return s;
 }
 
-/// The rig: Ts = 0.01 s (as the paper preset), 4 RK4 sub-steps, pumps [0, 10] V, and the measurement
+/// The rig: Ts = 0.01 s and RK4 sub-steps as the paper preset, pumps [0, 10] V, and the measurement
 /// delay [s] and sensor noise [cm] of the rig (defaults 1 s and 0.1 cm; pass the calibrated values
 /// of the CTS rig if preferred). Trace every 10th sample (0.1 s).
 template <typename Scalar>
