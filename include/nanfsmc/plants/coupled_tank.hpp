@@ -55,8 +55,9 @@ class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
   const Params& params() const { return p_; }
 
   /// Outflow of tank i [cm^3/s]: b C sqrt(2 g max(x, 0)).
-  Scalar outflow1(Scalar x1) const { return p_.b1_cm2 * p_.C1 * std::sqrt(Scalar(2) * p_.g_cm_s2 * std::fmax(x1, Scalar(0))); }
-  Scalar outflow2(Scalar x2) const { return p_.b2_cm2 * p_.C2 * std::sqrt(Scalar(2) * p_.g_cm_s2 * std::fmax(x2, Scalar(0))); }
+  /// (x > 0 ? x : 0 is max(x, 0), NaN -> 0 as std::fmax, without its libm call: the rig's inner loop.)
+  Scalar outflow1(Scalar x1) const { return p_.b1_cm2 * p_.C1 * std::sqrt(Scalar(2) * p_.g_cm_s2 * (x1 > Scalar(0) ? x1 : Scalar(0))); }
+  Scalar outflow2(Scalar x2) const { return p_.b2_cm2 * p_.C2 * std::sqrt(Scalar(2) * p_.g_cm_s2 * (x2 > Scalar(0) ? x2 : Scalar(0))); }
 
   /// Eq. (1).
   State derivative(const State& x, const Input& u) const {

@@ -19,7 +19,7 @@ class TransportDelay {
   T push(const T& x) {
     if (buf_.empty()) return x;  // default-constructed: no delay
     buf_[head_] = x;
-    head_ = (head_ + 1) % buf_.size();
+    if (++head_ == buf_.size()) head_ = 0;  // no integer division per sample
     return buf_[head_];  // the oldest sample (== x when the delay is 0)
   }
   int delay_samples() const { return buf_.empty() ? 0 : static_cast<int>(buf_.size()) - 1; }
