@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <stdexcept>
 
 #include "nanfsmc/presets/paper.hpp"
 #include "nanfsmc/presets/paper_tables.hpp"
@@ -176,44 +178,153 @@ std::vector<std::pair<std::string, std::vector<std::pair<std::string, Value>>>> 
           {"derivative filter tau = 0.3 s", {{"controller.derivative_tau_s", 0.3}}}};
 }
 
+namespace {
+/// What decides a spec's row: everything but keep_trace. The engine is deterministic (every random
+/// number comes from rig.seed), so two specs with the same key give the same row.
+std::string spec_key(const RunSpec& s) {
+  std::string k = s.plant + '|' + s.controller + '|' + s.scenario;
+  for (const auto& [name, v] : s.params) k += '|' + name + '=' + (v.is_word ? v.word : format("%.17g", v.number));
+  return k;
+}
+
+/// The study's runs, each made once. The parts of the study overlap: the sensitivity's PID runs on
+/// benchmark 1 are calibration runs, its best point is the reproduction's, the faithful option is
+/// the reproduction's NANFSMC, PID case 1 with its trace is the reproduction's PID. A spec whose key
+/// ran before (with a trace if it asks for one) takes that row; the others run in one batch. With
+/// `dry` nothing runs: only the runs that would be made are counted (paper_study_runs).
+class RunOnce {
+ public:
+  RunOnce(const BatchOptions& base, std::size_t total, std::function<void(std::size_t, std::size_t)> progress, bool dry = false)
+      : base_(base), total_(total), progress_(std::move(progress)), dry_(dry) {}
+
+  std::vector<RunRow> run(const std::vector<RunSpec>& specs) {
+    std::vector<RunSpec> todo;
+    std::map<std::string, std::size_t> queued;  // key -> index in todo
+    for (const auto& s : specs) {
+      const std::string k = spec_key(s);
+      const auto c = rows_.find(k);
+      if (c != rows_.end() && (!s.keep_trace || c->second.has_trace)) continue;
+      const auto q = queued.find(k);
+      if (q != queued.end()) {
+        todo[q->second].keep_trace = todo[q->second].keep_trace || s.keep_trace;
+        continue;
+      }
+      queued.emplace(k, todo.size());
+      todo.push_back(s);
+    }
+    ran_ += todo.size();
+    if (dry_) {
+      for (const auto& s : todo) rows_[spec_key(s)].has_trace = s.keep_trace;
+      return {};
+    }
+    BatchOptions o = base_;
+    const std::size_t offset = done_;
+    if (progress_) o.on_done = [this, offset](std::size_t d) { progress_(offset + d, total_); };
+    auto fresh = run_batch(todo, o);
+    done_ += todo.size();
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      if (!fresh[i].ok()) throw std::runtime_error("paper study: " + fresh[i].error);
+      rows_[spec_key(todo[i])] = {std::move(fresh[i]), todo[i].keep_trace};
+    }
+    std::vector<RunRow> out;
+    out.reserve(specs.size());
+    for (const auto& s : specs) {
+      out.push_back(rows_.at(spec_key(s)).row);
+      if (!s.keep_trace) out.back().trace = Trace<double>{};
+    }
+    return out;
+  }
+  /// Runs made (or, dry, that would be made) so far.
+  std::size_t ran() const { return ran_; }
+
+ private:
+  struct Done {
+    RunRow row;
+    bool has_trace = false;
+  };
+  BatchOptions base_;
+  std::size_t total_ = 0, done_ = 0, ran_ = 0;
+  std::function<void(std::size_t, std::size_t)> progress_;
+  bool dry_ = false;
+  std::map<std::string, Done> rows_;
+};
+
+/// Steps 2-4 of the study at the calibrated point `best` and the sensitivity points `valley`.
+struct Plan {
+  std::vector<RunSpec> predictions;  ///< reproduction_specs over seeds, then PID cases 1..7 (seed 1, traces)
+  std::vector<RunSpec> sensitivity;  ///< per valley point, reproduction_specs over seeds 1, 2
+  std::vector<RunSpec> options;      ///< per variant, NANFSMC on benchmark 1 then 2 over seeds
+};
+Plan plan(const CalibrationPoint& best, const std::vector<CalibrationPoint>& valley, const std::vector<std::uint64_t>& seeds) {
+  Plan p;
+  p.predictions = reproduction_specs(best.delay_s, best.noise_std, seeds, true);
+  for (int k = 1; k <= 7; ++k) {
+    p.predictions.push_back(paper_spec("pid", 1, best.delay_s, best.noise_std, 1, k));
+    p.predictions.back().keep_trace = true;
+  }
+  for (const auto& pt : valley) {
+    const auto s = reproduction_specs(pt.delay_s, pt.noise_std, {1, 2}, false);
+    p.sensitivity.insert(p.sensitivity.end(), s.begin(), s.end());
+  }
+  const std::size_t ns = seeds.size();
+  for (const auto& v : nanfsmc_option_variants())
+    for (std::size_t j = 0; j < 2 * ns; ++j) {
+      auto s = paper_spec("nanfsmc", int(j / ns) + 1, best.delay_s, best.noise_std, seeds[j % ns]);
+      for (const auto& kv : v.second) s.params.push_back(kv);
+      p.options.push_back(std::move(s));
+    }
+  return p;
+}
+
+std::vector<std::uint64_t> study_seeds(int n) {
+  std::vector<std::uint64_t> s;
+  for (int i = 1; i <= n; ++i) s.push_back(std::uint64_t(i));
+  return s;
+}
+constexpr std::size_t kSensitivityPoints = 5;
+}  // namespace
+
 std::size_t paper_study_runs(const PaperStudyOptions& o) {
+  // The overlaps do not depend on where the calibration lands: the best point is always the first
+  // of the valley, and the valley's points are distinct grid points. So count on the first ones.
   const auto grid = o.quick ? CalibrationGrid::quick() : CalibrationGrid::standard();
-  const std::size_t ns = std::size_t(std::max(o.seeds, 1));
-  const std::size_t points = std::min<std::size_t>(5, grid.delay_s.size() * grid.noise_std.size());
-  return grid.runs() + 6 * ns + 7 + points * 6 * 2 + nanfsmc_option_variants().size() * 2 * ns;
+  RunOnce count({}, 0, {}, true);
+  count.run(calibration_specs(grid));
+  std::vector<CalibrationPoint> valley;
+  const std::size_t nn = grid.noise_std.size();
+  for (std::size_t i = 0; i < std::min(kSensitivityPoints, grid.delay_s.size() * nn); ++i) {
+    valley.emplace_back();
+    valley.back().delay_s = grid.delay_s[i / nn];
+    valley.back().noise_std = grid.noise_std[i % nn];
+  }
+  const auto p = plan(valley.front(), valley, study_seeds(std::max(o.seeds, 1)));
+  count.run(p.predictions);
+  count.run(p.sensitivity);
+  count.run(p.options);
+  return count.ran();
 }
 
 PaperStudy run_paper_study(const PaperStudyOptions& o) {
   if (o.seeds < 1) throw std::invalid_argument("paper study: seeds must be >= 1, got " + std::to_string(o.seeds));
   PaperStudy st;
-  const std::size_t total = paper_study_runs(o);
-  std::size_t done = 0;
+  RunOnce runs(o.batch, paper_study_runs(o), o.progress);
   const auto grid = o.quick ? CalibrationGrid::quick() : CalibrationGrid::standard();
 
   // 1. calibration on Table III
-  st.calibration = calibration_from_rows(grid, run_counted(calibration_specs(grid), o.batch, done, total, o.progress));
+  st.calibration = calibration_from_rows(grid, runs.run(calibration_specs(grid)));
   const auto& b = st.calibration.best;
 
   // 2. predictions on the calibrated rig; the seven PID cases once
-  for (int s = 1; s <= o.seeds; ++s) st.seeds.push_back(std::uint64_t(s));
-  auto specs = reproduction_specs(b.delay_s, b.noise_std, st.seeds, true);
-  for (int k = 1; k <= 7; ++k) {
-    specs.push_back(paper_spec("pid", 1, b.delay_s, b.noise_std, 1, k));
-    specs.back().keep_trace = true;
-  }
-  auto rows = run_counted(specs, o.batch, done, total, o.progress);
+  st.seeds = study_seeds(o.seeds);
+  const auto valley = st.calibration.best_points(kSensitivityPoints);
+  const auto p = plan(b, valley, st.seeds);
+  auto rows = runs.run(p.predictions);
   st.pid_cases.assign(std::make_move_iterator(rows.end() - 7), std::make_move_iterator(rows.end()));
   rows.resize(rows.size() - 7);
   st.runs = reproduction_from_rows(std::move(rows), st.seeds.size());
 
   // 3. sensitivity: the same predictions at the 5 best calibration points, seeds 1-2
-  const auto valley = st.calibration.best_points(5);
-  specs.clear();
-  for (const auto& p : valley) {
-    const auto s = reproduction_specs(p.delay_s, p.noise_std, {1, 2}, false);
-    specs.insert(specs.end(), s.begin(), s.end());
-  }
-  rows = run_counted(specs, o.batch, done, total, o.progress);
+  rows = runs.run(p.sensitivity);
   for (std::size_t i = 0; i < valley.size(); ++i) {
     std::vector<RunRow> part(std::make_move_iterator(rows.begin() + long(i * 12)),
                              std::make_move_iterator(rows.begin() + long((i + 1) * 12)));
@@ -222,15 +333,8 @@ PaperStudy run_paper_study(const PaperStudyOptions& o) {
 
   // 4. options beyond the paper, next to the faithful NANFSMC
   const auto variants = nanfsmc_option_variants();
-  specs.clear();
   const std::size_t ns = st.seeds.size();
-  for (const auto& v : variants)
-    for (std::size_t j = 0; j < 2 * ns; ++j) {
-      auto s = paper_spec("nanfsmc", int(j / ns) + 1, b.delay_s, b.noise_std, st.seeds[j % ns]);
-      for (const auto& kv : v.second) s.params.push_back(kv);
-      specs.push_back(std::move(s));
-    }
-  rows = run_counted(specs, o.batch, done, total, o.progress);
+  rows = runs.run(p.options);
   for (std::size_t i = 0; i < variants.size(); ++i) {
     VariantResult vr;
     vr.name = variants[i].first;
@@ -381,16 +485,26 @@ std::vector<std::string> write_paper_study(const PaperStudy& st, const std::stri
     write_text_file(out_dir + "/" + name, s);
     written.push_back(out_dir + "/" + name);
   };
-  auto trace = [&](const std::string& name, const Trace<double>& tr) {
-    const std::string path = out_dir + "/traces/" + name;
-    write_file_atomically(path, [&](const std::string& tmp) { return write_trace_csv(tr, tmp); });
-    written.push_back(path);
-  };
   text("tables.md", tables_markdown(st));
   text("tables.csv", tables_csv(st));
   text("calibration.csv", calibration_csv(st));
-  for (const auto& b : st.runs) trace("benchmark" + std::to_string(b.benchmark) + "_" + b.controller + ".csv", b.runs.at(0).trace);
-  for (std::size_t k = 0; k < st.pid_cases.size(); ++k) trace("pid_case" + std::to_string(k + 1) + ".csv", st.pid_cases[k].trace);
+  // The traces (13 x 80 000 rows) on every core: formatting the numbers is most of the writing.
+  std::vector<std::pair<std::string, const Trace<double>*>> traces;
+  for (const auto& b : st.runs)
+    traces.emplace_back("benchmark" + std::to_string(b.benchmark) + "_" + b.controller + ".csv", &b.runs.at(0).trace);
+  for (std::size_t k = 0; k < st.pid_cases.size(); ++k) traces.emplace_back("pid_case" + std::to_string(k + 1) + ".csv", &st.pid_cases[k].trace);
+  std::vector<std::string> errors(traces.size());
+  parallel_for(traces.size(), [&](std::size_t i) {
+    try {
+      write_file_atomically(out_dir + "/traces/" + traces[i].first,
+                            [&](const std::string& tmp) { return write_trace_csv(*traces[i].second, tmp); });
+    } catch (const std::exception& e) {
+      errors[i] = e.what();
+    }
+  });
+  for (const auto& e : errors)
+    if (!e.empty()) throw std::runtime_error(e);
+  for (const auto& t : traces) written.push_back(out_dir + "/traces/" + t.first);
   return written;
 }
 

@@ -101,7 +101,7 @@ struct PaperStudy {
   double settling_band = 0.5;
 };
 
-/// The number of runs run_paper_study makes.
+/// The number of runs run_paper_study makes: each distinct run once (the parts of the study share runs).
 std::size_t paper_study_runs(const PaperStudyOptions& o);
 PaperStudy run_paper_study(const PaperStudyOptions& options);
 
