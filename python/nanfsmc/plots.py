@@ -889,9 +889,13 @@ FIGURES: Tuple[str, ...] = (
 )
 
 
-def paper_figures(rep, out_dir: str, formats: Sequence[str] = ("png", "pdf"), progress=None) -> List[str]:
+def paper_figures(rep, out_dir: str, formats: Sequence[str] = ("png", "pdf"), progress=None,
+                  workers: Optional[int] = None) -> List[str]:
     """Draws every figure of a :class:`nanfsmc.PaperStudy` (``nanfsmc.paper_study()``) into out_dir; returns the paths.
-    progress(name) is called after each figure is written."""
+    progress(name) is called after each figure is written. With ``workers`` > 1 (default: every core,
+    where processes can be forked) the figures are drawn by that many forked processes, each
+    figure whole in one of them: matplotlib's layout and rendering are single-threaded Python,
+    and the figures are independent. The files are the same either way."""
     b1, b2 = rep.traces(1), rep.traces(2)
     makers = {
         "fig10_pid_cases": lambda: fig10_pid_cases(list(rep.pid_cases)),
@@ -903,14 +907,45 @@ def paper_figures(rep, out_dir: str, formats: Sequence[str] = ("png", "pdf"), pr
         "fig16_delta_bar_vs_surface": lambda: fig16_delta_bar_vs_surface(b2["NANFSMC"]),
         "metrics_vs_paper": lambda: metrics_vs_paper(rep),
     }
-    paths: List[str] = []
-    for name in FIGURES:
+
+    def draw(name: str) -> List[str]:
         with matplotlib.rc_context(_RC):
-            fig = makers[name]()
-            paths += save_figure(fig, os.path.join(out_dir, name), formats)
+            return save_figure(makers[name](), os.path.join(out_dir, name), formats)
+
+    if workers is None:
+        workers = os.cpu_count() or 1
+    workers = min(workers, len(FIGURES))
+    paths: List[str] = []
+    if workers > 1 and hasattr(os, "fork"):
+        import multiprocessing
+
+        global _FORKED_DRAW
+        _FORKED_DRAW = draw  # the forked workers inherit it (lambdas over rep do not pickle)
+        try:
+            with multiprocessing.get_context("fork").Pool(workers) as pool:
+                by_name = {}
+                for name, p in pool.imap_unordered(_draw_forked, FIGURES):
+                    by_name[name] = p
+                    if progress is not None:
+                        progress(name)
+        finally:
+            _FORKED_DRAW = None
+        for name in FIGURES:
+            paths += by_name[name]
+        return paths
+    for name in FIGURES:
+        paths += draw(name)
         if progress is not None:
             progress(name)
     return paths
+
+
+_FORKED_DRAW = None
+
+
+def _draw_forked(name: str) -> Tuple[str, List[str]]:
+    assert _FORKED_DRAW is not None
+    return name, _FORKED_DRAW(name)
 
 
 #: File stems of the figures qts_figures() writes, in order.
