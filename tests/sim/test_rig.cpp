@@ -74,7 +74,7 @@ TEST(Rig, PumpLimitsAndZeroOrderHold) {
   // ZOH: one sample of the rig equals one integrate_zoh call with the held input
   c.u = 4.0;
   const auto tr3 = run_closed_loop(plant, c, flat(0.02), rig);
-  const auto x1 = integrate_zoh(plant, CoupledTank<double>::State::Zero().eval(), CoupledTank<double>::Input::Constant(4.0), 0.01, 4);
+  const auto x1 = integrate_zoh(plant, CoupledTank<double>::State::Zero().eval(), CoupledTank<double>::Input::Constant(4.0), rig.Ts_s, rig.substeps);
   EXPECT_EQ(tr3.size(), 2u);
   EXPECT_DOUBLE_EQ(tr3.output_true[1], x1(1));
 }
