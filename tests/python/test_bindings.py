@@ -50,7 +50,7 @@ def test_rig_plant_scenario():
     r = nf.Rig()
     assert (r.Ts_s, r.substeps, r.delay_s, r.noise_std, r.seed, r.u_min, r.u_max) == (0.01, 4, 0, 0, 1, 0, 12)
     assert r.replace(delay_s=1.5).delay_samples == 150
-    assert nf.paper_rig(1.0, 0.2, 3).params == nf.Rig(delay_s=1.0, noise_std=0.2, seed=3).params
+    assert nf.paper_rig(1.0, 0.2, 3).params == nf.Rig(delay_s=1.0, noise_std=0.2, seed=3, substeps=1).params  # paper::kRigSubsteps
     t = nf.CoupledTank()
     assert (t.A1_cm2, t.b1_cm2, t.b2_cm2, t.C1, t.Kp_cm3_s_V) == (16.619, 0.5, 0.33, 0.55, 10.42)
     x = t.equilibrium(3.0)
