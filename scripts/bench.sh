@@ -40,6 +40,12 @@ if command -v arm-none-eabi-g++ >/dev/null 2>&1; then
   fw_json="$root/build/firmware/firmware.json"
 fi
 
+# The whole 800 s benchmark-2 run in plain Python and NumPy against the module and the C++ run
+# (benchmarks/python_loop.py: each checked against nf.simulate first), C++ at -O2 like a portable build.
+bash scripts/install_package.sh
+"$root/.venv/bin/python" benchmarks/python_loop.py --rounds "${BENCH_PY_ROUNDS:-3}" \
+  --bench-step "$root/build/bench-O2/benchmarks/bench_step" --markdown "$work/python_loop.md"
+
 export BENCH_WORK="$work" BENCH_FW_JSON="$fw_json" BENCH_REPS="$reps"
 export BENCH_CXX="$(c++ --version | head -1)"
 export BENCH_ARM_CXX="$(arm-none-eabi-g++ --version 2>/dev/null | head -1 || true)"
@@ -161,6 +167,20 @@ P("- `stage/*`: Eq. (8) + (6) alone (`rbf_lane_exp`: the library; `rbf_std_exp`:
 P("- `neurons/N`: the NANFSMC double step with N neurons (grids 5x1, 5x3, 10x5, 15x9); `mimo/C`: `MimoNanfsmc<double, C>`; "
   "`closed_loop/benchmark2`: a whole 800 s run of benchmark 2 on the paper rig (80 000 samples, paper::kRigSubsteps RK4 steps each), for scale.")
 P("")
+
+pyloop = os.path.join(work, "python_loop.md")
+if os.path.exists(pyloop):
+    P("## The 800 s benchmark-2 run: plain Python, NumPy, the module, C++")
+    P("")
+    P("`benchmarks/python_loop.py` (run by this script): the coupled tank of Eq. (1), the paper rig (delay, the rig's own "
+      "noise generator, pump limits, RK4 with the rig's sub-steps, the disturbances) and the paper's NANFSMC written "
+      "(a) as a plain Python loop (math, lists) and (b) with NumPy over the 15 neurons per step; each first reproduces "
+      "nf.simulate's command trace, then all are timed in interleaved rounds (wall time, medians). The C++ run is "
+      "`closed_loop/benchmark2` of bench_step at `-O2`; nf.simulate includes the binding and the trace's arrays.")
+    P("")
+    for line in open(pyloop).read().splitlines():
+        P(line)
+    P("")
 
 fw = os.environ.get("BENCH_FW_JSON")
 if fw and os.path.exists(fw):
