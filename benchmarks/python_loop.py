@@ -326,7 +326,8 @@ def main():
                  f"{rig.substeps} RK4 sub-step(s) per sample; commands checked equal to nf.simulate's within "
                  f"{COMMAND_TOL:g} V (plain {checks['plain Python']:.1e} V, NumPy {checks['NumPy']:.1e} V).")
     if have_cpp:
-        lines.append(f"Plain Python / C++: **{med[cases[0][0]] / base:.0f}x** (goal >= 100x); "
+        r = med[cases[0][0]] / base
+        lines.append(f"Plain Python / C++: **{r:.0f}x** (goal >= 100x: {'met' if r >= 100 else 'NOT met'}); "
                      f"plain Python / nf.simulate: **{med[cases[0][0]] / med['nf.simulate (module)']:.0f}x**; "
                      f"NumPy / C++: {med[cases[1][0]] / base:.0f}x.")
     text = "\n".join(lines)
