@@ -15,9 +15,11 @@ Every number comes from the C++ core; this module only arranges python-control's
 from __future__ import annotations
 
 import copy
-from typing import Any, Dict, List, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
+
+from . import _core
 
 try:
     import control as _ct
@@ -118,9 +120,12 @@ def initial_state(sys: "_ct.NonlinearIOSystem") -> np.ndarray:
     return np.array(sys.nanfsmc_x0)
 
 
-def plant_iosystem(plant: Any, dt: float, substeps: int = 4, name: str = "plant") -> "_ct.NonlinearIOSystem":
-    """``plant`` discretized as the rig does it: x_{k+1} = step_zoh(x_k, u_k, dt, substeps), y_k = h(x_k)."""
+def plant_iosystem(plant: Any, dt: float, substeps: Optional[int] = None, name: str = "plant") -> "_ct.NonlinearIOSystem":
+    """``plant`` discretized as the rig does it: x_{k+1} = step_zoh(x_k, u_k, dt, substeps), y_k = h(x_k);
+    substeps defaults to the rig's (``Rig().substeps``)."""
     p = copy.deepcopy(plant)
+    if substeps is None:
+        substeps = _core.Rig().substeps
     nx, nu, ny = type(p).state_dim, type(p).input_dim, type(p).output_dim
 
     def updfcn(t, x, u, params):
@@ -134,7 +139,7 @@ def plant_iosystem(plant: Any, dt: float, substeps: int = 4, name: str = "plant"
                                  dt=dt, name=name)
 
 
-def closed_loop(controller: Any, plant: Any, dt: float, substeps: int = 4) -> Tuple["_ct.InterconnectedSystem", np.ndarray]:
+def closed_loop(controller: Any, plant: Any, dt: float, substeps: Optional[int] = None) -> Tuple["_ct.InterconnectedSystem", np.ndarray]:
     """Controller and plant in closed loop, measurement = plant output (no delay, no noise), the
     plant input = the command (the controller's limits apply). Inputs: the references; outputs: the
     plant outputs, then the commands. Returns (system, initial state: controller state, zero levels)."""

@@ -48,7 +48,7 @@ def test_params_round_trip_and_keywords():
 
 def test_rig_plant_scenario():
     r = nf.Rig()
-    assert (r.Ts_s, r.substeps, r.delay_s, r.noise_std, r.seed, r.u_min, r.u_max) == (0.01, 4, 0, 0, 1, 0, 12)
+    assert (r.Ts_s, r.substeps, r.delay_s, r.noise_std, r.seed, r.u_min, r.u_max) == (0.01, 1, 0, 0, 1, 0, 12)  # paper rig
     assert r.replace(delay_s=1.5).delay_samples == 150
     assert nf.paper_rig(1.0, 0.2, 3).params == nf.Rig(delay_s=1.0, noise_std=0.2, seed=3, substeps=1).params  # paper::kRigSubsteps
     t = nf.CoupledTank()

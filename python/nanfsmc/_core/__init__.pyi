@@ -16,7 +16,7 @@ class Rig:
     
     Keyword arguments (defaults: the preset):
         Ts_s: sample time [s]. Default: 0.01.
-        substeps: RK4 steps per sample (>= 1). Default: 4.
+        substeps: RK4 steps per sample (>= 1). Default: 1.
         delay_s: transport delay of the measurement [s]. Default: 0.0.
         noise_std: standard deviation of the sensor noise [output unit]. Default: 0.0.
         seed: seed of the sensor noise. Default: 1.
