@@ -1,37 +1,16 @@
-// Compiled (not run) by the strict_warnings_* tests with -Wall -Wextra -Wconversion
-// -Wsign-conversion -Werror (g++ and clang++): the single-channel controller core, the fuzzy
-// table, the plants, the presets and the rig, with every controller instantiated in float and
-// double, must not warn. Eigen is included as a system header.
-// Not yet covered: core/mimo_controller.hpp (int template sizes in std::array), sim/trace.hpp
-// and sim/closed_loop.hpp (int -> size_t indices); the umbrella header includes them.
-#include "nanfsmc/core/adaptive_law.hpp"
-#include "nanfsmc/core/adaptive_neural_smc.hpp"
-#include "nanfsmc/core/config_error.hpp"
-#include "nanfsmc/core/derivative_filter.hpp"
-#include "nanfsmc/core/diagnostics.hpp"
-#include "nanfsmc/core/gain_policy.hpp"
-#include "nanfsmc/core/pid.hpp"
-#include "nanfsmc/core/rbf_network.hpp"
-#include "nanfsmc/core/sliding_surface.hpp"
-#include "nanfsmc/core/smc_term.hpp"
-#include "nanfsmc/core/status.hpp"
-#include "nanfsmc/core/step_guard.hpp"
-#include "nanfsmc/fuzzy/membership.hpp"
-#include "nanfsmc/fuzzy/ts_gain_table.hpp"
-#include "nanfsmc/plants/coupled_tank.hpp"
-#include "nanfsmc/plants/plant.hpp"
-#include "nanfsmc/presets/paper.hpp"
-#include "nanfsmc/presets/paper_benchmarks.hpp"
+// Compiled (not run) by the strict_warnings_* tests with -Wall -Wextra -Wpedantic -Wconversion
+// -Wsign-conversion -Werror (g++ and clang++): both umbrellas -- nanfsmc/nanfsmc.hpp (core, fuzzy
+// table, plants, controller presets, MIMO controller) and nanfsmc/simulation.hpp (rig, runner,
+// trace, metrics, benchmark presets) -- with every controller, the MIMO controllers and the
+// closed-loop runner instantiated in float and double, must not warn. Eigen is included as a
+// system header.
+#include "nanfsmc/nanfsmc.hpp"
+#include "nanfsmc/simulation.hpp"
 #include "nanfsmc/presets/robust.hpp"
-#include "nanfsmc/sim/gaussian_noise.hpp"
-#include "nanfsmc/sim/rig.hpp"
-#include "nanfsmc/sim/rk4.hpp"
-#include "nanfsmc/sim/scenario.hpp"
-#include "nanfsmc/sim/transport_delay.hpp"
 
 namespace {
 template <typename T>
-T exercise() {
+T siso() {
   using namespace nanfsmc;
   paper::NanfsmcController<T> n(robust::nanfsmc<T>());
   paper::AnsmcController<T> a(paper::ansmc<T>());
@@ -43,7 +22,7 @@ T exercise() {
   (void)rig.sample_count(T(800), count);
   acc += T(rig.delay_samples());
   const CoupledTank<T> plant;
-  auto s = paper::benchmark1<T>();
+  auto s = paper::benchmark<T>(1);
   (void)Scenario<T>::validate_for(s, plant);
   typename CoupledTank<T>::Input u;
   u(0) = acc;
@@ -53,8 +32,39 @@ T exercise() {
   TransportDelay<T> delay(rig.delay_samples(), T(0));
   GaussianNoise noise(rig.seed);
   acc += delay.push(x(1)) + T(noise(0.5));
+  // The runner and the trace, with the metrics over the recorded vectors.
+  const Trace<T> tr = run_closed_loop(plant, n, s, rig);
+  const auto ix = error_indices(tr.t_s, tr.reference, tr.output_true);
+  acc += T(ix.IAE) + T(transients(tr.t_s, tr.reference, tr.output_true, std::vector<double>{0.0}).size());
+  const Trace<T> tp = run_closed_loop(plant, p, s, rig);
+  acc += T(tp.command.size());
+  const DcMotorArm<T> arm;
+  dc_motor_arm::NanfsmcController<T> na(dc_motor_arm::nanfsmc<T>());
+  acc += T(run_closed_loop(arm, na, dc_motor_arm::benchmark<T>(T(0.01)), dc_motor_arm::rig<T>()).t_s.size());
+  return acc;
+}
+
+template <typename T>
+T mimo() {
+  using namespace nanfsmc;
+  namespace q = nanfsmc::qts;
+  const QuadrupleTank<T> plant(quadruple_tank_params<T>(QtsSetting::minimum_phase));
+  const auto s = q::benchmark<T>(T(0.01));
+  const auto rig = q::rig<T>();
+  q::NanfsmcController<T> n(q::nanfsmc<T>(QtsSetting::minimum_phase));
+  q::AnsmcController<T> a(q::ansmc<T>(QtsSetting::minimum_phase));
+  q::PidController<T> p(q::pid<T>(QtsSetting::minimum_phase));
+  q::NanfsmcCrossController<T> x(q::nanfsmc_cross<T>(QtsSetting::minimum_phase));
+  typename q::NanfsmcController<T>::Vector r, y;
+  r << T(10), T(11);
+  y << T(9), T(10);
+  T acc = n.step(r, y, T(0.01)).command.sum() + x.step(r, y, T(0.01)).command.sum();
+  acc += T(run_closed_loop(plant, a, s, rig).t_s.size()) + T(run_closed_loop(plant, p, s, rig).t_s.size());
   return acc;
 }
 }  // namespace
 
-int main() { return double(exercise<float>()) + double(exercise<double>()) > 1e9 ? 1 : 0; }
+int main() {
+  const double acc = double(siso<float>()) + double(siso<double>()) + double(mimo<float>()) + double(mimo<double>());
+  return acc > 1e9 ? 1 : 0;
+}

@@ -35,7 +35,7 @@ template <typename Scalar, int Channels>
 struct MimoStepResult {
   Eigen::Matrix<Scalar, Channels, 1> command;    ///< commands per plant input [input unit], always finite
   Status status = Status::ok;                ///< OR of the channel statuses
-  std::array<Status, Channels> channel_status{};
+  std::array<Status, std::size_t(Channels)> channel_status{};
   bool ok() const { return !is_fault(status); }
 };
 
@@ -51,14 +51,14 @@ template <typename C>
 struct neurons_of<C, std::void_t<decltype(C::Neurons)>> { static constexpr int Neurons = C::Neurons; };
 
 template <int N>
-constexpr std::array<int, N> identity_pairing() {
-  std::array<int, N> a{};
+constexpr std::array<int, std::size_t(N)> identity_pairing() {
+  std::array<int, std::size_t(N)> a{};
   for (int i = 0; i < N; ++i) a[std::size_t(i)] = i;
   return a;
 }
 template <int N, int E>
-constexpr std::array<std::array<int, E>, N> next_channels() {  // cross[c][j] = (c + 1 + j) mod N
-  std::array<std::array<int, E>, N> a{};
+constexpr std::array<std::array<int, std::size_t(E)>, std::size_t(N)> next_channels() {  // cross[c][j] = (c + 1 + j) mod N
+  std::array<std::array<int, std::size_t(E)>, std::size_t(N)> a{};
   for (int c = 0; c < N; ++c)
     for (int j = 0; j < E; ++j) a[std::size_t(c)][std::size_t(j)] = (c + 1 + j) % N;
   return a;
@@ -75,16 +75,18 @@ class MimoController : public detail::neurons_of<Channel_> {
   static constexpr int channels = Channels_;
   static constexpr int ExtraInputs = detail::extra_inputs_of<Channel>::value;
   static constexpr int CrossSlots = ExtraInputs > 0 ? ExtraInputs : 1;
+  static constexpr std::size_t Size = std::size_t(Channels_);      ///< Channels as a std::array size
+  static constexpr std::size_t CrossSize = std::size_t(CrossSlots);
   using Vector = Eigen::Matrix<Scalar, Channels_, 1>;
   using Result = MimoStepResult<Scalar, Channels_>;
   using Diagnostics = typename Channel::Diagnostics;  ///< the channel's own (ChannelDiagnostics or PidDiagnostics)
   using ChannelParams = typename Channel::Params;
 
   struct Params {
-    std::array<ChannelParams, Channels_> channel{};                      ///< one SISO parameter set per channel
-    std::array<int, Channels_> pairing = detail::identity_pairing<Channels_>();  ///< plant input driven by channel c
+    std::array<ChannelParams, Size> channel{};                      ///< one SISO parameter set per channel
+    std::array<int, Size> pairing = detail::identity_pairing<Channels_>();  ///< plant input driven by channel c
     /// cross[c][j]: the channel whose e_bar is RBF input 2 + j of channel c (used when Inputs > 2).
-    std::array<std::array<int, CrossSlots>, Channels_> cross = detail::next_channels<Channels_, CrossSlots>();
+    std::array<std::array<int, CrossSize>, Size> cross = detail::next_channels<Channels_, CrossSlots>();
   };
 
   /// Channel parameter errors are returned as the channel reports them (first failing channel).
@@ -94,7 +96,7 @@ class MimoController : public detail::neurons_of<Channel_> {
         e.channel = c;  // names the channel: "channel[1].rho[3] = 0: ..."
         return e;
       }
-    std::array<bool, Channels_> used{};
+    std::array<bool, Size> used{};
     for (int c = 0; c < channels; ++c) {
       const int i = p.pairing[std::size_t(c)];
       if (i < 0 || i >= channels || used[std::size_t(i)])
@@ -149,7 +151,7 @@ class MimoController : public detail::neurons_of<Channel_> {
     // so the channels are stepped in place; the mutable state of a channel is saved before its step
     // (not its parameters: no per-step copy of centres or tables) unless it is the last channel and
     // nothing has faulted yet, and restored when any channel faults.
-    std::array<std::optional<Backup>, Channels_> saved;  // constructed only when used
+    std::array<std::optional<Backup>, Size> saved;  // constructed only when used
     int saved_count = 0;  // channels 0..saved_count-1 are saved
     Result r;
     r.command = u_last_;
@@ -183,7 +185,7 @@ class MimoController : public detail::neurons_of<Channel_> {
 
   /// State as data: the channels' states (the last command vector follows from them and the pairing).
   struct State {
-    std::array<typename Channel::State, Channels_> channel{};
+    std::array<typename Channel::State, Size> channel{};
   };
   State state() const {
     State s;
@@ -237,7 +239,7 @@ class MimoController : public detail::neurons_of<Channel_> {
   const Vector& last_command() const { return u_last_; }
 
  private:
-  Result reject(Status st, const std::array<Status, Channels_>& ch_st = {}) {
+  Result reject(Status st, const std::array<Status, Size>& ch_st = {}) {
     Result r;
     r.command = u_last_;
     r.status = st;
@@ -263,8 +265,8 @@ class MimoController : public detail::neurons_of<Channel_> {
     if constexpr (std::is_same_v<Backup, Channel>) ch = b; else ch.restore(b);
   }
   Params p_{};
-  std::array<Channel, Channels_> channels_{};
-  std::array<Diagnostics, Channels_> diag_{};  ///< what diagnostics(c) reports after a rejected step
+  std::array<Channel, Size> channels_{};
+  std::array<Diagnostics, Size> diag_{};  ///< what diagnostics(c) reports after a rejected step
   bool rejected_ = false;                      ///< the last step was rejected
   Vector u_last_ = Vector::Zero();
 };

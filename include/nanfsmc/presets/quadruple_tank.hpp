@@ -180,7 +180,7 @@ typename NanfsmcCrossController<Scalar>::Params nanfsmc_cross(QtsSetting s, QtsP
   const auto base = nanfsmc<Scalar>(s, pr);
   typename NanfsmcCrossController<Scalar>::Params p;
   typename ChX::Rbf::Params rbf;
-  throw_if_error(ChX::Rbf::grid_centres({std::vector<Scalar>{-1, -0.5, 0, 0.5, 1}, std::vector<Scalar>{-0.1, 0, 0.1},
+  throw_if_error(ChX::Rbf::grid_centres({std::vector<Scalar>{-1, -0.5, 0, 0.5, 1}, std::vector<Scalar>{Scalar(-0.1), 0, Scalar(0.1)},
                                          std::vector<Scalar>{-0.5, 0, 0.5}}, rbf.centres));
   rbf.set_equal_width(std::sqrt(Scalar(0.35)));
   for (int c = 0; c < kChannels; ++c) {

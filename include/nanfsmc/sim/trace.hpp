@@ -41,9 +41,9 @@ struct Trace {
   void reserve(std::size_t n) {
     for (auto* v : {&t_s}) v->reserve(n);
     for (auto* v : {&reference, &output_true, &output_measured, &u_hat, &u_sd, &S, &delta_bar})
-      v->reserve(n * channels);
-    command.reserve(n * inputs);
-    w.reserve(n * channels * weights);
+      v->reserve(n * std::size_t(channels));
+    command.reserve(n * std::size_t(inputs));
+    w.reserve(n * std::size_t(channels) * std::size_t(weights));
     status.reserve(n);
   }
 };
