@@ -4,8 +4,8 @@
 
 namespace nanfsmc {
 
-/// Underlying type of Status. Every fault bit lies in the low 8 bits, so a trace that stores the
-/// status in 8 bits still carries every fault; the high byte holds information bits only.
+/// Underlying type of Status (a Trace stores all of it). Every fault bit lies in the low 8 bits, so a
+/// log that keeps only 8 bits still carries every fault; the high byte holds information bits only.
 using StatusBits = std::uint16_t;
 
 /// Bit flags reported by every `step()`. Fault bits (`measurement_invalid`, `reference_invalid`,

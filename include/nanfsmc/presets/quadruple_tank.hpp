@@ -216,28 +216,37 @@ typename PidController<Scalar>::Params pid(QtsSetting s, QtsPairing pr = QtsPair
   return p;
 }
 
-/// Runs a scenario for one setting, controller and pairing on a given rig (float or double).
-template <typename Scalar>
-Trace<Scalar> run(QtsSetting setting, QtsController controller, const Scenario<Scalar>& scenario,
-                  const RigConfig<Scalar>& rig_config, QtsPairing pr = QtsPairing::rga) {
+/// visit(plant, controller): the plant of `setting` and a fresh controller of kind `controller` with
+/// its preset for the setting and pairing (float or double); returns what visit returns.
+template <typename Scalar, typename Visit>
+decltype(auto) with_preset(QtsSetting setting, QtsController controller, QtsPairing pr, Visit&& visit) {
   const QuadrupleTank<Scalar> plant(quadruple_tank_params<Scalar>(setting));
   switch (controller) {
     case QtsController::nanfsmc: {
       NanfsmcController<Scalar> c(nanfsmc<Scalar>(setting, pr));
-      return run_closed_loop(plant, c, scenario, rig_config);
+      return visit(plant, c);
     }
     case QtsController::ansmc: {
       AnsmcController<Scalar> c(ansmc<Scalar>(setting, pr));
-      return run_closed_loop(plant, c, scenario, rig_config);
+      return visit(plant, c);
     }
     case QtsController::nanfsmc_cross: {
       NanfsmcCrossController<Scalar> c(nanfsmc_cross<Scalar>(setting, pr));
-      return run_closed_loop(plant, c, scenario, rig_config);
+      return visit(plant, c);
     }
     case QtsController::pid: break;
   }
   PidController<Scalar> c(pid<Scalar>(setting, pr));
-  return run_closed_loop(plant, c, scenario, rig_config);
+  return visit(plant, c);
+}
+
+/// Runs a scenario for one setting, controller and pairing on a given rig (float or double).
+template <typename Scalar>
+Trace<Scalar> run(QtsSetting setting, QtsController controller, const Scenario<Scalar>& scenario,
+                  const RigConfig<Scalar>& rig_config, QtsPairing pr = QtsPairing::rga) {
+  return with_preset<Scalar>(setting, controller, pr, [&](const auto& plant, auto& c) {
+    return run_closed_loop(plant, c, scenario, rig_config);
+  });
 }
 /// The QTS benchmark on the default rig with noise seed `seed`.
 template <typename Scalar>

@@ -8,8 +8,10 @@
 //
 // After each sample's control step the runner hands an observer a LoopSample (time, reference,
 // true and measured output, applied command, status) and the controller, so metrics can be
-// computed while the run goes on and nothing is stored that is not asked for. TraceRecorder is
-// the observer that records a Trace; run_closed_loop(plant, controller, scenario, rig) returns one.
+// computed while the run goes on and nothing is stored that is not asked for. An observer that
+// returns bool stops the run after the sample for which it returns false (a cancel request; the
+// runner itself stays allocation- and exception-free). TraceRecorder is the observer that records
+// a Trace; run_closed_loop(plant, controller, scenario, rig) returns one.
 //
 // The controller is SISO (`step(reference, measurement, dt) -> StepResult`) or MIMO
 // (`step(reference_vec, measurement_vec, dt) -> {command, status}` with `channels`); optional
@@ -103,7 +105,8 @@ long validate_run(const Plant& plant, const Scenario<typename Plant::Scalar>& sc
   return n;
 }
 
-/// Runs the scenario; observe(const LoopSample<Plant>&, const Controller&) after each step.
+/// Runs the scenario; observe(const LoopSample<Plant>&, const Controller&) after each step (when it
+/// returns bool: false stops the run there).
 template <typename Plant, typename Controller, typename Observer>
 void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<typename Plant::Scalar>& scenario,
                      const RigConfig<typename Plant::Scalar>& rig, Observer&& observe) {
@@ -148,7 +151,12 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
       st = r.status;
     }
     u = u.cwiseMax(rig.u_min).cwiseMin(rig.u_max);  // the rig's input limits
-    observe(LoopSample<Plant>{k, t, yd, y_true, y_meas, u, st}, std::as_const(controller));
+    const LoopSample<Plant> sample{k, t, yd, y_true, y_meas, u, st};
+    if constexpr (std::is_same_v<decltype(observe(sample, std::as_const(controller))), bool>) {
+      if (!observe(sample, std::as_const(controller))) return;
+    } else {
+      observe(sample, std::as_const(controller));
+    }
 
     const Input u_applied = actuator.apply(u);
     u_applied_prev = u_applied(0);
@@ -175,15 +183,21 @@ class TraceRecorder {
     tr_.input_unit = Plant::input_unit;
   }
   /// Reserves the columns for a run of `scenario` (optional).
-  void reserve(const Scenario<Scalar>& scenario) {
+  void reserve(const Scenario<Scalar>& scenario) { tr_.reserve(rows(scenario)); }
+  /// The rows a run of `scenario` records (0 when its duration does not fit the rig).
+  std::size_t rows(const Scenario<Scalar>& scenario) const {
     long n = 0;
-    if (rig_.sample_count(scenario.duration_s, n).ok()) tr_.reserve(static_cast<std::size_t>(n / every_ + 1));
+    return rig_.sample_count(scenario.duration_s, n).ok() ? static_cast<std::size_t>((n + every_ - 1) / every_) : 0;
+  }
+  /// The bytes the trace of a run of `scenario` takes, before any is allocated.
+  std::size_t bytes(const Scenario<Scalar>& scenario) const {
+    return rows(scenario) * Trace<Scalar>::bytes_per_sample(tr_.channels, tr_.inputs, tr_.weights);
   }
   void operator()(const LoopSample<Plant>& s, const Controller& controller) {
     constexpr bool mimo = detail::is_mimo<Controller>::value;
     if (s.k % every_ != 0) return;
     tr_.t_s.push_back(s.t_s);
-    tr_.status.push_back(static_cast<std::uint8_t>(s.status));
+    tr_.status.push_back(static_cast<StatusBits>(s.status));
     for (int i = 0; i < Plant::input_dim; ++i) tr_.command.push_back(s.command(i));
     for (int c = 0; c < Plant::output_dim; ++c) {
       tr_.reference.push_back(s.reference(c));

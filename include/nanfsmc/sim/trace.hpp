@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "nanfsmc/core/status.hpp"
+
 namespace nanfsmc {
 
 template <typename Scalar>
@@ -25,7 +27,7 @@ struct Trace {
   std::vector<Scalar> S;                ///< Eq. (16)       [k*channels + c]
   std::vector<Scalar> delta_bar;        ///< gain in use    [k*channels + c]
   std::vector<Scalar> w;                ///< weights        [(k*channels + c)*weights + j]
-  std::vector<std::uint8_t> status;     ///< Status bits OR-ed over channels
+  std::vector<StatusBits> status;       ///< Status bits OR-ed over channels (all 16)
 
   std::size_t size() const { return t_s.size(); }
   Scalar at(const std::vector<Scalar>& col, std::size_t k, int c = 0, int width = 1) const {
@@ -37,6 +39,12 @@ struct Trace {
     out.reserve(size());
     for (std::size_t k = 0; k < size(); ++k) out.push_back(col[k * width + c]);
     return out;
+  }
+  /// Bytes one recorded sample takes in the columns above (the estimate of a run's memory).
+  static std::size_t bytes_per_sample(int channels, int inputs, int weights) {
+    const auto c = static_cast<std::size_t>(channels);
+    return sizeof(Scalar) * (1 + 7 * c + static_cast<std::size_t>(inputs) + c * static_cast<std::size_t>(weights)) +
+           sizeof(StatusBits);
   }
   void reserve(std::size_t n) {
     for (auto* v : {&t_s}) v->reserve(n);
