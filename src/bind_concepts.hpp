@@ -14,9 +14,45 @@
 #include <nanfsmc/presets/paper_benchmarks.hpp>
 #include <nanfsmc/sim/closed_loop.hpp>
 
+#include <unordered_set>
+
 #include "bindings.hpp"
 
 namespace nanfsmc::bindings {
+
+// ---- the in-use lock: a controller a simulate() runs is not touched meanwhile ----------------------
+
+/// The controllers simulate() is running, by address (read and written with the GIL held only).
+inline std::unordered_set<const void*>& controllers_in_use() {
+  static auto* s = new std::unordered_set<const void*>();  // lives as long as the interpreter
+  return *s;
+}
+/// RuntimeError when a simulate() on another thread runs controller c.
+inline void check_idle(const void* c, const std::string& where) {
+  if (controllers_in_use().count(c))
+    throw std::runtime_error(where + ": the controller is in use by another simulate() (another thread); "
+                             "give each thread its own controller (copy.copy(controller))");
+}
+/// c itself, after check_idle.
+template <typename C>
+C& idle(C& c, const std::string& where) {
+  check_idle(&c, where);
+  return c;
+}
+/// Holds a controller for one simulate() (made and destroyed with the GIL held).
+class InUse {
+ public:
+  InUse(const void* c, const std::string& where) : c_(c) {
+    check_idle(c, where);
+    controllers_in_use().insert(c);
+  }
+  InUse(const InUse&) = delete;
+  InUse& operator=(const InUse&) = delete;
+  ~InUse() { controllers_in_use().erase(c_); }
+
+ private:
+  const void* c_;
+};
 
 /// nanfsmc.Status (an enum.IntFlag declared from the C++ enum in bind_controllers.cpp).
 py::object status_of(Status s);
@@ -161,19 +197,24 @@ typename C::State state_from(const C& c, py::handle h, const std::string& where)
 
 template <typename C, typename Cls>
 void add_state_interface(Cls& cls, const std::string& name) {
-  cls.def("state", [](const C& c) { return StateIO<C>::to_py(c.state()); },
+  cls.def("state", [name](const C& c) { return StateIO<C>::to_py(idle(c, name + ".state()").state()); },
           "The whole internal state as a dict of NumPy arrays and numbers (a copy; see the C++ State).");
-  cls.def("set_state", [name](C& c, py::handle s) { (void)c.set_state(state_from(c, s, name + ".set_state()")); },
+  cls.def("set_state", [name](C& c, py::handle s) {
+    (void)idle(c, name + ".set_state()").set_state(state_from(c, s, name + ".set_state()"));
+  },
           py::arg("state"), "Restores a state() (validated: keys, shapes, finite values, u_last within the limits).");
-  cls.def("reset", &C::reset, "Restart from the initial state (weights 0, filters and start-up clock restarted).");
-  cls.def("__copy__", [](const C& c) { return C(c); });
-  cls.def("__deepcopy__", [](const C& c, py::dict) { return C(c); }, py::arg("memo"));
+  cls.def("reset", [name](C& c) { idle(c, name + ".reset()").reset(); }, "Restart from the initial state (weights 0, filters and start-up clock restarted).");
+  cls.def("__copy__", [name](const C& c) { return C(idle(c, name + ".__copy__()")); });
+  cls.def("__deepcopy__", [name](const C& c, py::dict) { return C(idle(c, name + ".__deepcopy__()")); },
+          py::arg("memo"));
 }
 
 template <typename C, typename ParamsToDict, typename DictToParams>
 void add_pickle(py::class_<C>& cls, ParamsToDict to_d, DictToParams from_d, const std::string& name) {
   cls.def(py::pickle(
-      [to_d](const C& c) { return py::make_tuple(to_d(c.params()), StateIO<C>::to_py(c.state())); },
+      [to_d, name](const C& c) {
+        return py::make_tuple(to_d(c.params()), StateIO<C>::to_py(idle(c, name + ".__getstate__()").state()));
+      },
       [from_d, name](const py::tuple& t) {
         if (t.size() != 2) throw py::value_error(name + ".__setstate__(): expected (params, state)");
         C c(from_d(t[0].cast<py::dict>()));
@@ -208,8 +249,8 @@ py::class_<C> bind_controller(py::module_& m, const char* name, const std::strin
   cls.def("__repr__", [&t, owner](const C& c) { return params_repr(t, c.params(), owner); });
   cls.def(
       "step",
-      [](C& c, py::handle yd, py::handle y, py::handle dt) {
-        const auto r = c.step(to_double(yd, "step()", "reference"), to_double(y, "step()", "measurement"),
+      [owner](C& c, py::handle yd, py::handle y, py::handle dt) {
+        const auto r = idle(c, owner + ".step()").step(to_double(yd, "step()", "reference"), to_double(y, "step()", "measurement"),
                               to_double(dt, "step()", "dt_s"));
         return py::make_tuple(r.command, status_of(r.status));
       },
@@ -228,9 +269,10 @@ py::class_<C> bind_controller(py::module_& m, const char* name, const std::strin
       py::arg("state"), py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
       "The functional step: (command, status, next_state) from `state`, as step() would give from it;\n"
       "this controller is not changed.");
-  cls.def_property_readonly("diagnostics", [](const C& c) { return c.diagnostics(); },
+  cls.def_property_readonly("diagnostics", [owner](const C& c) { return idle(c, owner).diagnostics(); },
                             "What the last step computed: Diagnostics (NANFSMC, ANSMC) or PidDiagnostics (PID).");
-  cls.def_property_readonly("last_command", &C::last_command, "the last command [input unit]");
+  cls.def_property_readonly("last_command", [owner](const C& c) { return idle(c, owner).last_command(); },
+                            "the last command [input unit]");
   add_state_interface<C>(cls, owner);
   add_pickle(cls, [&t](const P& p) { return to_dict(t, p); }, [make](py::dict d) { return make(d); }, owner);
   return cls;
@@ -239,7 +281,8 @@ py::class_<C> bind_controller(py::module_& m, const char* name, const std::strin
 /// What an adaptive controller has besides: weights, the start-up clock, the network and the gain.
 template <typename C>
 void add_adaptive_interface(py::class_<C>& cls) {
-  cls.def_property_readonly("weights", [](const C& c) { return to_numpy(c.weights()); }, "RBF output weights w (a copy).");
+  cls.def_property_readonly("weights", [](const C& c) { return to_numpy(idle(c, "weights").weights()); },
+                            "RBF output weights w (a copy).");
   cls.def_property_readonly("elapsed_s", &C::elapsed_s, "time since configuration or reset [s]");
   cls.def_property_readonly("in_startup", &C::in_startup, "True while the start-up schedule applies");
   cls.def(
@@ -346,7 +389,7 @@ py::class_<C> bind_mimo_controller(py::module_& m, const char* name, const std::
       "step",
       [owner](C& c, py::handle yd, py::handle y, py::handle dt) {
         const std::string w = owner + ".step()";
-        const auto r = c.step(to_fixed<C>(yd, w, "reference"), to_fixed<C>(y, w, "measurement"), to_double(dt, w, "dt_s"));
+        const auto r = idle(c, w).step(to_fixed<C>(yd, w, "reference"), to_fixed<C>(y, w, "measurement"), to_double(dt, w, "dt_s"));
         py::tuple chs(N);
         for (int k = 0; k < N; ++k) chs[std::size_t(k)] = status_of(r.channel_status[std::size_t(k)]);
         return py::make_tuple(to_numpy(r.command), status_of(r.status), chs);
@@ -366,13 +409,13 @@ py::class_<C> bind_mimo_controller(py::module_& m, const char* name, const std::
       "The functional step: (command, status, next_state) from `state`; this controller is not changed.");
   cls.def("diagnostics", [](const C& c, int k) {
     if (k < 0 || k >= N) throw py::index_error("diagnostics(): channel out of range");
-    return c.diagnostics(k);
+    return idle(c, "diagnostics()").diagnostics(k);
   }, py::arg("channel"), "What the last step computed on channel `channel`.");
-  cls.def_property_readonly("last_command", [](const C& c) { return to_numpy(c.last_command()); }, "last command per plant input");
+  cls.def_property_readonly("last_command", [](const C& c) { return to_numpy(idle(c, "last_command").last_command()); }, "last command per plant input");
   if constexpr (detail::weight_count<C>::value > 0)
     cls.def("weights", [](const C& c, int k) {
       if (k < 0 || k >= N) throw py::index_error("weights(): channel out of range");
-      return to_numpy(c.weights(k));
+      return to_numpy(idle(c, "weights()").weights(k));
     }, py::arg("channel"), "RBF weights of channel `channel` (a copy).");
   add_state_interface<C>(cls, owner);
   add_pickle(cls, to_d, [make](py::dict d) { return make(d); }, owner);
@@ -432,24 +475,68 @@ py::class_<typename Plant::Params> bind_plant(py::module_& m, const char* name, 
 
 // ---- simulate ---------------------------------------------------------------------------------------------
 
+constexpr long long kDefaultMaxTraceBytes = 1LL << 30;  ///< simulate()'s default max_trace_bytes (1 GiB)
+constexpr long kSignalEvery = 2048;  ///< samples between two checks for Ctrl-C (a few ms of run)
+
+inline std::string mib(double bytes) { return fmt_number(bytes / double(1 << 20)) + " MiB"; }
+
+/// One simulate(): the controller held (InUse), the trace's memory checked against max_trace_bytes
+/// before it is allocated, and every kSignalEvery samples a check for signals, which stops the run
+/// and raises (KeyboardInterrupt on Ctrl-C). release_gil: the plant is C++ (not Python callables).
+template <typename Plant, typename C>
+Trace<double> run_simulate(const Plant& plant, C& controller, const Scenario<double>& scenario,
+                           const RigConfig<double>& rig, py::handle max_trace_bytes, bool release_gil) {
+  const char* w = "simulate()";
+  const long long limit = to_int(max_trace_bytes, w, "max_trace_bytes");
+  if (limit < 0) value_error(w, "max_trace_bytes", "must be >= 0, got " + std::to_string(limit));
+  const InUse lease(&controller, w);
+  validate_run(plant, scenario, rig);
+  TraceRecorder<Plant, C> recorder(plant, rig);
+  const std::size_t bytes = recorder.bytes(scenario);
+  if (bytes > std::size_t(limit))
+    throw py::value_error(std::string(w) + ": the trace would take " + mib(double(bytes)) + " (" +
+                          std::to_string(recorder.rows(scenario)) + " samples), more than max_trace_bytes = " +
+                          mib(double(limit)) + "; pass a larger max_trace_bytes=, record fewer samples " +
+                          "(Rig(record_every=...)), or use run_batch() with keep_trace=False for metrics alone");
+  recorder.reserve(scenario);
+  bool interrupted = false;
+  auto observe = [&](const LoopSample<Plant>& s, const C& c) {
+    recorder(s, c);
+    if (s.k % kSignalEvery != kSignalEvery - 1) return true;
+    if (release_gil) {
+      py::gil_scoped_acquire gil;
+      interrupted = PyErr_CheckSignals() != 0;
+    } else {
+      interrupted = PyErr_CheckSignals() != 0;
+    }
+    return !interrupted;
+  };
+  if (release_gil) {
+    py::gil_scoped_release release;
+    run_closed_loop(plant, controller, scenario, rig, observe);
+  } else {
+    run_closed_loop(plant, controller, scenario, rig, observe);
+  }
+  if (interrupted) throw py::error_already_set();  // the signal handler's exception
+  return recorder.take();
+}
+
 template <typename Plant, typename C>
 void def_simulate(py::module_& m) {
   m.def(
       "simulate",
-      [](const typename Plant::Params& plant, C& controller, const Scenario<double>& scenario, const RigConfig<double>& rig) {
-        const Plant p(plant);
-        Trace<double> tr;
-        {
-          py::gil_scoped_release release;
-          tr = run_closed_loop(p, controller, scenario, rig);
-        }
-        return tr;
+      [](const typename Plant::Params& plant, C& controller, const Scenario<double>& scenario,
+         const RigConfig<double>& rig, py::handle max_trace_bytes) {
+        return run_simulate(Plant(plant), controller, scenario, rig, max_trace_bytes, true);
       },
       py::arg("plant"), py::arg("controller"), py::arg("scenario"), py::arg("rig") = paper::rig<double>(),
+      py::kw_only(), py::arg("max_trace_bytes") = kDefaultMaxTraceBytes,
       "Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is\n"
       "CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.\n"
       "The controller runs from its current state (a new controller is fresh; call reset() to restart)\n"
-      "and keeps its final state. Do not use the controller from another thread meanwhile.");
+      "and keeps its final state; while it runs, using it from another thread raises RuntimeError.\n"
+      "max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.\n"
+      "Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.");
 }
 
 }  // namespace nanfsmc::bindings

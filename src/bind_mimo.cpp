@@ -267,12 +267,9 @@ void bind_mimo(py::module_& m) {
           r.seed = std::uint64_t(v);
         }
         const auto sc = qts::benchmark<double>(ks);
-        Trace<double> tr;
-        {
-          py::gil_scoped_release release;
-          tr = qts::run<double>(s, c, sc, r, p);
-        }
-        return tr;
+        return qts::with_preset<double>(s, c, p, [&](const QT& plant, auto& controller) {
+          return run_simulate(plant, controller, sc, r, py::int_(kDefaultMaxTraceBytes), true);
+        });
       },
       py::arg("setting") = "P-", py::arg("controller") = "nanfsmc", py::arg("seed") = py::none(), py::arg("pairing") = "rga",
       py::kw_only(), py::arg("time_scale") = 1.0, py::arg("rig") = py::none(),

@@ -62,19 +62,21 @@ template <typename Plant, typename C>
 void def_simulate_python(py::module_& m) {
   m.def(
       "simulate",
-      [](const PythonPlantSpec& plant, C& controller, const Scenario<double>& scenario, const RigConfig<double>& rig) {
+      [](const PythonPlantSpec& plant, C& controller, const Scenario<double>& scenario, const RigConfig<double>& rig,
+         py::handle max_trace_bytes) {
         if (plant.input_dim != Plant::input_dim || plant.output_dim != Plant::output_dim)
           throw py::type_error("simulate(): the PythonPlant's inputs/outputs do not fit this controller");
         if (int(scenario.initial_state.size()) > plant.state_dim)
           value_error("simulate()", "scenario.initial_state", "has more entries than the plant's state_dim");
         for (const auto& d : scenario.disturbances)
           if (d.state_index >= plant.state_dim) value_error("simulate()", "scenario.disturbances", "names a state beyond state_dim");
-        Trace<double> tr = run_closed_loop(Plant(plant), controller, scenario, rig);  // holds the GIL: it calls Python
+        Trace<double> tr = run_simulate(Plant(plant), controller, scenario, rig, max_trace_bytes, false);  // calls Python
         tr.output_unit = plant.output_unit;
         tr.input_unit = plant.input_unit;
         return tr;
       },
-      py::arg("plant"), py::arg("controller"), py::arg("scenario"), py::arg("rig") = paper::rig<double>());
+      py::arg("plant"), py::arg("controller"), py::arg("scenario"), py::arg("rig") = paper::rig<double>(),
+      py::kw_only(), py::arg("max_trace_bytes") = kDefaultMaxTraceBytes);
 }
 
 void bind_python_plant(py::module_& m) {

@@ -99,7 +99,7 @@ static void bind_trace(py::module_& m) {
                      "A recorded closed-loop run: one row per recorded sample. Columns are read-only NumPy arrays,\n"
                      "as attributes or by key (trace['command']); channel-wise columns have shape (N,) for one output:\n"
                      "  t_s [s], reference, output_true, output_measured [output_unit], command, u_hat, u_sd [input_unit],\n"
-                     "  S [-], delta_bar [input_unit], w (N, n_weights) [input_unit], status (uint8 Status bits).\n"
+                     "  S [-], delta_bar [input_unit], w (N, n_weights) [input_unit], status (uint16 Status bits).\n"
                      "output_unit / input_unit are the plant's (the coupled tank: 'cm', 'V').");
   for (const char* key : kTraceKeys) {
     const std::string k = key;

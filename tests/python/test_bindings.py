@@ -119,7 +119,7 @@ def test_simulate_returns_numpy_columns(rig_noisy):
         a = tr[k]
         assert isinstance(a, np.ndarray) and a.shape == (n,) and a.dtype == np.float64, k
         assert not a.flags.writeable
-    assert tr.w.shape == (n, 15) and tr.status.dtype == np.uint8
+    assert tr.w.shape == (n, 15) and tr.status.dtype == np.uint16
     assert set(tr.keys()) == set(tr.to_dict())
     np.testing.assert_allclose(tr.t_s[:3], [0, 0.01, 0.02])
     assert np.all(tr.command >= 0) and np.all(tr.command <= 12)

@@ -189,7 +189,7 @@ class Trace:
     A recorded closed-loop run: one row per recorded sample. Columns are read-only NumPy arrays,
     as attributes or by key (trace['command']); channel-wise columns have shape (N,) for one output:
       t_s [s], reference, output_true, output_measured [output_unit], command, u_hat, u_sd [input_unit],
-      S [-], delta_bar [input_unit], w (N, n_weights) [input_unit], status (uint8 Status bits).
+      S [-], delta_bar [input_unit], w (N, n_weights) [input_unit], status (uint16 Status bits).
     output_unit / input_unit are the plant's (the coupled tank: 'cm', 'V').
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
@@ -2084,105 +2084,125 @@ def scenario_kinds(plant: str) -> list[str]:
     The scenarios a spec can name with `plant`.
     """
 @typing.overload
-def simulate(plant: CoupledTank, controller: Nanfsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: CoupledTank, controller: Nanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: CoupledTank, controller: Ansmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: CoupledTank, controller: Ansmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: CoupledTank, controller: Pid, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: CoupledTank, controller: Pid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: DcMotorArm, controller: Nanfsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: DcMotorArm, controller: Nanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: DcMotorArm, controller: Ansmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: DcMotorArm, controller: Ansmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: DcMotorArm, controller: Pid, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: DcMotorArm, controller: Pid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: QuadrupleTank, controller: MimoNanfsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: QuadrupleTank, controller: MimoNanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: QuadrupleTank, controller: MimoAnsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: QuadrupleTank, controller: MimoAnsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: QuadrupleTank, controller: DecentralizedPid, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: QuadrupleTank, controller: DecentralizedPid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: QuadrupleTank, controller: MimoNanfsmcCross, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: QuadrupleTank, controller: MimoNanfsmcCross, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: PythonPlant, controller: Nanfsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: Nanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 @typing.overload
-def simulate(plant: PythonPlant, controller: Ansmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: Ansmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 @typing.overload
-def simulate(plant: PythonPlant, controller: Pid, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: Pid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 @typing.overload
-def simulate(plant: PythonPlant, controller: MimoNanfsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: MimoNanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 @typing.overload
-def simulate(plant: PythonPlant, controller: MimoAnsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: MimoAnsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 @typing.overload
-def simulate(plant: PythonPlant, controller: DecentralizedPid, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: DecentralizedPid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 @typing.overload
-def simulate(plant: PythonPlant, controller: MimoNanfsmcCross, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: MimoNanfsmcCross, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 def spec_parameters(plant: str = 'coupled_tank', controller: str = 'nanfsmc') -> dict:
     """

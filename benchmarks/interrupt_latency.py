@@ -1,0 +1,50 @@
+"""Time from SIGINT to KeyboardInterrupt in a long nf.simulate: a child process starts a run of
+10^8 samples (SISO: the coupled tank with NANFSMC; MIMO: the quadruple tank with MimoNanfsmc), the
+parent sends SIGINT 1 s into it and times until the child reports KeyboardInterrupt. Prints the
+median and the maximum of `repeats` runs of each.
+
+    python benchmarks/interrupt_latency.py [repeats]
+"""
+import signal
+import statistics
+import subprocess
+import sys
+import time
+
+CASES = {
+    "SISO": "nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), nf.Scenario(reference=[(0.0, 10.0)], duration_s=1e6), "
+            "nf.Rig(record_every=100000))",
+    "MIMO": "nf.simulate(nf.QuadrupleTank(), nf.MimoNanfsmc(), nf.qts_benchmark(1000.0), nf.Rig(record_every=100000))",
+}
+CHILD = """import nanfsmc as nf
+print("start", flush=True)
+try:
+    {call}
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+"""
+
+
+def latency(call: str) -> float:
+    p = subprocess.Popen([sys.executable, "-c", CHILD.format(call=call)], stdout=subprocess.PIPE, text=True)
+    try:
+        assert p.stdout.readline().strip() == "start"
+        time.sleep(1.0)
+        sent = time.monotonic()
+        p.send_signal(signal.SIGINT)
+        assert p.stdout.readline().strip() == "interrupted"
+        return time.monotonic() - sent
+    finally:
+        p.kill()
+        p.wait()
+
+
+def main() -> None:
+    repeats = int(sys.argv[1]) if len(sys.argv) > 1 else 5
+    for name, call in CASES.items():
+        t = [latency(call) for _ in range(repeats)]
+        print(f"{name}: median {1e3 * statistics.median(t):.1f} ms, max {1e3 * max(t):.1f} ms over {repeats} runs")
+
+
+if __name__ == "__main__":
+    main()
