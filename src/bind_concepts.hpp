@@ -57,139 +57,87 @@ class InUse {
 /// nanfsmc.Status (an enum.IntFlag declared from the C++ enum in bind_controllers.cpp).
 py::object status_of(Status s);
 
-// ---- state <-> dict ------------------------------------------------------------------------------
+// ---- state <-> dict: a field table per State (the keys of state()) ----------------------------------
+
+/// The fields of a SISO controller's State: w and the start-up clock (adaptive) or the integral
+/// (PID), and what every one has: the derivative filter, the last command, the guard's memory.
+template <typename C>
+const st::FieldTable<typename C::State>& state_fields() {
+  using S = typename C::State;
+  constexpr bool adaptive = detail::weight_count<C>::value > 0;
+  static const st::FieldTable<S> table = [] {
+    st::FieldTable<S> t("state");
+    if constexpr (adaptive)
+      t.array("w", "RBF weights", C::Neurons, [](S& s) -> auto& { return s.w; });
+    else
+      t.real("integral", "int e2 dt", [](S& s) -> auto& { return s.integral; });
+    t.real("derivative_x_prev", "filter input", [](S& s) -> auto& { return s.derivative.x_prev; })
+        .real("derivative_d", "filtered derivative", [](S& s) -> auto& { return s.derivative.d; })
+        .flag("derivative_primed", "filter started", [](S& s) -> auto& { return s.derivative.primed; });
+    if constexpr (adaptive)
+      t.real("elapsed_s", "start-up clock", [](S& s) -> auto& { return s.elapsed_s; })
+          .real("elapsed_carry", "its rounding carry", [](S& s) -> auto& { return s.elapsed_carry; });
+    t.real("u_last", "last command", [](S& s) -> auto& { return s.u_last; })
+        .real("guard_y_accepted", "last accepted y", [](S& s) -> auto& { return s.guard.y_accepted; })
+        .real("guard_since_accepted_s", "time since", [](S& s) -> auto& { return s.guard.since_accepted_s; })
+        .real("guard_held_s", "hold length", [](S& s) -> auto& { return s.guard.held_s; })
+        .real("guard_last_dt_s", "last dt", [](S& s) -> auto& { return s.guard.last_dt_s; })
+        .flag("guard_primed", "y accepted once", [](S& s) -> auto& { return s.guard.primed; });
+    return t;
+  }();
+  return table;
+}
+
+/// A dict that holds exactly the fields of t (for a state: every key, no other).
+template <typename P>
+P from_exact_dict(const st::FieldTable<P>& t, py::handle h, const std::string& where) {
+  if (!py::isinstance<py::dict>(h)) type_error(where, "state", "a dict (as state() returns)", h);
+  const auto d = py::reinterpret_borrow<py::dict>(h);
+  for (const auto& item : d) {
+    const std::string key = py::str(item.first);
+    if (!t.find(key)) value_error(where, "state", "has an unknown key '" + key + "'");
+  }
+  P p{};
+  for (const auto& f : t.fields()) {
+    if (!d.contains(f.name)) value_error(where, "state", "lacks '" + f.name + "'");
+    set_field(f, p, d[py::str(f.name)], where);
+  }
+  return p;
+}
 
 template <typename C>
-struct StateIO;
-
-inline double state_real(const py::dict& d, const char* key, const std::string& where) {
-  if (!d.contains(key)) value_error(where, "state", std::string("lacks '") + key + "'");
-  return to_double(d[key], where, std::string("state['") + key + "']");
-}
-inline void check_keys(const py::dict& d, std::initializer_list<const char*> keys, const std::string& where) {
-  for (const auto& item : d) {
-    const std::string k = py::str(item.first);
-    bool known = false;
-    for (const char* x : keys) known = known || k == x;
-    if (!known) value_error(where, "state", "has an unknown key '" + k + "'");
-  }
-}
-template <typename S>
-void put_derivative(py::dict& d, const typename DerivativeFilter<S>::State& f) {
-  d["derivative_x_prev"] = f.x_prev;
-  d["derivative_d"] = f.d;
-  d["derivative_primed"] = f.primed;
-}
-template <typename S>
-void put_guard(py::dict& d, const typename StepGuard<S>::State& g) {
-  d["guard_y_accepted"] = g.y_accepted;
-  d["guard_since_accepted_s"] = g.since_accepted_s;
-  d["guard_held_s"] = g.held_s;
-  d["guard_last_dt_s"] = g.last_dt_s;
-  d["guard_primed"] = g.primed;
-}
-template <typename S>
-typename StepGuard<S>::State get_guard(const py::dict& d, const std::string& w) {
-  typename StepGuard<S>::State g;
-  g.y_accepted = S(state_real(d, "guard_y_accepted", w));
-  g.since_accepted_s = S(state_real(d, "guard_since_accepted_s", w));
-  g.held_s = S(state_real(d, "guard_held_s", w));
-  g.last_dt_s = S(state_real(d, "guard_last_dt_s", w));
-  if (!d.contains("guard_primed")) value_error(w, "state", "lacks 'guard_primed'");
-  g.primed = to_bool(d["guard_primed"], w, "state['guard_primed']");
-  return g;
-}
-#define NANFSMC_GUARD_KEYS "guard_y_accepted", "guard_since_accepted_s", "guard_held_s", "guard_last_dt_s", "guard_primed"
-template <typename S>
-typename DerivativeFilter<S>::State get_derivative(const py::dict& d, const std::string& w) {
-  typename DerivativeFilter<S>::State f;
-  f.x_prev = S(state_real(d, "derivative_x_prev", w));
-  f.d = S(state_real(d, "derivative_d", w));
-  if (!d.contains("derivative_primed")) value_error(w, "state", "lacks 'derivative_primed'");
-  f.primed = to_bool(d["derivative_primed"], w, "state['derivative_primed']");
-  return f;
-}
-
-template <typename S, int N, typename G, int I>
-struct StateIO<AdaptiveNeuralSmc<S, N, G, I>> {
-  using C = AdaptiveNeuralSmc<S, N, G, I>;
-  static py::dict to_py(const typename C::State& s) {
-    py::dict d;
-    d["w"] = to_numpy(s.w);
-    put_derivative<S>(d, s.derivative);
-    d["elapsed_s"] = s.elapsed_s;
-    d["elapsed_carry"] = s.elapsed_carry;
-    d["u_last"] = s.u_last;
-    put_guard<S>(d, s.guard);
-    return d;
-  }
-  static typename C::State from_py(const py::dict& d, const std::string& w) {
-    check_keys(d, {"w", "derivative_x_prev", "derivative_d", "derivative_primed", "elapsed_s", "elapsed_carry", "u_last",
-                   NANFSMC_GUARD_KEYS}, w);
-    typename C::State s;
-    if (!d.contains("w")) value_error(w, "state", "lacks 'w'");
-    const auto v = to_vector(d["w"], w, "state['w']", N);
-    for (int i = 0; i < N; ++i) s.w(i) = S(v[std::size_t(i)]);
-    s.derivative = get_derivative<S>(d, w);
-    s.elapsed_s = S(state_real(d, "elapsed_s", w));
-    s.elapsed_carry = S(state_real(d, "elapsed_carry", w));
-    s.u_last = S(state_real(d, "u_last", w));
-    s.guard = get_guard<S>(d, w);
-    return s;
-  }
-};
-
-template <typename S>
-struct StateIO<Pid<S>> {
-  static py::dict to_py(const typename Pid<S>::State& s) {
-    py::dict d;
-    d["integral"] = s.integral;
-    put_derivative<S>(d, s.derivative);
-    d["u_last"] = s.u_last;
-    put_guard<S>(d, s.guard);
-    return d;
-  }
-  static typename Pid<S>::State from_py(const py::dict& d, const std::string& w) {
-    check_keys(d, {"integral", "derivative_x_prev", "derivative_d", "derivative_primed", "u_last", NANFSMC_GUARD_KEYS}, w);
-    typename Pid<S>::State s;
-    s.integral = S(state_real(d, "integral", w));
-    s.derivative = get_derivative<S>(d, w);
-    s.u_last = S(state_real(d, "u_last", w));
-    s.guard = get_guard<S>(d, w);
-    return s;
-  }
-};
-
-template <typename Ch, int N>
-struct StateIO<MimoController<Ch, N>> {
-  using C = MimoController<Ch, N>;
-  static py::dict to_py(const typename C::State& s) {
+py::dict state_dict(const typename C::State& s) {
+  if constexpr (detail::is_mimo<C>::value) {
     py::list l;
-    for (const auto& c : s.channel) l.append(StateIO<Ch>::to_py(c));
+    for (const auto& c : s.channel) l.append(to_dict(state_fields<typename C::Channel>(), c));
     py::dict d;
     d["channel"] = l;
     return d;
+  } else {
+    return to_dict(state_fields<C>(), s);
   }
-  static typename C::State from_py(const py::dict& d, const std::string& w) {
-    check_keys(d, {"channel"}, w);
-    if (!d.contains("channel") || !py::isinstance<py::sequence>(d["channel"]) || py::len(d["channel"]) != std::size_t(N))
-      value_error(w, "state", "must hold 'channel': a list of " + std::to_string(N) + " channel states");
-    typename C::State s;
-    const auto l = py::reinterpret_borrow<py::sequence>(d["channel"]);
-    for (int c = 0; c < N; ++c) {
-      if (!py::isinstance<py::dict>(l[std::size_t(c)])) value_error(w, "state['channel'][" + std::to_string(c) + "]", "must be a dict");
-      s.channel[std::size_t(c)] = StateIO<Ch>::from_py(l[std::size_t(c)].template cast<py::dict>(), w);
-    }
-    return s;
-  }
-};
+}
 
+/// The state in h (a dict as state() returns), checked by c.validate_state.
 template <typename C>
 typename C::State state_from(const C& c, py::handle h, const std::string& where) {
-  if (!py::isinstance<py::dict>(h)) type_error(where, "state", "a dict (as state() returns)", h);
-  const auto s = StateIO<C>::from_py(h.cast<py::dict>(), where);
+  typename C::State s;
+  if constexpr (detail::is_mimo<C>::value) {
+    constexpr std::size_t n = C::channels;
+    if (!py::isinstance<py::dict>(h)) type_error(where, "state", "a dict (as state() returns)", h);
+    const auto d = py::reinterpret_borrow<py::dict>(h);
+    if (d.size() != 1 || !d.contains("channel") || !py::isinstance<py::sequence>(d["channel"]) ||
+        py::len(d["channel"]) != n)
+      value_error(where, "state", "must hold 'channel' alone: a list of " + std::to_string(n) + " channel states");
+    const auto l = py::reinterpret_borrow<py::sequence>(d["channel"]);
+    for (std::size_t k = 0; k < n; ++k)
+      s.channel[k] = from_exact_dict(state_fields<typename C::Channel>(), l[k], where);
+  } else {
+    s = from_exact_dict(state_fields<C>(), h, where);
+  }
   if (const ConfigError e = c.validate_state(s))
-    throw py::value_error(where + ": invalid state '" + config_name(e) + "' = " + fmt_number(e.value) + ": " + e.requirement);
+    throw py::value_error(where + ": invalid state '" + config_name(e) + "' = " + fmt_number(e.value) + ": " +
+                          e.requirement);
   return s;
 }
 
@@ -197,7 +145,7 @@ typename C::State state_from(const C& c, py::handle h, const std::string& where)
 
 template <typename C, typename Cls>
 void add_state_interface(Cls& cls, const std::string& name) {
-  cls.def("state", [name](const C& c) { return StateIO<C>::to_py(idle(c, name + ".state()").state()); },
+  cls.def("state", [name](const C& c) { return state_dict<C>(idle(c, name + ".state()").state()); },
           "The whole internal state as a dict of NumPy arrays and numbers (a copy; see the C++ State).");
   cls.def("set_state", [name](C& c, py::handle s) {
     (void)idle(c, name + ".set_state()").set_state(state_from(c, s, name + ".set_state()"));
@@ -213,7 +161,7 @@ template <typename C, typename ParamsToDict, typename DictToParams>
 void add_pickle(py::class_<C>& cls, ParamsToDict to_d, DictToParams from_d, const std::string& name) {
   cls.def(py::pickle(
       [to_d, name](const C& c) {
-        return py::make_tuple(to_d(c.params()), StateIO<C>::to_py(idle(c, name + ".__getstate__()").state()));
+        return py::make_tuple(to_d(c.params()), state_dict<C>(idle(c, name + ".__getstate__()").state()));
       },
       [from_d, name](const py::tuple& t) {
         if (t.size() != 2) throw py::value_error(name + ".__setstate__(): expected (params, state)");
@@ -264,7 +212,7 @@ py::class_<C> bind_controller(py::module_& m, const char* name, const std::strin
         const std::string w = owner + ".next()";
         const auto tr = c.next(state_from(c, s, w), to_double(yd, w, "reference"), to_double(y, w, "measurement"),
                                to_double(dt, w, "dt_s"));
-        return py::make_tuple(tr.result.command, status_of(tr.result.status), StateIO<C>::to_py(tr.state));
+        return py::make_tuple(tr.result.command, status_of(tr.result.status), state_dict<C>(tr.state));
       },
       py::arg("state"), py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
       "The functional step: (command, status, next_state) from `state`, as step() would give from it;\n"
@@ -403,7 +351,7 @@ py::class_<C> bind_mimo_controller(py::module_& m, const char* name, const std::
         const std::string w = owner + ".next()";
         const auto tr = c.next(state_from(c, s, w), to_fixed<C>(yd, w, "reference"), to_fixed<C>(y, w, "measurement"),
                                to_double(dt, w, "dt_s"));
-        return py::make_tuple(to_numpy(tr.result.command), status_of(tr.result.status), StateIO<C>::to_py(tr.state));
+        return py::make_tuple(to_numpy(tr.result.command), status_of(tr.result.status), state_dict<C>(tr.state));
       },
       py::arg("state"), py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
       "The functional step: (command, status, next_state) from `state`; this controller is not changed.");
@@ -537,6 +485,11 @@ void def_simulate(py::module_& m) {
       "and keeps its final state; while it runs, using it from another thread raises RuntimeError.\n"
       "max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.\n"
       "Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.");
+}
+/// simulate(plant, controller, ...) for Plant with each of the controllers Cs.
+template <typename Plant, typename... Cs>
+void def_simulates(py::module_& m) {
+  (def_simulate<Plant, Cs>(m), ...);
 }
 
 }  // namespace nanfsmc::bindings

@@ -74,13 +74,12 @@ static void bind_diagnostics(py::module_& m) {
                                          {"d", &PD::d}, {"raw_command", &PD::raw_command}, {"command", &PD::command}});
 }
 
-static QtsSetting pop_setting(py::dict& k, const char* owner) {
+/// The `setting` keyword taken out of k ('P-' when absent).
+static QtsSetting pop_setting(py::dict& k, const std::string& owner) {
   if (!k.contains("setting")) return QtsSetting::minimum_phase;
-  const std::string s = to_str(k["setting"], std::string(owner) + "()", "setting");
+  const QtsSetting s = to_setting(k["setting"], owner + "()");
   PyDict_DelItemString(k.ptr(), "setting");
-  if (s == "P-") return QtsSetting::minimum_phase;
-  if (s == "P+") return QtsSetting::nonminimum_phase;
-  value_error(std::string(owner) + "()", "setting", "must be 'P-' or 'P+', got '" + s + "'");
+  return s;
 }
 
 void bind_controllers(py::module_& m) {

@@ -21,57 +21,30 @@ using QTOp = QuadrupleTankOperatingPoint<double>;
 
 // ---- argument conversions ----------------------------------------------------------------------------
 
-static QtsSetting to_setting(py::handle h, const char* where) {
-  const std::string s = to_str(h, where, "setting");
-  if (s == "P-") return QtsSetting::minimum_phase;
-  if (s == "P+") return QtsSetting::nonminimum_phase;
-  value_error(where, "setting", "must be one of 'P-' (minimum phase), 'P+' (non-minimum phase), got '" + s + "'");
+/// The QTS controllers by their spec word (the keys of QTS_CONTROLLERS).
+static const std::vector<std::pair<const char*, QtsController>>& qts_controllers() {
+  using Q = QtsController;
+  static const std::vector<std::pair<const char*, Q>> v = {
+      {"nanfsmc", Q::nanfsmc}, {"ansmc", Q::ansmc}, {"pid", Q::pid}, {"nanfsmc_cross", Q::nanfsmc_cross}};
+  return v;
 }
 
+/// A QTS controller by its spec word or its name ('nanfsmc' or 'NANFSMC', ...).
 static QtsController to_qts_controller(py::handle h, const char* where) {
-  const std::string s = to_str(h, where, "controller");
-  if (s == "nanfsmc" || s == "NANFSMC") return QtsController::nanfsmc;
-  if (s == "ansmc" || s == "ANSMC") return QtsController::ansmc;
-  if (s == "pid" || s == "PID") return QtsController::pid;
-  if (s == "nanfsmc_cross" || s == "NANFSMC+x") return QtsController::nanfsmc_cross;
-  value_error(where, "controller", "must be one of 'nanfsmc', 'ansmc', 'pid', 'nanfsmc_cross', got '" + s + "'");
+  auto words = qts_controllers();
+  for (const auto& c : qts_controllers()) words.emplace_back(to_string(c.second), c.second);
+  return to_word(h, where, "controller", words);
 }
 
 static QtsPairing to_pairing(py::handle h, const char* where) {
-  const std::string s = to_str(h, where, "pairing");
-  if (s == "rga") return QtsPairing::rga;
-  if (s == "diagonal") return QtsPairing::diagonal;
-  if (s == "swapped") return QtsPairing::swapped;
-  value_error(where, "pairing", "must be one of 'rga', 'diagonal', 'swapped', got '" + s + "'");
-}
-
-static const char* controller_key(QtsController c) {
-  switch (c) {
-    case QtsController::nanfsmc: return "nanfsmc";
-    case QtsController::ansmc: return "ansmc";
-    case QtsController::pid: return "pid";
-    case QtsController::nanfsmc_cross: return "nanfsmc_cross";
-  }
-  return "?";
+  using P = QtsPairing;
+  return to_word<P>(h, where, "pairing", {{"rga", P::rga}, {"diagonal", P::diagonal}, {"swapped", P::swapped}});
 }
 
 static const QTP& to_params(py::handle h, const char* where) {
   if (!py::isinstance<QTP>(h)) type_error(where, "params", "a QuadrupleTank", h);
   return h.cast<const QTP&>();
 }
-
-/// Pump voltages [V]: a real scalar (both pumps) or a pair.
-static QT::Input to_voltages(py::handle h, const char* where, const char* arg) {
-  QT::Input v;
-  if (!py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h)) {
-    v.setConstant(to_double(h, where, arg));
-  } else {
-    const auto x = to_vector(h, where, arg, 2);
-    v << x[0], x[1];
-  }
-  return v;
-}
-
 
 /// A complex (or real) scalar, or an array-like of them (complex128).
 static bool is_complex_scalar(py::handle h) {
@@ -84,9 +57,6 @@ static py::array_t<std::complex<double>> to_numpy_complex(const std::array<std::
   return a;
 }
 
-template <std::size_t N>
-static py::array_t<double> arr(const std::array<double, N>& a) { return to_numpy(a); }
-
 // ---- bind --------------------------------------------------------------------------------------------
 
 void bind_mimo(py::module_& m) {
@@ -98,16 +68,14 @@ void bind_mimo(py::module_& m) {
         py::arg("setting"), "The plant of setting 'P-' or 'P+'.");
   m.def("quadruple_tank_v0", [](py::handle s) {
           const auto v = quadruple_tank_v0<double>(to_setting(s, "quadruple_tank_v0()"));
-          return to_numpy(std::vector<double>{v(0), v(1)});
+          return to_numpy(v);
         }, py::arg("setting"), "Johansson's operating voltages (v1, v2) [V] of setting 'P-' (3.00 V) or 'P+' (3.15 V).");
 
   // ---- operating points and linearization ----
   py::class_<QTOp>(m, "QuadrupleTankOperatingPoint", "Pump voltages and the equilibrium levels they give.")
-      .def_property_readonly("v_V", [](const QTOp& o) { return to_numpy(std::vector<double>{o.v_V(0), o.v_V(1)}); },
+      .def_property_readonly("v_V", [](const QTOp& o) { return to_numpy(o.v_V); },
                              "pump voltages (v1, v2) [V]")
-      .def_property_readonly("h_cm", [](const QTOp& o) {
-        return to_numpy(std::vector<double>{o.h_cm(0), o.h_cm(1), o.h_cm(2), o.h_cm(3)});
-      }, "equilibrium levels (h1, h2, h3, h4) [cm]")
+      .def_property_readonly("h_cm", [](const QTOp& o) { return to_numpy(o.h_cm); }, "equilibrium levels (h1, h2, h3, h4) [cm]")
       .def_readonly("feasible", &QTOp::feasible,
                     "v finite and >= 0 and every level within [0, height_cm] (False e.g. for gamma1 + gamma2 = 1)")
       .def("__repr__", [](const QTOp& o) {
@@ -119,8 +87,8 @@ void bind_mimo(py::module_& m) {
       "quadruple_tank_equilibrium",
       [](py::handle params, py::handle v) {
         const char* w = "quadruple_tank_equilibrium()";
-        const auto h = quadruple_tank_equilibrium<double>(to_params(params, w), to_voltages(v, w, "v_V"));
-        return to_numpy(std::vector<double>{h(0), h(1), h(2), h(3)});
+        const auto h = quadruple_tank_equilibrium<double>(to_params(params, w), to_fixed_vec<2>(v, w, "v_V", true));
+        return to_numpy(h);
       },
       py::arg("params"), py::arg("v_V"),
       "Equilibrium levels (h1, h2, h3, h4) [cm] for constant pump voltages v_V (a pair, or one value for both) [V].\n"
@@ -138,11 +106,11 @@ void bind_mimo(py::module_& m) {
                     "Linear model at an operating point (Johansson Sec. III), deviation variables x = h - h0 [cm],\n"
                     "u = v - v0 [V], y = kc (h1, h2) [V].")
       .def_readonly("plant", &QTLin::plant, "the QuadrupleTank linearized")
-      .def_property_readonly("v0_V", [](const QTLin& L) { return to_numpy(std::vector<double>{L.v0_V(0), L.v0_V(1)}); },
+      .def_property_readonly("v0_V", [](const QTLin& L) { return to_numpy(L.v0_V); },
                              "operating voltages (2,) [V]")
-      .def_property_readonly("h0_cm", [](const QTLin& L) { return to_numpy(std::vector<double>(L.h0_cm.data(), L.h0_cm.data() + 4)); },
+      .def_property_readonly("h0_cm", [](const QTLin& L) { return to_numpy(L.h0_cm); },
                              "equilibrium levels (4,) [cm]")
-      .def_property_readonly("T_s", [](const QTLin& L) { return to_numpy(std::vector<double>(L.T_s.data(), L.T_s.data() + 4)); },
+      .def_property_readonly("T_s", [](const QTLin& L) { return to_numpy(L.T_s); },
                              "time constants T_i = A_i/a_i sqrt(2 h0_i/g) (4,) [s]")
       .def_property_readonly("A", [](const QTLin& L) { return to_numpy_matrix(L.A); }, "A (4, 4) [1/s]")
       .def_property_readonly("B", [](const QTLin& L) { return to_numpy_matrix(L.B); }, "B (4, 2) [cm/(V s)]")
@@ -210,7 +178,7 @@ void bind_mimo(py::module_& m) {
       "quadruple_tank_linearize",
       [](py::handle params, py::handle v0) {
         const char* w = "quadruple_tank_linearize()";
-        return quadruple_tank_linearize<double>(to_params(params, w), to_voltages(v0, w, "v0_V"));
+        return quadruple_tank_linearize<double>(to_params(params, w), to_fixed_vec<2>(v0, w, "v0_V", true));
       },
       py::arg("params"), py::arg("v0_V"),
       "Linearization of params at the equilibrium of the pump voltages v0_V (a pair, or one value for both) [V];\n"
@@ -218,7 +186,7 @@ void bind_mimo(py::module_& m) {
 
   // ---- the QTS benchmark ----
   py::dict names;
-  for (auto c : {QtsController::nanfsmc, QtsController::ansmc, QtsController::pid, QtsController::nanfsmc_cross}) names[controller_key(c)] = to_string(c);
+  for (const auto& c : qts_controllers()) names[c.first] = to_string(c.second);
   m.attr("QTS_CONTROLLERS") = names;
   m.attr("QTS_SETTINGS") = py::make_tuple("P-", "P+");
 

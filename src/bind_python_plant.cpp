@@ -59,7 +59,7 @@ class PythonPlant : public PlantTypes<double, kMaxStates, NU, NY> {
 };
 
 template <typename Plant, typename C>
-void def_simulate_python(py::module_& m) {
+void def_simulate_python_one(py::module_& m) {
   m.def(
       "simulate",
       [](const PythonPlantSpec& plant, C& controller, const Scenario<double>& scenario, const RigConfig<double>& rig,
@@ -77,6 +77,12 @@ void def_simulate_python(py::module_& m) {
       },
       py::arg("plant"), py::arg("controller"), py::arg("scenario"), py::arg("rig") = paper::rig<double>(),
       py::kw_only(), py::arg("max_trace_bytes") = kDefaultMaxTraceBytes);
+}
+
+/// simulate(python_plant, controller, ...) for each of the controllers Cs.
+template <typename Plant, typename... Cs>
+void def_simulate_python(py::module_& m) {
+  (def_simulate_python_one<Plant, Cs>(m), ...);
 }
 
 void bind_python_plant(py::module_& m) {
@@ -109,15 +115,10 @@ void bind_python_plant(py::module_& m) {
            p.input_unit + "')";
   });
 
-  using Siso = PythonPlant<1, 1>;
-  using Mimo = PythonPlant<2, 2>;
-  def_simulate_python<Siso, paper::NanfsmcController<double>>(m);
-  def_simulate_python<Siso, paper::AnsmcController<double>>(m);
-  def_simulate_python<Siso, Pid<double>>(m);
-  def_simulate_python<Mimo, qts::NanfsmcController<double>>(m);
-  def_simulate_python<Mimo, qts::AnsmcController<double>>(m);
-  def_simulate_python<Mimo, qts::PidController<double>>(m);
-  def_simulate_python<Mimo, qts::NanfsmcCrossController<double>>(m);
+  def_simulate_python<PythonPlant<1, 1>, paper::NanfsmcController<double>, paper::AnsmcController<double>,
+                      Pid<double>>(m);
+  def_simulate_python<PythonPlant<2, 2>, qts::NanfsmcController<double>, qts::AnsmcController<double>,
+                      qts::PidController<double>, qts::NanfsmcCrossController<double>>(m);
 }
 
 }  // namespace nanfsmc::bindings

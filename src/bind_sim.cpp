@@ -222,19 +222,10 @@ void bind_sim(py::module_& m) {
 
 /// After the plants and controllers are bound (their Python names then appear in the signatures).
 void bind_simulate(py::module_& m) {
-  using Tank = CoupledTank<double>;
-  using Arm = DcMotorArm<double>;
-  using QT = QuadrupleTank<double>;
-  def_simulate<Tank, paper::NanfsmcController<double>>(m);
-  def_simulate<Tank, paper::AnsmcController<double>>(m);
-  def_simulate<Tank, Pid<double>>(m);
-  def_simulate<Arm, paper::NanfsmcController<double>>(m);
-  def_simulate<Arm, paper::AnsmcController<double>>(m);
-  def_simulate<Arm, Pid<double>>(m);
-  def_simulate<QT, qts::NanfsmcController<double>>(m);
-  def_simulate<QT, qts::AnsmcController<double>>(m);
-  def_simulate<QT, qts::PidController<double>>(m);
-  def_simulate<QT, qts::NanfsmcCrossController<double>>(m);
+  def_simulates<CoupledTank<double>, paper::NanfsmcController<double>, paper::AnsmcController<double>, Pid<double>>(m);
+  def_simulates<DcMotorArm<double>, paper::NanfsmcController<double>, paper::AnsmcController<double>, Pid<double>>(m);
+  def_simulates<QuadrupleTank<double>, qts::NanfsmcController<double>, qts::AnsmcController<double>,
+                qts::PidController<double>, qts::NanfsmcCrossController<double>>(m);
 }
 
 }  // namespace nanfsmc::bindings

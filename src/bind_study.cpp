@@ -25,9 +25,10 @@ namespace q = nanfsmc::studies::qts_study;
 
 namespace {
 
-/// Runs work(options) on a C++ thread; progress(done, total) and signals are handled on this one.
+/// Runs work(options) on a C++ thread, options: `threads`, the progress count and the cancel flag;
+/// progress(done, total) and signals are handled on this one.
 template <typename R, typename Work>
-R run_watched(std::size_t total, py::object progress, Work work) {
+R run_watched(std::size_t total, unsigned threads, py::object progress, Work work) {
   if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
     type_error("progress", "progress", "a callable progress(done, total) or None", progress);  // names the argument
   std::atomic<std::size_t> done{0};
@@ -39,7 +40,11 @@ R run_watched(std::size_t total, py::object progress, Work work) {
   std::exception_ptr err;
   std::thread worker([&] {
     try {
-      result = work([&](std::size_t d) { done.store(d); }, &cancel);
+      st::BatchOptions o;
+      o.threads = threads;
+      o.on_done = [&](std::size_t d) { done.store(d); };
+      o.cancel = &cancel;
+      result = work(o);
     } catch (...) {
       err = std::current_exception();
     }
@@ -156,20 +161,6 @@ py::dict published(const paper::PublishedIndices& p) {
   return d;
 }
 
-QtsSetting to_setting(py::handle h, const char* where) {
-  const std::string s = to_str(h, where, "setting");
-  if (s == "P-") return QtsSetting::minimum_phase;
-  if (s == "P+") return QtsSetting::nonminimum_phase;
-  value_error(where, "setting", "must be one of 'P-', 'P+', got '" + s + "'");
-}
-
-template <typename P>
-py::dict field_docs(const st::FieldTable<P>& t, const std::string& section) {
-  py::dict d;
-  for (const auto& f : t.fields()) d[py::str(section + "." + f.name + (f.size > 1 ? "[i]" : ""))] = f.doc;
-  return d;
-}
-
 }  // namespace
 
 void bind_study(py::module_& m) {
@@ -191,13 +182,8 @@ void bind_study(py::module_& m) {
           errors.push_back(e);
           if (e.empty()) specs.push_back(std::move(spec));
         }
-        auto rows = run_watched<std::vector<st::RunRow>>(specs.size(), progress, [&](auto on_done, const std::atomic<bool>* cancel) {
-          st::BatchOptions o;
-          o.threads = threads;
-          o.on_done = on_done;
-          o.cancel = cancel;
-          return st::run_batch(specs, o);
-        });
+        auto rows = run_watched<std::vector<st::RunRow>>(
+            specs.size(), threads, progress, [&](const st::BatchOptions& o) { return st::run_batch(specs, o); });
         py::list out;
         std::size_t next = 0;
         for (const auto& e : errors) {
@@ -222,29 +208,14 @@ void bind_study(py::module_& m) {
   m.def("plant_kinds", &st::plant_kinds, "The plants a spec can name.");
   m.def("controller_kinds", &st::controller_kinds, py::arg("plant"), "The controllers a spec can name with `plant`.");
   m.def("scenario_kinds", &st::scenario_kinds, py::arg("plant"), "The scenarios a spec can name with `plant`.");
-  m.def("spec_parameters", [](const std::string& plant, const std::string& controller) {
+  m.def(
+      "spec_parameters",
+      [](const std::string& plant, const std::string& controller) {
         py::dict d;
-        auto add = [&](const py::dict& x) {
-          for (auto item : x) d[item.first] = item.second;
-        };
-        if (plant == "coupled_tank") add(field_docs(st::coupled_tank_fields(), "plant"));
-        else if (plant == "dc_motor_arm") add(field_docs(st::dc_motor_arm_fields(), "plant"));
-        else if (plant.rfind("quadruple_tank", 0) == 0) add(field_docs(st::quadruple_tank_fields(), "plant"));
-        else value_error("spec_parameters()", "plant", "must be one of the plant_kinds(), got '" + plant + "'");
-        if (controller == "pid") add(field_docs(st::pid_fields(), "controller"));
-        else if (controller == "ansmc") add(field_docs(st::adaptive_fields<paper::AnsmcController<double>>(), "controller"));
-        else if (controller == "nanfsmc" || controller == "nanfsmc_cross")
-          add(field_docs(st::adaptive_fields<paper::NanfsmcController<double>>(), "controller"));
-        else value_error("spec_parameters()", "controller", "must be one of the controller_kinds(plant), got '" + controller + "'");
-        if (plant.rfind("quadruple_tank", 0) == 0) {
-          d["controller.pairing"] = "which pump each channel drives: 'rga', 'diagonal' or 'swapped'";
-          d["controller.channel[c].<name>"] = "a controller parameter of channel c only";
-        }
-        add(field_docs(st::rig_fields(), "rig"));
-        d["scenario.time_scale"] = "every time of the scenario multiplied (the levels stay)";
-        d["metrics.settling_band"] = "the +-band of the settling times [output unit] (default 0.5)";
+        for (const auto& [key, meaning] : st::spec_parameters(plant, controller)) d[py::str(key)] = meaning;
         return d;
-      }, py::arg("plant") = "coupled_tank", py::arg("controller") = "nanfsmc",
+      },
+      py::arg("plant") = "coupled_tank", py::arg("controller") = "nanfsmc",
       "Every parameter key a spec with this plant and controller accepts, and its meaning.");
 
   py::class_<st::ChannelResult>(m, "ChannelResult", "The results of one run on one output channel.")
@@ -324,13 +295,8 @@ void bind_study(py::module_& m) {
       .def("best_points", &st::CalibrationResult::best_points, py::arg("n"), "the n best points, best first");
   m.def("calibrate", [](const st::CalibrationGrid& grid, py::handle threads_h, py::object progress) {
         const unsigned threads = to_threads(threads_h, "calibrate()");
-        return run_watched<st::CalibrationResult>(grid.runs(), progress, [&](auto on_done, const std::atomic<bool>* cancel) {
-          st::BatchOptions o;
-          o.threads = threads;
-          o.on_done = on_done;
-          o.cancel = cancel;
-          return st::calibrate(grid, o);
-        });
+        return run_watched<st::CalibrationResult>(
+            grid.runs(), threads, progress, [&](const st::BatchOptions& o) { return st::calibrate(grid, o); });
       }, py::arg_v("grid", st::CalibrationGrid::standard(), "CalibrationGrid.standard()"), py::kw_only(), py::arg("threads") = 0, py::arg("progress") = py::none(),
       "Calibrates the rig's delay and sensor noise on Table III (PID cases 1..7, benchmark 1) by a grid search.");
 
@@ -346,23 +312,6 @@ void bind_study(py::module_& m) {
       .def_readonly("settling_band", &st::PaperStudy::settling_band)
       .def_property_readonly("runs", [](py::object self) { return refs(self.cast<const st::PaperStudy&>().runs, self); },
                              "6 BenchmarkRuns: benchmark 1 (NANFSMC, ANSMC, PID), then benchmark 2")
-      .def("benchmark_runs", [](py::object self, int b) {
-             if (b != 1 && b != 2) value_error("PaperStudy.benchmark_runs()", "benchmark", "must be 1 or 2, got " + std::to_string(b));
-             const auto& s = self.cast<const st::PaperStudy&>();
-             py::list l;
-             for (int c = 0; c < 3; ++c) l.append(py::cast(&s.runs[std::size_t((b - 1) * 3 + c)], py::return_value_policy::reference_internal, self));
-             return l;
-           }, py::arg("benchmark"), "the three BenchmarkRuns (NANFSMC, ANSMC, PID) of benchmark 1 or 2")
-      .def("traces", [](py::object self, int b) {
-             if (b != 1 && b != 2) value_error("PaperStudy.traces()", "benchmark", "must be 1 or 2, got " + std::to_string(b));
-             const auto& s = self.cast<const st::PaperStudy&>();
-             py::dict d;
-             for (int c = 0; c < 3; ++c) {
-               const auto& br = s.runs[std::size_t((b - 1) * 3 + c)];
-               d[py::str(br.controller)] = py::cast(&br.runs.at(0).trace, py::return_value_policy::reference_internal, self);
-             }
-             return d;
-           }, py::arg("benchmark"), "{'NANFSMC': Trace, 'ANSMC': Trace, 'PID': Trace} of seed 1")
       .def_property_readonly("pid_cases", [](py::object self) {
         py::list l;
         for (const auto& r : self.cast<const st::PaperStudy&>().pid_cases)
@@ -391,11 +340,11 @@ void bind_study(py::module_& m) {
         st::PaperStudyOptions o;
         o.quick = quick;
         o.seeds = int(seeds);
-        o.batch.threads = to_threads(threads_h, w);
-        const std::size_t total = st::paper_study_runs(o);
-        return run_watched<st::PaperStudy>(total, progress, [&](auto on_done, const std::atomic<bool>* cancel) {
-          o.progress = [&](std::size_t d, std::size_t) { on_done(d); };
-          o.batch.cancel = cancel;
+        const unsigned threads = to_threads(threads_h, w);
+        return run_watched<st::PaperStudy>(st::paper_study_runs(o), threads, progress, [&](const st::BatchOptions& b) {
+          o.batch = b;  // the threads and the cancel flag; progress is counted by o.progress
+          o.batch.on_done = nullptr;
+          o.progress = [&b](std::size_t d, std::size_t) { b.on_done(d); };
           return st::run_paper_study(o);
         });
       }, py::kw_only(), py::arg("quick") = false, py::arg("seeds") = 5, py::arg("threads") = 0, py::arg("progress") = py::none(),
@@ -427,13 +376,8 @@ void bind_study(py::module_& m) {
         const auto seeds = to_seeds(seeds_h, w);
         const unsigned threads = to_threads(threads_h, w);
         const std::size_t total = q::table_cases().size() * q::table_controllers().size() * seeds.size();
-        return run_watched<q::Table>(total, progress, [&](auto on_done, const std::atomic<bool>* cancel) {
-          st::BatchOptions o;
-          o.threads = threads;
-          o.on_done = on_done;
-          o.cancel = cancel;
-          return q::table(seeds, o);
-        });
+        return run_watched<q::Table>(total, threads, progress,
+                                     [&](const st::BatchOptions& o) { return q::table(seeds, o); });
       }, py::arg("seeds") = std::vector<int>{1, 2, 3, 4, 5}, py::kw_only(), py::arg("threads") = 0, py::arg("progress") = py::none(),
       "The QTS table: P- and P+ with the RGA pairing and P+ with the diagonal one, for NANFSMC, ANSMC, PID and\n"
       "NANFSMC+x over the noise seeds; per channel mean +- std.");

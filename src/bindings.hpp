@@ -19,6 +19,7 @@
 #include <vector>
 
 #include <nanfsmc/core/config_error.hpp>
+#include <nanfsmc/presets/quadruple_tank.hpp>
 #include <nanfsmc/sim/rig.hpp>
 #include <nanfsmc/sim/trace.hpp>
 #include <nanfsmc/studies/params.hpp>
@@ -91,6 +92,23 @@ inline bool to_bool(py::handle h, const std::string& where, const std::string& a
 inline std::string to_str(py::handle h, const std::string& where, const std::string& arg) {
   if (!PyUnicode_Check(h.ptr())) type_error(where, arg, "a str", h);
   return h.cast<std::string>();
+}
+
+/// The value of `choices` whose word h is (a str), e.g. 'P-' of {{"P-", minimum_phase}, ...}.
+template <typename E>
+E to_word(py::handle h, const std::string& where, const char* arg,
+          const std::vector<std::pair<const char*, E>>& choices) {
+  const std::string s = to_str(h, where, arg);
+  std::string allowed;
+  for (const auto& c : choices) {
+    if (s == c.first) return c.second;
+    allowed += (allowed.empty() ? "'" : ", '") + std::string(c.first) + "'";
+  }
+  value_error(where, arg, "must be one of " + allowed + ", got '" + s + "'");
+}
+inline QtsSetting to_setting(py::handle h, const std::string& where) {
+  return to_word<QtsSetting>(h, where, "setting",
+                             {{"P-", QtsSetting::minimum_phase}, {"P+", QtsSetting::nonminimum_phase}});
 }
 
 /// A non-empty sequence of integers >= 0 (noise seeds).

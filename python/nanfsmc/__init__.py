@@ -128,6 +128,28 @@ def _trace_to_pandas(self):  # type: ignore[no-untyped-def]
 
 Trace.to_pandas = _trace_to_pandas  # type: ignore[attr-defined]
 
+
+def _benchmark(where: str, benchmark: int) -> int:
+    if isinstance(benchmark, bool) or benchmark not in (1, 2):
+        raise ValueError(f"PaperStudy.{where}(): argument 'benchmark' must be 1 or 2, got {benchmark!r}")
+    return benchmark
+
+
+def _benchmark_runs(self: PaperStudy, benchmark: int) -> list[BenchmarkRuns]:
+    """The three BenchmarkRuns (NANFSMC, ANSMC, PID) of benchmark 1 or 2."""
+    b = _benchmark("benchmark_runs", benchmark)
+    return list(self.runs[3 * (b - 1):3 * b])
+
+
+def _traces(self: PaperStudy, benchmark: int) -> dict[str, Trace]:
+    """{'NANFSMC': Trace, 'ANSMC': Trace, 'PID': Trace} of seed 1 on benchmark 1 or 2."""
+    b = _benchmark("traces", benchmark)
+    return {r.controller: r.runs[0].trace for r in self.runs[3 * (b - 1):3 * b]}
+
+
+PaperStudy.benchmark_runs = _benchmark_runs  # type: ignore[attr-defined]
+PaperStudy.traces = _traces  # type: ignore[attr-defined]
+
 __version__: str = _core.__version__  # one place: project(VERSION) in CMakeLists.txt
 
 __all__ = [name for name in dir() if not name.startswith("_") and name not in ("annotations",)]

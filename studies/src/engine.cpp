@@ -322,6 +322,38 @@ std::vector<std::string> scenario_kinds(const std::string& plant) {
   return {"benchmark"};
 }
 
+std::vector<std::pair<std::string, std::string>> spec_parameters(const std::string& plant,
+                                                                 const std::string& controller) {
+  std::vector<std::pair<std::string, std::string>> out;
+  auto add = [&out](const auto& table, const std::string& section) {
+    for (const auto& f : table.fields())
+      out.emplace_back(section + "." + f.name + (f.size > 1 ? "[i]" : ""), f.doc);
+  };
+  const bool qt = plant.rfind("quadruple_tank", 0) == 0;
+  const auto kinds = plant_kinds();
+  if (std::find(kinds.begin(), kinds.end(), plant) == kinds.end())
+    throw std::invalid_argument("spec_parameters(): argument 'plant' must be one of the plant_kinds(), got '" +
+                                plant + "'");
+  if (plant == "coupled_tank") add(coupled_tank_fields(), "plant");
+  else if (plant == "dc_motor_arm") add(dc_motor_arm_fields(), "plant");
+  else add(quadruple_tank_fields(), "plant");
+  if (controller == "pid") add(pid_fields(), "controller");
+  else if (controller == "ansmc") add(adaptive_fields<paper::AnsmcController<double>>(), "controller");
+  else if (controller == "nanfsmc" || controller == "nanfsmc_cross")
+    add(adaptive_fields<paper::NanfsmcController<double>>(), "controller");
+  else
+    throw std::invalid_argument("spec_parameters(): argument 'controller' must be one of the "
+                                "controller_kinds(plant), got '" + controller + "'");
+  if (qt) {
+    out.emplace_back("controller.pairing", "which pump each channel drives: 'rga', 'diagonal' or 'swapped'");
+    out.emplace_back("controller.channel[c].<name>", "a controller parameter of channel c only");
+  }
+  add(rig_fields(), "rig");
+  out.emplace_back("scenario.time_scale", "every time of the scenario multiplied (the levels stay)");
+  out.emplace_back("metrics.settling_band", "the +-band of the settling times [output unit] (default 0.5)");
+  return out;
+}
+
 RunRow run(const RunSpec& spec) {
   const auto t0 = std::chrono::steady_clock::now();
   RunRow row;

@@ -1733,9 +1733,9 @@ class PaperStudy:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
-    def benchmark_runs(self, benchmark: typing.SupportsInt | typing.SupportsIndex) -> list:
+    def benchmark_runs(self, benchmark: int) -> list[BenchmarkRuns]:
         """
-        the three BenchmarkRuns (NANFSMC, ANSMC, PID) of benchmark 1 or 2
+        The three BenchmarkRuns (NANFSMC, ANSMC, PID) of benchmark 1 or 2.
         """
     def calibration_csv(self) -> str:
         ...
@@ -1745,9 +1745,9 @@ class PaperStudy:
         """
         tables.md: what the C++ example prints
         """
-    def traces(self, benchmark: typing.SupportsInt | typing.SupportsIndex) -> dict:
+    def traces(self, benchmark: int) -> dict[str, Trace]:
         """
-        {'NANFSMC': Trace, 'ANSMC': Trace, 'PID': Trace} of seed 1
+        {'NANFSMC': Trace, 'ANSMC': Trace, 'PID': Trace} of seed 1 on benchmark 1 or 2.
         """
     def write(self, out_dir: str) -> list[str]:
         """

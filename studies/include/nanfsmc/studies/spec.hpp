@@ -74,5 +74,9 @@ struct RunRow {
 std::vector<std::string> plant_kinds();
 std::vector<std::string> controller_kinds(const std::string& plant);
 std::vector<std::string> scenario_kinds(const std::string& plant);
+/// Every parameter key a spec with this plant and controller accepts, and its meaning, in the order
+/// plant, controller, rig, scenario, metrics; std::invalid_argument for a kind not listed above.
+std::vector<std::pair<std::string, std::string>> spec_parameters(const std::string& plant,
+                                                                 const std::string& controller);
 
 }  // namespace nanfsmc::studies
