@@ -30,7 +30,8 @@ inline std::unordered_set<const void*>& controllers_in_use() {
 /// RuntimeError when a simulate() on another thread runs controller c.
 inline void check_idle(const void* c, const std::string& where) {
   if (controllers_in_use().count(c))
-    throw std::runtime_error(where + ": the controller is in use by another simulate() (another thread); "
+    throw std::runtime_error(where +
+                             ": the controller is in use by another simulate() (another thread); "
                              "give each thread its own controller (copy.copy(controller))");
 }
 /// c itself, after check_idle.
@@ -68,21 +69,34 @@ const st::FieldTable<typename C::State>& state_fields() {
   static const st::FieldTable<S> table = [] {
     st::FieldTable<S> t("state");
     if constexpr (adaptive)
-      t.array("w", "RBF weights", C::Neurons, [](S& s) -> auto& { return s.w; });
+      t.array(
+          "w", "RBF weights", C::Neurons, [](S & s) -> auto& { return s.w; });
     else
-      t.real("integral", "int e2 dt", [](S& s) -> auto& { return s.integral; });
-    t.real("derivative_x_prev", "filter input", [](S& s) -> auto& { return s.derivative.x_prev; })
-        .real("derivative_d", "filtered derivative", [](S& s) -> auto& { return s.derivative.d; })
-        .flag("derivative_primed", "filter started", [](S& s) -> auto& { return s.derivative.primed; });
+      t.real(
+          "integral", "int e2 dt", [](S & s) -> auto& { return s.integral; });
+    t.real(
+         "derivative_x_prev", "filter input", [](S & s) -> auto& { return s.derivative.x_prev; })
+        .real(
+            "derivative_d", "filtered derivative", [](S & s) -> auto& { return s.derivative.d; })
+        .flag(
+            "derivative_primed", "filter started", [](S & s) -> auto& { return s.derivative.primed; });
     if constexpr (adaptive)
-      t.real("elapsed_s", "start-up clock", [](S& s) -> auto& { return s.elapsed_s; })
-          .real("elapsed_carry", "its rounding carry", [](S& s) -> auto& { return s.elapsed_carry; });
-    t.real("u_last", "last command", [](S& s) -> auto& { return s.u_last; })
-        .real("guard_y_accepted", "last accepted y", [](S& s) -> auto& { return s.guard.y_accepted; })
-        .real("guard_since_accepted_s", "time since", [](S& s) -> auto& { return s.guard.since_accepted_s; })
-        .real("guard_held_s", "hold length", [](S& s) -> auto& { return s.guard.held_s; })
-        .real("guard_last_dt_s", "last dt", [](S& s) -> auto& { return s.guard.last_dt_s; })
-        .flag("guard_primed", "y accepted once", [](S& s) -> auto& { return s.guard.primed; });
+      t.real(
+           "elapsed_s", "start-up clock", [](S & s) -> auto& { return s.elapsed_s; })
+          .real(
+              "elapsed_carry", "its rounding carry", [](S & s) -> auto& { return s.elapsed_carry; });
+    t.real(
+         "u_last", "last command", [](S & s) -> auto& { return s.u_last; })
+        .real(
+            "guard_y_accepted", "last accepted y", [](S & s) -> auto& { return s.guard.y_accepted; })
+        .real(
+            "guard_since_accepted_s", "time since", [](S & s) -> auto& { return s.guard.since_accepted_s; })
+        .real(
+            "guard_held_s", "hold length", [](S & s) -> auto& { return s.guard.held_s; })
+        .real(
+            "guard_last_dt_s", "last dt", [](S & s) -> auto& { return s.guard.last_dt_s; })
+        .flag(
+            "guard_primed", "y accepted once", [](S & s) -> auto& { return s.guard.primed; });
     return t;
   }();
   return table;
@@ -128,7 +142,8 @@ typename C::State state_from(const C& c, py::handle h, const std::string& where)
     const auto d = py::reinterpret_borrow<py::dict>(h);
     if (d.size() != 1 || !d.contains("channel") || !py::isinstance<py::sequence>(d["channel"]) ||
         py::len(d["channel"]) != n)
-      value_error(where, "state", "must hold 'channel' alone: a list of " + std::to_string(n) + " channel states");
+      value_error(where, "state",
+                  "must hold 'channel' alone: a list of " + std::to_string(n) + " channel states");
     const auto l = py::reinterpret_borrow<py::sequence>(d["channel"]);
     for (std::size_t k = 0; k < n; ++k)
       s.channel[k] = from_exact_dict(state_fields<typename C::Channel>(), l[k], where);
@@ -143,29 +158,90 @@ typename C::State state_from(const C& c, py::handle h, const std::string& where)
 
 // ---- what every controller has ---------------------------------------------------------------------
 
-template <typename C, typename Cls>
-void add_state_interface(Cls& cls, const std::string& name) {
-  cls.def("state", [name](const C& c) { return state_dict<C>(idle(c, name + ".state()").state()); },
-          "The whole internal state as a dict of NumPy arrays and numbers (a copy; see the C++ State).");
-  cls.def("set_state", [name](C& c, py::handle s) {
-    (void)idle(c, name + ".set_state()").set_state(state_from(c, s, name + ".set_state()"));
-  },
-          py::arg("state"), "Restores a state() (validated: keys, shapes, finite values, u_last within the limits).");
-  cls.def("reset", [name](C& c) { idle(c, name + ".reset()").reset(); }, "Restart from the initial state (weights 0, filters and start-up clock restarted).");
-  cls.def("__copy__", [name](const C& c) { return C(idle(c, name + ".__copy__()")); });
-  cls.def("__deepcopy__", [name](const C& c, py::dict) { return C(idle(c, name + ".__deepcopy__()")); },
-          py::arg("memo"));
+/// A reference or measurement as C takes it: a number (SISO) or one per channel (MIMO).
+template <typename C>
+auto to_signal(py::handle h, const std::string& where, const char* arg) {
+  if constexpr (detail::is_mimo<C>::value)
+    return to_fixed_vec<C::channels>(h, where, arg);
+  else
+    return to_double(h, where, arg);
+}
+/// A command as Python sees it: a float (SISO) or an array per plant input (MIMO).
+template <typename T>
+auto command_py(const T& u) {
+  if constexpr (std::is_arithmetic_v<T>)
+    return double(u);
+  else
+    return to_numpy(u);
 }
 
-template <typename C, typename ParamsToDict, typename DictToParams>
-void add_pickle(py::class_<C>& cls, ParamsToDict to_d, DictToParams from_d, const std::string& name) {
+/// C(**kwargs) through make(dict of keywords) -> Params, `params` through to_d(Params) -> dict, step,
+/// the functional step next, last_command, state() / set_state(), reset, copy, deepcopy and pickle.
+template <typename C, typename Make, typename ToDict>
+void add_controller_interface(py::class_<C>& cls, const std::string& name, Make make, ToDict to_d,
+                              const char* step_doc) {
+  cls.def(py::init([make](py::kwargs k) {
+    py::dict d(k);
+    return C(make(d));
+  }));
+  cls.def_property_readonly(
+      "params", [to_d](const C& c) { return to_d(c.params()); },
+      "Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).");
+  cls.def(
+      "step",
+      [name](C& c, py::handle yd, py::handle y, py::handle dt) {
+        const std::string w = name + ".step()";
+        const auto r = idle(c, w).step(to_signal<C>(yd, w, "reference"), to_signal<C>(y, w, "measurement"),
+                                       to_double(dt, w, "dt_s"));
+        if constexpr (detail::is_mimo<C>::value) {
+          py::tuple channels(C::channels);
+          for (std::size_t k = 0; k < channels.size(); ++k) channels[k] = status_of(r.channel_status[k]);
+          return py::make_tuple(command_py(r.command), status_of(r.status), channels);
+        } else {
+          return py::make_tuple(command_py(r.command), status_of(r.status));
+        }
+      },
+      py::arg("reference"), py::arg("measurement"), py::arg("dt_s"), step_doc);
+  cls.def(
+      "next",
+      [name](const C& c, py::handle s, py::handle yd, py::handle y, py::handle dt) {
+        const std::string w = name + ".next()";
+        const auto tr = c.next(state_from(c, s, w), to_signal<C>(yd, w, "reference"),
+                               to_signal<C>(y, w, "measurement"), to_double(dt, w, "dt_s"));
+        return py::make_tuple(command_py(tr.result.command), status_of(tr.result.status),
+                              state_dict<C>(tr.state));
+      },
+      py::arg("state"), py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
+      "The functional step: (command, status, next_state) from `state`, as step() would give from it;\n"
+      "this controller is not changed.");
+  cls.def_property_readonly(
+      "last_command", [name](const C& c) { return command_py(idle(c, name).last_command()); },
+      "the last command [input unit] (MIMO: per plant input)");
+  cls.def(
+      "state", [name](const C& c) { return state_dict<C>(idle(c, name + ".state()").state()); },
+      "The whole internal state as a dict of NumPy arrays and numbers (a copy; see the C++ State).");
+  cls.def(
+      "set_state",
+      [name](C& c, py::handle s) {
+        (void)idle(c, name + ".set_state()").set_state(state_from(c, s, name + ".set_state()"));
+      },
+      py::arg("state"),
+      "Restores a state() (validated: keys, shapes, finite values, u_last within the limits).");
+  cls.def(
+      "reset", [name](C& c) { idle(c, name + ".reset()").reset(); },
+      "Restart from the initial state (weights 0, filters and start-up clock restarted).");
+  cls.def("__copy__", [name](const C& c) { return C(idle(c, name + ".__copy__()")); });
+  cls.def(
+      "__deepcopy__", [name](const C& c, py::dict) { return C(idle(c, name + ".__deepcopy__()")); },
+      py::arg("memo"));
   cls.def(py::pickle(
       [to_d, name](const C& c) {
         return py::make_tuple(to_d(c.params()), state_dict<C>(idle(c, name + ".__getstate__()").state()));
       },
-      [from_d, name](const py::tuple& t) {
+      [make, name](const py::tuple& t) {
         if (t.size() != 2) throw py::value_error(name + ".__setstate__(): expected (params, state)");
-        C c(from_d(t[0].cast<py::dict>()));
+        py::dict d = t[0].cast<py::dict>();
+        C c(make(d));
         (void)c.set_state(state_from(c, t[1], name + ".__setstate__()"));
         return c;
       }));
@@ -175,62 +251,41 @@ void add_pickle(py::class_<C>& cls, ParamsToDict to_d, DictToParams from_d, cons
 /// keywords of its own, e.g. Pid's `case`), checked by its field table `t`.
 template <typename C, typename Preset>
 py::class_<C> bind_controller(py::module_& m, const char* name, const std::string& what,
-                              const st::FieldTable<typename C::Params>& t, Preset preset, py::list extra_sig = py::list()) {
+                              const st::FieldTable<typename C::Params>& t, Preset preset,
+                              py::list extra_sig = py::list()) {
   using P = typename C::Params;
   py::dict none;
   const P defaults = preset(none);
   const std::string owner = name;
-  py::class_<C> cls(m, name, (what + "\n\nKeyword arguments (defaults: the paper preset):\n" + kwargs_doc(t, defaults)).c_str());
+  const std::string doc =
+      what + "\n\nKeyword arguments (defaults: the paper preset):\n" + kwargs_doc(t, defaults);
+  py::class_<C> cls(m, name, doc.c_str());
   auto make = [&t, preset, owner](py::dict k) {
     P p = preset(k);  // takes its own keywords out of k
     p = parse_kwargs(t, p, k, owner);
     check(C::validate(p), owner);
     return p;
   };
-  cls.def(py::init([make](py::kwargs k) {
-    py::dict d(k);
-    return C(make(d));
-  }));
+  add_controller_interface(
+      cls, owner, make, [&t](const P& p) { return to_dict(t, p); },
+      "One control step: reference y_d and measurement y [output unit], time since the last\n"
+      "step [s]. Returns (command, status): the command [input unit] and a nanfsmc.Status. A\n"
+      "non-finite input or dt_s <= 0 leaves the state untouched and returns the last command\n"
+      "with a fault bit set.");
   set_signature(cls, t, defaults, extra_sig);
-  cls.def_property_readonly("params", [&t](const C& c) { return to_dict(t, c.params()); },
-                            "Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).");
   cls.def("__repr__", [&t, owner](const C& c) { return params_repr(t, c.params(), owner); });
-  cls.def(
-      "step",
-      [owner](C& c, py::handle yd, py::handle y, py::handle dt) {
-        const auto r = idle(c, owner + ".step()").step(to_double(yd, "step()", "reference"), to_double(y, "step()", "measurement"),
-                              to_double(dt, "step()", "dt_s"));
-        return py::make_tuple(r.command, status_of(r.status));
-      },
-      py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
-      "One control step: reference y_d and measurement y [output unit], time since the last step [s].\n"
-      "Returns (command, status): the command [input unit] and a nanfsmc.Status. A non-finite input or\n"
-      "dt_s <= 0 leaves the state untouched and returns the last command with a fault bit set.");
-  cls.def(
-      "next",
-      [owner](const C& c, py::handle s, py::handle yd, py::handle y, py::handle dt) {
-        const std::string w = owner + ".next()";
-        const auto tr = c.next(state_from(c, s, w), to_double(yd, w, "reference"), to_double(y, w, "measurement"),
-                               to_double(dt, w, "dt_s"));
-        return py::make_tuple(tr.result.command, status_of(tr.result.status), state_dict<C>(tr.state));
-      },
-      py::arg("state"), py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
-      "The functional step: (command, status, next_state) from `state`, as step() would give from it;\n"
-      "this controller is not changed.");
-  cls.def_property_readonly("diagnostics", [owner](const C& c) { return idle(c, owner).diagnostics(); },
-                            "What the last step computed: Diagnostics (NANFSMC, ANSMC) or PidDiagnostics (PID).");
-  cls.def_property_readonly("last_command", [owner](const C& c) { return idle(c, owner).last_command(); },
-                            "the last command [input unit]");
-  add_state_interface<C>(cls, owner);
-  add_pickle(cls, [&t](const P& p) { return to_dict(t, p); }, [make](py::dict d) { return make(d); }, owner);
+  cls.def_property_readonly(
+      "diagnostics", [owner](const C& c) { return idle(c, owner).diagnostics(); },
+      "What the last step computed: Diagnostics (NANFSMC, ANSMC) or PidDiagnostics (PID).");
   return cls;
 }
 
 /// What an adaptive controller has besides: weights, the start-up clock, the network and the gain.
 template <typename C>
 void add_adaptive_interface(py::class_<C>& cls) {
-  cls.def_property_readonly("weights", [](const C& c) { return to_numpy(idle(c, "weights").weights()); },
-                            "RBF output weights w (a copy).");
+  cls.def_property_readonly(
+      "weights", [](const C& c) { return to_numpy(idle(c, "weights").weights()); },
+      "RBF output weights w (a copy).");
   cls.def_property_readonly("elapsed_s", &C::elapsed_s, "time since configuration or reset [s]");
   cls.def_property_readonly("in_startup", &C::in_startup, "True while the start-up schedule applies");
   cls.def(
@@ -242,10 +297,13 @@ void add_adaptive_interface(py::class_<C>& cls) {
         return to_numpy(c.network().activations(x));
       },
       py::arg("e_bar"), py::arg("e_bar_dot"), "RBF activations h(x), Eq. (8), at normalized inputs.");
-  cls.def("delta_bar_of", [](const C& c, py::handle e2) {
-            return map_real(e2, "delta_bar_of()", "e2", [&c](double e) { return c.gain_policy().delta_bar(e); });
-          },
-          py::arg("e2"), "delta_bar [input unit] the gain policy gives for the tracking error e2 after the start-up.");
+  cls.def(
+      "delta_bar_of",
+      [](const C& c, py::handle e2) {
+        return map_real(e2, "delta_bar_of()", "e2", [&c](double e) { return c.gain_policy().delta_bar(e); });
+      },
+      py::arg("e2"),
+      "delta_bar [input unit] the gain policy gives for the tracking error e2 after the start-up.");
 }
 
 // ---- MIMO controllers --------------------------------------------------------------------------------
@@ -255,14 +313,6 @@ py::tuple int_tuple(const std::array<int, N>& a) {
   py::tuple t(N);
   for (int i = 0; i < N; ++i) t[std::size_t(i)] = a[std::size_t(i)];
   return t;
-}
-
-template <typename C, int N = C::channels>
-Eigen::Matrix<double, N, 1> to_fixed(py::handle h, const std::string& where, const char* arg) {
-  Eigen::Matrix<double, N, 1> v;
-  const auto x = to_vector(h, where, arg, N);
-  for (int i = 0; i < N; ++i) v(i) = x[std::size_t(i)];
-  return v;
 }
 
 /// A MimoController C: `channel` (a list of one keyword dict per channel, or one dict for every
@@ -282,11 +332,15 @@ py::class_<C> bind_mimo_controller(py::module_& m, const char* name, const std::
       if (key == "channel") {
         const bool one = py::isinstance<py::dict>(item.second);
         if (!one && (!py::isinstance<py::sequence>(item.second) || py::len(item.second) != std::size_t(N)))
-          type_error(w, "channel", "a dict of channel keywords or a list of " + std::to_string(N) + " of them", item.second);
+          type_error(w, "channel",
+                     "a dict of channel keywords or a list of " + std::to_string(N) + " of them",
+                     item.second);
         for (int c = 0; c < N; ++c) {
-          py::object d = one ? py::reinterpret_borrow<py::object>(item.second) : py::reinterpret_borrow<py::sequence>(item.second)[std::size_t(c)];
+          py::object d = one ? py::reinterpret_borrow<py::object>(item.second)
+                             : py::reinterpret_borrow<py::sequence>(item.second)[std::size_t(c)];
           if (!py::isinstance<py::dict>(d)) type_error(w, "channel[" + std::to_string(c) + "]", "a dict", d);
-          p.channel[std::size_t(c)] = parse_kwargs(t, p.channel[std::size_t(c)], d.cast<py::dict>(), owner + ".channel[" + std::to_string(c) + "]");
+          p.channel[std::size_t(c)] = parse_kwargs(t, p.channel[std::size_t(c)], d.cast<py::dict>(),
+                                                   owner + ".channel[" + std::to_string(c) + "]");
         }
       } else if (key == "pairing") {
         const auto v = to_vector(item.second, w, "pairing", N);
@@ -294,12 +348,15 @@ py::class_<C> bind_mimo_controller(py::module_& m, const char* name, const std::
       } else if (key == "cross" && C::ExtraInputs > 0) {
         const auto a = to_real_array(item.second, w, "cross");
         if (a.ndim() != 2 || a.shape(0) != N || a.shape(1) != C::ExtraInputs)
-          value_error(w, "cross", "must have shape (" + std::to_string(N) + ", " + std::to_string(C::ExtraInputs) + "), got " + shape_str(a));
+          value_error(w, "cross",
+                      "must have shape (" + std::to_string(N) + ", " + std::to_string(C::ExtraInputs) +
+                          "), got " + shape_str(a));
         for (int c = 0; c < N; ++c)
           for (int j = 0; j < C::ExtraInputs; ++j) p.cross[std::size_t(c)][std::size_t(j)] = int(a.at(c, j));
       } else {
-        throw py::type_error(w + " got an unexpected keyword argument '" + key + "' (valid: channel, pairing" +
-                             (C::ExtraInputs > 0 ? ", cross" : "") + ", setting)");
+        throw py::type_error(w + " got an unexpected keyword argument '" + key +
+                             "' (valid: channel, pairing" + (C::ExtraInputs > 0 ? ", cross" : "") +
+                             ", setting)");
       }
     }
     check(C::validate(p), owner);
@@ -318,106 +375,94 @@ py::class_<C> bind_mimo_controller(py::module_& m, const char* name, const std::
     }
     return d;
   };
-  py::class_<C> cls(m, name, (what + "\n\nKeywords: channel (a dict of channel keywords, or one per channel:\n" +
-                              kwargs_doc(t, [&] { py::dict none; return preset(none); }().channel[0]) + "), pairing (plant input per channel)" +
-                              (C::ExtraInputs > 0 ? ", cross (the channels whose e_bar feed each RBF)" : "") + ".")
-                                 .c_str());
-  cls.def(py::init([make](py::kwargs k) {
-    py::dict d(k);
-    return C(make(d));
-  }));
-  cls.def_property_readonly("params", [to_d](const C& c) { return to_d(c.params()); }, "channel (list of dicts), pairing (and cross): type(c)(**c.params) is equal.");
+  py::class_<C> cls(m, name,
+                    (what + "\n\nKeywords: channel (a dict of channel keywords, or one per channel:\n" +
+                     kwargs_doc(t,
+                                [&] {
+                                  py::dict none;
+                                  return preset(none);
+                                }()
+                                    .channel[0]) +
+                     "), pairing (plant input per channel)" +
+                     (C::ExtraInputs > 0 ? ", cross (the channels whose e_bar feed each RBF)" : "") + ".")
+                        .c_str());
+  add_controller_interface(
+      cls, owner, make, to_d,
+      "One step: references and measurements per channel (N,), dt [s]. Returns (command per\n"
+      "plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves\n"
+      "every channel untouched.");
   cls.def("__repr__", [&t, owner](const C& c) {
     std::string s = owner + "(pairing=" + repr_str(int_tuple<N>(c.params().pairing)) + ", channel=[";
-    for (int k = 0; k < N; ++k) s += (k ? ", " : "") + params_repr(t, c.params().channel[std::size_t(k)], "dict");
+    for (int k = 0; k < N; ++k)
+      s += (k ? ", " : "") + params_repr(t, c.params().channel[std::size_t(k)], "dict");
     return s + "])";
   });
-  cls.def_property_readonly_static("channels", [](py::object) { return N; }, "number of channels");
+  cls.def_property_readonly_static(
+      "channels", [](py::object) { return N; }, "number of channels");
   cls.def(
-      "step",
-      [owner](C& c, py::handle yd, py::handle y, py::handle dt) {
-        const std::string w = owner + ".step()";
-        const auto r = idle(c, w).step(to_fixed<C>(yd, w, "reference"), to_fixed<C>(y, w, "measurement"), to_double(dt, w, "dt_s"));
-        py::tuple chs(N);
-        for (int k = 0; k < N; ++k) chs[std::size_t(k)] = status_of(r.channel_status[std::size_t(k)]);
-        return py::make_tuple(to_numpy(r.command), status_of(r.status), chs);
+      "diagnostics",
+      [](const C& c, int k) {
+        if (k < 0 || k >= N) throw py::index_error("diagnostics(): channel out of range");
+        return idle(c, "diagnostics()").diagnostics(k);
       },
-      py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
-      "One step: references and measurements per channel (N,), dt [s]. Returns (command per plant input (N,),\n"
-      "Status, per-channel Status). Atomic: a fault on any channel leaves every channel untouched.");
-  cls.def(
-      "next",
-      [owner](const C& c, py::handle s, py::handle yd, py::handle y, py::handle dt) {
-        const std::string w = owner + ".next()";
-        const auto tr = c.next(state_from(c, s, w), to_fixed<C>(yd, w, "reference"), to_fixed<C>(y, w, "measurement"),
-                               to_double(dt, w, "dt_s"));
-        return py::make_tuple(to_numpy(tr.result.command), status_of(tr.result.status), state_dict<C>(tr.state));
-      },
-      py::arg("state"), py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
-      "The functional step: (command, status, next_state) from `state`; this controller is not changed.");
-  cls.def("diagnostics", [](const C& c, int k) {
-    if (k < 0 || k >= N) throw py::index_error("diagnostics(): channel out of range");
-    return idle(c, "diagnostics()").diagnostics(k);
-  }, py::arg("channel"), "What the last step computed on channel `channel`.");
-  cls.def_property_readonly("last_command", [](const C& c) { return to_numpy(idle(c, "last_command").last_command()); }, "last command per plant input");
+      py::arg("channel"), "What the last step computed on channel `channel`.");
   if constexpr (detail::weight_count<C>::value > 0)
-    cls.def("weights", [](const C& c, int k) {
-      if (k < 0 || k >= N) throw py::index_error("weights(): channel out of range");
-      return to_numpy(idle(c, "weights()").weights(k));
-    }, py::arg("channel"), "RBF weights of channel `channel` (a copy).");
-  add_state_interface<C>(cls, owner);
-  add_pickle(cls, to_d, [make](py::dict d) { return make(d); }, owner);
+    cls.def(
+        "weights",
+        [](const C& c, int k) {
+          if (k < 0 || k >= N) throw py::index_error("weights(): channel out of range");
+          return to_numpy(idle(c, "weights()").weights(k));
+        },
+        py::arg("channel"), "RBF weights of channel `channel` (a copy).");
   return cls;
 }
 
 // ---- plants ----------------------------------------------------------------------------------------------
 
-template <int N>
-Eigen::Matrix<double, N, 1> to_fixed_vec(py::handle h, const std::string& where, const char* arg, bool broadcast) {
-  Eigen::Matrix<double, N, 1> v;
-  if (broadcast && !py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h)) {
-    v.setConstant(to_double(h, where, arg));
-    return v;
-  }
-  const auto x = to_vector(h, where, arg, N);
-  for (int i = 0; i < N; ++i) v(i) = x[std::size_t(i)];
-  return v;
-}
-
 /// A plant, bound as its Params (a value), with its dimensions, units, derivative and output.
 template <typename Plant>
 py::class_<typename Plant::Params> bind_plant(py::module_& m, const char* name, const char* what,
-                                             const st::FieldTable<typename Plant::Params>& t,
-                                             typename Plant::Params (*preset)()) {
+                                              const st::FieldTable<typename Plant::Params>& t,
+                                              typename Plant::Params (*preset)()) {
   using P = typename Plant::Params;
   auto cls = bind_params<P>(m, name, what, t, preset, [](const P& p) { return Plant::validate(p); });
-  cls.def_property_readonly_static("state_dim", [](py::object) { return Plant::state_dim; }, "number of states");
-  cls.def_property_readonly_static("input_dim", [](py::object) { return Plant::input_dim; }, "number of inputs");
-  cls.def_property_readonly_static("output_dim", [](py::object) { return Plant::output_dim; }, "number of outputs");
-  cls.def_property_readonly_static("output_unit", [](py::object) { return Plant::output_unit; }, "unit of y");
-  cls.def_property_readonly_static("input_unit", [](py::object) { return Plant::input_unit; }, "unit of u");
+  cls.def_property_readonly_static(
+      "state_dim", [](py::object) { return Plant::state_dim; }, "number of states");
+  cls.def_property_readonly_static(
+      "input_dim", [](py::object) { return Plant::input_dim; }, "number of inputs");
+  cls.def_property_readonly_static(
+      "output_dim", [](py::object) { return Plant::output_dim; }, "number of outputs");
+  cls.def_property_readonly_static(
+      "output_unit", [](py::object) { return Plant::output_unit; }, "unit of y");
+  cls.def_property_readonly_static(
+      "input_unit", [](py::object) { return Plant::input_unit; }, "unit of u");
   const std::string n = name;
   cls.def(
       "derivative",
       [n](const P& p, py::handle x, py::handle u) {
         const std::string w = n + ".derivative()";
-        return to_numpy(Plant(p).derivative(to_fixed_vec<Plant::state_dim>(x, w, "x", false),
+        return to_numpy(Plant(p).derivative(to_fixed_vec<Plant::state_dim>(x, w, "x"),
                                             to_fixed_vec<Plant::input_dim>(u, w, "u", true)));
       },
       py::arg("x"), py::arg("u"), "dx/dt at state x and input u (a number: every input).");
   cls.def(
-      "output", [n](const P& p, py::handle x) { return to_numpy(Plant(p).output(to_fixed_vec<Plant::state_dim>(x, n + ".output()", "x", false))); },
+      "output",
+      [n](const P& p, py::handle x) {
+        return to_numpy(Plant(p).output(to_fixed_vec<Plant::state_dim>(x, n + ".output()", "x")));
+      },
       py::arg("x"), "y = h(x) [output unit].");
   cls.def(
       "step_zoh",
       [n](const P& p, py::handle x, py::handle u, double dt_s, int substeps) {
         const std::string w = n + ".step_zoh()";
         if (!(dt_s > 0) || substeps < 1) value_error(w, "dt_s", "must be > 0 with substeps >= 1");
-        return to_numpy(integrate_zoh(Plant(p), typename Plant::State(to_fixed_vec<Plant::state_dim>(x, w, "x", false)),
-                                      typename Plant::Input(to_fixed_vec<Plant::input_dim>(u, w, "u", true)), dt_s, substeps));
+        return to_numpy(integrate_zoh(
+            Plant(p), typename Plant::State(to_fixed_vec<Plant::state_dim>(x, w, "x")),
+            typename Plant::Input(to_fixed_vec<Plant::input_dim>(u, w, "u", true)), dt_s, substeps));
       },
       py::arg("x"), py::arg("u"), py::arg("dt_s"), py::arg("substeps") = 4,
-      "The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's integrator.");
+      "The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's "
+      "integrator.");
   return cls;
 }
 
@@ -442,10 +487,11 @@ Trace<double> run_simulate(const Plant& plant, C& controller, const Scenario<dou
   TraceRecorder<Plant, C> recorder(plant, rig);
   const std::size_t bytes = recorder.bytes(scenario);
   if (bytes > std::size_t(limit))
-    throw py::value_error(std::string(w) + ": the trace would take " + mib(double(bytes)) + " (" +
-                          std::to_string(recorder.rows(scenario)) + " samples), more than max_trace_bytes = " +
-                          mib(double(limit)) + "; pass a larger max_trace_bytes=, record fewer samples " +
-                          "(Rig(record_every=...)), or use run_batch() with keep_trace=False for metrics alone");
+    throw py::value_error(
+        std::string(w) + ": the trace would take " + mib(double(bytes)) + " (" +
+        std::to_string(recorder.rows(scenario)) + " samples), more than max_trace_bytes = " +
+        mib(double(limit)) + "; pass a larger max_trace_bytes=, record fewer samples " +
+        "(Rig(record_every=...)), or use run_batch() with keep_trace=False for metrics alone");
   recorder.reserve(scenario);
   bool interrupted = false;
   auto observe = [&](const LoopSample<Plant>& s, const C& c) {

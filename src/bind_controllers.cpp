@@ -37,21 +37,25 @@ static void bind_status(py::module_& m) {
     members.append(py::make_tuple(f.first, int(f.second)));
     as_dict[f.first] = int(f.second);
   }
-  status_class() = py::module_::import("enum").attr("IntFlag")("Status", members, py::arg("module") = "nanfsmc._core");
+  status_class() =
+      py::module_::import("enum").attr("IntFlag")("Status", members, py::arg("module") = "nanfsmc._core");
   status_class().attr("__doc__") =
       "Bit flags of one control step (C++ nanfsmc::Status). Faults (measurement_invalid, reference_invalid,\n"
-      "dt_invalid, internal_fault): the state was left untouched and the last command held. Saturation bits:\n"
+      "dt_invalid, internal_fault): the state was left untouched and the last command held. Saturation "
+      "bits:\n"
       "the command was clipped.";
   m.attr("Status") = status_class();
   m.attr("STATUS_FLAGS") = as_dict;
-  m.def("is_fault", py::vectorize([](StatusBits s) { return is_fault(static_cast<Status>(s)); }), py::arg("status"),
+  m.def("is_fault", py::vectorize([](StatusBits s) { return is_fault(static_cast<Status>(s)); }),
+        py::arg("status"),
         "True where the status bits mark a rejected sample (state untouched, command held).");
 }
 
 template <typename D, typename Cls>
 void repr_fields(Cls& cls, const char* name, std::vector<std::pair<const char*, double D::*>> fields) {
   for (const auto& f : fields) cls.def_readonly(f.first, f.second);
-  cls.def_property_readonly("status", [](const D& d) { return status_of(d.status); }, "nanfsmc.Status");
+  cls.def_property_readonly(
+      "status", [](const D& d) { return status_of(d.status); }, "nanfsmc.Status");
   cls.def("__repr__", [name, fields](const D& d) {
     std::string s = std::string(name) + "(";
     for (const auto& f : fields) s += std::string(f.first) + "=" + fmt_number(d.*(f.second)) + ", ";
@@ -61,17 +65,31 @@ void repr_fields(Cls& cls, const char* name, std::vector<std::pair<const char*, 
 
 static void bind_diagnostics(py::module_& m) {
   using D = ChannelDiagnostics<double>;
-  py::class_<D> d(m, "Diagnostics",
-                  "What one step of NANFSMC / ANSMC computed: e2 (17), e2_dot, S (16), u_hat (6), u_sd (28), delta_bar,\n"
-                  "Q_inv and the command (13), in the plant's units.");
-  repr_fields<D>(d, "Diagnostics", {{"e2", &D::e2}, {"e2_dot", &D::e2_dot}, {"S", &D::S}, {"u_hat", &D::u_hat},
-                                    {"u_sd", &D::u_sd}, {"delta_bar", &D::delta_bar}, {"Q_inv", &D::Q_inv},
-                                    {"command", &D::command}});
+  py::class_<D> d(
+      m, "Diagnostics",
+      "What one step of NANFSMC / ANSMC computed: e2 (17), e2_dot, S (16), u_hat (6), u_sd (28), delta_bar,\n"
+      "Q_inv and the command (13), in the plant's units.");
+  repr_fields<D>(d, "Diagnostics",
+                 {{"e2", &D::e2},
+                  {"e2_dot", &D::e2_dot},
+                  {"S", &D::S},
+                  {"u_hat", &D::u_hat},
+                  {"u_sd", &D::u_sd},
+                  {"delta_bar", &D::delta_bar},
+                  {"Q_inv", &D::Q_inv},
+                  {"command", &D::command}});
   using PD = PidDiagnostics<double>;
   py::class_<PD> pd(m, "PidDiagnostics",
-                    "What one step of the PID of Eq. (31) computed: e2, e2_dot, the terms p, i, d, the raw and the clipped command.");
-  repr_fields<PD>(pd, "PidDiagnostics", {{"e2", &PD::e2}, {"e2_dot", &PD::e2_dot}, {"p", &PD::p}, {"i", &PD::i},
-                                         {"d", &PD::d}, {"raw_command", &PD::raw_command}, {"command", &PD::command}});
+                    "What one step of the PID of Eq. (31) computed: e2, e2_dot, the terms p, i, d, the raw "
+                    "and the clipped command.");
+  repr_fields<PD>(pd, "PidDiagnostics",
+                  {{"e2", &PD::e2},
+                   {"e2_dot", &PD::e2_dot},
+                   {"p", &PD::p},
+                   {"i", &PD::i},
+                   {"d", &PD::d},
+                   {"raw_command", &PD::raw_command},
+                   {"command", &PD::command}});
 }
 
 /// The `setting` keyword taken out of k ('P-' when absent).
@@ -84,33 +102,40 @@ static QtsSetting pop_setting(py::dict& k, const std::string& owner) {
 
 void bind_controllers(py::module_& m) {
   bind_status(m);
-  bind_choice(m, "AdaptationForm", st::adaptive_fields<NanfsmcC>(), "form", "Discrete form of the adaptive law, Eq. (26).");
-  bind_choice(m, "UpdateOrder", st::adaptive_fields<NanfsmcC>(), "order", "Order of the weight update and the output in a step.");
+  bind_choice(m, "AdaptationForm", st::adaptive_fields<NanfsmcC>(), "form",
+              "Discrete form of the adaptive law, Eq. (26).");
+  bind_choice(m, "UpdateOrder", st::adaptive_fields<NanfsmcC>(), "order",
+              "Order of the weight update and the output in a step.");
   bind_choice(m, "AntiWindup", st::pid_fields(), "anti_windup", "Anti-windup of the PID integrator.");
   bind_choice(m, "DerivativeOn", st::pid_fields(), "derivative_on", "What the PID derivative acts on.");
   bind_diagnostics(m);
 
-  auto nanfsmc = bind_controller<NanfsmcC>(
-      m, "Nanfsmc",
-      "NANFSMC: adaptive neural sliding-mode control with the fuzzy-tuned robustness gain delta_bar(e2) of Eq. (30)\n"
-      "(15 RBF neurons, 16-breakpoint TS table).",
-      st::adaptive_fields<NanfsmcC>(), [](py::dict&) { return paper::nanfsmc<double>(); });
+  auto nanfsmc = bind_controller<NanfsmcC>(m, "Nanfsmc",
+                                           "NANFSMC: adaptive neural sliding-mode control with the "
+                                           "fuzzy-tuned robustness gain delta_bar(e2) of Eq. (30)\n"
+                                           "(15 RBF neurons, 16-breakpoint TS table).",
+                                           st::adaptive_fields<NanfsmcC>(),
+                                           [](py::dict&) { return paper::nanfsmc<double>(); });
   add_adaptive_interface(nanfsmc);
-  auto ansmc = bind_controller<AnsmcC>(m, "Ansmc", "ANSMC: adaptive neural sliding-mode control with a fixed robustness gain delta_bar.",
-                                       st::adaptive_fields<AnsmcC>(), [](py::dict&) { return paper::ansmc<double>(); });
+  auto ansmc = bind_controller<AnsmcC>(
+      m, "Ansmc", "ANSMC: adaptive neural sliding-mode control with a fixed robustness gain delta_bar.",
+      st::adaptive_fields<AnsmcC>(), [](py::dict&) { return paper::ansmc<double>(); });
   add_adaptive_interface(ansmc);
 
   py::object Param = py::module_::import("inspect").attr("Parameter");
   py::list case_sig;
   case_sig.append(Param("case", Param.attr("KEYWORD_ONLY"), py::arg("default") = 1));
   auto pid = bind_controller<PidC>(
-      m, "Pid", "PID of Eq. (31) with a filtered derivative. case: the Table II case 1..7 whose kp, ki, kd are the defaults.",
+      m, "Pid",
+      "PID of Eq. (31) with a filtered derivative. case: the Table II case 1..7 whose kp, ki, kd are the "
+      "defaults.",
       st::pid_fields(),
       [](py::dict& k) {
         int case_no = 1;
         if (k.contains("case")) {
           const long long c = to_int(k["case"], "Pid()", "case");
-          if (c < 1 || c > 7) value_error("Pid()", "case", "must be a Table II case 1..7, got " + std::to_string(c));
+          if (c < 1 || c > 7)
+            value_error("Pid()", "case", "must be a Table II case 1..7, got " + std::to_string(c));
           case_no = int(c);
           PyDict_DelItemString(k.ptr(), "case");
         }
@@ -124,18 +149,23 @@ void bind_controllers(py::module_& m) {
   using MA = qts::AnsmcController<double>;
   using MP = qts::PidController<double>;
   using MX = qts::NanfsmcCrossController<double>;
-  bind_mimo_controller<MN>(m, "MimoNanfsmc", "MIMO NANFSMC: one NANFSMC channel per output (defaults: the QTS preset of `setting`).",
-                           st::adaptive_fields<MN::Channel>(),
-                           [](py::dict& k) { return qts::nanfsmc<double>(pop_setting(k, "MimoNanfsmc")); });
-  bind_mimo_controller<MA>(m, "MimoAnsmc", "MIMO ANSMC: one ANSMC channel per output (defaults: the QTS preset of `setting`).",
-                           st::adaptive_fields<MA::Channel>(),
-                           [](py::dict& k) { return qts::ansmc<double>(pop_setting(k, "MimoAnsmc")); });
-  bind_mimo_controller<MP>(m, "DecentralizedPid", "Decentralized PID: one Eq. (31) loop per output (defaults: the QTS preset).",
-                           st::pid_fields(), [](py::dict& k) { return qts::pid<double>(pop_setting(k, "DecentralizedPid")); });
-  bind_mimo_controller<MX>(m, "MimoNanfsmcCross",
-                           "MIMO NANFSMC whose channels also see the other channel's e_bar (3 RBF inputs, 45 neurons).",
-                           st::adaptive_fields<MX::Channel>(),
-                           [](py::dict& k) { return qts::nanfsmc_cross<double>(pop_setting(k, "MimoNanfsmcCross")); });
+  bind_mimo_controller<MN>(
+      m, "MimoNanfsmc",
+      "MIMO NANFSMC: one NANFSMC channel per output (defaults: the QTS preset of `setting`).",
+      st::adaptive_fields<MN::Channel>(),
+      [](py::dict& k) { return qts::nanfsmc<double>(pop_setting(k, "MimoNanfsmc")); });
+  bind_mimo_controller<MA>(
+      m, "MimoAnsmc", "MIMO ANSMC: one ANSMC channel per output (defaults: the QTS preset of `setting`).",
+      st::adaptive_fields<MA::Channel>(),
+      [](py::dict& k) { return qts::ansmc<double>(pop_setting(k, "MimoAnsmc")); });
+  bind_mimo_controller<MP>(
+      m, "DecentralizedPid", "Decentralized PID: one Eq. (31) loop per output (defaults: the QTS preset).",
+      st::pid_fields(), [](py::dict& k) { return qts::pid<double>(pop_setting(k, "DecentralizedPid")); });
+  bind_mimo_controller<MX>(
+      m, "MimoNanfsmcCross",
+      "MIMO NANFSMC whose channels also see the other channel's e_bar (3 RBF inputs, 45 neurons).",
+      st::adaptive_fields<MX::Channel>(),
+      [](py::dict& k) { return qts::nanfsmc_cross<double>(pop_setting(k, "MimoNanfsmcCross")); });
 }
 
 }  // namespace nanfsmc::bindings

@@ -62,15 +62,17 @@ template <typename Plant, typename C>
 void def_simulate_python_one(py::module_& m) {
   m.def(
       "simulate",
-      [](const PythonPlantSpec& plant, C& controller, const Scenario<double>& scenario, const RigConfig<double>& rig,
-         py::handle max_trace_bytes) {
+      [](const PythonPlantSpec& plant, C& controller, const Scenario<double>& scenario,
+         const RigConfig<double>& rig, py::handle max_trace_bytes) {
         if (plant.input_dim != Plant::input_dim || plant.output_dim != Plant::output_dim)
           throw py::type_error("simulate(): the PythonPlant's inputs/outputs do not fit this controller");
         if (int(scenario.initial_state.size()) > plant.state_dim)
           value_error("simulate()", "scenario.initial_state", "has more entries than the plant's state_dim");
         for (const auto& d : scenario.disturbances)
-          if (d.state_index >= plant.state_dim) value_error("simulate()", "scenario.disturbances", "names a state beyond state_dim");
-        Trace<double> tr = run_simulate(Plant(plant), controller, scenario, rig, max_trace_bytes, false);  // calls Python
+          if (d.state_index >= plant.state_dim)
+            value_error("simulate()", "scenario.disturbances", "names a state beyond state_dim");
+        Trace<double> tr =
+            run_simulate(Plant(plant), controller, scenario, rig, max_trace_bytes, false);  // calls Python
         tr.output_unit = plant.output_unit;
         tr.input_unit = plant.input_unit;
         return tr;
@@ -91,15 +93,18 @@ void bind_python_plant(py::module_& m) {
       "A plant given as Python callables, simulated by the rig like the C++ plants (RK4 in C++):\n"
       "  rhs(x, u) -> dx/dt (state_dim,), output(x) -> y (a float, or (output_dim,)),\n"
       "x a float64 array (state_dim,), u (input_dim,). For prototyping: every derivative is a Python call.");
-  cls.def(py::init([](py::object rhs, py::object output, int state_dim, int input_dim, int output_dim, std::string ou,
-                      std::string iu) {
+  cls.def(py::init([](py::object rhs, py::object output, int state_dim, int input_dim, int output_dim,
+                      std::string ou, std::string iu) {
             const char* w = "PythonPlant()";
             if (!PyCallable_Check(rhs.ptr())) type_error(w, "rhs", "a callable rhs(x, u)", rhs);
             if (!PyCallable_Check(output.ptr())) type_error(w, "output", "a callable output(x)", output);
             if (state_dim < 1 || state_dim > kMaxStates)
-              value_error(w, "state_dim", "must be in 1.." + std::to_string(kMaxStates) + ", got " + std::to_string(state_dim));
+              value_error(
+                  w, "state_dim",
+                  "must be in 1.." + std::to_string(kMaxStates) + ", got " + std::to_string(state_dim));
             if (!((input_dim == 1 && output_dim == 1) || (input_dim == 2 && output_dim == 2)))
-              value_error(w, "input_dim", "and output_dim must be 1 and 1 (SISO) or 2 and 2 (the MIMO controllers)");
+              value_error(w, "input_dim",
+                          "and output_dim must be 1 and 1 (SISO) or 2 and 2 (the MIMO controllers)");
             return PythonPlantSpec{rhs, output, state_dim, input_dim, output_dim, ou, iu};
           }),
           py::arg("rhs"), py::arg("output"), py::kw_only(), py::arg("state_dim"), py::arg("input_dim") = 1,
@@ -110,9 +115,9 @@ void bind_python_plant(py::module_& m) {
   cls.def_readonly("output_unit", &PythonPlantSpec::output_unit);
   cls.def_readonly("input_unit", &PythonPlantSpec::input_unit);
   cls.def("__repr__", [](const PythonPlantSpec& p) {
-    return "PythonPlant(state_dim=" + std::to_string(p.state_dim) + ", input_dim=" + std::to_string(p.input_dim) +
-           ", output_dim=" + std::to_string(p.output_dim) + ", output_unit='" + p.output_unit + "', input_unit='" +
-           p.input_unit + "')";
+    return "PythonPlant(state_dim=" + std::to_string(p.state_dim) +
+           ", input_dim=" + std::to_string(p.input_dim) + ", output_dim=" + std::to_string(p.output_dim) +
+           ", output_unit='" + p.output_unit + "', input_unit='" + p.input_unit + "')";
   });
 
   def_simulate_python<PythonPlant<1, 1>, paper::NanfsmcController<double>, paper::AnsmcController<double>,

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -47,7 +48,8 @@ void bind_mimo(py::module_& m);  // src/bind_mimo.cpp (built when the file exist
   const std::string tname = py::str(py::type::handle_of(got).attr("__name__"));
   throw py::type_error(where + ": argument '" + arg + "' must be " + what + ", got " + tname);
 }
-[[noreturn]] inline void value_error(const std::string& where, const std::string& arg, const std::string& what) {
+[[noreturn]] inline void value_error(const std::string& where, const std::string& arg,
+                                     const std::string& what) {
   throw py::value_error(where + ": argument '" + arg + "' " + what);
 }
 
@@ -64,7 +66,8 @@ inline double to_double(py::handle h, const std::string& where, const std::strin
   if (is_bool(h) || PyUnicode_Check(h.ptr()) || PyBytes_Check(h.ptr()) || PyComplex_Check(h.ptr()) ||
       !(PyFloat_Check(h.ptr()) || PyLong_Check(h.ptr()) || py::hasattr(h, "__float__")))
     type_error(where, arg, "a real number", h);
-  if (py::isinstance(h, py::module_::import("numpy").attr("complexfloating"))) type_error(where, arg, "a real number", h);
+  if (py::isinstance(h, py::module_::import("numpy").attr("complexfloating")))
+    type_error(where, arg, "a real number", h);
   const double v = PyFloat_AsDouble(h.ptr());
   if (PyErr_Occurred()) {
     PyErr_Clear();
@@ -75,7 +78,8 @@ inline double to_double(py::handle h, const std::string& where, const std::strin
 
 /// An integer: int or a NumPy integer (not bool, not float).
 inline long long to_int(py::handle h, const std::string& where, const std::string& arg) {
-  if (is_bool(h) || PyFloat_Check(h.ptr()) || !py::hasattr(h, "__index__")) type_error(where, arg, "an integer", h);
+  if (is_bool(h) || PyFloat_Check(h.ptr()) || !py::hasattr(h, "__index__"))
+    type_error(where, arg, "an integer", h);
   const long long v = PyLong_AsLongLong(py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr())).ptr());
   if (PyErr_Occurred()) {
     PyErr_Clear();
@@ -113,7 +117,8 @@ inline QtsSetting to_setting(py::handle h, const std::string& where) {
 
 /// A non-empty sequence of integers >= 0 (noise seeds).
 inline std::vector<std::uint64_t> to_seeds(py::handle h, const char* where) {
-  if (!py::isinstance<py::sequence>(h) || PyUnicode_Check(h.ptr())) type_error(where, "seeds", "a sequence of integers", h);
+  if (!py::isinstance<py::sequence>(h) || PyUnicode_Check(h.ptr()))
+    type_error(where, "seeds", "a sequence of integers", h);
   std::vector<std::uint64_t> out;
   for (py::handle x : py::reinterpret_borrow<py::sequence>(h)) {
     const long long v = to_int(x, where, "seeds");
@@ -135,32 +140,42 @@ inline unsigned to_threads(py::handle h, const char* where) {
 
 inline std::string shape_str(const py::array& a) {
   std::string s = "(";
-  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += std::to_string(a.shape(i)) + (a.ndim() == 1 || i + 1 < a.ndim() ? "," : "");
+  for (py::ssize_t i = 0; i < a.ndim(); ++i)
+    s += std::to_string(a.shape(i)) + (a.ndim() == 1 || i + 1 < a.ndim() ? "," : "");
   if (a.ndim() > 1) s.pop_back();
   return s + ")";
 }
 
-/// Any array-like of real numbers as a float64 C-contiguous array (bool, complex, str, object rejected).
-inline py::array_t<double, py::array::c_style> to_real_array(py::handle h, const std::string& where,
-                                                           const std::string& arg) {
+/// Any array-like of numbers as a C-contiguous array of T: float64 (real numbers only) or complex128
+/// (complex numbers too). bool, str and object arrays are rejected.
+template <typename T>
+py::array_t<T, py::array::c_style> to_array(py::handle h, const std::string& where, const std::string& arg) {
+  constexpr bool complex = !std::is_floating_point_v<T>;
+  const char* what = complex ? "an array of complex numbers" : "an array of real numbers";
   if (PyUnicode_Check(h.ptr()) || PyBytes_Check(h.ptr()) || h.is_none() || PyDict_Check(h.ptr()))
-    type_error(where, arg, "an array of real numbers", h);
+    type_error(where, arg, what, h);
   py::object np = py::module_::import("numpy");
   py::array a;
   try {
     a = np.attr("asarray")(h);
   } catch (py::error_already_set&) {
-    type_error(where, arg, "an array of real numbers", h);
+    type_error(where, arg, what, h);
   }
   const char kind = a.dtype().kind();
-  if (kind != 'f' && kind != 'i' && kind != 'u')
-    throw py::type_error(where + ": argument '" + arg + "' must be an array of real numbers, got dtype " +
+  if (kind != 'f' && kind != 'i' && kind != 'u' && !(complex && kind == 'c'))
+    throw py::type_error(where + ": argument '" + arg + "' must be " + what + ", got dtype " +
                          py::str(a.dtype()).cast<std::string>());
-  return np.attr("ascontiguousarray")(a, py::arg("dtype") = "float64").cast<py::array_t<double, py::array::c_style>>();
+  return np.attr("ascontiguousarray")(a, py::arg("dtype") = complex ? "complex128" : "float64")
+      .template cast<py::array_t<T, py::array::c_style>>();
+}
+inline py::array_t<double, py::array::c_style> to_real_array(py::handle h, const std::string& where,
+                                                             const std::string& arg) {
+  return to_array<double>(h, where, arg);
 }
 
 /// A 1-D real array; `size` < 0: any length.
-inline std::vector<double> to_vector(py::handle h, const std::string& where, const std::string& arg, long size = -1) {
+inline std::vector<double> to_vector(py::handle h, const std::string& where, const std::string& arg,
+                                     long size = -1) {
   const auto a = to_real_array(h, where, arg);
   if (a.ndim() != 1) value_error(where, arg, "must be 1-D, got shape " + shape_str(a));
   if (size >= 0 && a.shape(0) != size)
@@ -168,12 +183,28 @@ inline std::vector<double> to_vector(py::handle h, const std::string& where, con
   return std::vector<double>(a.data(), a.data() + a.shape(0));
 }
 
+/// A real vector of N entries; broadcast: a number gives every entry.
+template <int N>
+Eigen::Matrix<double, N, 1> to_fixed_vec(py::handle h, const std::string& where, const char* arg,
+                                         bool broadcast = false) {
+  Eigen::Matrix<double, N, 1> v;
+  if (broadcast && !py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h)) {
+    v.setConstant(to_double(h, where, arg));
+    return v;
+  }
+  const auto x = to_vector(h, where, arg, N);
+  for (int i = 0; i < N; ++i) v(i) = x[std::size_t(i)];
+  return v;
+}
+
 /// A rows x cols real matrix.
-inline Eigen::MatrixXd to_matrix(py::handle h, const std::string& where, const std::string& arg, long rows, long cols) {
+inline Eigen::MatrixXd to_matrix(py::handle h, const std::string& where, const std::string& arg, long rows,
+                                 long cols) {
   const auto a = to_real_array(h, where, arg);
   if (a.ndim() != 2 || a.shape(0) != rows || a.shape(1) != cols)
     value_error(where, arg,
-                "must have shape (" + std::to_string(rows) + ", " + std::to_string(cols) + "), got shape " + shape_str(a));
+                "must have shape (" + std::to_string(rows) + ", " + std::to_string(cols) + "), got shape " +
+                    shape_str(a));
   Eigen::MatrixXd m(rows, cols);
   for (long i = 0; i < rows; ++i)
     for (long j = 0; j < cols; ++j) m(i, j) = a.at(i, j);
@@ -183,7 +214,8 @@ inline Eigen::MatrixXd to_matrix(py::handle h, const std::string& where, const s
 /// f applied to a real scalar (-> float) or elementwise to an array-like (-> float64 array, same shape).
 template <typename F>
 py::object map_real(py::handle h, const std::string& where, const std::string& arg, F f) {
-  if (!py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h)) return py::float_(f(to_double(h, where, arg)));
+  if (!py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h))
+    return py::float_(f(to_double(h, where, arg)));
   const auto a = to_real_array(h, where, arg);
   py::array_t<double> out(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()));
   const double* in = a.data();
@@ -195,7 +227,8 @@ py::object map_real(py::handle h, const std::string& where, const std::string& a
 template <typename Vec>
 py::array_t<double> to_numpy(const Vec& v) {
   py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
-  for (py::ssize_t i = 0; i < static_cast<py::ssize_t>(v.size()); ++i) a.mutable_at(i) = double(v[std::size_t(i)]);
+  for (py::ssize_t i = 0; i < static_cast<py::ssize_t>(v.size()); ++i)
+    a.mutable_at(i) = double(v[std::size_t(i)]);
   return a;
 }
 
@@ -228,12 +261,14 @@ inline py::dict& choice_enums() {
 }
 /// Registers `cls_name` as a str-valued Python Enum of the words of choice field `field`.
 template <typename P>
-void bind_choice(py::module_& m, const char* cls_name, const st::FieldTable<P>& t, const char* field, const char* doc) {
+void bind_choice(py::module_& m, const char* cls_name, const st::FieldTable<P>& t, const char* field,
+                 const char* doc) {
   const st::Field<P>* f = t.find(field);
   py::list members;
   for (const auto& w : f->words) members.append(py::make_tuple(w, w));
-  py::object e = py::module_::import("enum").attr("Enum")(cls_name, members, py::arg("module") = "nanfsmc._core",
-                                                         py::arg("type") = py::module_::import("builtins").attr("str"));
+  py::object e =
+      py::module_::import("enum").attr("Enum")(cls_name, members, py::arg("module") = "nanfsmc._core",
+                                               py::arg("type") = py::module_::import("builtins").attr("str"));
   e.attr("__doc__") = doc;
   m.attr(cls_name) = e;
   choice_enums()[field] = e;
@@ -250,7 +285,8 @@ inline std::string config_name(const ConfigError& e) {
 /// Raises ValueError naming the keyword when e holds an error.
 inline void check(const ConfigError& e, const std::string& owner) {
   if (e.ok()) return;
-  throw py::value_error(owner + "(): invalid argument '" + config_name(e) + "' = " + fmt_number(e.value) + ": " + e.requirement);
+  throw py::value_error(owner + "(): invalid argument '" + config_name(e) + "' = " + fmt_number(e.value) +
+                        ": " + e.requirement);
 }
 
 template <typename P>
@@ -264,7 +300,8 @@ void set_field(const st::Field<P>& f, P& p, py::handle h, const std::string& whe
     case st::FieldKind::real: apply(-1, to_double(h, where, n)); return;
     case st::FieldKind::derived: apply(-1, to_double(h, where, n)); return;
     case st::FieldKind::integer: {
-      if (is_bool(h) || PyFloat_Check(h.ptr()) || !py::hasattr(h, "__index__")) type_error(where, n, "an integer", h);
+      if (is_bool(h) || PyFloat_Check(h.ptr()) || !py::hasattr(h, "__index__"))
+        type_error(where, n, "an integer", h);
       const auto idx = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
       apply(-1, PyLong_AsDouble(idx.ptr()));  // the table checks the range of the member's type
       return;
@@ -282,10 +319,13 @@ void set_field(const st::Field<P>& f, P& p, py::handle h, const std::string& whe
       }
       const auto a = to_real_array(h, where, n);
       const long cols = f.size / f.rows;
-      const bool ok = f.rows > 1 ? (a.ndim() == 2 && a.shape(0) == f.rows && a.shape(1) == cols) : (a.ndim() == 1 && a.shape(0) == f.size);
+      const bool ok = f.rows > 1 ? (a.ndim() == 2 && a.shape(0) == f.rows && a.shape(1) == cols)
+                                 : (a.ndim() == 1 && a.shape(0) == f.size);
       if (!ok)
-        value_error(where, n, "must have shape (" + std::to_string(f.rows > 1 ? f.rows : f.size) +
-                                  (f.rows > 1 ? ", " + std::to_string(cols) + ")" : ",)") + ", got shape " + shape_str(a));
+        value_error(where, n,
+                    "must have shape (" + std::to_string(f.rows > 1 ? f.rows : f.size) +
+                        (f.rows > 1 ? ", " + std::to_string(cols) + ")" : ",)") + ", got shape " +
+                        shape_str(a));
       for (int i = 0; i < f.size; ++i) apply(i, a.data()[i]);
       return;
     }
@@ -302,7 +342,8 @@ py::object get_field(const st::Field<P>& f, const P& p) {
       return choice_enums().contains(f.name) ? choice_enums()[py::str(f.name)](w) : py::object(w);
     }
     case st::FieldKind::array: {
-      py::array_t<double> a(f.rows > 1 ? std::vector<py::ssize_t>{f.rows, f.size / f.rows} : std::vector<py::ssize_t>{f.size});
+      py::array_t<double> a(f.rows > 1 ? std::vector<py::ssize_t>{f.rows, f.size / f.rows}
+                                       : std::vector<py::ssize_t>{f.size});
       for (int i = 0; i < f.size; ++i) a.mutable_data()[i] = f.get(p, i).number;
       return std::move(a);
     }
@@ -320,7 +361,9 @@ P parse_kwargs(const st::FieldTable<P>& t, P base, const py::dict& kw, const std
   for (const auto& item : kw) {
     const std::string key = py::str(item.first);
     const st::Field<P>* f = t.find(key);
-    if (!f) throw py::type_error(where + " got an unexpected keyword argument '" + key + "' (valid: " + t.names() + ")");
+    if (!f)
+      throw py::type_error(where + " got an unexpected keyword argument '" + key + "' (valid: " + t.names() +
+                           ")");
     if (f->kind == st::FieldKind::derived && item.second.is_none()) continue;
     set_field(*f, base, item.second, where);
   }
@@ -369,17 +412,19 @@ void set_signature(Cls& cls, const st::FieldTable<P>& t, const P& defaults, py::
   py::object Param = inspect.attr("Parameter");
   py::list params = extra;
   for (const auto& f : t.fields())
-    params.append(Param(f.name, Param.attr("KEYWORD_ONLY"),
-                        py::arg("default") = f.kind == st::FieldKind::derived ? py::none() : get_field(f, defaults)));
+    params.append(
+        Param(f.name, Param.attr("KEYWORD_ONLY"),
+              py::arg("default") = f.kind == st::FieldKind::derived ? py::none() : get_field(f, defaults)));
   cls.attr("__signature__") = inspect.attr("Signature")(params);
 }
 
 /// Binds a parameter struct P as a Python class: P(**kwargs) over preset(), read-only properties
 /// named after the fields, `params`, `replace(**kwargs)`, repr, pickle and inspect.signature.
 template <typename P, typename Validate>
-py::class_<P> bind_params(py::module_& m, const char* name, const char* what, const st::FieldTable<P>& t, P (*preset)(),
-                          Validate validate) {
-  const std::string doc = std::string(what) + "\n\nKeyword arguments (defaults: the preset):\n" + kwargs_doc(t, preset());
+py::class_<P> bind_params(py::module_& m, const char* name, const char* what, const st::FieldTable<P>& t,
+                          P (*preset)(), Validate validate) {
+  const std::string doc =
+      std::string(what) + "\n\nKeyword arguments (defaults: the preset):\n" + kwargs_doc(t, preset());
   py::class_<P> cls(m, name, doc.c_str());
   const std::string owner = name;
   cls.def(py::init([&t, preset, validate, owner](py::kwargs k) {
@@ -389,14 +434,19 @@ py::class_<P> bind_params(py::module_& m, const char* name, const char* what, co
   }));
   for (const auto& f : t.fields())
     if (f.kind != st::FieldKind::derived)
-      cls.def_property_readonly(f.name.c_str(), [&f](const P& p) { return get_field(f, p); }, f.doc.c_str());
-  cls.def_property_readonly("params", [&t](const P& p) { return to_dict(t, p); },
-                            "Every keyword argument and its value, as a dict (type(x)(**x.params) makes an equal object).");
-  cls.def("replace", [&t, validate, owner](const P& p, py::kwargs kw) {
+      cls.def_property_readonly(
+          f.name.c_str(), [&f](const P& p) { return get_field(f, p); }, f.doc.c_str());
+  cls.def_property_readonly(
+      "params", [&t](const P& p) { return to_dict(t, p); },
+      "Every keyword argument and its value, as a dict (type(x)(**x.params) makes an equal object).");
+  cls.def(
+      "replace",
+      [&t, validate, owner](const P& p, py::kwargs kw) {
         P q = parse_kwargs(t, p, kw, owner);
         check(validate(q), owner);
         return q;
-      }, "A copy with the given keyword arguments changed (validated).");
+      },
+      "A copy with the given keyword arguments changed (validated).");
   cls.def("__repr__", [&t, owner](const P& p) { return params_repr(t, p, owner); });
   cls.def(py::pickle([&t](const P& p) { return to_dict(t, p); },
                      [&t, preset, validate, owner](const py::dict& d) {
@@ -412,7 +462,8 @@ py::class_<P> bind_params(py::module_& m, const char* name, const char* what, co
 
 /// Read-only NumPy view on a column of a Trace owned by `owner` (kept alive by the array).
 template <typename T>
-py::array column_view(const std::vector<T>& col, std::size_t rows, int width, py::handle owner, int width2 = -1) {
+py::array column_view(const std::vector<T>& col, std::size_t rows, int width, py::handle owner,
+                      int width2 = -1) {
   std::vector<py::ssize_t> shape{py::ssize_t(rows)};
   if (width2 >= 0) {  // [rows, width, width2] (per-channel weights)
     if (width > 1) shape.push_back(width);

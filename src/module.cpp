@@ -4,7 +4,8 @@
 
 PYBIND11_MODULE(_core, m) {
   namespace b = nanfsmc::bindings;
-  m.doc() = "nanfsmc C++ core: plants, controllers, rig, scenarios, closed-loop simulation, metrics, paper study.";
+  m.doc() =
+      "nanfsmc C++ core: plants, controllers, rig, scenarios, closed-loop simulation, metrics, paper study.";
   m.attr("__version__") = NANFSMC_VERSION;
   // order: types before the functions whose signatures name them (stubs name Python classes)
   b::bind_sim(m);  // Rig, Scenario, Trace

@@ -836,9 +836,10 @@ class Nanfsmc:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[float, typing.Any]:
         """
-        One control step: reference y_d and measurement y [output unit], time since the last step [s].
-        Returns (command, status): the command [input unit] and a nanfsmc.Status. A non-finite input or
-        dt_s <= 0 leaves the state untouched and returns the last command with a fault bit set.
+        One control step: reference y_d and measurement y [output unit], time since the last
+        step [s]. Returns (command, status): the command [input unit] and a nanfsmc.Status. A
+        non-finite input or dt_s <= 0 leaves the state untouched and returns the last command
+        with a fault bit set.
         """
     @property
     def diagnostics(self) -> Diagnostics:
@@ -858,7 +859,7 @@ class Nanfsmc:
     @property
     def last_command(self) -> float:
         """
-        the last command [input unit]
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
@@ -948,9 +949,10 @@ class Ansmc:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[float, typing.Any]:
         """
-        One control step: reference y_d and measurement y [output unit], time since the last step [s].
-        Returns (command, status): the command [input unit] and a nanfsmc.Status. A non-finite input or
-        dt_s <= 0 leaves the state untouched and returns the last command with a fault bit set.
+        One control step: reference y_d and measurement y [output unit], time since the last
+        step [s]. Returns (command, status): the command [input unit] and a nanfsmc.Status. A
+        non-finite input or dt_s <= 0 leaves the state untouched and returns the last command
+        with a fault bit set.
         """
     @property
     def diagnostics(self) -> Diagnostics:
@@ -970,7 +972,7 @@ class Ansmc:
     @property
     def last_command(self) -> float:
         """
-        the last command [input unit]
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
@@ -1036,9 +1038,10 @@ class Pid:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[float, typing.Any]:
         """
-        One control step: reference y_d and measurement y [output unit], time since the last step [s].
-        Returns (command, status): the command [input unit] and a nanfsmc.Status. A non-finite input or
-        dt_s <= 0 leaves the state untouched and returns the last command with a fault bit set.
+        One control step: reference y_d and measurement y [output unit], time since the last
+        step [s]. Returns (command, status): the command [input unit] and a nanfsmc.Status. A
+        non-finite input or dt_s <= 0 leaves the state untouched and returns the last command
+        with a fault bit set.
         """
     @property
     def diagnostics(self) -> PidDiagnostics:
@@ -1053,7 +1056,7 @@ class Pid:
     @property
     def last_command(self) -> float:
         """
-        the last command [input unit]
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
@@ -1120,7 +1123,8 @@ class MimoNanfsmc:
         """
     def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, dict]:
         """
-        The functional step: (command, status, next_state) from `state`; this controller is not changed.
+        The functional step: (command, status, next_state) from `state`, as step() would give from it;
+        this controller is not changed.
         """
     def reset(self) -> None:
         """
@@ -1136,8 +1140,9 @@ class MimoNanfsmc:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, tuple]:
         """
-        One step: references and measurements per channel (N,), dt [s]. Returns (command per plant input (N,),
-        Status, per-channel Status). Atomic: a fault on any channel leaves every channel untouched.
+        One step: references and measurements per channel (N,), dt [s]. Returns (command per
+        plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves
+        every channel untouched.
         """
     def weights(self, channel: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1146,12 +1151,12 @@ class MimoNanfsmc:
     @property
     def last_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        last command per plant input
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
         """
-        channel (list of dicts), pairing (and cross): type(c)(**c.params) is equal.
+        Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).
         """
 class MimoAnsmc:
     """
@@ -1211,7 +1216,8 @@ class MimoAnsmc:
         """
     def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, dict]:
         """
-        The functional step: (command, status, next_state) from `state`; this controller is not changed.
+        The functional step: (command, status, next_state) from `state`, as step() would give from it;
+        this controller is not changed.
         """
     def reset(self) -> None:
         """
@@ -1227,8 +1233,9 @@ class MimoAnsmc:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, tuple]:
         """
-        One step: references and measurements per channel (N,), dt [s]. Returns (command per plant input (N,),
-        Status, per-channel Status). Atomic: a fault on any channel leaves every channel untouched.
+        One step: references and measurements per channel (N,), dt [s]. Returns (command per
+        plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves
+        every channel untouched.
         """
     def weights(self, channel: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1237,12 +1244,12 @@ class MimoAnsmc:
     @property
     def last_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        last command per plant input
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
         """
-        channel (list of dicts), pairing (and cross): type(c)(**c.params) is equal.
+        Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).
         """
 class DecentralizedPid:
     """
@@ -1286,7 +1293,8 @@ class DecentralizedPid:
         """
     def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, dict]:
         """
-        The functional step: (command, status, next_state) from `state`; this controller is not changed.
+        The functional step: (command, status, next_state) from `state`, as step() would give from it;
+        this controller is not changed.
         """
     def reset(self) -> None:
         """
@@ -1302,18 +1310,19 @@ class DecentralizedPid:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, tuple]:
         """
-        One step: references and measurements per channel (N,), dt [s]. Returns (command per plant input (N,),
-        Status, per-channel Status). Atomic: a fault on any channel leaves every channel untouched.
+        One step: references and measurements per channel (N,), dt [s]. Returns (command per
+        plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves
+        every channel untouched.
         """
     @property
     def last_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        last command per plant input
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
         """
-        channel (list of dicts), pairing (and cross): type(c)(**c.params) is equal.
+        Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).
         """
 class MimoNanfsmcCross:
     """
@@ -1375,7 +1384,8 @@ class MimoNanfsmcCross:
         """
     def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, dict]:
         """
-        The functional step: (command, status, next_state) from `state`; this controller is not changed.
+        The functional step: (command, status, next_state) from `state`, as step() would give from it;
+        this controller is not changed.
         """
     def reset(self) -> None:
         """
@@ -1391,8 +1401,9 @@ class MimoNanfsmcCross:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, tuple]:
         """
-        One step: references and measurements per channel (N,), dt [s]. Returns (command per plant input (N,),
-        Status, per-channel Status). Atomic: a fault on any channel leaves every channel untouched.
+        One step: references and measurements per channel (N,), dt [s]. Returns (command per
+        plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves
+        every channel untouched.
         """
     def weights(self, channel: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1401,12 +1412,12 @@ class MimoNanfsmcCross:
     @property
     def last_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        last command per plant input
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
         """
-        channel (list of dicts), pairing (and cross): type(c)(**c.params) is equal.
+        Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).
         """
 class PythonPlant:
     """
