@@ -286,8 +286,12 @@ void add_adaptive_interface(py::class_<C>& cls) {
   cls.def_property_readonly(
       "weights", [](const C& c) { return to_numpy(idle(c, "weights").weights()); },
       "RBF output weights w (a copy).");
-  cls.def_property_readonly("elapsed_s", &C::elapsed_s, "time since configuration or reset [s]");
-  cls.def_property_readonly("in_startup", &C::in_startup, "True while the start-up schedule applies");
+  cls.def_property_readonly(
+      "elapsed_s", [](const C& c) { return idle(c, "elapsed_s").elapsed_s(); },
+      "time since configuration or reset [s]");
+  cls.def_property_readonly(
+      "in_startup", [](const C& c) { return idle(c, "in_startup").in_startup(); },
+      "True while the start-up schedule applies");
   cls.def(
       "activations",
       [](const C& c, double e_bar, double e_bar_dot) {

@@ -142,7 +142,8 @@ void bind_controllers(py::module_& m) {
         return paper::pid<double>(case_no);
       },
       case_sig);
-  pid.def_property_readonly("integral", &PidC::integral, "int e2 dt [output unit s]");
+  pid.def_property_readonly(
+      "integral", [](const PidC& c) { return idle(c, "integral").integral(); }, "int e2 dt [output unit s]");
 
   // ---- the quadruple tank's MIMO controllers (presets of setting 'P-' or 'P+', pairing of the RGA) ----
   using MN = qts::NanfsmcController<double>;

@@ -20,7 +20,8 @@ LONG = "nf.Scenario(reference=[(0.0, 10.0)], duration_s=1e6)"  # 1e8 samples: mi
 
 @pytest.mark.parametrize("case", [
     "nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), {long}, nf.Rig(record_every=100000))",
-    "nf.simulate(nf.QuadrupleTank(), nf.MimoNanfsmc(), nf.qts_benchmark(1000.0), nf.Rig(record_every=100000))",
+    "nf.simulate(nf.QuadrupleTank(), nf.MimoNanfsmc(), nf.qts_benchmark(1000.0), "
+    "nf.Rig(record_every=100000))",
 ])
 def test_ctrl_c_interrupts_a_long_simulate_within_half_a_second(tmp_path, case):
     script = tmp_path / "long.py"
@@ -68,7 +69,8 @@ def test_a_controller_in_use_by_simulate_is_locked_against_other_threads():
     assert locked, "the run ended before the lock was seen: make the scenario longer"
     short = nf.benchmark(1)
     for call in (lambda: nf.simulate(plant, c, short), lambda: c.step(10.0, 5.0, 0.01), lambda: c.reset(),
-                 lambda: c.set_state(twin.state()), lambda: c.weights, lambda: copy.copy(c)):
+                 lambda: c.set_state(twin.state()), lambda: c.weights, lambda: c.elapsed_s,
+                 lambda: copy.copy(c)):
         with pytest.raises(RuntimeError, match="controller is in use by another simulate"):
             call()
     worker.join()
@@ -83,7 +85,7 @@ def test_a_controller_in_use_by_simulate_is_locked_against_other_threads():
 def test_the_trace_memory_is_checked_before_recording():
     plant, c = nf.CoupledTank(), nf.Nanfsmc()
     with pytest.raises(ValueError, match=r"simulate\(\): the trace would take .* MiB \(100000000 samples\), "
-                                         r"more than max_trace_bytes = 1024 MiB; pass a larger max_trace_bytes="):
+                       r"more than max_trace_bytes = 1024 MiB; pass a larger max_trace_bytes="):
         nf.simulate(plant, c, nf.Scenario(reference=[(0.0, 10.0)], duration_s=1e6))
     assert np.all(c.weights == 0)  # nothing ran
     # the estimate is the memory the columns take: exact at the boundary
