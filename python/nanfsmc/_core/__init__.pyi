@@ -189,7 +189,7 @@ class Trace:
     A recorded closed-loop run: one row per recorded sample. Columns are read-only NumPy arrays,
     as attributes or by key (trace['command']); channel-wise columns have shape (N,) for one output:
       t_s [s], reference, output_true, output_measured [output_unit], command, u_hat, u_sd [input_unit],
-      S [-], delta_bar [input_unit], w (N, n_weights) [input_unit], status (uint8 Status bits).
+      S [-], delta_bar [input_unit], w (N, n_weights) [input_unit], status (uint16 Status bits).
     output_unit / input_unit are the plant's (the coupled tank: 'cm', 'V').
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
@@ -836,9 +836,10 @@ class Nanfsmc:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[float, typing.Any]:
         """
-        One control step: reference y_d and measurement y [output unit], time since the last step [s].
-        Returns (command, status): the command [input unit] and a nanfsmc.Status. A non-finite input or
-        dt_s <= 0 leaves the state untouched and returns the last command with a fault bit set.
+        One control step: reference y_d and measurement y [output unit], time since the last
+        step [s]. Returns (command, status): the command [input unit] and a nanfsmc.Status. A
+        non-finite input or dt_s <= 0 leaves the state untouched and returns the last command
+        with a fault bit set.
         """
     @property
     def diagnostics(self) -> Diagnostics:
@@ -858,7 +859,7 @@ class Nanfsmc:
     @property
     def last_command(self) -> float:
         """
-        the last command [input unit]
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
@@ -948,9 +949,10 @@ class Ansmc:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[float, typing.Any]:
         """
-        One control step: reference y_d and measurement y [output unit], time since the last step [s].
-        Returns (command, status): the command [input unit] and a nanfsmc.Status. A non-finite input or
-        dt_s <= 0 leaves the state untouched and returns the last command with a fault bit set.
+        One control step: reference y_d and measurement y [output unit], time since the last
+        step [s]. Returns (command, status): the command [input unit] and a nanfsmc.Status. A
+        non-finite input or dt_s <= 0 leaves the state untouched and returns the last command
+        with a fault bit set.
         """
     @property
     def diagnostics(self) -> Diagnostics:
@@ -970,7 +972,7 @@ class Ansmc:
     @property
     def last_command(self) -> float:
         """
-        the last command [input unit]
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
@@ -1036,9 +1038,10 @@ class Pid:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[float, typing.Any]:
         """
-        One control step: reference y_d and measurement y [output unit], time since the last step [s].
-        Returns (command, status): the command [input unit] and a nanfsmc.Status. A non-finite input or
-        dt_s <= 0 leaves the state untouched and returns the last command with a fault bit set.
+        One control step: reference y_d and measurement y [output unit], time since the last
+        step [s]. Returns (command, status): the command [input unit] and a nanfsmc.Status. A
+        non-finite input or dt_s <= 0 leaves the state untouched and returns the last command
+        with a fault bit set.
         """
     @property
     def diagnostics(self) -> PidDiagnostics:
@@ -1053,7 +1056,7 @@ class Pid:
     @property
     def last_command(self) -> float:
         """
-        the last command [input unit]
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
@@ -1120,7 +1123,8 @@ class MimoNanfsmc:
         """
     def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, dict]:
         """
-        The functional step: (command, status, next_state) from `state`; this controller is not changed.
+        The functional step: (command, status, next_state) from `state`, as step() would give from it;
+        this controller is not changed.
         """
     def reset(self) -> None:
         """
@@ -1136,8 +1140,9 @@ class MimoNanfsmc:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, tuple]:
         """
-        One step: references and measurements per channel (N,), dt [s]. Returns (command per plant input (N,),
-        Status, per-channel Status). Atomic: a fault on any channel leaves every channel untouched.
+        One step: references and measurements per channel (N,), dt [s]. Returns (command per
+        plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves
+        every channel untouched.
         """
     def weights(self, channel: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1146,12 +1151,12 @@ class MimoNanfsmc:
     @property
     def last_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        last command per plant input
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
         """
-        channel (list of dicts), pairing (and cross): type(c)(**c.params) is equal.
+        Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).
         """
 class MimoAnsmc:
     """
@@ -1211,7 +1216,8 @@ class MimoAnsmc:
         """
     def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, dict]:
         """
-        The functional step: (command, status, next_state) from `state`; this controller is not changed.
+        The functional step: (command, status, next_state) from `state`, as step() would give from it;
+        this controller is not changed.
         """
     def reset(self) -> None:
         """
@@ -1227,8 +1233,9 @@ class MimoAnsmc:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, tuple]:
         """
-        One step: references and measurements per channel (N,), dt [s]. Returns (command per plant input (N,),
-        Status, per-channel Status). Atomic: a fault on any channel leaves every channel untouched.
+        One step: references and measurements per channel (N,), dt [s]. Returns (command per
+        plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves
+        every channel untouched.
         """
     def weights(self, channel: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1237,12 +1244,12 @@ class MimoAnsmc:
     @property
     def last_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        last command per plant input
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
         """
-        channel (list of dicts), pairing (and cross): type(c)(**c.params) is equal.
+        Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).
         """
 class DecentralizedPid:
     """
@@ -1286,7 +1293,8 @@ class DecentralizedPid:
         """
     def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, dict]:
         """
-        The functional step: (command, status, next_state) from `state`; this controller is not changed.
+        The functional step: (command, status, next_state) from `state`, as step() would give from it;
+        this controller is not changed.
         """
     def reset(self) -> None:
         """
@@ -1302,18 +1310,19 @@ class DecentralizedPid:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, tuple]:
         """
-        One step: references and measurements per channel (N,), dt [s]. Returns (command per plant input (N,),
-        Status, per-channel Status). Atomic: a fault on any channel leaves every channel untouched.
+        One step: references and measurements per channel (N,), dt [s]. Returns (command per
+        plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves
+        every channel untouched.
         """
     @property
     def last_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        last command per plant input
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
         """
-        channel (list of dicts), pairing (and cross): type(c)(**c.params) is equal.
+        Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).
         """
 class MimoNanfsmcCross:
     """
@@ -1375,7 +1384,8 @@ class MimoNanfsmcCross:
         """
     def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, dict]:
         """
-        The functional step: (command, status, next_state) from `state`; this controller is not changed.
+        The functional step: (command, status, next_state) from `state`, as step() would give from it;
+        this controller is not changed.
         """
     def reset(self) -> None:
         """
@@ -1391,8 +1401,9 @@ class MimoNanfsmcCross:
         """
     def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, tuple]:
         """
-        One step: references and measurements per channel (N,), dt [s]. Returns (command per plant input (N,),
-        Status, per-channel Status). Atomic: a fault on any channel leaves every channel untouched.
+        One step: references and measurements per channel (N,), dt [s]. Returns (command per
+        plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves
+        every channel untouched.
         """
     def weights(self, channel: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1401,12 +1412,12 @@ class MimoNanfsmcCross:
     @property
     def last_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        last command per plant input
+        the last command [input unit] (MIMO: per plant input)
         """
     @property
     def params(self) -> dict:
         """
-        channel (list of dicts), pairing (and cross): type(c)(**c.params) is equal.
+        Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).
         """
 class PythonPlant:
     """
@@ -1733,9 +1744,9 @@ class PaperStudy:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
-    def benchmark_runs(self, benchmark: typing.SupportsInt | typing.SupportsIndex) -> list:
+    def benchmark_runs(self, benchmark: int) -> list[BenchmarkRuns]:
         """
-        the three BenchmarkRuns (NANFSMC, ANSMC, PID) of benchmark 1 or 2
+        The three BenchmarkRuns (NANFSMC, ANSMC, PID) of benchmark 1 or 2.
         """
     def calibration_csv(self) -> str:
         ...
@@ -1745,9 +1756,9 @@ class PaperStudy:
         """
         tables.md: what the C++ example prints
         """
-    def traces(self, benchmark: typing.SupportsInt | typing.SupportsIndex) -> dict:
+    def traces(self, benchmark: int) -> dict[str, Trace]:
         """
-        {'NANFSMC': Trace, 'ANSMC': Trace, 'PID': Trace} of seed 1
+        {'NANFSMC': Trace, 'ANSMC': Trace, 'PID': Trace} of seed 1 on benchmark 1 or 2.
         """
     def write(self, out_dir: str) -> list[str]:
         """
@@ -2084,105 +2095,125 @@ def scenario_kinds(plant: str) -> list[str]:
     The scenarios a spec can name with `plant`.
     """
 @typing.overload
-def simulate(plant: CoupledTank, controller: Nanfsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: CoupledTank, controller: Nanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: CoupledTank, controller: Ansmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: CoupledTank, controller: Ansmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: CoupledTank, controller: Pid, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: CoupledTank, controller: Pid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: DcMotorArm, controller: Nanfsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: DcMotorArm, controller: Nanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: DcMotorArm, controller: Ansmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: DcMotorArm, controller: Ansmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: DcMotorArm, controller: Pid, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: DcMotorArm, controller: Pid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: QuadrupleTank, controller: MimoNanfsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: QuadrupleTank, controller: MimoNanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: QuadrupleTank, controller: MimoAnsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: QuadrupleTank, controller: MimoAnsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: QuadrupleTank, controller: DecentralizedPid, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: QuadrupleTank, controller: DecentralizedPid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: QuadrupleTank, controller: MimoNanfsmcCross, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: QuadrupleTank, controller: MimoNanfsmcCross, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     """
     Runs scenario on the rig in closed loop, wholly in C++, and returns the Trace. The plant is
     CoupledTank, DcMotorArm (a SISO controller) or QuadrupleTank (a Mimo* controller), or a PythonPlant.
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
-    and keeps its final state. Do not use the controller from another thread meanwhile.
+    and keeps its final state; while it runs, using it from another thread raises RuntimeError.
+    max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
+    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
     """
 @typing.overload
-def simulate(plant: PythonPlant, controller: Nanfsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: Nanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 @typing.overload
-def simulate(plant: PythonPlant, controller: Ansmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: Ansmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 @typing.overload
-def simulate(plant: PythonPlant, controller: Pid, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: Pid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 @typing.overload
-def simulate(plant: PythonPlant, controller: MimoNanfsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: MimoNanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 @typing.overload
-def simulate(plant: PythonPlant, controller: MimoAnsmc, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: MimoAnsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 @typing.overload
-def simulate(plant: PythonPlant, controller: DecentralizedPid, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: DecentralizedPid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 @typing.overload
-def simulate(plant: PythonPlant, controller: MimoNanfsmcCross, scenario: Scenario, rig: Rig = ...) -> Trace:
+def simulate(plant: PythonPlant, controller: MimoNanfsmcCross, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
     ...
 def spec_parameters(plant: str = 'coupled_tank', controller: str = 'nanfsmc') -> dict:
     """
