@@ -2000,7 +2000,8 @@ def is_fault(status: typing.Annotated[numpy.typing.ArrayLike, numpy.uint16]) -> 
     """
 def paper_rig(delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, noise_std: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 1) -> Rig:
     """
-    The paper rig (Ts = 0.01 s, 1 RK4 step per sample, pump 0..12 V) with the given delay [s], noise [cm] and seed.
+    The paper rig (Ts = 0.01 s, 1 RK4 step per sample, pump 0..12 V) with the given delay [s], noise
+    [cm] and seed.
     """
 def paper_study(*, quick: bool = False, seeds: typing.Any = 5, threads: typing.Any = 0, progress: typing.Any = None) -> PaperStudy:
     """
@@ -2031,8 +2032,8 @@ def qts_pairing(setting: typing.Any = 'P-', pairing: typing.Any = 'rga') -> tupl
     """
 def qts_rig(seed: typing.Any = 1, delay_s: typing.Any = 1.0, noise_std: typing.Any = 0.1) -> Rig:
     """
-    The QTS rig: Ts = 0.01 s, 1 RK4 step per sample, pumps [0, 10] V, measurement delay [s], sensor noise [cm],
-    noise seed; every 10th sample traced (0.1 s).
+    The QTS rig: Ts = 0.01 s, 1 RK4 step per sample, pumps [0, 10] V, measurement delay [s], sensor
+    noise [cm], noise seed; every 10th sample traced (0.1 s).
     """
 def qts_run(setting: typing.Any = 'P-', controller: typing.Any = 'nanfsmc', seed: typing.Any = None, pairing: typing.Any = 'rga', *, time_scale: typing.Any = 1.0, rig: typing.Any = None) -> Trace:
     """
