@@ -17,9 +17,11 @@
 //                   average. O(N) with a division.
 //  - interpolation: the two neighbouring breakpoints of |e|:
 //                   delta_bar_i + (|e| - e_i) (delta_bar_{i+1} - delta_bar_i) / (e_{i+1} - e_i).
-//                   Branch-free segment search, one division, no libm call: the real-time path. (The
-//                   slopes are not stored: 4 (B-1) bytes of RAM on a microcontroller against one
-//                   division per step.)
+//                   Branch-free binary search for i (log2 N loads), one division, no libm call: the
+//                   real-time path. Equally spaced breakpoints (e_i = i h, detected at configure())
+//                   give i = floor(|e| / h) with the stored 1 / h: O(1), no division. (The slopes
+//                   are not stored: 4 (B-1) bytes of RAM on a microcontroller against one division
+//                   per step.)
 //  - automatic:     interpolation when configure() verifies that the sets form the symmetric
 //                   triangular partition (weighted average == interpolation at every breakpoint, every
 //                   segment midpoint and beyond the last breakpoint, to a few ulp), else max_min. For the
@@ -70,6 +72,7 @@ class TsGainTable {
   ConfigError configure(const Params& p) {
     if (auto e = validate(p)) return e;
     p_ = p;
+    inv_h_ = equal_spacing_inv_h();
     const bool partition = is_triangular_partition();
     if (p.inference == FuzzyInference::interpolation && !partition)
       return detail::error("inference", double(static_cast<int>(p.inference)),
@@ -94,13 +97,26 @@ class TsGainTable {
 
   /// Piecewise-linear interpolation in |e| between the neighbouring breakpoints.
   Scalar evaluate_interpolation(Scalar e) const {
-    const Scalar x = e < Scalar(0) ? -e : e;
+    const Scalar x = std::fabs(e);  // a sign mask, not a branch on the sign of a noisy error
     if (!(x < p_.e[Breakpoints - 1])) return p_.delta_bar[Breakpoints - 1];  // also NaN
-    std::size_t n = 0;  // e_i <= x < e_{i+1} with i = n - 1 (e_0 = 0 <= x counts, e_{N-1} > x does not):
-    for (std::size_t k = 0; k < kN; ++k) n += x >= p_.e[k] ? 1u : 0u;  // counting vectorizes, never mispredicts
-    const std::size_t i = n - 1;
+    if (inv_h_ > Scalar(0)) {  // equal spacing h: i = floor(x / h), no search, no division
+      const int k = int(x * inv_h_);  // 0 <= x / h < N - 1 (+ rounding)
+      const std::size_t i = std::size_t(k < Breakpoints - 2 ? k : Breakpoints - 2);  // x / h may round up to N - 1
+      return p_.delta_bar[i] + (x - p_.e[i]) * inv_h_ * (p_.delta_bar[i + 1] - p_.delta_bar[i]);
+    }
+    // The largest i <= N-2 with e_i <= x (e_0 = 0 <= x): branch-free binary search, log2(N) steps.
+    std::size_t i = 0;
+#pragma GCC unroll 8
+    for (std::size_t n = kN - 1; n > 1;) {
+      const std::size_t half = n / 2;
+      i += p_.e[i + half] <= x ? half : 0u;
+      n -= half;
+    }
     return p_.delta_bar[i] + (x - p_.e[i]) * (p_.delta_bar[i + 1] - p_.delta_bar[i]) / (p_.e[i + 1] - p_.e[i]);
   }
+  /// 1 / h when the breakpoints are equally spaced (e_i = i h to a few ulp), else 0: then
+  /// evaluate_interpolation finds the segment as floor(|e| / h) instead of by a search.
+  Scalar uniform_inv_h() const { return inv_h_; }
 
   /// Eq. (30) as written: MAX-MIN over the 2N-1 sets, then the weighted average.
   Scalar evaluate_max_min(Scalar e) const {
@@ -140,7 +156,20 @@ class TsGainTable {
     }
     return same(Scalar(2) * p_.e[Breakpoints - 1]);
   }
+  // 1 / h when every e_i is i h within 4 ulp of e_{N-1} (h = e_{N-1} / (N - 1)), else 0.
+  Scalar equal_spacing_inv_h() const {
+    const Scalar last = p_.e[Breakpoints - 1];
+    const Scalar h = last / Scalar(Breakpoints - 1);
+    const Scalar tol = Scalar(4) * std::numeric_limits<Scalar>::epsilon() * last;
+    for (std::size_t i = 1; i < kN; ++i) {
+      const Scalar d = p_.e[i] - Scalar(i) * h;
+      if (!(d <= tol && -d <= tol)) return Scalar(0);
+    }
+    const Scalar inv_h = Scalar(Breakpoints - 1) / last;
+    return detail::finite(inv_h) ? inv_h : Scalar(0);
+  }
   Params p_{};
+  Scalar inv_h_ = 0;  ///< equal spacing: 1 / h (see uniform_inv_h), else 0
   FuzzyInference mode_ = FuzzyInference::max_min;
 };
 
