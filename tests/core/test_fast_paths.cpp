@@ -3,10 +3,11 @@
 //  - the TS table by interpolation vs MAX-MIN + weighted average (Eq. 30), and the configure-time
 //    detection that picks interpolation;
 //  - the whole NANFSMC step vs the straightforward step of benchmarks/reference_step.hpp;
-//  - the MIMO step's in-place commit with undo vs the all-or-nothing contract.
+//  - the MIMO step's prepare-all-then-commit vs the all-or-nothing contract.
 // Seed and count: NANFSMC_TEST_SEED, NANFSMC_TEST_COUNT (defaults below).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -128,6 +129,46 @@ TYPED_TEST(FastPaths, RandomTablesAreDetectedAndAgree) {
   }
 }
 
+// Equally spaced breakpoints take the O(1) path (segment floor(|e| / h), no search, no division):
+// detected at configure(), equal to MAX-MIN on random inputs, at and around every breakpoint.
+// Unequal ones (the paper's table, the random tables above) keep the binary search.
+TYPED_TEST(FastPaths, EquallySpacedTablesTakeTheUniformPathAndAgree) {
+  using S = TypeParam;
+  using Table = TsGainTable<S, 16>;
+  EXPECT_EQ(Table(paper::fuzzy_table<S>()).uniform_inv_h(), S(0));  // the paper's breakpoints are not equally spaced
+  std::mt19937_64 rng(seed() + 3);
+  std::uniform_real_distribution<double> spacing(0.01, 3), gain(0, 3), u(-1, 1);
+  for (int t = 0; t < 20; ++t) {
+    typename Table::Params p;
+    const double h = spacing(rng);
+    for (int i = 0; i < 16; ++i) {
+      p.e[std::size_t(i)] = S(h * i);
+      p.delta_bar[std::size_t(i)] = S(gain(rng));
+    }
+    const Table fast(p);
+    ASSERT_EQ(fast.inference(), FuzzyInference::interpolation);
+    ASSERT_GT(fast.uniform_inv_h(), S(0)) << "table " << t << " h = " << h;
+    auto q = p;
+    q.e[7] = S(double(q.e[7]) + 0.3 * h);  // one breakpoint moved: no longer equally spaced
+    ASSERT_EQ(Table(q).uniform_inv_h(), S(0));
+    double slope = 0;  // rounding of e itself moves either result by up to ulp(e) times the steepest slope
+    for (int i = 0; i + 1 < 16; ++i)
+      slope = std::max(slope, std::fabs(double(p.delta_bar[std::size_t(i + 1)]) - double(p.delta_bar[std::size_t(i)])) / h);
+    const double eps = std::numeric_limits<S>::epsilon();
+    auto tol_at = [&](S e) { return 8 * eps * (std::fabs(double(e)) * slope + 3); };
+    const double span = 17 * h;
+    for (long k = 0; k < count() / 20; ++k) {
+      const S e = S(u(rng) * span);
+      ASSERT_NEAR(double(fast.evaluate(e)), double(fast.evaluate_max_min(e)), tol_at(e)) << "table " << t << " e = " << e;
+    }
+    for (int i = 0; i < 16; ++i)
+      for (S e : {p.e[std::size_t(i)], std::nextafter(p.e[std::size_t(i)], S(0)), std::nextafter(p.e[std::size_t(i)], S(100))}) {
+        ASSERT_NEAR(double(fast.evaluate(e)), double(fast.evaluate_max_min(e)), tol_at(e)) << "table " << t << " e = " << e;
+        ASSERT_NEAR(double(fast.evaluate(-e)), double(fast.evaluate_max_min(-e)), tol_at(e)) << "table " << t << " e = " << -e;
+      }
+  }
+}
+
 // The library's step (packet exp, interpolation, no Params copy) against the straightforward step,
 // on inputs like a closed loop: piecewise-constant references and a noisy level that moves.
 TYPED_TEST(FastPaths, NanfsmcStepMatchesTheStraightforwardStep) {
@@ -154,7 +195,7 @@ TYPED_TEST(FastPaths, NanfsmcStepMatchesTheStraightforwardStep) {
   }
 }
 
-// The in-place MIMO commit: an internal fault on channel 1 undoes channel 0's step.
+// The MIMO all-or-nothing step: an internal fault on channel 1 leaves channel 0 untouched too.
 TYPED_TEST(FastPaths, MimoInternalFaultOnOneChannelUndoesTheOthers) {
   using S = TypeParam;
   using M = MimoNanfsmc<S, 3>;

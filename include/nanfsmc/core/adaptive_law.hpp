@@ -20,9 +20,16 @@
 //  - projection onto |w_i| <= w_max (box) or ||w||_2 <= w_max (ball): Ioannou & Sun, "Robust
 //    Adaptive Control", Prentice Hall 1996, Sec. 8.5.
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "nanfsmc/core/config_error.hpp"
+
+#if defined(__GNUC__)
+#define NANFSMC_RESTRICT __restrict  // w and h never overlap: lets the loops vectorize at -O2 (no alias check)
+#else
+#define NANFSMC_RESTRICT
+#endif
 
 namespace nanfsmc {
 
@@ -63,26 +70,41 @@ struct AdaptiveLaw {
                                    : "Q_inv * sigma must be < 1 in the per-sample form");
     return {};
   }
-  /// One update of w with gain Q_inv (which may come from the start-up schedule).
-  template <typename Weights, typename Activations>
-  static void update(const Params& p, Scalar Q_inv, Weights& w, const Activations& h, Scalar S, Scalar dt_s) {
+  /// One update of w with gain Q_inv (which may come from the start-up schedule), on N contiguous
+  /// weights and activations that do not overlap (the controller's step: its padded lanes, padding
+  /// h = 0 and w = 0 stay 0).
+  /// Plain fixed-length loops, so that the default law (no option on) vectorizes inline.
+  template <std::size_t N>
+  static void update(const Params& p, Scalar Q_inv, Scalar* NANFSMC_RESTRICT w, const Scalar* NANFSMC_RESTRICT h, Scalar S, Scalar dt_s) {
     const Scalar abs_s = std::fabs(S);
     if (abs_s <= p.dead_zone && p.dead_zone > Scalar(0)) return;  // dead zone
     const Scalar gain = p.form == AdaptationForm::continuous ? Q_inv * dt_s : Q_inv;
     const Scalar leak = p.sigma + p.nu * abs_s;
-    if (leak > Scalar(0)) w *= std::fmax(Scalar(1) - gain * leak, Scalar(0));  // never past zero
-    w.noalias() += (gain * S) * h;
-    project(p, w);
-  }
-  template <typename Weights>
-  static void project(const Params& p, Weights& w) {
-    if (!(p.w_max < std::numeric_limits<Scalar>::infinity())) return;
-    if (p.projection == WeightProjection::box) {
-      w = w.cwiseMax(-p.w_max).cwiseMin(p.w_max);
-    } else {
-      const Scalar n = w.norm();
-      if (n > p.w_max) w *= p.w_max / n;
+    if (leak > Scalar(0)) {
+      const Scalar f = std::fmax(Scalar(1) - gain * leak, Scalar(0));  // never past zero
+      for (std::size_t i = 0; i < N; ++i) w[i] *= f;
     }
+    const Scalar g = gain * S;
+    for (std::size_t i = 0; i < N; ++i) w[i] += g * h[i];
+    if (!(p.w_max < std::numeric_limits<Scalar>::infinity())) return;  // projection
+    if (p.projection == WeightProjection::box) {
+      for (std::size_t i = 0; i < N; ++i) w[i] = w[i] < -p.w_max ? -p.w_max : (w[i] > p.w_max ? p.w_max : w[i]);  // NaN stays NaN
+    } else {
+      Scalar n2 = 0;
+      for (std::size_t i = 0; i < N; ++i) n2 += w[i] * w[i];
+      const Scalar n = std::sqrt(n2);
+      if (n > p.w_max) {
+        const Scalar f = p.w_max / n;
+        for (std::size_t i = 0; i < N; ++i) w[i] *= f;
+      }
+    }
+  }
+  /// The same on fixed-size Eigen vectors.
+  template <typename Weights, typename Activations>
+  static void update(const Params& p, Scalar Q_inv, Weights& w, const Activations& h, Scalar S, Scalar dt_s) {
+    static_assert(Weights::SizeAtCompileTime > 0 && Activations::SizeAtCompileTime == Weights::SizeAtCompileTime,
+                  "AdaptiveLaw::update: fixed, equal sizes");
+    update<std::size_t(Weights::SizeAtCompileTime)>(p, Q_inv, w.data(), h.data(), S, dt_s);
   }
 };
 

@@ -191,48 +191,79 @@ class AdaptiveNeuralSmc {
   /// One control step: reference y_d and measurement y [output unit], dt since last step [s].
   StepResult<Scalar> step(Scalar reference, Scalar measurement, Scalar dt_s, const Extra& extra = Extra::Zero()) noexcept {
     if (!configured_) return not_configured();
+    Pending s;
+    prepare(s, reference, measurement, dt_s, extra);
+    if (is_fault(s.diag.status)) return reject(s.diag.status, dt_s);
+    commit(s);
+    return {s.diag.command, s.diag.status};
+  }
+
+  /// The step in two phases: `prepare` computes everything from the current state and changes
+  /// nothing; `commit` then applies it (only when s.diag.status has no fault bit). `step` is
+  /// prepare + commit (or its rejection); MimoController prepares every channel, then commits all
+  /// or none, with no copy of any channel's state.
+  struct Pending {
+    Diagnostics diag;                        ///< what the step computed; diag.status, diag.command: its result
+    Scalar w[Rbf::kLanes];                   ///< w after Eq. (26), on lanes
+    Scalar measurement = 0, dt_s = 0;
+    bool freeze = false;                     ///< keep the old w (freeze_adaptation_when_saturated)
+  };
+  void prepare(Pending& s, Scalar reference, Scalar measurement, Scalar dt_s, const Extra& extra = Extra::Zero()) const noexcept {
+    const auto& w_old = rbf_.lane_weights();  // the working copy of w, written on every path
+    for (std::size_t i = 0; i < Rbf::kLanes; ++i) s.w[i] = w_old[i];
+    if (!configured_) { s.diag.status = Status::not_configured; return; }
     const auto screened = guard_.screen(p_.guard, reference, measurement, dt_s);
     Status st = screened.status;
     if constexpr (ExtraInputs > 0)
       if (!extra.allFinite()) st |= Status::measurement_invalid;
-    if (is_fault(st)) return reject(st, dt_s);
-    if (guard_.timed_out(p_.guard)) derivative_.reset();  // back after a timed-out hold: restart e2_dot
+    s.diag.status = st;
+    if (is_fault(st)) return;
     reference = screened.reference;
 
-    const Scalar e2 = reference - measurement;                             // Eq. (17)
-    const Scalar e2_dot = derivative_.peek(e2, dt_s);
+    const Scalar e2 = reference - measurement;  // Eq. (17)
+    // Back after a timed-out hold: e2_dot restarts (as from a reset filter: 0).
+    const Scalar e2_dot = guard_.timed_out(p_.guard) ? Scalar(0) : derivative_.peek(e2, dt_s);
     const auto sv = SlidingSurface<Scalar>::evaluate(p_.surface, e2, e2_dot);  // Eq. (16)
     typename Rbf::Input x;
     x(0) = sv.e_bar;
     x(1) = sv.e_bar_dot;
     if constexpr (ExtraInputs > 0) x.template tail<ExtraInputs>() = extra.template head<ExtraInputs>();
-    const typename Rbf::Activations h = rbf_.activations(x);  // Eq. (8)
+    Scalar h[Rbf::kLanes];
+    rbf_.lane_activations(x, h);  // Eq. (8)
 
     const bool startup = elapsed_s_ < p_.startup.duration_s;
     const Scalar Q_inv = startup ? p_.startup.Q_inv : p_.law.Q_inv;
-    Weights w = rbf_.weights();
-    Scalar u_hat = p_.order == UpdateOrder::output_then_update ? h.dot(w) : Scalar(0);
-    AdaptiveLaw<Scalar>::update(p_.law, Q_inv, w, h, sv.S, dt_s);  // Eq. (26)
-    if (p_.order == UpdateOrder::update_then_output) u_hat = h.dot(w);  // Eq. (6)
+
+    const bool output_first = p_.order == UpdateOrder::output_then_update;
+    Scalar u_hat = output_first ? Rbf::lane_output(h, s.w) : Scalar(0);
+    AdaptiveLaw<Scalar>::template update<Rbf::kLanes>(p_.law, Q_inv, s.w, h, sv.S, dt_s);  // Eq. (26)
+    // h^T w after the update: non-finite whenever some w_i is (h_i >= 0, and 0 times inf is NaN),
+    // so one check of it covers w. Update then output: it is u_hat, Eq. (6).
+    const Scalar hw = Rbf::lane_output(h, s.w);
+    if (!output_first) u_hat = hw;
 
     const Scalar delta_bar = startup ? p_.startup.delta_bar : gain_.delta_bar(e2);  // Eq. (30)
     const Scalar u_sd = SmcTerm<Scalar>::evaluate(p_.smc, delta_bar, sv.S);          // Eq. (28)
     Scalar u = u_hat + u_sd;                                                         // Eq. (13)
-    if (!std::isfinite(u) || !w.allFinite() || !std::isfinite(e2_dot)) return reject(Status::internal_fault, dt_s);
+    // Checks of the results only: u (covers h, S, u_hat, u_sd), h^T w (covers w), e2_dot (the filter's).
+    if (!std::isfinite(u) || !std::isfinite(hw) || !std::isfinite(e2_dot)) { s.diag.status = Status::internal_fault; return; }
 
     if (u > p_.u_max) { u = p_.u_max; st |= Status::saturated_high; }
     if (u < p_.u_min) { u = p_.u_min; st |= Status::saturated_low; }
-    const bool freeze = p_.freeze_adaptation_when_saturated &&
-                        ((has(st, Status::saturated_high) && sv.S > 0) || (has(st, Status::saturated_low) && sv.S < 0));
-
-    // commit
-    derivative_.commit(e2, e2_dot);
-    guard_.accept(measurement, dt_s);
-    if (!freeze) rbf_.set_weights(w);
-    advance_clock(dt_s);
-    u_last_ = u;
-    diag_ = Diagnostics{e2, e2_dot, sv.S, u_hat, u_sd, delta_bar, Q_inv, u, st};
-    return {u, st};
+    s.freeze = p_.freeze_adaptation_when_saturated &&
+               ((has(st, Status::saturated_high) && sv.S > 0) || (has(st, Status::saturated_low) && sv.S < 0));
+    s.measurement = measurement;
+    s.dt_s = dt_s;
+    s.diag = Diagnostics{e2, e2_dot, sv.S, u_hat, u_sd, delta_bar, Q_inv, u, st};
+  }
+  /// Applies a prepared step without a fault (prepared from the current state).
+  void commit(const Pending& s) noexcept {
+    derivative_.commit(s.diag.e2, s.diag.e2_dot);
+    guard_.accept(s.measurement, s.dt_s);
+    if (!s.freeze) rbf_.set_lane_weights(s.w);
+    advance_clock(s.dt_s);
+    u_last_ = s.diag.command;
+    diag_ = s.diag;
   }
 
   /// Everything a step changes (see the header comment).
@@ -292,7 +323,8 @@ class AdaptiveNeuralSmc {
   }
 
   const Diagnostics& diagnostics() const { return diag_; }
-  const Weights& weights() const { return rbf_.weights(); }
+  /// w, Eq. (9) (a copy).
+  Weights weights() const { return rbf_.weights(); }
   const Rbf& network() const { return rbf_; }
   const GainPolicy& gain_policy() const { return gain_; }
   /// The parameters as configured, rebuilt from the parts that hold them (not stored twice).
@@ -315,27 +347,6 @@ class AdaptiveNeuralSmc {
   Scalar elapsed_s() const { return elapsed_s_; }
   Scalar last_command() const { return u_last_; }
   bool in_startup() const { return elapsed_s_ < p_.startup.duration_s; }
-
-  /// Everything step() changes (weights, filter, clock, held command, diagnostics) and nothing it
-  /// only reads: what a caller saves to undo a step (MimoController's all-or-nothing commit). Unlike
-  /// State it also holds the diagnostics, and it is restored unchecked.
-  struct Backup {
-    Weights w;
-    DerivativeFilter<Scalar> derivative;
-    Scalar elapsed_s, elapsed_carry, u_last;
-    Diagnostics diag;
-    StepGuard<Scalar> guard;  ///< the plausibility guards' memory (last accepted sample, hold clock)
-  };
-  Backup backup() const { return {rbf_.weights(), derivative_, elapsed_s_, elapsed_carry_, u_last_, diag_, guard_}; }
-  void restore(const Backup& s) {
-    rbf_.set_weights(s.w);
-    derivative_ = s.derivative;
-    elapsed_s_ = s.elapsed_s;
-    elapsed_carry_ = s.elapsed_carry;
-    u_last_ = s.u_last;
-    diag_ = s.diag;
-    guard_ = s.guard;
-  }
 
  private:
   StepResult<Scalar> reject(Status st, Scalar dt_s) {

@@ -14,7 +14,9 @@
 //
 // Real-time contract of `step`, as for the channels: no allocation, no exceptions, no I/O. The step
 // is atomic: a non-finite sample on any channel, dt <= 0, or an internal fault in any channel leaves
-// every channel's state untouched and returns the last command vector (finite) with the fault bits.
+// every channel's state untouched and returns the last command vector (finite) with the fault bits:
+// the channels' steps are prepared from their states (AdaptiveNeuralSmc::prepare, which changes
+// nothing) and committed all together only when none faulted, so no channel state is copied.
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
@@ -147,35 +149,52 @@ class MimoController : public detail::neurons_of<Channel_> {
       for (int c = 0; c < channels; ++c)
         e_bar(c) = SlidingSurface<Scalar>::evaluate(p_.channel[std::size_t(c)].surface, reference(c) - measurement(c), Scalar(0)).e_bar;
 
-    // All or nothing: each channel's step is itself atomic (a fault leaves that channel untouched),
-    // so the channels are stepped in place; the mutable state of a channel is saved before its step
-    // (not its parameters: no per-step copy of centres or tables) unless it is the last channel and
-    // nothing has faulted yet, and restored when any channel faults.
-    std::array<std::optional<Backup>, Size> saved;  // constructed only when used
-    int saved_count = 0;  // channels 0..saved_count-1 are saved
     Result r;
     r.command = u_last_;
-    for (int c = 0; c < channels; ++c) {
-      auto& ch = channels_[std::size_t(c)];
-      if (c + 1 < channels || is_fault(st)) {
-        saved[std::size_t(c)].emplace(save(ch));
-        saved_count = c + 1;
+    if constexpr (has_two_phase_step<Channel>::value) {
+      // All or nothing without copying any state: every channel prepares its step from its current
+      // state (changing nothing), and all commit only when none faulted.
+      std::array<typename Channel::Pending, Size> pending;
+      for (int c = 0; c < channels; ++c) {
+        auto& s = pending[std::size_t(c)];
+        if constexpr (ExtraInputs > 0) {
+          channels_[std::size_t(c)].prepare(s, reference(c), measurement(c), dt_s, cross_inputs(e_bar, c));
+        } else {
+          channels_[std::size_t(c)].prepare(s, reference(c), measurement(c), dt_s);
+        }
+        r.channel_status[std::size_t(c)] = s.diag.status;
+        r.command(p_.pairing[std::size_t(c)]) = s.diag.command;
+        st |= s.diag.status;
       }
-      StepResult<Scalar> rc;
-      if constexpr (ExtraInputs > 0) {
-        typename Channel::Extra extra;
-        for (int j = 0; j < ExtraInputs; ++j) extra(j) = e_bar(p_.cross[std::size_t(c)][std::size_t(j)]);
-        rc = ch.step(reference(c), measurement(c), dt_s, extra);
-      } else {
-        rc = ch.step(reference(c), measurement(c), dt_s);
+      if (is_fault(st)) return reject(st, r.channel_status);
+      for (int c = 0; c < channels; ++c) channels_[std::size_t(c)].commit(pending[std::size_t(c)]);
+    } else {
+      // Channels without the two-phase step (Pid): each channel's step is itself atomic (a fault
+      // leaves that channel untouched), so the channels are stepped in place; a channel is saved
+      // before its step unless it is the last one and nothing has faulted yet, and restored when
+      // any channel faults.
+      std::array<std::optional<Channel>, Size> saved;  // constructed only when used
+      int saved_count = 0;  // channels 0..saved_count-1 are saved
+      for (int c = 0; c < channels; ++c) {
+        auto& ch = channels_[std::size_t(c)];
+        if (c + 1 < channels || is_fault(st)) {
+          saved[std::size_t(c)].emplace(ch);
+          saved_count = c + 1;
+        }
+        StepResult<Scalar> rc;
+        if constexpr (ExtraInputs > 0) {
+          rc = ch.step(reference(c), measurement(c), dt_s, cross_inputs(e_bar, c));
+        } else {
+          rc = ch.step(reference(c), measurement(c), dt_s);
+        }
+        r.channel_status[std::size_t(c)] = rc.status;
+        r.command(p_.pairing[std::size_t(c)]) = rc.command;
+        st |= rc.status;
       }
-      r.channel_status[std::size_t(c)] = rc.status;
-      r.command(p_.pairing[std::size_t(c)]) = rc.command;
-      st |= rc.status;
-    }
-    if (is_fault(st)) {
-      for (int c = 0; c < saved_count; ++c) restore(channels_[std::size_t(c)], *saved[std::size_t(c)]);
-      return reject(st, r.channel_status);
+      if (is_fault(st)) {
+        for (int c = 0; c < saved_count; ++c) channels_[std::size_t(c)] = *saved[std::size_t(c)];
+        return reject(st, r.channel_status);
+      }
     }
     rejected_ = false;  // diagnostics(c) reads the channels' own
     u_last_ = r.command;
@@ -230,9 +249,9 @@ class MimoController : public detail::neurons_of<Channel_> {
   const Diagnostics& diagnostics(int c) const {
     return rejected_ ? diag_[std::size_t(c)] : channels_[std::size_t(c)].diagnostics();
   }
-  /// RBF weights of channel c (only for channels that have them).
+  /// RBF weights of channel c, a copy (only for channels that have them).
   template <typename C = Channel>
-  const typename C::Weights& weights(int c) const { return channels_[std::size_t(c)].weights(); }
+  typename C::Weights weights(int c) const { return channels_[std::size_t(c)].weights(); }
   const Channel& channel(int c) const { return channels_[std::size_t(c)]; }
   const Params& params() const { return p_; }
   /// Last command per plant input [input unit].
@@ -252,18 +271,18 @@ class MimoController : public detail::neurons_of<Channel_> {
     rejected_ = true;
     return r;
   }
-  // The state to undo a channel's step: Channel::Backup when the channel has one, else the channel.
+  // Extra RBF inputs of channel c: the e_bar of the channels cross[c][j].
+  template <typename C = Channel>
+  typename C::Extra cross_inputs(const Vector& e_bar, int c) const {
+    typename C::Extra extra;
+    for (int j = 0; j < ExtraInputs; ++j) extra(j) = e_bar(p_.cross[std::size_t(c)][std::size_t(j)]);
+    return extra;
+  }
+  // Whether the channel steps in two phases (prepare / commit), like AdaptiveNeuralSmc.
   template <typename C, typename = void>
-  struct backup_of { using type = C; };
+  struct has_two_phase_step : std::false_type {};
   template <typename C>
-  struct backup_of<C, std::void_t<typename C::Backup>> { using type = typename C::Backup; };
-  using Backup = typename backup_of<Channel>::type;
-  static Backup save(const Channel& ch) {
-    if constexpr (std::is_same_v<Backup, Channel>) return ch; else return ch.backup();
-  }
-  static void restore(Channel& ch, const Backup& b) {
-    if constexpr (std::is_same_v<Backup, Channel>) ch = b; else ch.restore(b);
-  }
+  struct has_two_phase_step<C, std::void_t<typename C::Pending>> : std::true_type {};
   Params p_{};
   std::array<Channel, Size> channels_{};
   std::array<Diagnostics, Size> diag_{};  ///< what diagnostics(c) reports after a rejected step

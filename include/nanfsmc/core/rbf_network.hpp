@@ -72,7 +72,7 @@ class RbfNetwork {
   ConfigError configure(const Params& p) {
     if (auto e = validate(p)) return e;
     store(p);
-    w_.setZero();
+    reset_weights();
     return {};
   }
 
@@ -90,12 +90,20 @@ class RbfNetwork {
         arg[i] += d * d;
       }
     for (int i = 0; i < Lanes; ++i) arg[i] = -arg[i] * inv_two_rho2_[i];
+    Scalar e[kLanes];
     if constexpr (E == RbfExp::lanes) {
-      detail::lane_exp(arg, h);
+      detail::lane_exp(arg, e);
     } else {
-      for (int i = 0; i < Lanes; ++i) h[i] = std::exp(arg[i]);
+      for (int i = 0; i < Lanes; ++i) e[i] = std::exp(arg[i]);
     }
-    for (int i = Neurons; i < Lanes; ++i) h[i] = Scalar(0);
+    // Padding lanes to 0 (also when x is so large that their argument is inf * 0 = NaN) by a
+    // select on a constant mask over all lanes (vectorizes at -O2), not by a store into the last
+    // vector: that partial store stalls the vector load of h next.
+    if constexpr (Lanes == Neurons) {
+      for (int i = 0; i < Lanes; ++i) h[i] = e[i];
+    } else {
+      for (std::size_t i = 0; i < kLanes; ++i) h[i] = kPadMask.v[i] > Scalar(0) ? e[i] : Scalar(0);
+    }
   }
   template <RbfExp E = RbfExp::lanes>
   LaneArray lane_activations(const Input& x) const {
@@ -110,13 +118,34 @@ class RbfNetwork {
     lane_activations<E>(x, h);
     return Eigen::Map<const Activations>(h);
   }
+  /// u_hat = h^T w, Eq. (6), on lanes: a fixed summation order (Packet partial sums, then a
+  /// halving tree), so that the loops vectorize without -ffast-math.
+  static Scalar lane_output(const Scalar (&h)[kLanes], const Scalar (&w)[kLanes]) {
+    constexpr std::size_t P = std::size_t(Packet);
+    Scalar acc[P];
+    for (std::size_t j = 0; j < P; ++j) acc[j] = h[j] * w[j];
+    for (std::size_t k = P; k < kLanes; k += P)
+      for (std::size_t j = 0; j < P; ++j) acc[j] += h[k + j] * w[k + j];
+    return fold<P>(acc);
+  }
+  /// w on lanes (padding lanes 0), as stored: what the step reads and writes whole.
+  const Scalar (&lane_weights() const)[kLanes] { return w_; }
+  /// Sets w from lanes; the padding lanes must be 0 (as the step's update leaves them: h = 0 there).
+  void set_lane_weights(const Scalar (&w)[kLanes]) {
+    for (int i = 0; i < Lanes; ++i) w_[i] = w[i];
+  }
   /// u_hat = h^T w, Eq. (6).
-  Scalar output(const Activations& h) const { return h.dot(w_); }
+  Scalar output(const Activations& h) const { return h.dot(weights()); }
   Scalar output_at(const Input& x) const { return output(activations(x)); }
 
-  const Weights& weights() const { return w_; }
-  void set_weights(const Weights& w) { w_ = w; }
-  void reset_weights() { w_.setZero(); }
+  /// w, Eq. (9) (a copy: the weights are stored on the padded lanes).
+  Weights weights() const { return Eigen::Map<const Weights>(w_); }
+  void set_weights(const Weights& w) {
+    for (int i = 0; i < Lanes; ++i) w_[i] = i < Neurons ? w(i) : Scalar(0);
+  }
+  void reset_weights() {
+    for (int i = 0; i < Lanes; ++i) w_[i] = Scalar(0);
+  }
   /// The parameters as configured, rebuilt from the stored layout (centres and widths are not kept
   /// twice; rho_i comes back within 1 ulp).
   Params params() const {
@@ -160,6 +189,26 @@ class RbfNetwork {
   }
 
  private:
+  struct Mask {
+    Scalar v[kLanes];
+  };
+  static constexpr Mask pad_mask() {
+    Mask m{};
+    for (std::size_t i = 0; i < kLanes; ++i) m.v[i] = i < std::size_t(Neurons) ? Scalar(1) : Scalar(0);
+    return m;
+  }
+  static constexpr Mask kPadMask = pad_mask();  ///< 1 on the Neurons real lanes, 0 on padding
+  template <std::size_t P>
+  static Scalar fold(Scalar (&a)[P]) {
+    if constexpr (P == 1) {
+      return a[0];
+    } else {
+      static_assert(P % 2 == 0, "RbfNetwork: the packet size is a power of 2");
+      Scalar b[P / 2];
+      for (std::size_t j = 0; j < P / 2; ++j) b[j] = a[j] + a[j + P / 2];
+      return fold<P / 2>(b);
+    }
+  }
   void store(const Params& p) {
     for (int i = 0; i < Lanes; ++i) {
       const bool real = i < Neurons;
@@ -170,7 +219,7 @@ class RbfNetwork {
   static constexpr std::size_t kAlign = sizeof(Scalar) * std::size_t(Packet);
   alignas(kAlign) Scalar c_[std::size_t(Inputs)][kLanes];  ///< c_[j][i]: input j of centre i (structure of arrays)
   alignas(kAlign) Scalar inv_two_rho2_[kLanes]; ///< 1 / (2 rho_i^2); 0 on padding lanes
-  Weights w_ = Weights::Zero();
+  alignas(kAlign) Scalar w_[kLanes] = {};       ///< w_i, Eq. (9); 0 on padding lanes
 };
 
 }  // namespace nanfsmc

@@ -5,6 +5,7 @@
 // uses gamma = 0. Optional boundary layer phi > 0 replaces sgn(S) by
 // sat(S / phi) (an improvement option against chattering; phi = 0 is the paper's sgn).
 #include <algorithm>
+#include <cmath>
 
 #include "nanfsmc/core/config_error.hpp"
 
@@ -30,13 +31,13 @@ struct SmcTerm {
   }
   static Scalar switching(const Params& p, Scalar S) {
     if (p.boundary_layer > Scalar(0)) return std::clamp(S / p.boundary_layer, Scalar(-1), Scalar(1));
-    return S > Scalar(0) ? Scalar(1) : (S < Scalar(0) ? Scalar(-1) : Scalar(0));
+    return Scalar(int(S > Scalar(0)) - int(S < Scalar(0)));  // sgn: set-on-compare, no branch on a noisy sign
   }
   /// u_sd [input unit], Eq. (28).
   /// The coefficient gamma / (2 b_lower^2) of |S| in Eq. (28).
   static Scalar gain(const Params& p) { return p.gamma / (Scalar(2) * p.b_lower * p.b_lower); }
   static Scalar evaluate(const Params& p, Scalar delta_bar, Scalar S) {
-    const Scalar abs_s = S < Scalar(0) ? -S : S;
+    const Scalar abs_s = std::fabs(S);
     return (delta_bar + p.gamma / (Scalar(2) * p.b_lower * p.b_lower) * abs_s) * switching(p, S);
   }
 };
