@@ -9,7 +9,8 @@
 // for the paper's 15 neurons with SSE2/AVX/AVX-512; Lanes = Neurons without SIMD, e.g. on a
 // Cortex-M4). Eq. (8) is evaluated for all lanes by plain fixed-length loops the compiler
 // vectorizes, with the exp of core/lane_exp.hpp (no libm call, no -ffast-math; <= 1 ulp from
-// std::exp, tested); the padding lanes are zeroed and never reach the output.
+// std::exp, tested); the padding lanes are zeroed and never reach the output. The weights w are
+// stored on the same lanes (padding 0), so the step reads and writes them whole.
 // `RbfExp::std_exp` evaluates the same layout with std::exp (the reference path).
 #include <Eigen/Core>
 #include <array>
