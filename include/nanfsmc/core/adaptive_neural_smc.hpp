@@ -208,7 +208,7 @@ class AdaptiveNeuralSmc {
     Scalar measurement = 0, dt_s = 0;
     bool freeze = false;                     ///< keep the old w (freeze_adaptation_when_saturated)
   };
-  void prepare(Pending& s, Scalar reference, Scalar measurement, Scalar dt_s, const Extra& extra = Extra::Zero()) const noexcept {
+  NANFSMC_ALWAYS_INLINE void prepare(Pending& s, Scalar reference, Scalar measurement, Scalar dt_s, const Extra& extra = Extra::Zero()) const noexcept {
     const auto& w_old = rbf_.lane_weights();  // the working copy of w, written on every path
     for (std::size_t i = 0; i < Rbf::kLanes; ++i) s.w[i] = w_old[i];
     if (!configured_) { s.diag.status = Status::not_configured; return; }
@@ -256,8 +256,9 @@ class AdaptiveNeuralSmc {
     s.dt_s = dt_s;
     s.diag = Diagnostics{e2, e2_dot, sv.S, u_hat, u_sd, delta_bar, Q_inv, u, st};
   }
-  /// Applies a prepared step without a fault (prepared from the current state).
-  void commit(const Pending& s) noexcept {
+  /// Applies a prepared step without a fault (prepared from the current state). Both phases are
+  /// always inlined: as calls, the prepared step goes through memory (measured ~20 % of the step).
+  NANFSMC_ALWAYS_INLINE void commit(const Pending& s) noexcept {
     derivative_.commit(s.diag.e2, s.diag.e2_dot);
     guard_.accept(s.measurement, s.dt_s);
     if (!s.freeze) rbf_.set_lane_weights(s.w);
