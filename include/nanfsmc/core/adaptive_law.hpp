@@ -45,7 +45,7 @@ struct AdaptiveLaw {
     Scalar nu = Scalar(0);         ///< e-modification leakage (>= 0); 0 = paper
     Scalar dead_zone = Scalar(0);  ///< no adaptation while |S| <= dead_zone (>= 0); 0 = paper
   };
-  static ConfigError validate(const Params& p) {
+  static constexpr ConfigError validate(const Params& p) {
     if (auto e = detail::require_positive("Q_inv", p.Q_inv)) return e;
     if (!(p.w_max > Scalar(0))) return detail::error("w_max", double(p.w_max), "must be > 0 (or +inf)");
     if (auto e = detail::require_non_negative("sigma", p.sigma)) return e;
@@ -56,7 +56,7 @@ struct AdaptiveLaw {
   /// Checks a gain Q_inv (the law's or the start-up one, `startup` says which) against the
   /// leakage: in the per-sample form the factor Q^-1 sigma must be < 1, or each step would
   /// overshoot zero and w oscillate.
-  static ConfigError validate_gain(const Params& p, Scalar Q_inv, bool startup) {
+  static constexpr ConfigError validate_gain(const Params& p, Scalar Q_inv, bool startup) {
     if (p.form == AdaptationForm::per_sample && !(Q_inv * p.sigma < Scalar(1)))
       return detail::error("sigma", double(p.sigma),
                            startup ? "startup.Q_inv * sigma must be < 1 in the per-sample form"

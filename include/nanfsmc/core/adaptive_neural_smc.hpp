@@ -22,6 +22,14 @@
 // limits). The functional step is `next(s, y_d, y, dt) -> {result, state, diagnostics}`:
 //   (u_k, s_{k+1}) = f(Params, s_k, y_d,k, y_k, dt),
 // the same arithmetic as `step` (it runs `step` on a copy), const and allocation-free.
+//
+// Compile-time configuration: ConstexprParams has the fields of Params with the RBF layout in plain
+// arrays (a literal type). verify(p) runs configure()'s checks (validate, then the gain policy's
+// own) and is constexpr; Verified<P> static_asserts it for a constexpr P, and configure(Verified<P>{})
+// then builds the same controller as configure(P) with no validation code in the image (firmware).
+// With SettingsStore = ConstexprSettings<P>, the settings step() reads (all of Params but the
+// network, the derivative filter and the gain table) are P's own fields, compile-time constants:
+// not in RAM, and step() is compiled for those values (the options P leaves off fold away).
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -46,13 +54,61 @@ enum class UpdateOrder {
   output_then_update,  ///< u_hat from the previous w, then update
 };
 
-template <typename Scalar_, int Neurons_, typename GainPolicy_, int Inputs_ = 2>
+/// The parameters of AdaptiveNeuralSmc (its Params and ConstexprParams: RbfParams is the network's
+/// Params or ConstexprParams).
+template <typename Scalar, typename RbfParams, typename GainParams>
+struct AdaptiveNeuralSmcParams {
+  RbfParams rbf{};
+  typename SlidingSurface<Scalar>::Params surface{};
+  typename DerivativeFilter<Scalar>::Params derivative{};
+  typename AdaptiveLaw<Scalar>::Params law{};
+  typename SmcTerm<Scalar>::Params smc{};
+  StartupSchedule<Scalar> startup{};
+  GainParams gain{};
+  Scalar u_min = Scalar(0);   ///< command limits [input unit] (a pump cannot drain: 0)
+  Scalar u_max = Scalar(12);  ///< the paper gives none; its figures stay below ~6 V
+  UpdateOrder order = UpdateOrder::update_then_output;
+  /// Option (not in the paper): skip the weight update while the command is clipped in the
+  /// direction the update would push it (anti-windup of the neural integrator).
+  bool freeze_adaptation_when_saturated = false;
+  /// Plausibility guards on measurement and reference, hold time-out (off by default).
+  typename StepGuard<Scalar>::Params guard{};
+};
+
+/// Where a controller keeps the settings step() reads (see the header comment): in the object,
+/// written by configure() (default) ...
+struct RuntimeSettings {
+  template <typename Settings>
+  using Holder = Settings;
+  static constexpr bool kRuntime = true;
+};
+/// ... or as the constants of a constexpr P (a ConstexprParams; the controller is then configured
+/// by configure(Verified<P>{}) only). The members mirror AdaptiveNeuralSmc's Settings.
+template <const auto& P>
+struct ConstexprSettings {
+  template <typename Settings>
+  using Holder = ConstexprSettings;
+  static constexpr bool kRuntime = false;
+  static constexpr const auto& params = P;
+  static constexpr auto surface = P.surface;
+  static constexpr auto law = P.law;
+  static constexpr auto smc = P.smc;
+  static constexpr auto startup = P.startup;
+  static constexpr auto u_min = P.u_min;
+  static constexpr auto u_max = P.u_max;
+  static constexpr auto order = P.order;
+  static constexpr auto freeze_adaptation_when_saturated = P.freeze_adaptation_when_saturated;
+  static constexpr auto guard = P.guard;
+};
+
+template <typename Scalar_, int Neurons_, typename GainPolicy_, int Inputs_ = 2, typename SettingsStore_ = RuntimeSettings>
 class AdaptiveNeuralSmc {
   static_assert(Inputs_ >= 2, "AdaptiveNeuralSmc: the first two RBF inputs are e_bar and e_bar_dot");
 
  public:
   using Scalar = Scalar_;
   using GainPolicy = GainPolicy_;
+  using SettingsStore = SettingsStore_;
   static constexpr int Neurons = Neurons_;
   static constexpr int Inputs = Inputs_;
   static constexpr int ExtraInputs = Inputs_ - 2;
@@ -61,25 +117,15 @@ class AdaptiveNeuralSmc {
   using Extra = Eigen::Matrix<Scalar, (ExtraInputs > 0 ? ExtraInputs : 1), 1>;
   using Diagnostics = ChannelDiagnostics<Scalar>;
 
-  struct Params {
-    typename Rbf::Params rbf{};
-    typename SlidingSurface<Scalar>::Params surface{};
-    typename DerivativeFilter<Scalar>::Params derivative{};
-    typename AdaptiveLaw<Scalar>::Params law{};
-    typename SmcTerm<Scalar>::Params smc{};
-    StartupSchedule<Scalar> startup{};
-    typename GainPolicy::Params gain{};
-    Scalar u_min = Scalar(0);   ///< command limits [input unit] (a pump cannot drain: 0)
-    Scalar u_max = Scalar(12);  ///< the paper gives none; its figures stay below ~6 V
-    UpdateOrder order = UpdateOrder::update_then_output;
-    /// Option (not in the paper): skip the weight update while the command is clipped in the
-    /// direction the update would push it (anti-windup of the neural integrator).
-    bool freeze_adaptation_when_saturated = false;
-    /// Plausibility guards on measurement and reference, hold time-out (off by default).
-    typename StepGuard<Scalar>::Params guard{};
-  };
+  template <typename RbfParams>
+  using ParamsWith = AdaptiveNeuralSmcParams<Scalar, RbfParams, typename GainPolicy::Params>;
+  using Params = ParamsWith<typename Rbf::Params>;
+  /// The same fields as a literal type: a constexpr configuration (see the header comment).
+  using ConstexprParams = ParamsWith<typename Rbf::ConstexprParams>;
 
-  static ConfigError validate(const Params& p) {
+  /// P: Params or ConstexprParams (constexpr).
+  template <typename RbfParams>
+  static constexpr ConfigError validate(const ParamsWith<RbfParams>& p) {
     if (auto e = Rbf::validate(p.rbf)) return e;
     if (auto e = SlidingSurface<Scalar>::validate(p.surface)) return e;
     if (auto e = DerivativeFilter<Scalar>::validate(p.derivative)) return e;
@@ -102,13 +148,19 @@ class AdaptiveNeuralSmc {
   ///  - products that overflow: Q^-1 (1 + k1) (the weight step at the corner of the normalized
   ///    range, |h_i| <= 1), for both gains, and gamma / (2 b_lower^2) (1 + k1);
   ///  - a per-sample leakage factor Q^-1 sigma >= 1.
-  static ConfigError validate_operable(const Params& p) {
+  /// h_i >= the smallest normal 2^(min_exponent - 1) is tested as its exponent's argument
+  /// q <= (1 - min_exponent) ln 2: no libm call, a constant expression.
+  template <typename RbfParams>
+  static constexpr ConfigError validate_operable(const ParamsWith<RbfParams>& p) {
     using L = std::numeric_limits<Scalar>;
+    Scalar rho_max = p.rbf.rho(0);
     for (int i = 0; i < Neurons; ++i) {
       const Scalar rho = p.rbf.rho(i);
+      rho_max = rho > rho_max ? rho : rho_max;
       if (!detail::finite(Scalar(1) / (Scalar(2) * rho * rho)))
         return detail::error("rho", double(rho), "too small: 1 / (2 rho^2) overflows", i);
     }
+    constexpr Scalar kMaxArg = Scalar(double(1 - L::min_exponent) * 0.69314718055994530942);  // -ln(L::min())
     constexpr int kGrid = 41;
     int alive = 0;
     for (int a = 0; a < kGrid; ++a)
@@ -118,11 +170,11 @@ class AdaptiveNeuralSmc {
         for (int i = 0; i < Neurons; ++i) {
           const Scalar da = xa - p.rbf.centres(0, i), db = xb - p.rbf.centres(1, i);
           const Scalar rho = p.rbf.rho(i);
-          if (std::exp(-(da * da + db * db) / (Scalar(2) * rho * rho)) >= L::min()) { ++alive; break; }
+          if ((da * da + db * db) / (Scalar(2) * rho * rho) <= kMaxArg) { ++alive; break; }
         }
       }
     if (2 * alive < kGrid * kGrid)
-      return detail::error("rho", double(p.rbf.rho.maxCoeff()),
+      return detail::error("rho", double(rho_max),
                            "widths so small that the network output underflows over most of the normalized range");
     const Scalar s_corner = Scalar(1) + p.surface.k1;
     if (!detail::finite(p.law.Q_inv * s_corner))
@@ -162,18 +214,70 @@ class AdaptiveNeuralSmc {
   /// Default: unconfigured placeholder; call `configure` before use (embedded, no exceptions).
   AdaptiveNeuralSmc() = default;
 
+  /// configure()'s checks: validate(p), then the gain policy's own (FuzzyGain: the sets its
+  /// inference needs). Constexpr: on a ConstexprParams it runs at compile time.
+  template <typename RbfParams>
+  static constexpr ConfigError verify(const ParamsWith<RbfParams>& p) {
+    if (auto e = validate(p)) return e;
+    GainPolicy gain{};
+    return gain.configure(p.gain);
+  }
+
+ private:
+  // What step() reads of Params besides the parts held by rbf_, derivative_ and gain_, so that no
+  // part is stored twice (RAM on a microcontroller); with ConstexprSettings<P>, P's constants.
+  struct Settings {
+    typename SlidingSurface<Scalar>::Params surface{};
+    typename AdaptiveLaw<Scalar>::Params law{};
+    typename SmcTerm<Scalar>::Params smc{};
+    StartupSchedule<Scalar> startup{};
+    Scalar u_min = Scalar(0);
+    Scalar u_max = Scalar(12);
+    UpdateOrder order = UpdateOrder::update_then_output;
+    bool freeze_adaptation_when_saturated = false;
+    typename StepGuard<Scalar>::Params guard{};
+  };
+  template <typename RbfParams>
+  static constexpr Settings settings_of(const ParamsWith<RbfParams>& p) {
+    return Settings{p.surface, p.law, p.smc, p.startup, p.u_min, p.u_max, p.order, p.freeze_adaptation_when_saturated, p.guard};
+  }
+
+ public:
+  /// A constexpr configuration P that verify() accepted, checked at compile time (a static_assert:
+  /// `Controller::verify(P)` is the ConfigError naming the parameter). The gain policy is built by
+  /// its own configure() at compile time too; the parts are separate constants, so that an image
+  /// holds only those configure(Verified<P>{}) reads.
+  template <const ConstexprParams& P>
+  struct Verified {
+    static constexpr ConfigError error = verify(P);
+    static_assert(error.ok(), "nanfsmc: invalid constexpr parameters: Controller::verify(P) names the parameter");
+    static constexpr GainPolicy gain = [] {
+      GainPolicy g{};
+      (void)g.configure(P.gain);
+      return g;
+    }();
+    static constexpr typename Rbf::ConstexprParams rbf = P.rbf;
+    static constexpr typename DerivativeFilter<Scalar>::Params derivative = P.derivative;
+    static constexpr Settings settings = settings_of(P);
+  };
+
   /// Non-throwing configuration; resets the state. Leaves the controller unchanged on error.
   ConfigError configure(const Params& p) {
+    static_assert(SettingsStore::kRuntime, "settings that are compile-time constants: configure(Verified<P>{})");
     if (auto e = validate(p)) return e;
     GainPolicy gain{};
     if (auto e = gain.configure(p.gain)) return e;
-    p_ = Settings{p.surface, p.law, p.smc, p.startup, p.u_min, p.u_max, p.order, p.freeze_adaptation_when_saturated, p.guard};
-    (void)rbf_.configure(p.rbf);  // validated above
-    derivative_.set_params(p.derivative);
-    gain_ = gain;
-    configured_ = true;
-    reset();
+    apply(settings_of(p), p.rbf, p.derivative, gain);
     return {};
+  }
+  /// Configuration from a compile-time-verified constant: the controller configure(P) builds,
+  /// without run-time checks (nothing to fail); resets the state.
+  template <const ConstexprParams& P>
+  void configure(Verified<P>) noexcept {
+    using V = Verified<P>;
+    if constexpr (!SettingsStore::kRuntime)
+      static_assert(&P == &SettingsStore::params, "ConstexprSettings<P>: configure(Verified<P>{}) with the same P");
+    apply(V::settings, V::rbf, V::derivative, V::gain);
   }
 
   /// w <- 0, derivative filter and start-up clock restarted, held command <- u_min.
@@ -338,6 +442,17 @@ class AdaptiveNeuralSmc {
   }
 
  private:
+  // The configuration itself, from verified parts.
+  template <typename RbfParams>
+  void apply(const Settings& s, const RbfParams& rbf, const typename DerivativeFilter<Scalar>::Params& derivative,
+             const GainPolicy& gain) {
+    if constexpr (SettingsStore::kRuntime) p_ = s;
+    rbf_.configure_unchecked(rbf);
+    derivative_.set_params(derivative);
+    gain_ = gain;
+    configured_ = true;
+    reset();
+  }
   StepResult<Scalar> reject(Status st, Scalar dt_s) {
     if (guard_.reject(p_.guard, dt_s)) {
       st |= Status::hold_timeout;
@@ -357,20 +472,7 @@ class AdaptiveNeuralSmc {
     elapsed_carry_ = (t - elapsed_s_) - y;
     elapsed_s_ = t;
   }
-  // What step() reads of Params besides the parts held by rbf_, derivative_ and gain_, so that no
-  // part is stored twice (RAM on a microcontroller).
-  struct Settings {
-    typename SlidingSurface<Scalar>::Params surface{};
-    typename AdaptiveLaw<Scalar>::Params law{};
-    typename SmcTerm<Scalar>::Params smc{};
-    StartupSchedule<Scalar> startup{};
-    Scalar u_min = Scalar(0);
-    Scalar u_max = Scalar(12);
-    UpdateOrder order = UpdateOrder::update_then_output;
-    bool freeze_adaptation_when_saturated = false;
-    typename StepGuard<Scalar>::Params guard{};
-  };
-  Settings p_{};
+  typename SettingsStore::template Holder<Settings> p_{};
   Rbf rbf_{};
   DerivativeFilter<Scalar> derivative_{};
   GainPolicy gain_{};
@@ -381,9 +483,11 @@ class AdaptiveNeuralSmc {
   bool configured_ = false;
 };
 
-/// NANFSMC: fuzzy-tuned delta_bar (Breakpoints-entry TS table).
-template <typename Scalar, int Neurons = 15, int Breakpoints = 16, int Inputs = 2>
-using Nanfsmc = AdaptiveNeuralSmc<Scalar, Neurons, FuzzyGain<Scalar, Breakpoints>, Inputs>;
+/// NANFSMC: fuzzy-tuned delta_bar (Breakpoints-entry TS table; Inference fixed in the type or not,
+/// see FuzzyGain).
+template <typename Scalar, int Neurons = 15, int Breakpoints = 16, int Inputs = 2,
+          FuzzyInference Inference = FuzzyInference::automatic>
+using Nanfsmc = AdaptiveNeuralSmc<Scalar, Neurons, FuzzyGain<Scalar, Breakpoints, Inference>, Inputs>;
 /// ANSMC: fixed delta_bar.
 template <typename Scalar, int Neurons = 15, int Inputs = 2>
 using Ansmc = AdaptiveNeuralSmc<Scalar, Neurons, FixedGain<Scalar>, Inputs>;

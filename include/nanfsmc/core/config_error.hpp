@@ -1,8 +1,10 @@
 #pragma once
 // Configuration-time validation: a value naming the offending parameter.
-// Validation itself never allocates or throws; `message()` builds text on demand and
+// Validation itself never allocates or throws, and is constexpr: the same checks run at compile time
+// on a constexpr configuration (AdaptiveNeuralSmc::verify). `message()` builds text on demand and
 // `throw_if_error()` throws std::invalid_argument for desktop/Python use.
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -19,6 +21,14 @@ struct ConfigError {
 
   constexpr bool ok() const { return parameter == nullptr; }
   explicit constexpr operator bool() const { return !ok(); }  // true when there is an error
+  /// True when the error names `name` (compares the text: usable in a static_assert).
+  constexpr bool names(const char* name) const {
+    if (ok() || name == nullptr) return false;
+    std::size_t i = 0;
+    for (; parameter[i] != '\0' && name[i] != '\0'; ++i)
+      if (parameter[i] != name[i]) return false;
+    return parameter[i] == name[i];
+  }
 
   std::string message() const {
     if (ok()) return "ok";
@@ -32,25 +42,29 @@ struct ConfigError {
 };
 
 namespace detail {
-inline ConfigError error(const char* parameter, double value, const char* requirement,
+constexpr ConfigError error(const char* parameter, double value, const char* requirement,
                          int index = -1) {
   return ConfigError{parameter, value, requirement, index, -1};
 }
+// In S: no double arithmetic on a float-only FPU. x - x is 0 exactly for a finite x and NaN for
+// +-inf and NaN; unlike std::isfinite it is a constant expression on every compiler.
 template <typename S>
-inline bool finite(S x) { return std::isfinite(x); }  // in S: no double arithmetic on a float-only FPU
+constexpr bool finite(S x) { return x - x == S(0); }
+template <typename S>
+constexpr bool is_nan(S x) { return x != x; }
 // Helpers that return an error when a condition fails; chained with `if (auto e = ...) return e;`
 template <typename S>
-inline ConfigError require_positive(const char* name, S v, int index = -1) {
+constexpr ConfigError require_positive(const char* name, S v, int index = -1) {
   if (!finite(v) || !(v > S(0))) return error(name, static_cast<double>(v), "must be finite and > 0", index);
   return {};
 }
 template <typename S>
-inline ConfigError require_non_negative(const char* name, S v, int index = -1) {
+constexpr ConfigError require_non_negative(const char* name, S v, int index = -1) {
   if (!finite(v) || v < S(0)) return error(name, static_cast<double>(v), "must be finite and >= 0", index);
   return {};
 }
 template <typename S>
-inline ConfigError require_finite(const char* name, S v, int index = -1) {
+constexpr ConfigError require_finite(const char* name, S v, int index = -1) {
   if (!finite(v)) return error(name, static_cast<double>(v), "must be finite", index);
   return {};
 }

@@ -14,7 +14,7 @@ class DerivativeFilter {
   struct Params {
     Scalar tau_s = Scalar(1);  ///< filter time constant [s], >= 0
   };
-  static ConfigError validate(const Params& p) { return detail::require_non_negative("derivative_tau_s", p.tau_s); }
+  static constexpr ConfigError validate(const Params& p) { return detail::require_non_negative("derivative_tau_s", p.tau_s); }
 
   DerivativeFilter() = default;
   explicit DerivativeFilter(const Params& p) : p_(p) { throw_if_error(validate(p)); }

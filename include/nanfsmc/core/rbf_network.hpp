@@ -11,6 +11,11 @@
 // vectorizes, with the exp of core/lane_exp.hpp (no libm call, no -ffast-math; <= 1 ulp from
 // std::exp, tested); the padding lanes are zeroed and never reach the output.
 // `RbfExp::std_exp` evaluates the same layout with std::exp (the reference path).
+//
+// Params holds Eigen matrices, which are not literal types in C++17; ConstexprParams holds the same
+// centres and widths in plain arrays, read and written with the same p.centres(j, i) / p.rho(i), so
+// that a configuration can be a constexpr value checked at compile time (validate is constexpr and
+// takes either).
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
@@ -20,6 +25,21 @@
 #include "nanfsmc/core/lane_exp.hpp"
 
 namespace nanfsmc {
+
+namespace detail {
+/// A Rows x Cols matrix of plain arrays, indexed m(r, c) and m(r) like an Eigen matrix: a literal
+/// type (constexpr configurations).
+template <typename Scalar, int Rows, int Cols>
+struct LiteralMatrix {
+  Scalar v[std::size_t(Rows)][std::size_t(Cols)]{};
+  constexpr Scalar& operator()(int r, int c = 0) { return v[std::size_t(r)][std::size_t(c)]; }
+  constexpr Scalar operator()(int r, int c = 0) const { return v[std::size_t(r)][std::size_t(c)]; }
+  constexpr void setConstant(Scalar x) {
+    for (auto& row : v)
+      for (auto& e : row) e = x;
+  }
+};
+}  // namespace detail
 
 /// How Eq. (8)'s exponentials are evaluated.
 enum class RbfExp {
@@ -53,8 +73,24 @@ class RbfNetwork {
     /// Equal widths rho_i = rho (the paper: rho^2 = 0.35).
     void set_equal_width(Scalar rho_all) { rho.setConstant(rho_all); }
   };
+  /// The same fields as a literal type (see the header comment).
+  struct ConstexprParams {
+    detail::LiteralMatrix<Scalar, Inputs, Neurons> centres{};  ///< c_i, in normalized units
+    detail::LiteralMatrix<Scalar, Neurons, 1> rho = ones();    ///< widths rho_i (> 0)
 
-  static ConfigError validate(const Params& p) {
+    constexpr void set_equal_width(Scalar rho_all) { rho.setConstant(rho_all); }
+
+   private:
+    static constexpr detail::LiteralMatrix<Scalar, Neurons, 1> ones() {
+      detail::LiteralMatrix<Scalar, Neurons, 1> m{};
+      m.setConstant(Scalar(1));
+      return m;
+    }
+  };
+
+  /// P: Params or ConstexprParams.
+  template <typename P>
+  static constexpr ConfigError validate(const P& p) {
     for (int i = 0; i < Neurons; ++i) {
       if (auto e = detail::require_positive("rho", p.rho(i), i)) return e;
       for (int j = 0; j < Inputs; ++j)
@@ -63,7 +99,7 @@ class RbfNetwork {
     return {};
   }
 
-  RbfNetwork() { store(Params{}); }
+  RbfNetwork() { store(ConstexprParams{}); }  // the defaults of Params, without building Eigen matrices
   explicit RbfNetwork(const Params& p) {
     throw_if_error(validate(p));
     store(p);
@@ -74,6 +110,14 @@ class RbfNetwork {
     store(p);
     w_.setZero();
     return {};
+  }
+
+  /// Configuration without the checks, w <- 0, for the controllers' compile-time-verified path
+  /// (AdaptiveNeuralSmc::Verified): p must pass validate(p). P: Params or ConstexprParams.
+  template <typename P>
+  void configure_unchecked(const P& p) {
+    store(p);
+    w_.setZero();
   }
 
   /// h(x), Eq. (8), on all lanes (padding lanes are 0).
@@ -160,7 +204,8 @@ class RbfNetwork {
   }
 
  private:
-  void store(const Params& p) {
+  template <typename P>
+  void store(const P& p) {
     for (int i = 0; i < Lanes; ++i) {
       const bool real = i < Neurons;
       for (int j = 0; j < Inputs; ++j) c_[j][i] = real ? p.centres(j, i) : Scalar(0);

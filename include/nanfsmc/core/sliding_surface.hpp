@@ -19,7 +19,7 @@ struct SlidingSurface {
     Scalar k_e2dot = Scalar(1.0 / 30.0); ///< normalization gain of e2_dot [s/output unit]
     bool clip_normalized = false;        ///< clip e_bar, e_bar_dot to [-1, 1]
   };
-  static ConfigError validate(const Params& p) {
+  static constexpr ConfigError validate(const Params& p) {
     if (auto e = detail::require_positive("k1", p.k1)) return e;
     if (auto e = detail::require_positive("k_e2", p.k_e2)) return e;
     if (auto e = detail::require_positive("k_e2dot", p.k_e2dot)) return e;

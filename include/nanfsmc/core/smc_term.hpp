@@ -17,7 +17,7 @@ struct SmcTerm {
     Scalar b_lower = Scalar(1);        ///< lower bound of b(x), Assumption 2 (> 0)
     Scalar boundary_layer = Scalar(0); ///< phi >= 0; 0 = sgn(S) as in Eq. (28)
   };
-  static ConfigError validate(const Params& p) {
+  static constexpr ConfigError validate(const Params& p) {
     if (auto e = detail::require_non_negative("gamma", p.gamma)) return e;
     if (auto e = detail::require_positive("b_lower", p.b_lower)) return e;
     if (auto e = detail::require_non_negative("boundary_layer", p.boundary_layer)) return e;
@@ -34,7 +34,7 @@ struct SmcTerm {
   }
   /// u_sd [input unit], Eq. (28).
   /// The coefficient gamma / (2 b_lower^2) of |S| in Eq. (28).
-  static Scalar gain(const Params& p) { return p.gamma / (Scalar(2) * p.b_lower * p.b_lower); }
+  static constexpr Scalar gain(const Params& p) { return p.gamma / (Scalar(2) * p.b_lower * p.b_lower); }
   static Scalar evaluate(const Params& p, Scalar delta_bar, Scalar S) {
     const Scalar abs_s = S < Scalar(0) ? -S : S;
     return (delta_bar + p.gamma / (Scalar(2) * p.b_lower * p.b_lower) * abs_s) * switching(p, S);

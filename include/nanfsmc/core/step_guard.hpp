@@ -33,15 +33,15 @@ class StepGuard {
     Scalar safe_command = Scalar(0);      ///< command after a hold time-out [input unit], clipped to the limits
   };
 
-  static ConfigError validate(const Params& p) {
-    if (std::isnan(p.measurement_min)) return detail::error("measurement_min", double(p.measurement_min), "must not be NaN");
-    if (std::isnan(p.measurement_max)) return detail::error("measurement_max", double(p.measurement_max), "must not be NaN");
+  static constexpr ConfigError validate(const Params& p) {
+    if (detail::is_nan(p.measurement_min)) return detail::error("measurement_min", double(p.measurement_min), "must not be NaN");
+    if (detail::is_nan(p.measurement_max)) return detail::error("measurement_max", double(p.measurement_max), "must not be NaN");
     if (!(p.measurement_max > p.measurement_min))
       return detail::error("measurement_max", double(p.measurement_max), "must be > measurement_min");
     if (!(p.measurement_rate_max > Scalar(0)))
       return detail::error("measurement_rate_max", double(p.measurement_rate_max), "must be > 0 (or +inf)");
-    if (std::isnan(p.reference_min)) return detail::error("reference_min", double(p.reference_min), "must not be NaN");
-    if (std::isnan(p.reference_max)) return detail::error("reference_max", double(p.reference_max), "must not be NaN");
+    if (detail::is_nan(p.reference_min)) return detail::error("reference_min", double(p.reference_min), "must not be NaN");
+    if (detail::is_nan(p.reference_max)) return detail::error("reference_max", double(p.reference_max), "must not be NaN");
     if (!(p.reference_max >= p.reference_min))
       return detail::error("reference_max", double(p.reference_max), "must be >= reference_min");
     if (!(p.hold_timeout_s > Scalar(0))) return detail::error("hold_timeout_s", double(p.hold_timeout_s), "must be > 0 (or +inf)");

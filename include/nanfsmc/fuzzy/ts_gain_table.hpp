@@ -53,7 +53,7 @@ class TsGainTable {
     FuzzyInference inference = FuzzyInference::automatic;       ///< see above; all give Eq. (30)
   };
 
-  static ConfigError validate(const Params& p) {
+  static constexpr ConfigError validate(const Params& p) {
     if (!(p.e[0] == Scalar(0))) return detail::error("e", double(p.e[0]), "e_0 must be 0 (table is symmetric in e)", 0);
     for (int i = 0; i < Breakpoints; ++i) {
       const auto k = std::size_t(i);
@@ -67,7 +67,7 @@ class TsGainTable {
 
   TsGainTable() = default;
   explicit TsGainTable(const Params& p) { throw_if_error(configure(p)); }
-  ConfigError configure(const Params& p) {
+  constexpr ConfigError configure(const Params& p) {
     if (auto e = validate(p)) return e;
     p_ = p;
     const bool partition = is_triangular_partition();
@@ -78,13 +78,14 @@ class TsGainTable {
                                                    : (partition ? FuzzyInference::interpolation : FuzzyInference::max_min);
     return {};
   }
-  const Params& params() const { return p_; }
+  constexpr const Params& params() const { return p_; }
   /// The inference evaluate() uses: max_min or interpolation (automatic resolved at configure()).
-  FuzzyInference inference() const { return mode_; }
+  constexpr FuzzyInference inference() const { return mode_; }
 
   /// Firing strength of rule i at e: MAX over the mirrored sets +E_i and -E_i.
-  Scalar firing(int i, Scalar e) const {
-    return std::fmax(membership(i, e), membership(i, -e));
+  constexpr Scalar firing(int i, Scalar e) const {
+    const Scalar pos = membership(i, e), neg = membership(i, -e);  // never NaN: the MAX of fmax, constexpr everywhere
+    return pos < neg ? neg : pos;
   }
 
   /// delta_bar(e), Eq. (30), by the configured inference. A non-finite e gives delta_bar_{N-1}.
@@ -93,7 +94,7 @@ class TsGainTable {
   }
 
   /// Piecewise-linear interpolation in |e| between the neighbouring breakpoints.
-  Scalar evaluate_interpolation(Scalar e) const {
+  constexpr Scalar evaluate_interpolation(Scalar e) const {
     const Scalar x = e < Scalar(0) ? -e : e;
     if (!(x < p_.e[Breakpoints - 1])) return p_.delta_bar[Breakpoints - 1];  // also NaN
     std::size_t n = 0;  // e_i <= x < e_{i+1} with i = n - 1 (e_0 = 0 <= x counts, e_{N-1} > x does not):
@@ -103,8 +104,8 @@ class TsGainTable {
   }
 
   /// Eq. (30) as written: MAX-MIN over the 2N-1 sets, then the weighted average.
-  Scalar evaluate_max_min(Scalar e) const {
-    if (!std::isfinite(e)) return p_.delta_bar[Breakpoints - 1];
+  constexpr Scalar evaluate_max_min(Scalar e) const {
+    if (!detail::finite(e)) return p_.delta_bar[Breakpoints - 1];
     Scalar num = 0, den = 0;
     for (int i = 0; i < Breakpoints; ++i) {
       const Scalar mu = firing(i, e);
@@ -116,7 +117,7 @@ class TsGainTable {
 
  private:
   // Membership of the set E_i (positive side, peak at +e_i). E_0 is the triangle around 0.
-  Scalar membership(int i, Scalar x) const {
+  constexpr Scalar membership(int i, Scalar x) const {
     const auto& e = p_.e;
     if (i == 0) return fuzzy::Triangle<Scalar>{-e[1], Scalar(0), e[1]}(x);
     const auto k = std::size_t(i);
@@ -126,7 +127,7 @@ class TsGainTable {
   }
   // The configure-time check behind `automatic`: weighted average == interpolation at the
   // breakpoints, the segment midpoints and beyond the last breakpoint, within a few ulp.
-  bool is_triangular_partition() const {
+  constexpr bool is_triangular_partition() const {
     Scalar scale = 0;
     for (std::size_t i = 0; i < kN; ++i) scale = p_.delta_bar[i] > scale ? p_.delta_bar[i] : scale;
     const Scalar tol = Scalar(16) * std::numeric_limits<Scalar>::epsilon() * (scale + Scalar(1));
