@@ -4,6 +4,10 @@
 // paper.hpp adds the PID cases, the plant, the rig and the benchmarks for the desktop, from these
 // same constants). Sec. III-IV; the choices the paper leaves open are those of README "Choices the
 // paper leaves open".
+//
+// One assembly (with_common) fills either parameter type: nanfsmc() / ansmc() return Params (Eigen,
+// run-time configure()), kNanfsmc / kAnsmc are the same values as constexpr ConstexprParams, verified
+// at compile time (Controller::Verified) where they are used so.
 #include <array>
 #include <cmath>
 
@@ -23,6 +27,9 @@ using AnsmcController = Ansmc<Scalar, kNeurons>;
 constexpr std::array<double, 5> kCentreAxisEBar{-1, -0.5, 0, 0.5, 1};
 constexpr std::array<double, 3> kCentreAxisEBarDot{-0.1, 0, 0.1};
 constexpr double kRho2 = 0.35;
+/// rho = sqrt(kRho2) rounded to double (std::sqrt is no constant expression in C++17); in float
+/// and double it equals std::sqrt(Scalar(kRho2)) (tested).
+constexpr double kRho = 0.59160797830996159;
 
 /// The 5 x 3 grid of centres (e_bar, e_bar_dot), first input varying slowest.
 constexpr std::array<std::array<double, 2>, kNeurons> kCentres = [] {
@@ -65,33 +72,39 @@ inline constexpr auto kTableEIn = in_scalar<Scalar>(kTableE);
 template <typename Scalar>
 inline constexpr auto kTableDeltaBarIn = in_scalar<Scalar>(kTableDeltaBar);
 
+/// The RBF centres on the 5 x 3 grid and the equal widths rho^2 = 0.35 into p (Params or
+/// ConstexprParams of the network).
+template <typename Scalar, typename RbfParams>
+constexpr void fill_rbf(RbfParams& p) {
+  for (int i = 0; i < kNeurons; ++i)
+    for (int j = 0; j < 2; ++j) p.centres(j, i) = kCentresIn<Scalar>[std::size_t(i)][std::size_t(j)];
+  p.set_equal_width(Scalar(kRho));
+}
+
 /// RBF centres on the 5 x 3 grid, equal widths rho^2 = 0.35.
 template <typename Scalar>
 typename RbfNetwork<Scalar, 2, kNeurons>::Params rbf() {
   typename RbfNetwork<Scalar, 2, kNeurons>::Params p;
-  for (int i = 0; i < kNeurons; ++i)
-    for (int j = 0; j < 2; ++j) p.centres(j, i) = kCentresIn<Scalar>[std::size_t(i)][std::size_t(j)];
-  p.set_equal_width(std::sqrt(Scalar(kRho2)));
+  fill_rbf<Scalar>(p);
   return p;
 }
 
 /// The fuzzy table of Sec. III.B / Fig. 7.
 template <typename Scalar>
-typename TsGainTable<Scalar, kBreakpoints>::Params fuzzy_table() {
-  typename TsGainTable<Scalar, kBreakpoints>::Params p;
+constexpr typename TsGainTable<Scalar, kBreakpoints>::Params fuzzy_table() {
+  typename TsGainTable<Scalar, kBreakpoints>::Params p{};
   p.e = kTableEIn<Scalar>;
   p.delta_bar = kTableDeltaBarIn<Scalar>;
   return p;
 }
 
-/// Shared part of NANFSMC and ANSMC (Sec. IV): k1 = 0.1, k = 1/30, rho^2 = 0.35, Q^-1 = 0.012
-/// after an 11 s start-up with Q^-1 = 0.046 and delta_bar = 0.3; per-sample adaptation; gamma = 0;
-/// derivative filter tau = 1 s; pump limits [0, 12] V.
-template <typename Controller>
-typename Controller::Params adaptive_common() {
-  using Scalar = typename Controller::Scalar;
-  typename Controller::Params p;
-  p.rbf = rbf<Scalar>();
+/// Shared part of NANFSMC and ANSMC (Sec. IV) into p (a controller's Params or ConstexprParams):
+/// k1 = 0.1, k = 1/30, rho^2 = 0.35, Q^-1 = 0.012 after an 11 s start-up with Q^-1 = 0.046 and
+/// delta_bar = 0.3; per-sample adaptation; gamma = 0; derivative filter tau = 1 s; pump limits
+/// [0, 12] V.
+template <typename Scalar, typename P>
+constexpr P with_common(P p) {
+  fill_rbf<Scalar>(p.rbf);
   p.surface = {Scalar(kK1), Scalar(kKE2), Scalar(kKE2Dot), false};
   p.derivative.tau_s = Scalar(kDerivativeTau_s);
   p.law.Q_inv = Scalar(kQInv);
@@ -102,19 +115,51 @@ typename Controller::Params adaptive_common() {
   p.u_max = Scalar(kUMax_V);
   return p;
 }
+template <typename Controller>
+typename Controller::Params adaptive_common() {
+  return with_common<typename Controller::Scalar>(typename Controller::Params{});
+}
+
+template <typename Scalar, typename P>
+constexpr P with_fuzzy_gain(P p) {
+  p.gain = fuzzy_table<Scalar>();
+  return p;
+}
+template <typename Scalar, typename P>
+constexpr P with_fixed_gain(P p) {
+  p.gain.delta_bar = Scalar(kAnsmcDeltaBar);
+  return p;
+}
 
 template <typename Scalar>
 typename NanfsmcController<Scalar>::Params nanfsmc() {
-  auto p = adaptive_common<NanfsmcController<Scalar>>();
-  p.gain = fuzzy_table<Scalar>();
-  return p;
+  return with_fuzzy_gain<Scalar>(adaptive_common<NanfsmcController<Scalar>>());
 }
 
 template <typename Scalar>
 typename AnsmcController<Scalar>::Params ansmc() {
-  auto p = adaptive_common<AnsmcController<Scalar>>();
-  p.gain.delta_bar = Scalar(kAnsmcDeltaBar);
-  return p;
+  return with_fixed_gain<Scalar>(adaptive_common<AnsmcController<Scalar>>());
 }
+
+/// NANFSMC with the TS table's interpolation fixed in the type (no MAX-MIN code: the paper's sets
+/// form the triangular partition, verified at compile time by Verified<kNanfsmc<Scalar>>).
+template <typename Scalar>
+using NanfsmcInterpolationController = Nanfsmc<Scalar, kNeurons, kBreakpoints, 2, FuzzyInference::interpolation>;
+
+/// nanfsmc() and ansmc() as constexpr values (for NanfsmcController, NanfsmcInterpolationController
+/// and AnsmcController: Controller::Verified<kNanfsmc<Scalar>>).
+template <typename Scalar>
+inline constexpr typename NanfsmcController<Scalar>::ConstexprParams kNanfsmc =
+    with_fuzzy_gain<Scalar>(with_common<Scalar>(typename NanfsmcController<Scalar>::ConstexprParams{}));
+template <typename Scalar>
+inline constexpr typename AnsmcController<Scalar>::ConstexprParams kAnsmc =
+    with_fixed_gain<Scalar>(with_common<Scalar>(typename AnsmcController<Scalar>::ConstexprParams{}));
+
+/// NANFSMC with kNanfsmc's settings as compile-time constants (ConstexprSettings: no RAM for them,
+/// step() compiled for the paper's values) and interpolation fixed: the firmware controller.
+/// Configured by configure(Verified<kNanfsmc<Scalar>>{}) only.
+template <typename Scalar>
+using NanfsmcConstexprController = AdaptiveNeuralSmc<Scalar, kNeurons, FuzzyGain<Scalar, kBreakpoints, FuzzyInference::interpolation>, 2,
+                                                     ConstexprSettings<kNanfsmc<Scalar>>>;
 
 }  // namespace nanfsmc::paper
