@@ -18,7 +18,8 @@ nanfsmc_add_gtest(test_core
   core/test_surface_and_law.cpp
   core/test_controllers.cpp
   core/test_config_errors.cpp
-  core/test_state.cpp)
+  core/test_state.cpp
+  core/test_verified_config.cpp)
 nanfsmc_add_gtest(test_plant_sim
   sim/test_coupled_tank.cpp
   sim/test_rig.cpp

@@ -17,6 +17,12 @@ T siso() {
   Pid<T> p(robust::pid<T>());
   T acc = n.step(T(15), T(10), T(0.01)).command + a.step(T(15), T(10), T(0.01)).command +
           p.step(T(15), T(10), T(0.01)).command;
+  // The compile-time-verified path: the checks are evaluated by this compiler, too.
+  using Constant = paper::NanfsmcConstexprController<T>;
+  static_assert(Constant::verify(paper::kNanfsmc<T>).ok(), "the paper preset is valid");
+  Constant c;
+  c.configure(typename Constant::template Verified<paper::kNanfsmc<T>>{});
+  acc += c.step(T(15), T(10), T(0.01)).command;
   const auto rig = paper::calibrated_rig<T>();
   long count = 0;
   (void)rig.sample_count(T(800), count);
