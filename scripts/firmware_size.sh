@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Builds the minimal Cortex-M4F image of firmware/ (one SISO NANFSMC controller in float, configured
 # from presets/paper_constexpr.hpp) with Debian's gcc-arm-none-eabi + newlib nano, at -Os and -O2
-# (-fno-exceptions -fno-rtti, no heap), and reports:
+# (-fno-exceptions -fno-rtti, -flto, no heap), in two variants of the same controller (firmware/main.cpp):
+# "verified" (NanfsmcConstexprController: kNanfsmc<float> checked at compile time by
+# Controller::Verified, its settings compile-time constants, interpolation fixed in the type) and
+# "runtime" (NanfsmcController, configure() with every run-time check, NANFSMC_FW_RUNTIME), and reports
+# for each:
 #  - flash (.isr_vector + .text + .rodata + .data init) of the image, and of step + configure: the
 #    image minus the same image whose main() leaves the controller alone (NANFSMC_FW_EMPTY), split
 #    into configure (an image that configures but never steps, minus the empty one) and step;
@@ -32,18 +36,26 @@ mkdir -p "$out"
 fw="$root/firmware"
 eigen="$(pkg-config --cflags-only-I eigen3 2>/dev/null || echo -I/usr/include/eigen3)"
 cpu=(-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16)
-common=("${cpu[@]}" -std=c++17 -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections
-        -DNDEBUG -DEIGEN_NO_DEBUG -Wall -Wextra -I"$root/include" $eigen)
-link=("${cpu[@]}" -nostartfiles -T "$fw/link.ld" --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections)
+# -flto: the whole image is one unit, so the functions step() calls once are inlined into it and
+# compiled for the constant settings of NanfsmcConstexprController (weak template functions are
+# otherwise kept general). EIGEN_UNROLLING_LIMIT=0: Eigen's size-15 vector operations stay loops
+# instead of 15 unrolled calls each (GCC does not inline its coefficient kernels at -Os).
+common=("${cpu[@]}" -std=c++17 -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections -flto
+        -DNDEBUG -DEIGEN_NO_DEBUG -DEIGEN_UNROLLING_LIMIT=0 -Wall -Wextra -I"$root/include" $eigen)
+link=("${cpu[@]}" -flto -nostartfiles -T "$fw/link.ld" --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections)
 
 build() {  # build <name> <opt> [defines...]
   local name="$1" opt="$2"; shift 2
   local objs=()
   for src in main startup f2d; do
-    arm-none-eabi-g++ "${common[@]}" "$opt" "$@" -c "$fw/$src.cpp" -o "$out/$name.$src.o"
+    # f2d.cpp: __aeabi_f2d is called by code generated after the link-time optimization, which
+    # would have dropped it as unreferenced: compiled without LTO.
+    local lto=()
+    [ "$src" = f2d ] && lto=(-fno-lto)
+    arm-none-eabi-g++ "${common[@]}" "$opt" "${lto[@]}" "$@" -c "$fw/$src.cpp" -o "$out/$name.$src.o"
     objs+=("$out/$name.$src.o")
   done
-  arm-none-eabi-g++ "${link[@]}" "${objs[@]}" -Wl,-Map="$out/$name.map" -o "$out/$name.elf"
+  arm-none-eabi-g++ "${link[@]}" "$opt" "${objs[@]}" -Wl,-Map="$out/$name.map" -o "$out/$name.elf"
 }
 section() {  # section <elf> <name> -> size in bytes (0 if absent)
   arm-none-eabi-size -A "$1" | awk -v s="$2" '$1 == s { print $2; f = 1 } END { if (!f) print 0 }'
@@ -61,45 +73,54 @@ json="$out/firmware.json"
 md="$out/firmware.md"
 echo "[" > "$json"
 {
-  echo "| build | image flash [B] | step + configure flash [B] | of which configure [B] | of which step [B] | RAM .data+.bss [B] | controller object [B] | instructions / step |"
-  echo "|---|---|---|---|---|---|---|---|"
+  echo "| build | configuration | image flash [B] | step + configure flash [B] | of which configure [B] | of which step [B] | RAM .data+.bss [B] | controller object [B] | instructions / step |"
+  echo "|---|---|---|---|---|---|---|---|---|"
 } > "$md"
 first=1
 status=0
 for opt in -Os -O2; do
   tag="${opt#-}"
-  build "full_$tag" "$opt"
   build "empty_$tag" "$opt" -DNANFSMC_FW_EMPTY
-  build "configure_$tag" "$opt" -DNANFSMC_FW_CONFIGURE_ONLY
-  build "n1300_$tag" "$opt" -DNANFSMC_FW_STEPS=1300
-  build "n1500_$tag" "$opt" -DNANFSMC_FW_STEPS=1500
-  f_full=$(flash "$out/full_$tag.elf"); f_empty=$(flash "$out/empty_$tag.elf"); f_conf=$(flash "$out/configure_$tag.elf")
-  r=$(ram "$out/full_$tag.elf")
-  obj=$(arm-none-eabi-nm -S "$out/full_$tag.elf" | awk '$4 == "controller" { print $2 }')
-  obj=$((16#${obj:-0}))
-  ipstep="n/a (qemu-system-arm not installed)"
-  if command -v qemu-system-arm >/dev/null 2>&1; then
-    set +e
-    timeout 120 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -nographic -semihosting -kernel "$out/full_$tag.elf"
-    rc=$?
-    set -e
-    if [ $rc -ne 0 ]; then echo "firmware_size: the $opt image exited with $rc under QEMU" >&2; status=1; fi
-    a=$(count_instructions "$out/n1300_$tag.elf"); b=$(count_instructions "$out/n1500_$tag.elf")
-    ipstep=$(( (b - a) / 200 ))
-  fi
-  echo "| $opt | $f_full | $((f_full - f_empty)) | $((f_conf - f_empty)) | $((f_full - f_conf)) | $r | $obj | $ipstep |" >> "$md"
-  [ $first -eq 1 ] || echo "," >> "$json"
-  first=0
-  printf '  {"opt": "%s", "image_flash_bytes": %d, "step_configure_flash_bytes": %d, "configure_flash_bytes": %d, "step_flash_bytes": %d, "ram_bytes": %d, "controller_object_bytes": %d, "instructions_per_step": "%s"}' \
-    "$opt" "$f_full" "$((f_full - f_empty))" "$((f_conf - f_empty))" "$((f_full - f_conf))" "$r" "$obj" "$ipstep" >> "$json"
+  f_empty=$(flash "$out/empty_$tag.elf")
+  for variant in verified runtime; do
+    defs=()
+    [ "$variant" = runtime ] && defs=(-DNANFSMC_FW_RUNTIME)
+    v="${tag}_$variant"
+    build "full_$v" "$opt" "${defs[@]}"
+    build "configure_$v" "$opt" "${defs[@]}" -DNANFSMC_FW_CONFIGURE_ONLY
+    build "n1300_$v" "$opt" "${defs[@]}" -DNANFSMC_FW_STEPS=1300
+    build "n1500_$v" "$opt" "${defs[@]}" -DNANFSMC_FW_STEPS=1500
+    f_full=$(flash "$out/full_$v.elf"); f_conf=$(flash "$out/configure_$v.elf")
+    r=$(ram "$out/full_$v.elf")
+    obj=$(arm-none-eabi-nm -S "$out/full_$v.elf" | awk '$4 == "controller" { print $2 }')
+    obj=$((16#${obj:-0}))
+    ipstep="n/a (qemu-system-arm not installed)"
+    if command -v qemu-system-arm >/dev/null 2>&1; then
+      set +e
+      timeout 120 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -nographic -semihosting -kernel "$out/full_$v.elf"
+      rc=$?
+      set -e
+      if [ $rc -ne 0 ]; then echo "firmware_size: the $opt $variant image exited with $rc under QEMU" >&2; status=1; fi
+      a=$(count_instructions "$out/n1300_$v.elf"); b=$(count_instructions "$out/n1500_$v.elf")
+      ipstep=$(( (b - a) / 200 ))
+    fi
+    echo "| $opt | $variant | $f_full | $((f_full - f_empty)) | $((f_conf - f_empty)) | $((f_full - f_conf)) | $r | $obj | $ipstep |" >> "$md"
+    [ $first -eq 1 ] || echo "," >> "$json"
+    first=0
+    printf '  {"opt": "%s", "configuration": "%s", "image_flash_bytes": %d, "step_configure_flash_bytes": %d, "configure_flash_bytes": %d, "step_flash_bytes": %d, "ram_bytes": %d, "controller_object_bytes": %d, "instructions_per_step": "%s"}' \
+      "$opt" "$variant" "$f_full" "$((f_full - f_empty))" "$((f_conf - f_empty))" "$((f_full - f_conf))" "$r" "$obj" "$ipstep" >> "$json"
+  done
 done
 echo "" >> "$json"
 echo "]" >> "$json"
 echo "firmware ($(arm-none-eabi-g++ --version | head -1); newlib nano; Cortex-M4F, float):"
 cat "$md"
-echo "largest symbols (-Os):"
-arm-none-eabi-nm -S --size-sort -C "$out/full_Os.elf" | grep -v ' [bBdD] ' | tail -12 | \
-  while read -r addr size type name; do printf '  %6d %s\n' "$((16#$size))" "${name:0:100}"; done
+for v in verified runtime; do
+  echo "largest symbols (-Os, $v; code and constants, without those of the empty image):"
+  arm-none-eabi-nm -S --size-sort -C "$out/full_Os_$v.elf" | grep -v ' [bBdD] ' | \
+    grep -v -F -f <(arm-none-eabi-nm -C "$out/empty_Os.elf" | awk '{ $1 = ""; print }' | sed 's/^ [^ ]* //' | sed 's/^/ /; s/$//') | tail -16 | \
+    while read -r addr size type name; do printf '  %6d %s %s\n' "$((16#$size))" "$type" "${name:0:110}"; done
+done
 echo "wrote $md, $json"
 [ $check -eq 0 ] || exit $status
 exit 0
