@@ -4,23 +4,28 @@
 # toolchain is installed, and writes docs/benchmarks.md (tables, each goal's ratio next to its peer,
 # machine, compiler, flags, peers' versions) and docs/benchmarks.json (the raw medians).
 # Usage: scripts/bench.sh            (BENCH_REPETITIONS=9, BENCH_MIN_TIME=0.2 by default)
+#        scripts/bench.sh --firmware-only   (firmware_size.sh alone; rewrites only the firmware
+#                                            section of docs/benchmarks.md and its key in the json)
 # Ratios are of medians of CPU time, measured in the same run of the same binary; repetitions of
 # all benchmarks are randomly interleaved, so that a change of load on the machine hits every one.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
+firmware_only=0
+[ "${1:-}" = "--firmware-only" ] && firmware_only=1
 reps="${BENCH_REPETITIONS:-9}"
 min_time="${BENCH_MIN_TIME:-0.2}"
 work="$root/build/bench"
 mkdir -p "$work" docs
 bash scripts/setup.sh
 # fuzzylite 6 is the peer of the fuzzy stage: optional for the build (skipped with a message), needed here.
-if ! dpkg -s libfuzzylite-dev >/dev/null 2>&1; then
+if [ $firmware_only -eq 0 ] && ! dpkg -s libfuzzylite-dev >/dev/null 2>&1; then
   sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
   $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq libfuzzylite-dev
 fi
 
 configs=("native|-O3 -march=native" "O2|-O2")
+[ $firmware_only -eq 1 ] && configs=()
 for cfg in "${configs[@]}"; do
   tag="${cfg%%|*}"; flags="${cfg#*|}"
   dir="$root/build/bench-$tag"
@@ -42,11 +47,13 @@ fi
 
 # The whole 800 s benchmark-2 run in plain Python and NumPy against the module and the C++ run
 # (benchmarks/python_loop.py: each checked against nf.simulate first), C++ at -O2 like a portable build.
-bash scripts/install_package.sh
-"$root/.venv/bin/python" benchmarks/python_loop.py --rounds "${BENCH_PY_ROUNDS:-3}" \
-  --bench-step "$root/build/bench-O2/benchmarks/bench_step" --markdown "$work/python_loop.md"
+if [ $firmware_only -eq 0 ]; then
+  bash scripts/install_package.sh
+  "$root/.venv/bin/python" benchmarks/python_loop.py --rounds "${BENCH_PY_ROUNDS:-3}" \
+    --bench-step "$root/build/bench-O2/benchmarks/bench_step" --markdown "$work/python_loop.md"
+fi
 
-export BENCH_WORK="$work" BENCH_FW_JSON="$fw_json" BENCH_REPS="$reps"
+export BENCH_WORK="$work" BENCH_FW_JSON="$fw_json" BENCH_REPS="$reps" BENCH_FIRMWARE_ONLY="$firmware_only"
 export BENCH_CXX="$(c++ --version | head -1)"
 export BENCH_ARM_CXX="$(arm-none-eabi-g++ --version 2>/dev/null | head -1 || true)"
 export BENCH_CPU="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
@@ -55,6 +62,47 @@ python3 - <<'PY'
 import json, os, datetime
 
 work = os.environ["BENCH_WORK"]
+def firmware_section(P, rows):
+    P("## Firmware: Cortex-M4F, float")
+    P("")
+    P(f"`bash scripts/firmware_size.sh` ({os.environ['BENCH_ARM_CXX']}, newlib nano, `-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard "
+      "-fno-exceptions -fno-rtti`, no heap): a minimal image with one SISO NANFSMC controller with the parameters of "
+      "`presets/paper_constexpr.hpp`, configured either from the constexpr `kNanfsmc<float>` verified at compile time "
+      "(`verified`: `Controller::Verified`, interpolation fixed in the type, no validation code in the image) or by the "
+      "run-time `configure()` (`runtime`: every check on the target, named errors). "
+      "Goals: <= 2048 B flash for step + configure, <= 512 B for the controller object.")
+    P("")
+    P("| build | configuration | image flash [B] | step + configure flash [B] | of which configure [B] | of which step [B] | RAM .data+.bss [B] | controller object [B] | instructions / step |")
+    P("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        P(f"| `{r['opt']}` | {r.get('configuration', 'runtime')} | {r['image_flash_bytes']} | {r['step_configure_flash_bytes']} | {r['configure_flash_bytes']} | {r['step_flash_bytes']} | {r['ram_bytes']} | {r['controller_object_bytes']} | {r['instructions_per_step']} |")
+    P("")
+    for r in rows:
+        try:
+            n = int(r["instructions_per_step"])
+        except ValueError:
+            continue
+        lo, hi = n * 1.0, n * 2.0
+        P(f"- `{r['opt']}`, {r.get('configuration', 'runtime')}: {n} instructions per step. On the paper's TMS320F28379D at 200 MHz in a 100 Hz loop, assuming "
+          f"the same instruction count and 1 to 2 cycles per instruction (a different ISA: an assumption, not a measurement), "
+          f"one step takes {lo / 200:.1f}-{hi / 200:.1f} us, {lo / 200 / 100:.3f}-{hi / 200 / 100:.3f} % of the 10 ms period.")
+    P("")
+
+fw = os.environ.get("BENCH_FW_JSON")
+if os.environ.get("BENCH_FIRMWARE_ONLY") == "1":  # only the firmware section of docs/benchmarks.md is rewritten
+    head = open(os.path.join("docs", "benchmarks.md")).read().split("## Firmware: Cortex-M4F, float")[0]
+    lines = head.rstrip("\n").split("\n") + [""]
+    firmware_section(lines.append, json.load(open(fw)))
+    with open(os.path.join("docs", "benchmarks.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    allj = json.load(open(os.path.join("docs", "benchmarks.json")))
+    allj["firmware"] = json.load(open(fw))
+    with open(os.path.join("docs", "benchmarks.json"), "w") as f:
+        json.dump(allj, f, indent=1)
+    print("\n".join(lines))
+    print("wrote the firmware section of docs/benchmarks.md, docs/benchmarks.json")
+    raise SystemExit(0)
+
 def medians(tag):
     with open(os.path.join(work, f"bench_{tag}.json")) as f:
         data = json.load(f)
@@ -182,30 +230,8 @@ if os.path.exists(pyloop):
         P(line)
     P("")
 
-fw = os.environ.get("BENCH_FW_JSON")
 if fw and os.path.exists(fw):
-    rows = json.load(open(fw))
-    P("## Firmware: Cortex-M4F, float")
-    P("")
-    P(f"`bash scripts/firmware_size.sh` ({os.environ['BENCH_ARM_CXX']}, newlib nano, `-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard "
-      "-fno-exceptions -fno-rtti`, no heap): a minimal image with one SISO NANFSMC controller configured from "
-      "`presets/paper_constexpr.hpp`. Goals: <= 2048 B flash for step + configure, <= 512 B for the controller object.")
-    P("")
-    P("| build | image flash [B] | step + configure flash [B] | of which configure [B] | of which step [B] | RAM .data+.bss [B] | controller object [B] | instructions / step |")
-    P("|---|---|---|---|---|---|---|---|")
-    for r in rows:
-        P(f"| `{r['opt']}` | {r['image_flash_bytes']} | {r['step_configure_flash_bytes']} | {r['configure_flash_bytes']} | {r['step_flash_bytes']} | {r['ram_bytes']} | {r['controller_object_bytes']} | {r['instructions_per_step']} |")
-    P("")
-    for r in rows:
-        try:
-            n = int(r["instructions_per_step"])
-        except ValueError:
-            continue
-        lo, hi = n * 1.0, n * 2.0
-        P(f"- `{r['opt']}`: {n} instructions per step. On the paper's TMS320F28379D at 200 MHz in a 100 Hz loop, assuming "
-          f"the same instruction count and 1 to 2 cycles per instruction (a different ISA: an assumption, not a measurement), "
-          f"one step takes {lo / 200:.1f}-{hi / 200:.1f} us, {lo / 200 / 100:.3f}-{hi / 200 / 100:.3f} % of the 10 ms period.")
-    P("")
+    firmware_section(P, json.load(open(fw)))
 
 with open(os.path.join("docs", "benchmarks.md"), "w") as f:
     f.write("\n".join(lines) + "\n")
