@@ -69,8 +69,10 @@ struct AdaptiveLaw {
     const Scalar abs_s = std::fabs(S);
     if (abs_s <= p.dead_zone && p.dead_zone > Scalar(0)) return;  // dead zone
     const Scalar gain = p.form == AdaptationForm::continuous ? Q_inv * dt_s : Q_inv;
-    const Scalar leak = p.sigma + p.nu * abs_s;
-    if (leak > Scalar(0)) w *= std::fmax(Scalar(1) - gain * leak, Scalar(0));  // never past zero
+    if (p.sigma > Scalar(0) || p.nu > Scalar(0)) {  // tested on the parameters: folds away when they are constants 0
+      const Scalar leak = p.sigma + p.nu * abs_s;
+      if (leak > Scalar(0)) w *= std::fmax(Scalar(1) - gain * leak, Scalar(0));  // never past zero
+    }
     w.noalias() += (gain * S) * h;
     project(p, w);
   }
