@@ -66,9 +66,10 @@ def firmware_section(P, rows):
     P("## Firmware: Cortex-M4F, float")
     P("")
     P(f"`bash scripts/firmware_size.sh` ({os.environ['BENCH_ARM_CXX']}, newlib nano, `-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard "
-      "-fno-exceptions -fno-rtti`, no heap): a minimal image with one SISO NANFSMC controller with the parameters of "
+      "-fno-exceptions -fno-rtti -flto -DEIGEN_UNROLLING_LIMIT=0`, no heap): a minimal image with one SISO NANFSMC controller with the parameters of "
       "`presets/paper_constexpr.hpp`, configured either from the constexpr `kNanfsmc<float>` verified at compile time "
-      "(`verified`: `Controller::Verified`, interpolation fixed in the type, no validation code in the image) or by the "
+      "(`verified`: `NanfsmcConstexprController`, `Controller::Verified`, settings as constants, interpolation fixed in the type, "
+      "no validation code in the image) or by the "
       "run-time `configure()` (`runtime`: every check on the target, named errors). "
       "Goals: <= 2048 B flash for step + configure, <= 512 B for the controller object.")
     P("")

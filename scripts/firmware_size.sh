@@ -36,13 +36,15 @@ mkdir -p "$out"
 fw="$root/firmware"
 eigen="$(pkg-config --cflags-only-I eigen3 2>/dev/null || echo -I/usr/include/eigen3)"
 cpu=(-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16)
+# Size flags (NANFSMC_FW_SIZE_FLAGS replaces them, e.g. with "" to measure without):
 # -flto: the whole image is one unit, so the functions step() calls once are inlined into it and
 # compiled for the constant settings of NanfsmcConstexprController (weak template functions are
 # otherwise kept general). EIGEN_UNROLLING_LIMIT=0: Eigen's size-15 vector operations stay loops
 # instead of 15 unrolled calls each (GCC does not inline its coefficient kernels at -Os).
-common=("${cpu[@]}" -std=c++17 -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections -flto
-        -DNDEBUG -DEIGEN_NO_DEBUG -DEIGEN_UNROLLING_LIMIT=0 -Wall -Wextra -I"$root/include" $eigen)
-link=("${cpu[@]}" -flto -nostartfiles -T "$fw/link.ld" --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections)
+read -r -a size_flags <<< "${NANFSMC_FW_SIZE_FLAGS--flto -DEIGEN_UNROLLING_LIMIT=0}"
+common=("${cpu[@]}" -std=c++17 -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections
+        "${size_flags[@]}" -DNDEBUG -DEIGEN_NO_DEBUG -Wall -Wextra -I"$root/include" $eigen)
+link=("${cpu[@]}" "${size_flags[@]}" -nostartfiles -T "$fw/link.ld" --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections)
 
 build() {  # build <name> <opt> [defines...]
   local name="$1" opt="$2"; shift 2
@@ -113,13 +115,17 @@ for opt in -Os -O2; do
 done
 echo "" >> "$json"
 echo "]" >> "$json"
-echo "firmware ($(arm-none-eabi-g++ --version | head -1); newlib nano; Cortex-M4F, float):"
+echo "firmware ($(arm-none-eabi-g++ --version | head -1); newlib nano; Cortex-M4F, float; size flags: ${size_flags[*]:-none}):"
 cat "$md"
+empty_names="$(arm-none-eabi-nm -C "$out/empty_Os.elf" | sed -E 's/^[0-9a-f ]+ [A-Za-z] //')"
 for v in verified runtime; do
   echo "largest symbols (-Os, $v; code and constants, without those of the empty image):"
   arm-none-eabi-nm -S --size-sort -C "$out/full_Os_$v.elf" | grep -v ' [bBdD] ' | \
-    grep -v -F -f <(arm-none-eabi-nm -C "$out/empty_Os.elf" | awk '{ $1 = ""; print }' | sed 's/^ [^ ]* //' | sed 's/^/ /; s/$//') | tail -16 | \
-    while read -r addr size type name; do printf '  %6d %s %s\n' "$((16#$size))" "$type" "${name:0:110}"; done
+    while read -r addr size type name; do
+      # template arguments left out (<...>) so that the name fits on a line
+      grep -qxF -- "$name" <<< "$empty_names" ||
+        printf '  %6d %s %s\n' "$((16#$size))" "$type" "$(sed -E ':a; s/<[^<>]*>//g; ta' <<< "$name" | cut -c1-110)"
+    done | tail -16
 done
 echo "wrote $md, $json"
 [ $check -eq 0 ] || exit $status
