@@ -84,7 +84,8 @@ class TsGainTable {
 
   /// Firing strength of rule i at e: MAX over the mirrored sets +E_i and -E_i.
   constexpr Scalar firing(int i, Scalar e) const {
-    const Scalar pos = membership(i, e), neg = membership(i, -e);  // never NaN: the MAX of fmax, constexpr everywhere
+    // MAX. The memberships are never NaN, so this equals std::fmax, and is a constant expression.
+    const Scalar pos = membership(i, e), neg = membership(i, -e);
     return pos < neg ? neg : pos;
   }
 
