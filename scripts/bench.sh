@@ -91,11 +91,13 @@ def firmware_section(P, rows):
 
 fw = os.environ.get("BENCH_FW_JSON")
 if os.environ.get("BENCH_FIRMWARE_ONLY") == "1":  # only the firmware section of docs/benchmarks.md is rewritten
-    head = open(os.path.join("docs", "benchmarks.md")).read().split("## Firmware: Cortex-M4F, float")[0]
+    old = open(os.path.join("docs", "benchmarks.md")).read()
+    head, _, rest = old.partition("## Firmware: Cortex-M4F, float")
+    tail = rest[rest.index("\n## ") + 1:] if "\n## " in rest else ""  # the sections after it stay
     lines = head.rstrip("\n").split("\n") + [""]
     firmware_section(lines.append, json.load(open(fw)))
     with open(os.path.join("docs", "benchmarks.md"), "w") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write("\n".join(lines) + "\n" + tail)
     allj = json.load(open(os.path.join("docs", "benchmarks.json")))
     allj["firmware"] = json.load(open(fw))
     with open(os.path.join("docs", "benchmarks.json"), "w") as f:
