@@ -86,8 +86,11 @@ void check(const std::string& name, Run run) {
   }
   std::printf("%s\n", line.c_str());
   EXPECT_GT(err[0], err[2]) << name << ": more sub-steps must be more accurate (the comparison measures something)";
-  for (int i = 0; i < 3; ++i)
-    if (kTried[i] >= paper::kRigSubsteps) EXPECT_LT(err[i], kTolerance_cm) << name << ", " << kTried[i] << " sub-steps";
+  for (int i = 0; i < 3; ++i) {
+    if (kTried[i] >= paper::kRigSubsteps) {
+      EXPECT_LT(err[i], kTolerance_cm) << name << ", " << kTried[i] << " sub-steps";
+    }
+  }
 }
 }  // namespace
 

@@ -52,7 +52,7 @@ struct AdaptiveLaw {
     Scalar nu = Scalar(0);         ///< e-modification leakage (>= 0); 0 = paper
     Scalar dead_zone = Scalar(0);  ///< no adaptation while |S| <= dead_zone (>= 0); 0 = paper
   };
-  static ConfigError validate(const Params& p) {
+  static constexpr ConfigError validate(const Params& p) {
     if (auto e = detail::require_positive("Q_inv", p.Q_inv)) return e;
     if (!(p.w_max > Scalar(0))) return detail::error("w_max", double(p.w_max), "must be > 0 (or +inf)");
     if (auto e = detail::require_non_negative("sigma", p.sigma)) return e;
@@ -63,7 +63,7 @@ struct AdaptiveLaw {
   /// Checks a gain Q_inv (the law's or the start-up one, `startup` says which) against the
   /// leakage: in the per-sample form the factor Q^-1 sigma must be < 1, or each step would
   /// overshoot zero and w oscillate.
-  static ConfigError validate_gain(const Params& p, Scalar Q_inv, bool startup) {
+  static constexpr ConfigError validate_gain(const Params& p, Scalar Q_inv, bool startup) {
     if (p.form == AdaptationForm::per_sample && !(Q_inv * p.sigma < Scalar(1)))
       return detail::error("sigma", double(p.sigma),
                            startup ? "startup.Q_inv * sigma must be < 1 in the per-sample form"
@@ -79,10 +79,12 @@ struct AdaptiveLaw {
     const Scalar abs_s = std::fabs(S);
     if (abs_s <= p.dead_zone && p.dead_zone > Scalar(0)) return;  // dead zone
     const Scalar gain = p.form == AdaptationForm::continuous ? Q_inv * dt_s : Q_inv;
-    const Scalar leak = p.sigma + p.nu * abs_s;
-    if (leak > Scalar(0)) {
-      const Scalar f = std::fmax(Scalar(1) - gain * leak, Scalar(0));  // never past zero
-      for (std::size_t i = 0; i < N; ++i) w[i] *= f;
+    if (p.sigma > Scalar(0) || p.nu > Scalar(0)) {  // tested on the parameters: folds away when they are constants 0
+      const Scalar leak = p.sigma + p.nu * abs_s;
+      if (leak > Scalar(0)) {
+        const Scalar f = std::fmax(Scalar(1) - gain * leak, Scalar(0));  // never past zero
+        for (std::size_t i = 0; i < N; ++i) w[i] *= f;
+      }
     }
     const Scalar g = gain * S;
     for (std::size_t i = 0; i < N; ++i) w[i] += g * h[i];
