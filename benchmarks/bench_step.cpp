@@ -267,6 +267,23 @@ void bm_closed_loop(benchmark::State& st) {
   }
 }
 
+// The same run keeping only the command of each sample (as the Python loops of
+// benchmarks/python_loop.py do): what the run costs when no trace is asked for.
+void bm_closed_loop_commands(benchmark::State& st) {
+  const CoupledTank<double> plant;
+  const auto scenario = paper::benchmark2<double>();
+  const auto rig = paper::calibrated_rig<double>();
+  std::vector<double> u;
+  for (auto _ : st) {
+    paper::NanfsmcController<double> c(paper::nanfsmc<double>());
+    u.clear();
+    u.reserve(80001);
+    run_closed_loop(plant, c, scenario, rig,
+                    [&u](const LoopSample<CoupledTank<double>>& s, const auto&) { u.push_back(s.command(0)); });
+    benchmark::DoNotOptimize(u.data());
+  }
+}
+
 // ---- subnormal check --------------------------------------------------------------------------
 template <typename S>
 bool is_subnormal(S x) { return std::fpclassify(x) == FP_SUBNORMAL; }
@@ -352,6 +369,7 @@ int main(int argc, char** argv) {
   RegisterBenchmark("mimo/2", bm_mimo<2>);
   RegisterBenchmark("mimo/4", bm_mimo<4>);
   RegisterBenchmark("closed_loop/benchmark2", bm_closed_loop)->Unit(benchmark::kMillisecond);
+  RegisterBenchmark("closed_loop/benchmark2_commands", bm_closed_loop_commands)->Unit(benchmark::kMillisecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -9,7 +9,10 @@ schedule, derivative filter tau = 1 s).
   (a) plain Python: math module and lists, one function, locals only;
   (b) NumPy: the same loop, the neuron-wise parts (Eq. (8), (26), (6)) as array operations per step;
   (c) nf.simulate through the module (the C++ run plus the binding and the trace's NumPy arrays);
-  (d) the C++ run alone: `closed_loop/benchmark2` of bench_step (Google Benchmark, in-process time).
+  (d) the C++ run alone: `closed_loop/benchmark2` of bench_step (Google Benchmark, in-process time),
+      which records the whole trace (every signal and the 15 weights of every sample);
+  (e) the same C++ run keeping only the command of each sample, as (a) and (b) do:
+      `closed_loop/benchmark2_commands`. The goal's ratio is (a) / (e): the same work.
 
 Each Python version is first checked against nf.simulate: the command trace must agree to
 COMMAND_TOL (the exponentials differ by up to 1 ulp: Eq. (8) uses the library's lane exp, Python
@@ -268,15 +271,19 @@ def run_module(sc, rig):
     return nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), sc, rig).command
 
 
+CPP_RUNS = ("closed_loop/benchmark2", "closed_loop/benchmark2_commands")
+
+
 def bench_step_ms(path):
-    """One in-process timing of closed_loop/benchmark2 by bench_step [ms of CPU per run]."""
+    """One in-process timing of each of CPP_RUNS by bench_step [ms of CPU per run]."""
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "closed_loop.json")
-        subprocess.run([path, "--benchmark_filter=^closed_loop/benchmark2$", "--benchmark_min_time=0.5",
+        subprocess.run([path, "--benchmark_filter=^closed_loop/benchmark2(_commands)?$", "--benchmark_min_time=0.5",
                         f"--benchmark_out={out}", "--benchmark_out_format=json"], capture_output=True, text=True, check=True)
         with open(out) as f:
-            b = [x for x in json.load(f)["benchmarks"] if x["run_name"] == "closed_loop/benchmark2"][0]
-    return b["cpu_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
+            runs = {x["run_name"]: x for x in json.load(f)["benchmarks"]}
+    unit = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
+    return {n: runs[n]["cpu_time"] * unit[runs[n]["time_unit"]] for n in CPP_RUNS}
 
 
 def main():
@@ -304,19 +311,23 @@ def main():
              ("nf.simulate (module)", lambda: run_module(sc, rig))]
     times = {name: [] for name, _ in cases}
     have_cpp = os.path.exists(bench_step)
-    cpp_name = "C++ run (bench_step closed_loop/benchmark2)"
+    cpp_name = "C++ run, whole trace (bench_step closed_loop/benchmark2)"
+    cpp_cmd_name = "C++ run, commands only (bench_step closed_loop/benchmark2_commands)"
     if have_cpp:
         times[cpp_name] = []
+        times[cpp_cmd_name] = []
     for _ in range(args.rounds):
         for name, f in cases:
             t0 = time.process_time()
             f()
             times[name].append((time.process_time() - t0) * 1e3)
         if have_cpp:
-            times[cpp_name].append(bench_step_ms(bench_step))
+            t = bench_step_ms(bench_step)
+            times[cpp_name].append(t[CPP_RUNS[0]])
+            times[cpp_cmd_name].append(t[CPP_RUNS[1]])
     med = {k: statistics.median(v) for k, v in times.items()}
-    base = med[cpp_name] if have_cpp else med["nf.simulate (module)"]
-    base_name = "the C++ run" if have_cpp else "nf.simulate"
+    base = med[cpp_cmd_name] if have_cpp else med["nf.simulate (module)"]
+    base_name = "the C++ run (commands only)" if have_cpp else "nf.simulate"
     lines = [f"| version | median CPU time [ms] | per sample [us] | x {base_name} |", "|---|---|---|---|"]
     for k, v in med.items():
         lines.append(f"| {k} | {v:.1f} | {v / 80.0:.3f} | {v / base:.1f} |")
@@ -327,7 +338,9 @@ def main():
                  f"{COMMAND_TOL:g} V (plain {checks['plain Python']:.1e} V, NumPy {checks['NumPy']:.1e} V).")
     if have_cpp:
         r = med[cases[0][0]] / base
-        lines.append(f"Plain Python / C++: **{r:.0f}x** (goal >= 100x: {'met' if r >= 100 else 'NOT met'}); "
+        lines.append(f"Plain Python / C++, the same work (commands only): **{r:.0f}x** "
+                     f"(goal >= 100x: {'met' if r >= 100 else 'NOT met'}); "
+                     f"plain Python / C++ with the whole trace: {med[cases[0][0]] / med[cpp_name]:.0f}x; "
                      f"plain Python / nf.simulate: **{med[cases[0][0]] / med['nf.simulate (module)']:.0f}x**; "
                      f"NumPy / C++: {med[cases[1][0]] / base:.0f}x.")
     text = "\n".join(lines)

@@ -46,11 +46,14 @@ if command -v arm-none-eabi-g++ >/dev/null 2>&1; then
 fi
 
 # The whole 800 s benchmark-2 run in plain Python and NumPy against the module and the C++ run
-# (benchmarks/python_loop.py: each checked against nf.simulate first), C++ at -O2 like a portable build.
+# (benchmarks/python_loop.py: each checked against nf.simulate first), against the C++ run of each
+# build (-O3 -march=native, and -O2 like a portable build).
 if [ $firmware_only -eq 0 ]; then
   bash scripts/install_package.sh
-  "$root/.venv/bin/python" benchmarks/python_loop.py --rounds "${BENCH_PY_ROUNDS:-3}" \
-    --bench-step "$root/build/bench-O2/benchmarks/bench_step" --markdown "$work/python_loop.md"
+  for cfg in native:bench-native O2:bench-O2; do
+    "$root/.venv/bin/python" benchmarks/python_loop.py --rounds "${BENCH_PY_ROUNDS:-3}" \
+      --bench-step "$root/build/${cfg#*:}/benchmarks/bench_step" --markdown "$work/python_loop_${cfg%%:*}.md"
+  done
 fi
 
 export BENCH_WORK="$work" BENCH_FW_JSON="$fw_json" BENCH_REPS="$reps" BENCH_FIRMWARE_ONLY="$firmware_only"
@@ -219,19 +222,26 @@ P("- `neurons/N`: the NANFSMC double step with N neurons (grids 5x1, 5x3, 10x5, 
   "`closed_loop/benchmark2`: a whole 800 s run of benchmark 2 on the paper rig (80 000 samples, paper::kRigSubsteps RK4 steps each), for scale.")
 P("")
 
-pyloop = os.path.join(work, "python_loop.md")
-if os.path.exists(pyloop):
+pyloops = [(os.path.join(work, f"python_loop_{c}.md"), f) for c, f in (("native", "-O3 -march=native"), ("O2", "-O2"))]
+if any(os.path.exists(p) for p, _ in pyloops):
     P("## The 800 s benchmark-2 run: plain Python, NumPy, the module, C++")
     P("")
     P("`benchmarks/python_loop.py` (run by this script): the coupled tank of Eq. (1), the paper rig (delay, the rig's own "
       "noise generator, pump limits, RK4 with the rig's sub-steps, the disturbances) and the paper's NANFSMC written "
       "(a) as a plain Python loop (math, lists) and (b) with NumPy over the 15 neurons per step; each first reproduces "
-      "nf.simulate's command trace, then all are timed in interleaved rounds (wall time, medians). The C++ run is "
-      "`closed_loop/benchmark2` of bench_step at `-O2`; nf.simulate includes the binding and the trace's arrays.")
+      "nf.simulate's command trace, then all are timed in interleaved rounds (CPU time, medians). The C++ runs are "
+      "bench_step of each build: `closed_loop/benchmark2_commands` keeps the command of each sample, as the Python loops "
+      "do (the same work: the goal's ratio), `closed_loop/benchmark2` records the whole trace with the 15 weights; "
+      "nf.simulate includes the binding and the trace's arrays.")
     P("")
-    for line in open(pyloop).read().splitlines():
-        P(line)
-    P("")
+    for pyloop, flags in pyloops:
+        if not os.path.exists(pyloop):
+            continue
+        P(f"C++ at `{flags}`:")
+        P("")
+        for line in open(pyloop).read().splitlines():
+            P(line)
+        P("")
 
 if fw and os.path.exists(fw):
     firmware_section(P, json.load(open(fw)))
