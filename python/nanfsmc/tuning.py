@@ -34,6 +34,11 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
+try:
+    from .verdict_plots import find_program
+except ImportError:  # run as a script: python python/nanfsmc/tuning.py
+    from verdict_plots import find_program
+
 Spec = Dict[str, object]
 Row = Dict[str, object]
 Evaluate = Callable[[List[Spec]], List[Row]]
@@ -97,7 +102,7 @@ def _spec_line(spec: Spec) -> str:
 def subprocess_evaluator(program: Optional[str] = None, threads: int = 0) -> Evaluate:
     """evaluate(specs) through the C++ program ``06_run_specs`` (specs on stdin, JSON rows back)."""
     if program is None:
-        from_env = _find_program("06_run_specs")
+        from_env = find_program("06_run_specs", search_path=False)
         if from_env is None:
             raise FileNotFoundError("06_run_specs not found: build the examples or set NANFSMC_06_RUN_SPECS_BIN")
         program = from_env
@@ -171,22 +176,6 @@ def executor_evaluator(evaluate: Evaluate, executor, chunks: int = 8) -> Evaluat
         return rows
 
     return run
-
-
-def _find_program(name: str) -> Optional[str]:
-    env = os.environ.get(f"NANFSMC_{name.upper()}_BIN")
-    if env:
-        return env
-    cands = []
-    rep = os.environ.get("NANFSMC_CPP_EXAMPLE") or os.environ.get("NANFSMC_CPP_REPRODUCTION")
-    if rep:
-        cands.append(os.path.join(os.path.dirname(rep), name))
-    here = os.path.dirname(os.path.abspath(__file__))
-    cands.append(os.path.join(here, "..", "..", "build", "examples", name))
-    for c in cands:
-        if os.path.isfile(c) and os.access(c, os.X_OK):
-            return os.path.abspath(c)
-    return None
 
 
 # ---- specs -------------------------------------------------------------------------------------

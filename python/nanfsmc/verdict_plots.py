@@ -249,9 +249,9 @@ def draw(study_dir: str, figures_dir: Optional[str] = None) -> List[str]:
     return paths
 
 
-def find_program(name: str) -> Optional[str]:
-    """A C++ example program: $NANFSMC_<NAME>_BIN, next to $NANFSMC_CPP_REPRODUCTION, or under the
-    repository's build/examples; None when none is found."""
+def find_program(name: str, search_path: bool = True) -> Optional[str]:
+    """A C++ example program: $NANFSMC_<NAME>_BIN, next to $NANFSMC_CPP_REPRODUCTION, under the
+    repository's build/examples, or (search_path) on PATH; None when none is found."""
     env = os.environ.get(f"NANFSMC_{name.upper()}_BIN")
     if env:
         return env
@@ -264,7 +264,7 @@ def find_program(name: str) -> Optional[str]:
     for c in cands:
         if os.path.isfile(c) and os.access(c, os.X_OK):
             return os.path.abspath(c)
-    return shutil.which(name)
+    return shutil.which(name) if search_path else None
 
 
 def verdict(out: str, executor=None, *, quick: bool = False, program: Optional[str] = None, rerun: bool = False,
