@@ -4,21 +4,13 @@
 #include <cmath>
 
 #include "nanfsmc/simulation.hpp"
+#include "rig_fixtures.hpp"
 
 using namespace nanfsmc;
 
 namespace {
-// Holds a constant command and records nothing else: isolates the rig from any control law.
-struct ConstantCommand {
-  double u = 3.0;
-  StepResult<double> step(double, double, double) { return {u, Status::ok}; }
-};
-Scenario<double> flat(double duration, double level = 10) {
-  Scenario<double> s;
-  s.duration_s = duration;
-  s.reference = {{{{0.0, level}}}};
-  return s;
-}
+using test::ConstantCommand;
+using test::flat;
 }  // namespace
 
 TEST(Rig, TransportDelayShiftsTheMeasurementByWholeSamples) {

@@ -6,20 +6,13 @@
 #include <vector>
 
 #include "nanfsmc/simulation.hpp"
+#include "rig_fixtures.hpp"
 
 using namespace nanfsmc;
 
 namespace {
-struct ConstantCommand {
-  double u = 3.0;
-  StepResult<double> step(double, double, double) { return {u, Status::ok}; }
-};
-Scenario<double> flat(double duration, double level = 10) {
-  Scenario<double> s;
-  s.duration_s = duration;
-  s.reference = {{{{0.0, level}}}};
-  return s;
-}
+using test::ConstantCommand;
+using test::flat;
 using V1 = Eigen::Matrix<double, 1, 1>;
 V1 v1(double x) { return V1::Constant(x); }
 double lag1_autocorrelation(const std::vector<double>& x) {
