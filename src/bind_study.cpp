@@ -16,7 +16,7 @@
 #include <mutex>
 #include <thread>
 
-#include "bindings.hpp"
+#include "bind_records.hpp"
 
 namespace nanfsmc::bindings {
 
@@ -268,15 +268,9 @@ void bind_study(py::module_& m) {
           "the Trace (None unless kept)");
 
   // ---- the paper reproduction ---------------------------------------------------------------------------
-  py::class_<st::Spread>(m, "Spread", "mean, standard deviation (n - 1), min and max over seeds")
-      .def_readonly("mean", &st::Spread::mean)
-      .def_readonly("std", &st::Spread::std)
-      .def_readonly("min", &st::Spread::min)
-      .def_readonly("max", &st::Spread::max)
-      .def("__repr__", [](const st::Spread& s) {
-        return "Spread(mean=" + fmt_number(s.mean) + ", std=" + fmt_number(s.std) +
-               ", min=" + fmt_number(s.min) + ", max=" + fmt_number(s.max) + ")";
-      });
+  bind_record(m, "Spread", "mean, standard deviation (n - 1), min and max over seeds",
+              field("mean", &st::Spread::mean), field("std", &st::Spread::std),
+              field("min", &st::Spread::min), field("max", &st::Spread::max));
   py::class_<st::BenchmarkRuns>(m, "BenchmarkRuns",
                                 "One controller on one benchmark over seeds (indices on the measured level).")
       .def_readonly("benchmark", &st::BenchmarkRuns::benchmark)

@@ -6,6 +6,7 @@
 //    declaration of its keywords, docs and checks;
 //  - one binding template per concept (controller, MIMO controller, plant, trace) in binding
 //    templates (bind_concepts.hpp), so that each class is a few lines.
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
