@@ -3,13 +3,16 @@
 // values): bind_record<T>(m, "Name", "doc", field("x", &T::x, "doc"), ...) makes a class with one
 // read-only property per member and a repr of its scalar members. Members are shown as
 //   number, bool, str          as such
-//   std::vector<real>          a NumPy array (a copy)
+//   std::vector<real>          a NumPy array (a copy); std::array<real, N> too
 //   Eigen                      a read-only NumPy view
 //   std::vector<record>        a list of the records (views kept alive by the owner)
 //   Status                     nanfsmc.Status
+//   enum with to_string(e)     its word (str)
 //   anything else              the bound class of its type (a view kept alive by the owner)
 #include <nanfsmc/core/status.hpp>
 
+#include <array>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -40,9 +43,14 @@ template <typename X, typename A>
 struct element<std::vector<X, A>> {
   using type = X;
 };
+template <typename X, std::size_t N>
+struct element<std::array<X, N>> {
+  using type = X;
+};
 
 template <typename M>
-constexpr bool is_scalar_member = std::is_arithmetic_v<M> || std::is_same_v<M, std::string>;
+constexpr bool is_scalar_member =
+    std::is_arithmetic_v<M> || std::is_same_v<M, std::string> || std::is_enum_v<M>;
 
 /// Defines the read-only property of one member (see the table at the top).
 template <typename T, typename M>
@@ -52,6 +60,9 @@ void def_member(py::class_<T>& cls, const Member<T, M>& f) {
   if constexpr (std::is_same_v<M, Status>) {
     cls.def_property_readonly(
         f.name, [p](const T& t) { return status_of(t.*p); }, f.doc);
+  } else if constexpr (std::is_enum_v<M>) {
+    cls.def_property_readonly(
+        f.name, [p](const T& t) { return std::string(to_string(t.*p)); }, f.doc);
   } else if constexpr (std::is_floating_point_v<E>) {
     cls.def_property_readonly(
         f.name, [p](const T& t) { return to_numpy(t.*p); }, f.doc);
@@ -74,6 +85,8 @@ template <typename M>
 std::string member_repr(const M& v) {
   if constexpr (std::is_same_v<M, Status>)
     return repr_str(status_of(v));
+  else if constexpr (std::is_enum_v<M>)
+    return "'" + std::string(to_string(v)) + "'";
   else if constexpr (std::is_same_v<M, bool>)
     return v ? "True" : "False";
   else if constexpr (std::is_floating_point_v<M>)
