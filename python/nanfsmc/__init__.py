@@ -129,6 +129,14 @@ def _trace_to_pandas(self):  # type: ignore[no-untyped-def]
 Trace.to_pandas = _trace_to_pandas  # type: ignore[attr-defined]
 
 
+def _as_dict(self: ErrorIndices) -> dict:
+    """The fields as a dict: {'IAE': .., 'ISE': .., 'MAE': .., 'ITAE': .., 'samples': ..}."""
+    return {k: getattr(self, k) for k, v in vars(type(self)).items() if isinstance(v, property)}
+
+
+ErrorIndices.as_dict = _as_dict  # type: ignore[attr-defined]
+
+
 def _benchmark(where: str, benchmark: int) -> int:
     if isinstance(benchmark, bool) or benchmark not in (1, 2):
         raise ValueError(f"PaperStudy.{where}(): argument 'benchmark' must be 1 or 2, got {benchmark!r}")
