@@ -1,7 +1,8 @@
-"""Time from SIGINT to KeyboardInterrupt in a long nf.simulate: a child process starts a run of
-10^8 samples (SISO: the coupled tank with NANFSMC; MIMO: the quadruple tank with MimoNanfsmc), the
-parent sends SIGINT 1 s into it and times until the child reports KeyboardInterrupt. Prints the
-median and the maximum of `repeats` runs of each.
+"""Time from SIGINT to KeyboardInterrupt in a long call: a child process starts a run of 10^8
+samples (SISO: the coupled tank with NANFSMC; MIMO: the quadruple tank with MimoNanfsmc) or a batch
+of 2000 benchmark-1 runs on one thread (batch: nf.run_batch, which stops at the end of the run in
+progress), the parent sends SIGINT 1 s into it and times until the child reports
+KeyboardInterrupt. Prints the median and the maximum of `repeats` runs of each.
 
     python benchmarks/interrupt_latency.py [repeats]
 """
@@ -15,6 +16,7 @@ CASES = {
     "SISO": "nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), nf.Scenario(reference=[(0.0, 10.0)], duration_s=1e6), "
             "nf.Rig(record_every=100000))",
     "MIMO": "nf.simulate(nf.QuadrupleTank(), nf.MimoNanfsmc(), nf.qts_benchmark(1000.0), nf.Rig(record_every=100000))",
+    "batch": "nf.run_batch([{'controller': 'nanfsmc', 'rig.seed': s} for s in range(1, 2001)], threads=1)",
 }
 CHILD = """import nanfsmc as nf
 print("start", flush=True)

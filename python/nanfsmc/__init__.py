@@ -60,17 +60,15 @@ from ._core import (
     PaperStudy,
     RunRow,
     Spread,
-    calibrate,
     controller_kinds,
     improvement_pct,
     paper,
-    paper_study,
     paper_study_runs,
     plant_kinds,
-    run_batch,
     scenario_kinds,
     spec_parameters,
 )
+from ._batch import calibrate, paper_study, qts_table, run_batch  # the long calls: progress, Ctrl-C
 
 # the quadruple tank (MIMO on the same core)
 from ._core import (
@@ -86,7 +84,6 @@ from ._core import (
     qts_pairing,
     qts_rig,
     qts_run,
-    qts_table,
     quadruple_tank_equilibrium,
     quadruple_tank_linearize,
     quadruple_tank_minimum_phase,
@@ -155,7 +152,13 @@ def _traces(self: PaperStudy, benchmark: int) -> dict[str, Trace]:
     return {r.controller: r.runs[0].trace for r in self.runs[3 * (b - 1):3 * b]}
 
 
+def _best(self: PaperStudy) -> CalibrationPoint:
+    """the calibrated grid point"""
+    return self.calibration.best
+
+
 PaperStudy.benchmark_runs = _benchmark_runs  # type: ignore[attr-defined]
+PaperStudy.best = property(_best)  # type: ignore[attr-defined]
 PaperStudy.traces = _traces  # type: ignore[attr-defined]
 
 __version__: str = _core.__version__  # one place: project(VERSION) in CMakeLists.txt

@@ -159,7 +159,7 @@ def _figures(draw, out: str, formats: Sequence[str], count: int, progress: bool)
 def run_paper(out: str, *, seeds: int = 5, quick: bool = False, threads: int = 0, formats: Sequence[str] = ("png", "pdf"),
               figures: bool = True, progress: bool = True, quiet: bool = False) -> List[str]:
     """The ``paper`` command as a function; returns the paths it wrote."""
-    from . import _core
+    from . import _core, paper_study
 
     t0 = time.time()
     total = _core.paper_study_runs(quick=quick, seeds=seeds)
@@ -168,7 +168,7 @@ def run_paper(out: str, *, seeds: int = 5, quick: bool = False, threads: int = 0
     os.makedirs(out, exist_ok=True)  # fail before the work, not after it
     on, close = _progress_bar(total, "paper study", progress)
     try:
-        study = _core.paper_study(quick=quick, seeds=seeds, threads=threads, progress=on)
+        study = paper_study(quick=quick, seeds=seeds, threads=threads, progress=on)
     finally:
         close()
     written = list(study.write(out))
@@ -194,14 +194,14 @@ def qts_traces(seed: int = 1, pairing: str = "rga") -> dict:
 def run_qts(out: str, *, seeds: int = 5, threads: int = 0, formats: Sequence[str] = ("png", "pdf"),
             figures: bool = True, progress: bool = True, quiet: bool = False) -> List[str]:
     """The ``qts`` command as a function; returns the paths it wrote."""
-    from . import _core
+    from . import qts_table
 
     t0 = time.time()
     os.makedirs(out, exist_ok=True)
     print(f"QTS benchmark: 3 cases x 4 controllers x {seeds} seed(s)", file=sys.stderr)
     on, close = _progress_bar(12 * seeds, "QTS table", progress)
     try:
-        table = _core.qts_table(list(range(1, seeds + 1)), threads=threads, progress=on)
+        table = qts_table(list(range(1, seeds + 1)), threads=threads, progress=on)
     finally:
         close()
     text = table.report()

@@ -7,7 +7,7 @@ key (the same keys in C++ and Python; ``nanfsmc.spec_parameters(plant, controlle
      "rig.delay_s": 1.75, "rig.noise_std": 0.55, "rig.seed": 3, "controller.Q_inv": 0.02}
 
 :func:`grid` and :func:`random_draws` build lists of specs; :func:`run` runs them through the C++ engine
-(``nanfsmc._core.run_batch``: all cores, GIL released) or through any :class:`concurrent.futures.Executor`
+(``nanfsmc.run_batch``: all cores, GIL released) or through any :class:`concurrent.futures.Executor`
 -- a Dask ``Client.get_executor()`` or Ray's -- by splitting them into batches, and returns a pandas
 DataFrame with one row per spec: the spec's own columns, ``spec_hash``, ``error`` and the metrics
 (``iae``, ``mae``, ..., ``iae_measured``, ..., ``ev1_peak``, ..., ``tv``, ``max_abs_w``, ``faults``,
@@ -31,7 +31,7 @@ import os
 import sys
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 
-from . import _core
+from ._batch import run_batch
 
 Spec = Dict[str, Any]
 
@@ -55,7 +55,7 @@ def _check_spec(spec: Mapping[str, Any], where: str) -> Spec:
         if not isinstance(k, str):
             raise TypeError(f"{where}: spec keys must be str, got {k!r}")
         if k == "keep_trace":
-            raise ValueError(f"{where}: a study keeps no traces (use nanfsmc.simulate, or _core.run_batch with keep_trace)")
+            raise ValueError(f"{where}: a study keeps no traces (use nanfsmc.simulate, or nanfsmc.run_batch with keep_trace)")
         if isinstance(v, (bool, str)):
             out[k] = v
         elif getattr(getattr(v, "dtype", None), "kind", "") == "b":  # a NumPy bool
@@ -139,7 +139,7 @@ def spec_hash(spec: Mapping[str, Any]) -> str:
 def run_specs(specs: Sequence[Spec], threads: int = 1) -> List[Dict[str, Any]]:
     """Runs a batch on the C++ engine in this process (what an executor's worker calls): one row dict
     per spec. Module-level, so executors can pickle it."""
-    return _core.run_batch(list(specs), threads=threads)
+    return run_batch(list(specs), threads=threads)
 
 
 def _batches(items: List[Any], size: int) -> List[List[Any]]:
@@ -251,7 +251,7 @@ def run(specs: Sequence[Mapping[str, Any]], *, executor: Optional[_futures.Execu
             for b in batches:
                 base = finished
                 inner = (lambda d, t, base=base: report(base + d, total)) if report else None
-                store(b, _core.run_batch([specs[i] for i in b], threads=threads, progress=inner))
+                store(b, run_batch([specs[i] for i in b], threads=threads, progress=inner))
         else:
             futs = {executor.submit(run_specs, [specs[i] for i in b], threads or 1): b for b in batches}
             try:

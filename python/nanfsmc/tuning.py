@@ -16,7 +16,7 @@ the result is validated on held-out seeds and held-out draws on benchmarks 1 and
 Runs go through an ``evaluate(specs) -> rows`` function taken as an argument: ``specs`` is a list of
 dicts with "plant", "controller", "scenario" and parameter keys ("rig.delay_s", ...); each row a
 dict with "error" and the metric names of ``studies/spec.hpp``. Without one, :func:`tune` and
-:func:`robustness` use :func:`default_evaluator` (``nanfsmc._core.run_batch`` when the module has
+:func:`robustness` use :func:`default_evaluator` (``nanfsmc.run_batch`` when the module has
 it, else the C++ program ``06_run_specs`` in a subprocess), or, given ``executor=``,
 :func:`study_evaluator` (``nanfsmc.study.run`` on that executor, e.g. Dask's);
 :func:`executor_evaluator` spreads any ``evaluate`` over an executor.
@@ -125,20 +125,17 @@ def subprocess_evaluator(program: Optional[str] = None, threads: int = 0) -> Eva
 
 
 def core_evaluator(threads: int = 0) -> Evaluate:
-    """evaluate(specs) through ``nanfsmc._core.run_batch`` (raises ImportError if the module lacks it)."""
-    from nanfsmc import _core  # noqa: PLC0415 (import on use: this module works without the extension)
-
-    if not hasattr(_core, "run_batch"):
-        raise ImportError("nanfsmc._core has no run_batch")
+    """evaluate(specs) through ``nanfsmc.run_batch`` (raises ImportError without the extension)."""
+    from nanfsmc import run_batch  # noqa: PLC0415 (import on use: this module works without the extension)
 
     def evaluate(specs: List[Spec]) -> List[Row]:
-        return [dict(r) for r in _core.run_batch(list(specs), threads=threads)]
+        return [dict(r) for r in run_batch(list(specs), threads=threads)]
 
     return evaluate
 
 
 def default_evaluator(threads: int = 0) -> Evaluate:
-    """``nanfsmc._core.run_batch`` when available, else the ``06_run_specs`` subprocess."""
+    """``nanfsmc.run_batch`` when available, else the ``06_run_specs`` subprocess."""
     try:
         return core_evaluator(threads)
     except Exception:  # noqa: BLE001 (no extension, or one without run_batch)

@@ -14,6 +14,7 @@ matplotlib.use("Agg", force=True)
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
+import nanfsmc as nf  # noqa: E402
 from nanfsmc import _core, cli, plots  # noqa: E402
 
 REFERENCE = pathlib.Path(__file__).resolve().parents[1] / "reference" / "quadruple_tank_reference.json"
@@ -28,7 +29,7 @@ def reference():
 @pytest.fixture(scope="module")
 def table1():
     """The C++ table function for seed 1 (12 runs of 1800 s)."""
-    return _core.qts_table([1])
+    return nf.qts_table([1])
 
 
 @pytest.fixture(scope="module")
@@ -149,8 +150,8 @@ def test_engine_rows_equal_the_table(table1):
         r = rows[i]
         assert r.channel == 0 and rows[i + 1].channel == 1
         plant = "quadruple_tank_minimum_phase" if r.setting == "P-" else "quadruple_tank_nonminimum_phase"
-        m = _core.run_batch([{"plant": plant, "controller": keys[r.controller], "scenario": "benchmark",
-                              "controller.pairing": r.pairing, "rig.seed": 1}])[0]
+        m = nf.run_batch([{"plant": plant, "controller": keys[r.controller], "scenario": "benchmark",
+                           "controller.pairing": r.pairing, "rig.seed": 1}])[0]
         assert m["error"] == ""
         for c in range(2):
             row = rows[i + c]
@@ -292,8 +293,8 @@ def test_qts_bad_options(argv, message, capsys):
     (lambda: _core.qts_run("P-", "pid", rig="fast"), TypeError, "argument 'rig' must be a Rig or None"),
     (lambda: _core.qts_run("P-", "pid", rig=_core.Rig(), time_scale=0.01), None, None),
     (lambda: _core.qts_run(bogus=1), TypeError, "bogus"),
-    (lambda: _core.qts_table([]), ValueError, "argument 'seeds' must not be empty"),
-    (lambda: _core.qts_table([1], threads=-1), ValueError, "argument 'threads'"),
+    (lambda: nf.qts_table([]), ValueError, "argument 'seeds' must not be empty"),
+    (lambda: nf.qts_table([1], threads=-1), ValueError, "argument 'threads'"),
     (lambda: _core.qts_rig(noise_std=-1), ValueError, "'noise_std'"),
     (lambda: _core.qts_benchmark(-1), ValueError, "'time_scale'"),
     (lambda: _core.QuadrupleTank(bogus=1), TypeError, "unexpected keyword argument 'bogus'"),

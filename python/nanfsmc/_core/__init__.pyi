@@ -3,6 +3,7 @@ nanfsmc C++ core: plants, controllers, rig, scenarios, closed-loop simulation, m
 """
 from __future__ import annotations
 import builtins
+import collections.abc
 import enum
 import inspect
 import numpy
@@ -1453,7 +1454,9 @@ class ErrorIndices:
     def __repr__(self) -> str:
         ...
     def as_dict(self) -> dict:
-        ...
+        """
+        The fields as a dict: {'IAE': .., 'ISE': .., 'MAE': .., 'ITAE': .., 'samples': ..}.
+        """
     @property
     def IAE(self) -> float:
         """
@@ -1532,12 +1535,48 @@ class Transient:
         """
         max(0, target - trough) [cm]
         """
+class BatchControl:
+    """
+    Cancel flag and progress count of one long call.
+    """
+    def __init__(self) -> None:
+        ...
+    def cancel(self) -> None:
+        """
+        stop at the next run
+        """
+    @property
+    def done(self) -> int:
+        """
+        runs finished
+        """
+    @property
+    def total(self) -> int:
+        """
+        runs of the call (0 until it starts)
+        """
+class RunSpec:
+    """
+    One run of run_batch: kinds and parameters (made from a spec dict).
+    """
+    controller: str
+    keep_trace: bool
+    plant: str
+    scenario: str
+    def __init__(self) -> None:
+        ...
+    def set(self, key: str, value: typing.SupportsFloat | typing.SupportsIndex | str) -> None:
+        """
+        appends a parameter: a number or a word
+        """
 class ChannelResult:
     """
     The results of one run on one output channel.
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __repr__(self) -> str:
+        ...
     @property
     def measured(self) -> ErrorIndices:
         """
@@ -1559,6 +1598,8 @@ class RunRow:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __repr__(self) -> str:
+        ...
     @property
     def channels(self) -> list:
         ...
@@ -1615,6 +1656,8 @@ class BenchmarkRuns:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __repr__(self) -> str:
+        ...
     @property
     def IAE(self) -> Spread:
         ...
@@ -1658,6 +1701,8 @@ class CalibrationGrid:
         delay 0..3 s step 0.25, noise 0..0.6 cm step 0.05, seeds 1, 2
         """
     def __init__(self, *, delay_s: typing.Any, noise_std: typing.Any, seeds: typing.Any = [1]) -> None:
+        ...
+    def __repr__(self) -> str:
         ...
     @property
     def delay_s(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -1706,6 +1751,8 @@ class CalibrationResult:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __repr__(self) -> str:
+        ...
     def best_points(self, n: typing.SupportsInt | typing.SupportsIndex) -> list[CalibrationPoint]:
         """
         the n best points, best first
@@ -1725,6 +1772,8 @@ class VariantResult:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __repr__(self) -> str:
+        ...
     @property
     def IAE(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1744,6 +1793,8 @@ class PaperStudy:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __repr__(self) -> str:
+        ...
     def benchmark_runs(self, benchmark: int) -> list[BenchmarkRuns]:
         """
         The three BenchmarkRuns (NANFSMC, ANSMC, PID) of benchmark 1 or 2.
@@ -1797,6 +1848,8 @@ class QtsTableRow:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __repr__(self) -> str:
+        ...
     @property
     def IAE(self) -> Spread:
         ...
@@ -1842,6 +1895,8 @@ class QtsTable:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __repr__(self) -> str:
+        ...
     def csv(self) -> str:
         ...
     def markdown(self) -> str:
@@ -1851,7 +1906,7 @@ class QtsTable:
         what the C++ example prints: linearizations, benchmark, Markdown table
         """
     @property
-    def rows(self) -> list[QtsTableRow]:
+    def rows(self) -> list:
         ...
     @property
     def seeds(self) -> list[int]:
@@ -1958,9 +2013,9 @@ def benchmark(which: typing.Any) -> Scenario:
     The paper's benchmark 1 (reference 10 -> 17 -> 22 -> 13 cm at 0/200/400/600 s, 800 s) or 2
     (10 -> 17 -> 20 -> 13 cm, +7 cm of water into tank 2 at 300 s and 500 s).
     """
-def calibrate(grid: CalibrationGrid = ..., *, threads: typing.Any = 0, progress: typing.Any = None) -> CalibrationResult:
+def calibrate(grid: CalibrationGrid, threads: typing.Any, control: BatchControl) -> CalibrationResult:
     """
-    Calibrates the rig's delay and sensor noise on Table III (PID cases 1..7, benchmark 1) by a grid search.
+    The calibration on `grid` (nanfsmc.calibrate waits for it).
     """
 def controller_kinds(plant: str) -> list[str]:
     """
@@ -2003,10 +2058,9 @@ def paper_rig(delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, noise_
     The paper rig (Ts = 0.01 s, 1 RK4 step per sample, pump 0..12 V) with the given delay [s], noise
     [cm] and seed.
     """
-def paper_study(*, quick: bool = False, seeds: typing.Any = 5, threads: typing.Any = 0, progress: typing.Any = None) -> PaperStudy:
+def paper_study(quick: bool, seeds: typing.Any, threads: typing.Any, control: BatchControl) -> PaperStudy:
     """
-    The paper reproduction, computed in C++ (the function examples/02_paper_reproduction calls): calibration on
-    Table III, Tables IV and V over seeds 1..seeds, PID cases, sensitivity, options. Returns a PaperStudy.
+    The paper reproduction (nanfsmc.paper_study waits for it).
     """
 def paper_study_runs(*, quick: bool = False, seeds: typing.SupportsInt | typing.SupportsIndex = 5) -> int:
     """
@@ -2046,10 +2100,9 @@ def qts_run(setting: typing.Any = 'P-', controller: typing.Any = 'nanfsmc', seed
     output_measured, u_hat, u_sd, S, delta_bar of shape (N, 2) [channel c = output y_c]; command (N, 2)
     [column i = pump i, after the pairing]; w (N, 2, n_weights) (15 per channel, 45 for nanfsmc_cross, 0 for PID).
     """
-def qts_table(seeds: typing.Any = [1, 2, 3, 4, 5], *, threads: typing.Any = 0, progress: typing.Any = None) -> QtsTable:
+def qts_table(seeds: typing.Any, threads: typing.Any, control: BatchControl) -> QtsTable:
     """
-    The QTS table: P- and P+ with the RGA pairing and P+ with the diagonal one, for NANFSMC, ANSMC, PID and
-    NANFSMC+x over the noise seeds; per channel mean +- std.
+    The QTS table over `seeds` (nanfsmc.qts_table waits for it).
     """
 def quadruple_tank_equilibrium(params: typing.Any, v_V: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
@@ -2081,15 +2134,9 @@ def quadruple_tank_v0(setting: typing.Any) -> numpy.typing.NDArray[numpy.float64
     """
     Johansson's operating voltages (v1, v2) [V] of setting 'P-' (3.00 V) or 'P+' (3.15 V).
     """
-def run_batch(specs: typing.Any, *, threads: typing.Any = 0, progress: typing.Any = None) -> list:
+def run_batch(specs: collections.abc.Sequence[RunSpec], threads: typing.Any, control: BatchControl) -> list[RunRow]:
     """
-    Runs every spec (a dict: 'plant', 'controller', 'scenario', 'keep_trace' and parameter keys such as
-    'rig.delay_s', 'controller.Q_inv', 'plant.C1') on `threads` C++ threads (0: every core) and returns
-    one dict per spec, in order: 'error' ('' when the run completed) and the metrics (iae, mae, ...,
-    iae_measured, ..., ev<j>_peak, ..., tv, max_abs_w, faults, wall_s; see spec_metrics_doc()), plus
-    'trace' when keep_trace. A bad spec gives a row with its error; the others complete. Each row
-    depends on its spec alone (the same whatever the threads). progress(done, total) is called on
-    this thread; Ctrl-C stops the batch within one run and raises KeyboardInterrupt.
+    The rows of the specs, in order (nanfsmc.run_batch makes the specs).
     """
 def scenario_kinds(plant: str) -> list[str]:
     """
