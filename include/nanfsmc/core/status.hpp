@@ -27,6 +27,31 @@ enum class Status : StatusBits {
   hold_timeout = 1u << 9,             ///< rejected too long: the safe command replaces the held one
 };
 
+/// The name of every Status flag, in bit order (for front-ends and logs that print statuses).
+struct StatusName {
+  const char* name;
+  Status flag;
+};
+inline constexpr StatusName kStatusNames[] = {
+    {"ok", Status::ok},
+    {"measurement_invalid", Status::measurement_invalid},
+    {"reference_invalid", Status::reference_invalid},
+    {"dt_invalid", Status::dt_invalid},
+    {"saturated_low", Status::saturated_low},
+    {"saturated_high", Status::saturated_high},
+    {"internal_fault", Status::internal_fault},
+    {"measurement_implausible", Status::measurement_implausible},
+    {"not_configured", Status::not_configured},
+    {"reference_clamped", Status::reference_clamped},
+    {"hold_timeout", Status::hold_timeout},
+};
+constexpr bool status_names_in_bit_order() {
+  for (unsigned i = 1; i < sizeof kStatusNames / sizeof kStatusNames[0]; ++i)
+    if (static_cast<unsigned>(kStatusNames[i].flag) != (1u << (i - 1))) return false;
+  return true;
+}
+static_assert(status_names_in_bit_order(), "kStatusNames: ok, then one name per bit, in bit order");
+
 constexpr Status operator|(Status a, Status b) {
   return static_cast<Status>(static_cast<StatusBits>(static_cast<StatusBits>(a) | static_cast<StatusBits>(b)));
 }
