@@ -1,8 +1,10 @@
 #pragma once
 // The field tables of every parameter struct a spec can change (see fields.hpp). A field's name
 // is its C++ member's; nested members are flattened (derivative.tau_s -> derivative_tau_s,
-// startup.Q_inv -> startup_Q_inv, law.Q_inv -> Q_inv, surface.k1 -> k1).
+// startup.Q_inv -> startup_Q_inv, law.Q_inv -> Q_inv, surface.k1 -> k1). A controller's State has a
+// table too (state_fields): its keys in a front-end's state().
 #include <cmath>
+#include <type_traits>
 
 #include "nanfsmc/core/adaptive_neural_smc.hpp"
 #include "nanfsmc/core/pid.hpp"
@@ -104,6 +106,36 @@ const FieldTable<typename Controller::Params>& adaptive_fields() {
               [](P& p) -> bool& { return p.freeze_adaptation_when_saturated; });
     detail::add_gain_fields(t, static_cast<const typename Controller::GainPolicy*>(nullptr));
     detail::add_guard_fields(t);
+    return t;
+  }();
+  return table;
+}
+
+/// The fields of a SISO controller's State (the keys of its state() in front-ends): the RBF weights
+/// w and the start-up clock (adaptive) or the integral (PID), and what every one has: the
+/// derivative filter's memory, the last command and the plausibility guard's memory.
+template <typename Controller>
+const FieldTable<typename Controller::State>& state_fields() {
+  using S = typename Controller::State;
+  constexpr bool adaptive = !std::is_same_v<S, Pid<double>::State>;
+  static const FieldTable<S> table = [] {
+    FieldTable<S> t("state");
+    if constexpr (adaptive)
+      t.array("w", "RBF weights", Controller::Neurons, [](S& s) -> auto& { return s.w; });
+    else
+      t.real("integral", "int e2 dt", [](S& s) -> auto& { return s.integral; });
+    t.real("derivative_x_prev", "filter input", [](S& s) -> auto& { return s.derivative.x_prev; })
+        .real("derivative_d", "filtered derivative", [](S& s) -> auto& { return s.derivative.d; })
+        .flag("derivative_primed", "filter started", [](S& s) -> auto& { return s.derivative.primed; });
+    if constexpr (adaptive)
+      t.real("elapsed_s", "start-up clock", [](S& s) -> auto& { return s.elapsed_s; })
+          .real("elapsed_carry", "its rounding carry", [](S& s) -> auto& { return s.elapsed_carry; });
+    t.real("u_last", "last command", [](S& s) -> auto& { return s.u_last; })
+        .real("guard_y_accepted", "last accepted y", [](S& s) -> auto& { return s.guard.y_accepted; })
+        .real("guard_since_accepted_s", "time since", [](S& s) -> auto& { return s.guard.since_accepted_s; })
+        .real("guard_held_s", "hold length", [](S& s) -> auto& { return s.guard.held_s; })
+        .real("guard_last_dt_s", "last dt", [](S& s) -> auto& { return s.guard.last_dt_s; })
+        .flag("guard_primed", "y accepted once", [](S& s) -> auto& { return s.guard.primed; });
     return t;
   }();
   return table;
