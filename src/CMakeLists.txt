@@ -15,20 +15,11 @@ if(NOT DEFINED pybind11_DIR AND NOT SKBUILD)
 endif()
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
-set(NANFSMC_PY_SOURCES module.cpp bind_plants.cpp bind_controllers.cpp bind_sim.cpp bind_python_plant.cpp bind_metrics.cpp
-                       bind_study.cpp)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bind_mimo.cpp)
-  list(APPEND NANFSMC_PY_SOURCES bind_mimo.cpp)
-  set(NANFSMC_PY_MIMO ON)
-endif()
-
-pybind11_add_module(_core MODULE ${NANFSMC_PY_SOURCES})
+pybind11_add_module(_core MODULE module.cpp bind_plants.cpp bind_controllers.cpp bind_sim.cpp bind_python_plant.cpp
+                    bind_metrics.cpp bind_study.cpp bind_mimo.cpp)
 target_link_libraries(_core PRIVATE nanfsmc::nanfsmc nanfsmc::studies)
 target_compile_options(_core PRIVATE ${NANFSMC_WARNINGS})
 target_compile_definitions(_core PRIVATE NANFSMC_VERSION="${PROJECT_VERSION}")
-if(NANFSMC_PY_MIMO)
-  target_compile_definitions(_core PRIVATE NANFSMC_BIND_MIMO)
-endif()
 
 if(SKBUILD)
   # scikit-build-core: the module goes next to python/nanfsmc/*.py in the wheel.

@@ -1,12 +1,12 @@
 #pragma once
 // One binding template per concept, so that binding a class is a few lines (bind_*.cpp):
-//   bind_controller<C>       a SISO controller (AdaptiveNeuralSmc of any gain policy, Pid)
-//   bind_mimo_controller<C>  a MimoController of any channel
+//   bind_controller<C>       a controller: AdaptiveNeuralSmc of any gain policy, Pid, a MimoController
 //   bind_plant<Plant>        a plant, bound as its Params (plants are values: Params -> Plant)
 //   def_simulate<Plant, C>   simulate(plant, controller, scenario, rig) for one pair that fits
 // Every controller: keyword arguments from its field table, `params`, repr with the parameters,
-// step -> (command, Status), reset, state() / set_state() (dicts of NumPy arrays and numbers),
-// the functional step next(state, ...) -> (command, status, state'), copy, deepcopy and pickle.
+// step -> (command, Status), reset, state() / set_state() (dicts of NumPy arrays and numbers; the
+// keys: studies::state_fields), the functional step next(state, ...) -> (command, status, state'),
+// copy, deepcopy and pickle.
 #include <nanfsmc/core/adaptive_neural_smc.hpp>
 #include <nanfsmc/core/mimo_controller.hpp>
 #include <nanfsmc/core/pid.hpp>
@@ -14,6 +14,7 @@
 #include <nanfsmc/presets/paper_benchmarks.hpp>
 #include <nanfsmc/sim/closed_loop.hpp>
 
+#include <optional>
 #include <unordered_set>
 
 #include "bindings.hpp"
@@ -27,108 +28,55 @@ inline std::unordered_set<const void*>& controllers_in_use() {
   static auto* s = new std::unordered_set<const void*>();  // lives as long as the interpreter
   return *s;
 }
-/// RuntimeError when a simulate() on another thread runs controller c.
-inline void check_idle(const void* c, const std::string& where) {
-  if (controllers_in_use().count(c))
+/// c itself; RuntimeError when a simulate() on another thread runs it.
+template <typename C>
+C& idle(C& c, const std::string& where) {
+  if (controllers_in_use().count(&c))
     throw std::runtime_error(where +
                              ": the controller is in use by another simulate() (another thread); "
                              "give each thread its own controller (copy.copy(controller))");
-}
-/// c itself, after check_idle.
-template <typename C>
-C& idle(C& c, const std::string& where) {
-  check_idle(&c, where);
   return c;
 }
 /// Holds a controller for one simulate() (made and destroyed with the GIL held).
-class InUse {
- public:
-  InUse(const void* c, const std::string& where) : c_(c) {
-    check_idle(c, where);
-    controllers_in_use().insert(c);
-  }
+template <typename C>
+struct InUse {
+  InUse(C& c, const std::string& where) : c_(&idle(c, where)) { controllers_in_use().insert(c_); }
   InUse(const InUse&) = delete;
-  InUse& operator=(const InUse&) = delete;
   ~InUse() { controllers_in_use().erase(c_); }
-
- private:
   const void* c_;
 };
 
 /// nanfsmc.Status (an enum.IntFlag declared from the C++ enum in bind_controllers.cpp).
 py::object status_of(Status s);
 
-// ---- state <-> dict: a field table per State (the keys of state()) ----------------------------------
+// ---- state <-> dict: the field table of each State (studies::state_fields) ---------------------------
 
-/// The fields of a SISO controller's State: w and the start-up clock (adaptive) or the integral
-/// (PID), and what every one has: the derivative filter, the last command, the guard's memory.
+/// The state of one SISO controller C in the dict d: every key of its table and no other.
 template <typename C>
-const st::FieldTable<typename C::State>& state_fields() {
-  using S = typename C::State;
-  constexpr bool adaptive = detail::weight_count<C>::value > 0;
-  static const st::FieldTable<S> table = [] {
-    st::FieldTable<S> t("state");
-    if constexpr (adaptive)
-      t.array(
-          "w", "RBF weights", C::Neurons, [](S & s) -> auto& { return s.w; });
-    else
-      t.real(
-          "integral", "int e2 dt", [](S & s) -> auto& { return s.integral; });
-    t.real(
-         "derivative_x_prev", "filter input", [](S & s) -> auto& { return s.derivative.x_prev; })
-        .real(
-            "derivative_d", "filtered derivative", [](S & s) -> auto& { return s.derivative.d; })
-        .flag(
-            "derivative_primed", "filter started", [](S & s) -> auto& { return s.derivative.primed; });
-    if constexpr (adaptive)
-      t.real(
-           "elapsed_s", "start-up clock", [](S & s) -> auto& { return s.elapsed_s; })
-          .real(
-              "elapsed_carry", "its rounding carry", [](S & s) -> auto& { return s.elapsed_carry; });
-    t.real(
-         "u_last", "last command", [](S & s) -> auto& { return s.u_last; })
-        .real(
-            "guard_y_accepted", "last accepted y", [](S & s) -> auto& { return s.guard.y_accepted; })
-        .real(
-            "guard_since_accepted_s", "time since", [](S & s) -> auto& { return s.guard.since_accepted_s; })
-        .real(
-            "guard_held_s", "hold length", [](S & s) -> auto& { return s.guard.held_s; })
-        .real(
-            "guard_last_dt_s", "last dt", [](S & s) -> auto& { return s.guard.last_dt_s; })
-        .flag(
-            "guard_primed", "y accepted once", [](S & s) -> auto& { return s.guard.primed; });
-    return t;
-  }();
-  return table;
-}
-
-/// A dict that holds exactly the fields of t (for a state: every key, no other).
-template <typename P>
-P from_exact_dict(const st::FieldTable<P>& t, py::handle h, const std::string& where) {
+typename C::State from_exact_dict(py::handle h, const std::string& where) {
+  const auto& t = st::state_fields<C>();
   if (!py::isinstance<py::dict>(h)) type_error(where, "state", "a dict (as state() returns)", h);
   const auto d = py::reinterpret_borrow<py::dict>(h);
   for (const auto& item : d) {
     const std::string key = py::str(item.first);
     if (!t.find(key)) value_error(where, "state", "has an unknown key '" + key + "'");
   }
-  P p{};
+  typename C::State s{};
   for (const auto& f : t.fields()) {
     if (!d.contains(f.name)) value_error(where, "state", "lacks '" + f.name + "'");
-    set_field(f, p, d[py::str(f.name)], where);
+    set_field(f, s, d[py::str(f.name)], where);
   }
-  return p;
+  return s;
 }
 
 template <typename C>
 py::dict state_dict(const typename C::State& s) {
   if constexpr (detail::is_mimo<C>::value) {
     py::list l;
-    for (const auto& c : s.channel) l.append(to_dict(state_fields<typename C::Channel>(), c));
-    py::dict d;
-    d["channel"] = l;
-    return d;
+    for (const auto& c : s.channel) l.append(to_dict(st::state_fields<typename C::Channel>(), c));
+    return py::dict(py::arg("channel") = l);
   } else {
-    return to_dict(state_fields<C>(), s);
+    return to_dict(st::state_fields<C>(), s);
   }
 }
 
@@ -144,15 +92,13 @@ typename C::State state_from(const C& c, py::handle h, const std::string& where)
         py::len(d["channel"]) != n)
       value_error(where, "state",
                   "must hold 'channel' alone: a list of " + std::to_string(n) + " channel states");
-    const auto l = py::reinterpret_borrow<py::sequence>(d["channel"]);
+    const py::object l = d["channel"];
     for (std::size_t k = 0; k < n; ++k)
-      s.channel[k] = from_exact_dict(state_fields<typename C::Channel>(), l[k], where);
+      s.channel[k] = from_exact_dict<typename C::Channel>(l[py::int_(k)], where);
   } else {
-    s = from_exact_dict(state_fields<C>(), h, where);
+    s = from_exact_dict<C>(h, where);
   }
-  if (const ConfigError e = c.validate_state(s))
-    throw py::value_error(where + ": invalid state '" + config_name(e) + "' = " + fmt_number(e.value) + ": " +
-                          e.requirement);
+  check(c.validate_state(s), where, "", ": invalid state '");
   return s;
 }
 
@@ -166,258 +112,209 @@ auto to_signal(py::handle h, const std::string& where, const char* arg) {
   else
     return to_double(h, where, arg);
 }
-/// A command as Python sees it: a float (SISO) or an array per plant input (MIMO).
-template <typename T>
-auto command_py(const T& u) {
-  if constexpr (std::is_arithmetic_v<T>)
-    return double(u);
-  else
-    return to_numpy(u);
+
+/// The Params of a MimoController C from keywords over p: `channel` (a dict of channel keywords for
+/// every channel, or a list of one per channel), `pairing` and, with cross inputs, `cross`.
+template <typename C>
+typename C::Params mimo_params(const st::FieldTable<typename C::ChannelParams>& t, typename C::Params p,
+                               const py::dict& k, const std::string& owner) {
+  constexpr int N = C::channels;
+  const std::string w = owner + "()";
+  for (const auto& [key, v] : k) {
+    const std::string kw = py::str(key);
+    if (kw == "channel") {
+      const bool one = py::isinstance<py::dict>(v);
+      if (!one && (!py::isinstance<py::sequence>(v) || py::len(v) != std::size_t(N)))
+        type_error(w, "channel", "a dict of channel keywords or a list of " + std::to_string(N) + " of them",
+                   v);
+      for (std::size_t c = 0; c < std::size_t(N); ++c) {
+        const py::object d = one ? py::reinterpret_borrow<py::object>(v) : py::object(v[py::int_(c)]);
+        const std::string ch = "channel[" + std::to_string(c) + "]";
+        if (!py::isinstance<py::dict>(d)) type_error(w, ch, "a dict", d);
+        p.channel[c] = parse_kwargs(t, p.channel[c], d.cast<py::dict>(), owner + "." + ch);
+      }
+    } else if (kw == "pairing") {
+      const auto a = to_vector(v, w, "pairing", N);
+      for (std::size_t c = 0; c < std::size_t(N); ++c) p.pairing[c] = int(a[c]);
+    } else if (kw == "cross" && C::ExtraInputs > 0) {
+      const Eigen::MatrixXd a = to_matrix(v, w, "cross", N, C::ExtraInputs);
+      for (int c = 0; c < N; ++c)
+        for (int j = 0; j < C::ExtraInputs; ++j) p.cross[std::size_t(c)][std::size_t(j)] = int(a(c, j));
+    } else {
+      throw py::type_error(w + " got an unexpected keyword argument '" + kw + "' (valid: channel, pairing" +
+                           (C::ExtraInputs > 0 ? ", cross" : "") + ", setting)");
+    }
+  }
+  check(C::validate(p), owner);
+  return p;
 }
 
-/// C(**kwargs) through make(dict of keywords) -> Params, `params` through to_d(Params) -> dict, step,
-/// the functional step next, last_command, state() / set_state(), reset, copy, deepcopy and pickle.
-template <typename C, typename Make, typename ToDict>
-void add_controller_interface(py::class_<C>& cls, const std::string& name, Make make, ToDict to_d,
-                              const char* step_doc) {
-  cls.def(py::init([make](py::kwargs k) {
-    py::dict d(k);
-    return C(make(d));
-  }));
+/// A controller C configured by keyword arguments over preset(kwargs) (which may take keywords of its
+/// own, e.g. Pid's `case`, the MIMO `setting`), checked by the field table `t` of its (channel)
+/// parameters: C(**kwargs), `params`, step, the functional step next, last_command, state() /
+/// set_state(), reset, copy, deepcopy, pickle, repr and diagnostics; an adaptive controller's weights,
+/// start-up clock, network and gain. Commands are a float (SISO) or an array per plant input (MIMO).
+template <typename C, typename Q, typename Preset>
+py::class_<C> bind_controller(py::module_& m, const char* name, const std::string& what,
+                              const st::FieldTable<Q>& t, Preset preset, py::list extra_sig = py::list()) {
+  using P = typename C::Params;
+  constexpr bool mimo = detail::is_mimo<C>::value, adaptive = detail::weight_count<C>::value > 0;
+  py::dict none;
+  const P defaults = preset(none);
+  const std::string owner = name;
+  std::string doc = what + "\n\nKeyword arguments (defaults: the paper preset):\n";
+  if constexpr (mimo)
+    doc = what + "\n\nKeywords: channel (a dict of channel keywords, or one per channel:\n" +
+          kwargs_doc(t, defaults.channel[0]) + "), pairing (plant input per channel)" +
+          (C::ExtraInputs > 0 ? ", cross (the channels whose e_bar feed each RBF)" : "") + ".";
+  else
+    doc += kwargs_doc(t, defaults);
+  py::class_<C> cls(m, name, doc.c_str());
+  const auto make = [&t, preset, owner](py::dict k) {
+    if constexpr (mimo)
+      return mimo_params<C>(t, preset(k), k, owner);
+    else
+      return make_params(t, preset(k), k, owner, [](const P& p) { return C::validate(p); });
+  };
+  const auto to_d = [&t](const P& p) {
+    if constexpr (mimo) {
+      py::list ch, cross;
+      for (const auto& c : p.channel) ch.append(to_dict(t, c));
+      py::dict d(py::arg("channel") = ch, py::arg("pairing") = py::tuple(py::cast(p.pairing)));
+      for (const auto& row : p.cross) cross.append(py::tuple(py::cast(row)));
+      if (C::ExtraInputs > 0) d["cross"] = cross;
+      return d;
+    } else {
+      return to_dict(t, p);
+    }
+  };
+  cls.def(py::init([make](py::kwargs k) { return C(make(k)); }));
   cls.def_property_readonly(
       "params", [to_d](const C& c) { return to_d(c.params()); },
       "Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).");
   cls.def(
       "step",
-      [name](C& c, py::handle yd, py::handle y, py::handle dt) {
-        const std::string w = name + ".step()";
+      [owner](C& c, py::handle yd, py::handle y, py::handle dt) {
+        const std::string w = owner + ".step()";
         const auto r = idle(c, w).step(to_signal<C>(yd, w, "reference"), to_signal<C>(y, w, "measurement"),
                                        to_double(dt, w, "dt_s"));
-        if constexpr (detail::is_mimo<C>::value) {
-          py::tuple channels(C::channels);
-          for (std::size_t k = 0; k < channels.size(); ++k) channels[k] = status_of(r.channel_status[k]);
-          return py::make_tuple(command_py(r.command), status_of(r.status), channels);
+        if constexpr (mimo) {
+          py::list channels;
+          for (const Status s : r.channel_status) channels.append(status_of(s));
+          return py::make_tuple(r.command, status_of(r.status), py::tuple(channels));
         } else {
-          return py::make_tuple(command_py(r.command), status_of(r.status));
+          return py::make_tuple(r.command, status_of(r.status));
         }
       },
-      py::arg("reference"), py::arg("measurement"), py::arg("dt_s"), step_doc);
+      py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
+      mimo ? "One step: references and measurements per channel (N,), dt [s]. Returns (command per\n"
+             "plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves\n"
+             "every channel untouched."
+           : "One control step: reference y_d and measurement y [output unit], time since the last\n"
+             "step [s]. Returns (command, status): the command [input unit] and a nanfsmc.Status. A\n"
+             "non-finite input or dt_s <= 0 leaves the state untouched and returns the last command\n"
+             "with a fault bit set.");
   cls.def(
       "next",
-      [name](const C& c, py::handle s, py::handle yd, py::handle y, py::handle dt) {
-        const std::string w = name + ".next()";
+      [owner](const C& c, py::handle s, py::handle yd, py::handle y, py::handle dt) {
+        const std::string w = owner + ".next()";
         const auto tr = c.next(state_from(c, s, w), to_signal<C>(yd, w, "reference"),
                                to_signal<C>(y, w, "measurement"), to_double(dt, w, "dt_s"));
-        return py::make_tuple(command_py(tr.result.command), status_of(tr.result.status),
-                              state_dict<C>(tr.state));
+        return py::make_tuple(tr.result.command, status_of(tr.result.status), state_dict<C>(tr.state));
       },
       py::arg("state"), py::arg("reference"), py::arg("measurement"), py::arg("dt_s"),
       "The functional step: (command, status, next_state) from `state`, as step() would give from it;\n"
       "this controller is not changed.");
   cls.def_property_readonly(
-      "last_command", [name](const C& c) { return command_py(idle(c, name).last_command()); },
+      "last_command", [owner](const C& c) { return idle(c, owner).last_command(); },
       "the last command [input unit] (MIMO: per plant input)");
   cls.def(
-      "state", [name](const C& c) { return state_dict<C>(idle(c, name + ".state()").state()); },
+      "state", [owner](const C& c) { return state_dict<C>(idle(c, owner + ".state()").state()); },
       "The whole internal state as a dict of NumPy arrays and numbers (a copy; see the C++ State).");
   cls.def(
       "set_state",
-      [name](C& c, py::handle s) {
-        (void)idle(c, name + ".set_state()").set_state(state_from(c, s, name + ".set_state()"));
+      [owner](C& c, py::handle s) {
+        const std::string w = owner + ".set_state()";
+        (void)idle(c, w).set_state(state_from(c, s, w));
       },
       py::arg("state"),
       "Restores a state() (validated: keys, shapes, finite values, u_last within the limits).");
   cls.def(
-      "reset", [name](C& c) { idle(c, name + ".reset()").reset(); },
+      "reset", [owner](C& c) { idle(c, owner + ".reset()").reset(); },
       "Restart from the initial state (weights 0, filters and start-up clock restarted).");
-  cls.def("__copy__", [name](const C& c) { return C(idle(c, name + ".__copy__()")); });
+  cls.def("__copy__", [owner](const C& c) { return C(idle(c, owner + ".__copy__()")); });
   cls.def(
-      "__deepcopy__", [name](const C& c, py::dict) { return C(idle(c, name + ".__deepcopy__()")); },
+      "__deepcopy__", [owner](const C& c, py::dict) { return C(idle(c, owner + ".__deepcopy__()")); },
       py::arg("memo"));
   cls.def(py::pickle(
-      [to_d, name](const C& c) {
-        return py::make_tuple(to_d(c.params()), state_dict<C>(idle(c, name + ".__getstate__()").state()));
+      [to_d, owner](const C& c) {
+        return py::make_tuple(to_d(c.params()), state_dict<C>(idle(c, owner + ".__getstate__()").state()));
       },
-      [make, name](const py::tuple& t) {
-        if (t.size() != 2) throw py::value_error(name + ".__setstate__(): expected (params, state)");
-        py::dict d = t[0].cast<py::dict>();
-        C c(make(d));
-        (void)c.set_state(state_from(c, t[1], name + ".__setstate__()"));
+      [make, owner](const py::tuple& s) {
+        if (s.size() != 2) throw py::value_error(owner + ".__setstate__(): expected (params, state)");
+        C c(make(s[0].cast<py::dict>()));
+        (void)c.set_state(state_from(c, s[1], owner + ".__setstate__()"));
         return c;
       }));
-}
-
-/// A SISO controller C configured by keyword arguments over preset(kwargs) (which may take
-/// keywords of its own, e.g. Pid's `case`), checked by its field table `t`.
-template <typename C, typename Preset>
-py::class_<C> bind_controller(py::module_& m, const char* name, const std::string& what,
-                              const st::FieldTable<typename C::Params>& t, Preset preset,
-                              py::list extra_sig = py::list()) {
-  using P = typename C::Params;
-  py::dict none;
-  const P defaults = preset(none);
-  const std::string owner = name;
-  const std::string doc =
-      what + "\n\nKeyword arguments (defaults: the paper preset):\n" + kwargs_doc(t, defaults);
-  py::class_<C> cls(m, name, doc.c_str());
-  auto make = [&t, preset, owner](py::dict k) {
-    P p = preset(k);  // takes its own keywords out of k
-    p = parse_kwargs(t, p, k, owner);
-    check(C::validate(p), owner);
-    return p;
-  };
-  add_controller_interface(
-      cls, owner, make, [&t](const P& p) { return to_dict(t, p); },
-      "One control step: reference y_d and measurement y [output unit], time since the last\n"
-      "step [s]. Returns (command, status): the command [input unit] and a nanfsmc.Status. A\n"
-      "non-finite input or dt_s <= 0 leaves the state untouched and returns the last command\n"
-      "with a fault bit set.");
-  set_signature(cls, t, defaults, extra_sig);
-  cls.def("__repr__", [&t, owner](const C& c) { return params_repr(t, c.params(), owner); });
-  cls.def_property_readonly(
-      "diagnostics", [owner](const C& c) { return idle(c, owner).diagnostics(); },
-      "What the last step computed: Diagnostics (NANFSMC, ANSMC) or PidDiagnostics (PID).");
-  return cls;
-}
-
-/// What an adaptive controller has besides: weights, the start-up clock, the network and the gain.
-template <typename C>
-void add_adaptive_interface(py::class_<C>& cls) {
-  cls.def_property_readonly(
-      "weights", [](const C& c) { return to_numpy(idle(c, "weights").weights()); },
-      "RBF output weights w (a copy).");
-  cls.def_property_readonly(
-      "elapsed_s", [](const C& c) { return idle(c, "elapsed_s").elapsed_s(); },
-      "time since configuration or reset [s]");
-  cls.def_property_readonly(
-      "in_startup", [](const C& c) { return idle(c, "in_startup").in_startup(); },
-      "True while the start-up schedule applies");
-  cls.def(
-      "activations",
-      [](const C& c, double e_bar, double e_bar_dot) {
-        typename C::Rbf::Input x = C::Rbf::Input::Zero();
-        x(0) = e_bar;
-        x(1) = e_bar_dot;
-        return to_numpy(c.network().activations(x));
-      },
-      py::arg("e_bar"), py::arg("e_bar_dot"), "RBF activations h(x), Eq. (8), at normalized inputs.");
-  cls.def(
-      "delta_bar_of",
-      [](const C& c, py::handle e2) {
-        return map_real(e2, "delta_bar_of()", "e2", [&c](double e) { return c.gain_policy().delta_bar(e); });
-      },
-      py::arg("e2"),
-      "delta_bar [input unit] the gain policy gives for the tracking error e2 after the start-up.");
-}
-
-// ---- MIMO controllers --------------------------------------------------------------------------------
-
-template <int N>
-py::tuple int_tuple(const std::array<int, N>& a) {
-  py::tuple t(N);
-  for (int i = 0; i < N; ++i) t[std::size_t(i)] = a[std::size_t(i)];
-  return t;
-}
-
-/// A MimoController C: `channel` (a list of one keyword dict per channel, or one dict for every
-/// channel), `pairing` (the plant input of each channel) and, with cross inputs, `cross`, over
-/// preset(kwargs) (which may take keywords of its own, e.g. `setting`).
-template <typename C, typename Preset>
-py::class_<C> bind_mimo_controller(py::module_& m, const char* name, const std::string& what,
-                                   const st::FieldTable<typename C::ChannelParams>& t, Preset preset) {
-  using P = typename C::Params;
-  constexpr int N = C::channels;
-  const std::string owner = name;
-  auto make = [&t, preset, owner](py::dict k) {
-    P p = preset(k);
-    for (const auto& item : k) {
-      const std::string key = py::str(item.first);
-      const std::string w = owner + "()";
-      if (key == "channel") {
-        const bool one = py::isinstance<py::dict>(item.second);
-        if (!one && (!py::isinstance<py::sequence>(item.second) || py::len(item.second) != std::size_t(N)))
-          type_error(w, "channel",
-                     "a dict of channel keywords or a list of " + std::to_string(N) + " of them",
-                     item.second);
-        for (int c = 0; c < N; ++c) {
-          py::object d = one ? py::reinterpret_borrow<py::object>(item.second)
-                             : py::reinterpret_borrow<py::sequence>(item.second)[std::size_t(c)];
-          if (!py::isinstance<py::dict>(d)) type_error(w, "channel[" + std::to_string(c) + "]", "a dict", d);
-          p.channel[std::size_t(c)] = parse_kwargs(t, p.channel[std::size_t(c)], d.cast<py::dict>(),
-                                                   owner + ".channel[" + std::to_string(c) + "]");
-        }
-      } else if (key == "pairing") {
-        const auto v = to_vector(item.second, w, "pairing", N);
-        for (int c = 0; c < N; ++c) p.pairing[std::size_t(c)] = int(v[std::size_t(c)]);
-      } else if (key == "cross" && C::ExtraInputs > 0) {
-        const auto a = to_real_array(item.second, w, "cross");
-        if (a.ndim() != 2 || a.shape(0) != N || a.shape(1) != C::ExtraInputs)
-          value_error(w, "cross",
-                      "must have shape (" + std::to_string(N) + ", " + std::to_string(C::ExtraInputs) +
-                          "), got " + shape_str(a));
-        for (int c = 0; c < N; ++c)
-          for (int j = 0; j < C::ExtraInputs; ++j) p.cross[std::size_t(c)][std::size_t(j)] = int(a.at(c, j));
-      } else {
-        throw py::type_error(w + " got an unexpected keyword argument '" + key +
-                             "' (valid: channel, pairing" + (C::ExtraInputs > 0 ? ", cross" : "") +
-                             ", setting)");
-      }
-    }
-    check(C::validate(p), owner);
-    return p;
-  };
-  auto to_d = [&t](const P& p) {
-    py::list ch;
-    for (const auto& c : p.channel) ch.append(to_dict(t, c));
-    py::dict d;
-    d["channel"] = ch;
-    d["pairing"] = int_tuple<N>(p.pairing);
-    if constexpr (C::ExtraInputs > 0) {
-      py::list x;
-      for (const auto& row : p.cross) x.append(int_tuple<C::CrossSlots>(row));
-      d["cross"] = x;
-    }
-    return d;
-  };
-  py::class_<C> cls(m, name,
-                    (what + "\n\nKeywords: channel (a dict of channel keywords, or one per channel:\n" +
-                     kwargs_doc(t,
-                                [&] {
-                                  py::dict none;
-                                  return preset(none);
-                                }()
-                                    .channel[0]) +
-                     "), pairing (plant input per channel)" +
-                     (C::ExtraInputs > 0 ? ", cross (the channels whose e_bar feed each RBF)" : "") + ".")
-                        .c_str());
-  add_controller_interface(
-      cls, owner, make, to_d,
-      "One step: references and measurements per channel (N,), dt [s]. Returns (command per\n"
-      "plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves\n"
-      "every channel untouched.");
   cls.def("__repr__", [&t, owner](const C& c) {
-    std::string s = owner + "(pairing=" + repr_str(int_tuple<N>(c.params().pairing)) + ", channel=[";
-    for (int k = 0; k < N; ++k)
-      s += (k ? ", " : "") + params_repr(t, c.params().channel[std::size_t(k)], "dict");
-    return s + "])";
+    if constexpr (mimo) {
+      std::string s = owner + "(pairing=" + repr_str(py::tuple(py::cast(c.params().pairing))) + ", channel=[";
+      for (const auto& ch : c.params().channel)
+        s += (s.back() == '[' ? "" : ", ") + params_repr(t, ch, "dict");
+      return s + "])";
+    } else {
+      return params_repr(t, c.params(), owner);
+    }
   });
-  cls.def_property_readonly_static(
-      "channels", [](py::object) { return N; }, "number of channels");
-  cls.def(
-      "diagnostics",
-      [](const C& c, int k) {
-        if (k < 0 || k >= N) throw py::index_error("diagnostics(): channel out of range");
-        return idle(c, "diagnostics()").diagnostics(k);
-      },
-      py::arg("channel"), "What the last step computed on channel `channel`.");
-  if constexpr (detail::weight_count<C>::value > 0)
+  if constexpr (mimo) {
+    cls.def_property_readonly_static(
+        "channels", [](py::object) { return C::channels; }, "number of channels");
+    const auto channel = [](const C& c, int k, const char* where) -> const C& {
+      if (k < 0 || k >= C::channels) throw py::index_error(std::string(where) + ": channel out of range");
+      return idle(c, where);
+    };
     cls.def(
-        "weights",
-        [](const C& c, int k) {
-          if (k < 0 || k >= N) throw py::index_error("weights(): channel out of range");
-          return to_numpy(idle(c, "weights()").weights(k));
+        "diagnostics", [channel](const C& c, int k) { return channel(c, k, "diagnostics()").diagnostics(k); },
+        py::arg("channel"), "What the last step computed on channel `channel`.");
+    if constexpr (adaptive)
+      cls.def(
+          "weights", [channel](const C& c, int k) { return channel(c, k, "weights()").weights(k); },
+          py::arg("channel"), "RBF weights of channel `channel` (a copy).");
+  } else {
+    set_signature(cls, t, defaults, extra_sig);
+    cls.def_property_readonly(
+        "diagnostics", [owner](const C& c) { return idle(c, owner).diagnostics(); },
+        "What the last step computed: Diagnostics (NANFSMC, ANSMC) or PidDiagnostics (PID).");
+  }
+  if constexpr (!mimo && adaptive) {
+    cls.def_property_readonly(
+        "weights", [](const C& c) { return idle(c, "weights").weights(); }, "RBF output weights w (a copy).");
+    cls.def_property_readonly(
+        "elapsed_s", [](const C& c) { return idle(c, "elapsed_s").elapsed_s(); },
+        "time since configuration or reset [s]");
+    cls.def_property_readonly(
+        "in_startup", [](const C& c) { return idle(c, "in_startup").in_startup(); },
+        "True while the start-up schedule applies");
+    cls.def(
+        "activations",
+        [](const C& c, double e_bar, double e_bar_dot) {
+          typename C::Rbf::Input x = C::Rbf::Input::Zero();
+          x.template head<2>() << e_bar, e_bar_dot;
+          return to_numpy(c.network().activations(x));
         },
-        py::arg("channel"), "RBF weights of channel `channel` (a copy).");
+        py::arg("e_bar"), py::arg("e_bar_dot"), "RBF activations h(x), Eq. (8), at normalized inputs.");
+    cls.def(
+        "delta_bar_of",
+        [](const C& c, py::handle e2) {
+          return map_real(e2, "delta_bar_of()", "e2",
+                          [&c](double e) { return c.gain_policy().delta_bar(e); });
+        },
+        py::arg("e2"),
+        "delta_bar [input unit] the gain policy gives for the tracking error e2 after the start-up.");
+  } else if constexpr (!mimo) {
+    cls.def_property_readonly(
+        "integral", [](const C& c) { return idle(c, "integral").integral(); }, "int e2 dt [output unit s]");
+  }
   return cls;
 }
 
@@ -441,18 +338,20 @@ py::class_<typename Plant::Params> bind_plant(py::module_& m, const char* name, 
   cls.def_property_readonly_static(
       "input_unit", [](py::object) { return Plant::input_unit; }, "unit of u");
   const std::string n = name;
+  using X = typename Plant::State;
+  using U = typename Plant::Input;
   cls.def(
       "derivative",
       [n](const P& p, py::handle x, py::handle u) {
         const std::string w = n + ".derivative()";
-        return to_numpy(Plant(p).derivative(to_fixed_vec<Plant::state_dim>(x, w, "x"),
-                                            to_fixed_vec<Plant::input_dim>(u, w, "u", true)));
+        return Plant(p).derivative(to_fixed_vec<Plant::state_dim>(x, w, "x"),
+                                   to_fixed_vec<Plant::input_dim>(u, w, "u", true));
       },
       py::arg("x"), py::arg("u"), "dx/dt at state x and input u (a number: every input).");
   cls.def(
       "output",
       [n](const P& p, py::handle x) {
-        return to_numpy(Plant(p).output(to_fixed_vec<Plant::state_dim>(x, n + ".output()", "x")));
+        return Plant(p).output(to_fixed_vec<Plant::state_dim>(x, n + ".output()", "x"));
       },
       py::arg("x"), "y = h(x) [output unit].");
   cls.def(
@@ -460,9 +359,8 @@ py::class_<typename Plant::Params> bind_plant(py::module_& m, const char* name, 
       [n](const P& p, py::handle x, py::handle u, double dt_s, int substeps) {
         const std::string w = n + ".step_zoh()";
         if (!(dt_s > 0) || substeps < 1) value_error(w, "dt_s", "must be > 0 with substeps >= 1");
-        return to_numpy(integrate_zoh(
-            Plant(p), typename Plant::State(to_fixed_vec<Plant::state_dim>(x, w, "x")),
-            typename Plant::Input(to_fixed_vec<Plant::input_dim>(u, w, "u", true)), dt_s, substeps));
+        return integrate_zoh(Plant(p), X(to_fixed_vec<Plant::state_dim>(x, w, "x")),
+                             U(to_fixed_vec<Plant::input_dim>(u, w, "u", true)), dt_s, substeps);
       },
       py::arg("x"), py::arg("u"), py::arg("dt_s"), py::arg("substeps") = 4,
       "The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's "
@@ -486,7 +384,7 @@ Trace<double> run_simulate(const Plant& plant, C& controller, const Scenario<dou
   const char* w = "simulate()";
   const long long limit = to_int(max_trace_bytes, w, "max_trace_bytes");
   if (limit < 0) value_error(w, "max_trace_bytes", "must be >= 0, got " + std::to_string(limit));
-  const InUse lease(&controller, w);
+  const InUse<C> lease(controller, w);
   validate_run(plant, scenario, rig);
   TraceRecorder<Plant, C> recorder(plant, rig);
   const std::size_t bytes = recorder.bytes(scenario);
@@ -500,19 +398,16 @@ Trace<double> run_simulate(const Plant& plant, C& controller, const Scenario<dou
   bool interrupted = false;
   auto observe = [&](const LoopSample<Plant>& s, const C& c) {
     recorder(s, c);
-    if (s.k % kSignalEvery != kSignalEvery - 1) return true;
-    if (release_gil) {
-      py::gil_scoped_acquire gil;
-      interrupted = PyErr_CheckSignals() != 0;
-    } else {
+    if (s.k % kSignalEvery == kSignalEvery - 1) {
+      std::optional<py::gil_scoped_acquire> gil;
+      if (release_gil) gil.emplace();
       interrupted = PyErr_CheckSignals() != 0;
     }
     return !interrupted;
   };
-  if (release_gil) {
-    py::gil_scoped_release release;
-    run_closed_loop(plant, controller, scenario, rig, observe);
-  } else {
+  {
+    std::optional<py::gil_scoped_release> released;
+    if (release_gil) released.emplace();
     run_closed_loop(plant, controller, scenario, rig, observe);
   }
   if (interrupted) throw py::error_already_set();  // the signal handler's exception

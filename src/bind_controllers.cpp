@@ -4,6 +4,7 @@
 #include <nanfsmc/presets/quadruple_tank.hpp>
 
 #include "bind_concepts.hpp"
+#include "bind_records.hpp"
 
 namespace nanfsmc::bindings {
 
@@ -18,24 +19,11 @@ static py::object& status_class() {
 py::object status_of(Status s) { return status_class()(int(s)); }
 
 static void bind_status(py::module_& m) {
-  const std::pair<const char*, Status> flags[] = {
-      {"ok", Status::ok},
-      {"measurement_invalid", Status::measurement_invalid},
-      {"reference_invalid", Status::reference_invalid},
-      {"dt_invalid", Status::dt_invalid},
-      {"saturated_low", Status::saturated_low},
-      {"saturated_high", Status::saturated_high},
-      {"internal_fault", Status::internal_fault},
-      {"measurement_implausible", Status::measurement_implausible},
-      {"not_configured", Status::not_configured},
-      {"reference_clamped", Status::reference_clamped},
-      {"hold_timeout", Status::hold_timeout},
-  };
   py::list members;
   py::dict as_dict;
-  for (const auto& f : flags) {
-    members.append(py::make_tuple(f.first, int(f.second)));
-    as_dict[f.first] = int(f.second);
+  for (const auto& f : kStatusNames) {
+    members.append(py::make_tuple(f.name, int(f.flag)));
+    as_dict[f.name] = int(f.flag);
   }
   status_class() =
       py::module_::import("enum").attr("IntFlag")("Status", members, py::arg("module") = "nanfsmc._core");
@@ -51,53 +39,28 @@ static void bind_status(py::module_& m) {
         "True where the status bits mark a rejected sample (state untouched, command held).");
 }
 
-template <typename D, typename Cls>
-void repr_fields(Cls& cls, const char* name, std::vector<std::pair<const char*, double D::*>> fields) {
-  for (const auto& f : fields) cls.def_readonly(f.first, f.second);
-  cls.def_property_readonly(
-      "status", [](const D& d) { return status_of(d.status); }, "nanfsmc.Status");
-  cls.def("__repr__", [name, fields](const D& d) {
-    std::string s = std::string(name) + "(";
-    for (const auto& f : fields) s += std::string(f.first) + "=" + fmt_number(d.*(f.second)) + ", ";
-    return s + "status=" + repr_str(status_of(d.status)) + ")";
-  });
-}
-
 static void bind_diagnostics(py::module_& m) {
   using D = ChannelDiagnostics<double>;
-  py::class_<D> d(
+  bind_record(
       m, "Diagnostics",
       "What one step of NANFSMC / ANSMC computed: e2 (17), e2_dot, S (16), u_hat (6), u_sd (28), delta_bar,\n"
-      "Q_inv and the command (13), in the plant's units.");
-  repr_fields<D>(d, "Diagnostics",
-                 {{"e2", &D::e2},
-                  {"e2_dot", &D::e2_dot},
-                  {"S", &D::S},
-                  {"u_hat", &D::u_hat},
-                  {"u_sd", &D::u_sd},
-                  {"delta_bar", &D::delta_bar},
-                  {"Q_inv", &D::Q_inv},
-                  {"command", &D::command}});
+      "Q_inv and the command (13), in the plant's units.",
+      field("e2", &D::e2), field("e2_dot", &D::e2_dot), field("S", &D::S), field("u_hat", &D::u_hat),
+      field("u_sd", &D::u_sd), field("delta_bar", &D::delta_bar), field("Q_inv", &D::Q_inv),
+      field("command", &D::command), field("status", &D::status, "nanfsmc.Status"));
   using PD = PidDiagnostics<double>;
-  py::class_<PD> pd(m, "PidDiagnostics",
-                    "What one step of the PID of Eq. (31) computed: e2, e2_dot, the terms p, i, d, the raw "
-                    "and the clipped command.");
-  repr_fields<PD>(pd, "PidDiagnostics",
-                  {{"e2", &PD::e2},
-                   {"e2_dot", &PD::e2_dot},
-                   {"p", &PD::p},
-                   {"i", &PD::i},
-                   {"d", &PD::d},
-                   {"raw_command", &PD::raw_command},
-                   {"command", &PD::command}});
+  bind_record(m, "PidDiagnostics",
+              "What one step of the PID of Eq. (31) computed: e2, e2_dot, the terms p, i, d, the raw and the "
+              "clipped command.",
+              field("e2", &PD::e2), field("e2_dot", &PD::e2_dot), field("p", &PD::p), field("i", &PD::i),
+              field("d", &PD::d), field("raw_command", &PD::raw_command), field("command", &PD::command),
+              field("status", &PD::status, "nanfsmc.Status"));
 }
 
 /// The `setting` keyword taken out of k ('P-' when absent).
 static QtsSetting pop_setting(py::dict& k, const std::string& owner) {
-  if (!k.contains("setting")) return QtsSetting::minimum_phase;
-  const QtsSetting s = to_setting(k["setting"], owner + "()");
-  PyDict_DelItemString(k.ptr(), "setting");
-  return s;
+  return k.contains("setting") ? to_setting(k.attr("pop")("setting"), owner + "()")
+                               : QtsSetting::minimum_phase;
 }
 
 void bind_controllers(py::module_& m) {
@@ -110,59 +73,49 @@ void bind_controllers(py::module_& m) {
   bind_choice(m, "DerivativeOn", st::pid_fields(), "derivative_on", "What the PID derivative acts on.");
   bind_diagnostics(m);
 
-  auto nanfsmc = bind_controller<NanfsmcC>(m, "Nanfsmc",
-                                           "NANFSMC: adaptive neural sliding-mode control with the "
-                                           "fuzzy-tuned robustness gain delta_bar(e2) of Eq. (30)\n"
-                                           "(15 RBF neurons, 16-breakpoint TS table).",
-                                           st::adaptive_fields<NanfsmcC>(),
-                                           [](py::dict&) { return paper::nanfsmc<double>(); });
-  add_adaptive_interface(nanfsmc);
-  auto ansmc = bind_controller<AnsmcC>(
+  bind_controller<NanfsmcC>(m, "Nanfsmc",
+                            "NANFSMC: adaptive neural sliding-mode control with the "
+                            "fuzzy-tuned robustness gain delta_bar(e2) of Eq. (30)\n"
+                            "(15 RBF neurons, 16-breakpoint TS table).",
+                            st::adaptive_fields<NanfsmcC>(),
+                            [](py::dict&) { return paper::nanfsmc<double>(); });
+  bind_controller<AnsmcC>(
       m, "Ansmc", "ANSMC: adaptive neural sliding-mode control with a fixed robustness gain delta_bar.",
       st::adaptive_fields<AnsmcC>(), [](py::dict&) { return paper::ansmc<double>(); });
-  add_adaptive_interface(ansmc);
 
   py::object Param = py::module_::import("inspect").attr("Parameter");
   py::list case_sig;
   case_sig.append(Param("case", Param.attr("KEYWORD_ONLY"), py::arg("default") = 1));
-  auto pid = bind_controller<PidC>(
+  bind_controller<PidC>(
       m, "Pid",
       "PID of Eq. (31) with a filtered derivative. case: the Table II case 1..7 whose kp, ki, kd are the "
       "defaults.",
       st::pid_fields(),
       [](py::dict& k) {
-        int case_no = 1;
-        if (k.contains("case")) {
-          const long long c = to_int(k["case"], "Pid()", "case");
-          if (c < 1 || c > 7)
-            value_error("Pid()", "case", "must be a Table II case 1..7, got " + std::to_string(c));
-          case_no = int(c);
-          PyDict_DelItemString(k.ptr(), "case");
-        }
-        return paper::pid<double>(case_no);
+        const long long c = k.contains("case") ? to_int(k.attr("pop")("case"), "Pid()", "case") : 1;
+        if (c < 1 || c > 7)
+          value_error("Pid()", "case", "must be a Table II case 1..7, got " + std::to_string(c));
+        return paper::pid<double>(int(c));
       },
       case_sig);
-  pid.def_property_readonly(
-      "integral", [](const PidC& c) { return idle(c, "integral").integral(); }, "int e2 dt [output unit s]");
 
   // ---- the quadruple tank's MIMO controllers (presets of setting 'P-' or 'P+', pairing of the RGA) ----
   using MN = qts::NanfsmcController<double>;
   using MA = qts::AnsmcController<double>;
   using MP = qts::PidController<double>;
   using MX = qts::NanfsmcCrossController<double>;
-  bind_mimo_controller<MN>(
-      m, "MimoNanfsmc",
-      "MIMO NANFSMC: one NANFSMC channel per output (defaults: the QTS preset of `setting`).",
-      st::adaptive_fields<MN::Channel>(),
-      [](py::dict& k) { return qts::nanfsmc<double>(pop_setting(k, "MimoNanfsmc")); });
-  bind_mimo_controller<MA>(
-      m, "MimoAnsmc", "MIMO ANSMC: one ANSMC channel per output (defaults: the QTS preset of `setting`).",
-      st::adaptive_fields<MA::Channel>(),
-      [](py::dict& k) { return qts::ansmc<double>(pop_setting(k, "MimoAnsmc")); });
-  bind_mimo_controller<MP>(
+  bind_controller<MN>(m, "MimoNanfsmc",
+                      "MIMO NANFSMC: one NANFSMC channel per output (defaults: the QTS preset of `setting`).",
+                      st::adaptive_fields<MN::Channel>(),
+                      [](py::dict& k) { return qts::nanfsmc<double>(pop_setting(k, "MimoNanfsmc")); });
+  bind_controller<MA>(m, "MimoAnsmc",
+                      "MIMO ANSMC: one ANSMC channel per output (defaults: the QTS preset of `setting`).",
+                      st::adaptive_fields<MA::Channel>(),
+                      [](py::dict& k) { return qts::ansmc<double>(pop_setting(k, "MimoAnsmc")); });
+  bind_controller<MP>(
       m, "DecentralizedPid", "Decentralized PID: one Eq. (31) loop per output (defaults: the QTS preset).",
       st::pid_fields(), [](py::dict& k) { return qts::pid<double>(pop_setting(k, "DecentralizedPid")); });
-  bind_mimo_controller<MX>(
+  bind_controller<MX>(
       m, "MimoNanfsmcCross",
       "MIMO NANFSMC whose channels also see the other channel's e_bar (3 RBF inputs, 45 neurons).",
       st::adaptive_fields<MX::Channel>(),

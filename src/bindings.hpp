@@ -12,9 +12,7 @@
 #include <pybind11/stl.h>
 
 #include <Eigen/Core>
-#include <cmath>
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -38,9 +36,7 @@ void bind_plant_presets(py::module_& m);
 void bind_python_plant(py::module_& m);
 void bind_metrics(py::module_& m);
 void bind_study(py::module_& m);
-#ifdef NANFSMC_BIND_MIMO
-void bind_mimo(py::module_& m);  // src/bind_mimo.cpp (built when the file exists)
-#endif
+void bind_mimo(py::module_& m);
 
 // ---- errors --------------------------------------------------------------------------------------
 
@@ -55,22 +51,19 @@ void bind_mimo(py::module_& m);  // src/bind_mimo.cpp (built when the file exist
 }
 
 inline std::string repr_str(py::handle h) { return py::repr(h).cast<std::string>(); }
+inline py::object numpy(const char* name) { return py::module_::import("numpy").attr(name); }
 
 // ---- scalar conversions ----------------------------------------------------------------------------
 
-inline bool is_bool(py::handle h) {
-  return PyBool_Check(h.ptr()) || py::isinstance(h, py::module_::import("numpy").attr("bool_"));
-}
+inline bool is_bool(py::handle h) { return PyBool_Check(h.ptr()) || py::isinstance(h, numpy("bool_")); }
 
 /// A real number: int, float or a NumPy real scalar (not bool, str, complex).
 inline double to_double(py::handle h, const std::string& where, const std::string& arg) {
-  if (is_bool(h) || PyUnicode_Check(h.ptr()) || PyBytes_Check(h.ptr()) || PyComplex_Check(h.ptr()) ||
-      !(PyFloat_Check(h.ptr()) || PyLong_Check(h.ptr()) || py::hasattr(h, "__float__")))
-    type_error(where, arg, "a real number", h);
-  if (py::isinstance(h, py::module_::import("numpy").attr("complexfloating")))
-    type_error(where, arg, "a real number", h);
-  const double v = PyFloat_AsDouble(h.ptr());
-  if (PyErr_Occurred()) {
+  const bool real = !is_bool(h) && !PyComplex_Check(h.ptr()) &&
+                    !py::isinstance(h, numpy("complexfloating")) &&
+                    (PyFloat_Check(h.ptr()) || PyLong_Check(h.ptr()) || py::hasattr(h, "__float__"));
+  const double v = real ? PyFloat_AsDouble(h.ptr()) : 0.0;
+  if (!real || PyErr_Occurred()) {
     PyErr_Clear();
     type_error(where, arg, "a real number", h);
   }
@@ -87,11 +80,6 @@ inline long long to_int(py::handle h, const std::string& where, const std::strin
     value_error(where, arg, "is out of range: " + repr_str(h));
   }
   return v;
-}
-
-inline bool to_bool(py::handle h, const std::string& where, const std::string& arg) {
-  if (!is_bool(h)) type_error(where, arg, "a bool", h);
-  return h.cast<bool>();
 }
 
 inline std::string to_str(py::handle h, const std::string& where, const std::string& arg) {
@@ -139,12 +127,10 @@ inline unsigned to_threads(py::handle h, const char* where) {
 
 // ---- array conversions ------------------------------------------------------------------------------
 
-inline std::string shape_str(const py::array& a) {
-  std::string s = "(";
-  for (py::ssize_t i = 0; i < a.ndim(); ++i)
-    s += std::to_string(a.shape(i)) + (a.ndim() == 1 || i + 1 < a.ndim() ? "," : "");
-  if (a.ndim() > 1) s.pop_back();
-  return s + ")";
+inline std::string shape_str(const py::array& a) { return repr_str(a.attr("shape")); }
+/// A number rather than an array-like (where a number may stand for every element).
+inline bool is_scalar(py::handle h) {
+  return !py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h);
 }
 
 /// Any array-like of numbers as a C-contiguous array of T: float64 (real numbers only) or complex128
@@ -155,10 +141,9 @@ py::array_t<T, py::array::c_style> to_array(py::handle h, const std::string& whe
   const char* what = complex ? "an array of complex numbers" : "an array of real numbers";
   if (PyUnicode_Check(h.ptr()) || PyBytes_Check(h.ptr()) || h.is_none() || PyDict_Check(h.ptr()))
     type_error(where, arg, what, h);
-  py::object np = py::module_::import("numpy");
   py::array a;
   try {
-    a = np.attr("asarray")(h);
+    a = numpy("asarray")(h);
   } catch (py::error_already_set&) {
     type_error(where, arg, what, h);
   }
@@ -166,21 +151,30 @@ py::array_t<T, py::array::c_style> to_array(py::handle h, const std::string& whe
   if (kind != 'f' && kind != 'i' && kind != 'u' && !(complex && kind == 'c'))
     throw py::type_error(where + ": argument '" + arg + "' must be " + what + ", got dtype " +
                          py::str(a.dtype()).cast<std::string>());
-  return np.attr("ascontiguousarray")(a, py::arg("dtype") = complex ? "complex128" : "float64")
-      .template cast<py::array_t<T, py::array::c_style>>();
+  return py::array_t<T, py::array::c_style>::ensure(a);
 }
 inline py::array_t<double, py::array::c_style> to_real_array(py::handle h, const std::string& where,
                                                              const std::string& arg) {
   return to_array<double>(h, where, arg);
 }
 
+/// A real array of the given shape (ValueError naming both shapes otherwise).
+inline py::array_t<double, py::array::c_style> to_shaped(py::handle h, const std::string& where,
+                                                         const std::string& arg,
+                                                         const std::vector<py::ssize_t>& shape) {
+  const auto a = to_real_array(h, where, arg);
+  if (std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()) != shape)
+    value_error(where, arg,
+                "must have shape " + repr_str(py::tuple(py::cast(shape))) + ", got shape " + shape_str(a));
+  return a;
+}
+
 /// A 1-D real array; `size` < 0: any length.
 inline std::vector<double> to_vector(py::handle h, const std::string& where, const std::string& arg,
                                      long size = -1) {
-  const auto a = to_real_array(h, where, arg);
+  auto a = to_real_array(h, where, arg);
   if (a.ndim() != 1) value_error(where, arg, "must be 1-D, got shape " + shape_str(a));
-  if (size >= 0 && a.shape(0) != size)
-    value_error(where, arg, "must have shape (" + std::to_string(size) + ",), got shape " + shape_str(a));
+  if (size >= 0) a = to_shaped(a, where, arg, {size});
   return std::vector<double>(a.data(), a.data() + a.shape(0));
 }
 
@@ -188,58 +182,39 @@ inline std::vector<double> to_vector(py::handle h, const std::string& where, con
 template <int N>
 Eigen::Matrix<double, N, 1> to_fixed_vec(py::handle h, const std::string& where, const char* arg,
                                          bool broadcast = false) {
-  Eigen::Matrix<double, N, 1> v;
-  if (broadcast && !py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h)) {
-    v.setConstant(to_double(h, where, arg));
-    return v;
-  }
-  const auto x = to_vector(h, where, arg, N);
-  for (int i = 0; i < N; ++i) v(i) = x[std::size_t(i)];
-  return v;
+  if (broadcast && is_scalar(h)) return Eigen::Matrix<double, N, 1>::Constant(to_double(h, where, arg));
+  return Eigen::Map<const Eigen::Matrix<double, N, 1>>(to_vector(h, where, arg, N).data());
 }
 
 /// A rows x cols real matrix.
 inline Eigen::MatrixXd to_matrix(py::handle h, const std::string& where, const std::string& arg, long rows,
                                  long cols) {
-  const auto a = to_real_array(h, where, arg);
-  if (a.ndim() != 2 || a.shape(0) != rows || a.shape(1) != cols)
-    value_error(where, arg,
-                "must have shape (" + std::to_string(rows) + ", " + std::to_string(cols) + "), got shape " +
-                    shape_str(a));
-  Eigen::MatrixXd m(rows, cols);
-  for (long i = 0; i < rows; ++i)
-    for (long j = 0; j < cols; ++j) m(i, j) = a.at(i, j);
-  return m;
+  const auto a = to_shaped(h, where, arg, {rows, cols});
+  return Eigen::Map<const Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>(a.data(), rows, cols);
 }
 
 /// f applied to a real scalar (-> float) or elementwise to an array-like (-> float64 array, same shape).
 template <typename F>
 py::object map_real(py::handle h, const std::string& where, const std::string& arg, F f) {
-  if (!py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h))
-    return py::float_(f(to_double(h, where, arg)));
+  if (is_scalar(h)) return py::float_(f(to_double(h, where, arg)));
   const auto a = to_real_array(h, where, arg);
   py::array_t<double> out(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()));
-  const double* in = a.data();
-  double* o = out.mutable_data();
-  for (py::ssize_t i = 0; i < a.size(); ++i) o[i] = f(in[i]);
+  for (py::ssize_t i = 0; i < a.size(); ++i) out.mutable_data()[i] = f(a.data()[i]);
   return std::move(out);
 }
 
+/// A vector of numbers as a 1-D float64 array (a copy).
 template <typename Vec>
 py::array_t<double> to_numpy(const Vec& v) {
   py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
-  for (py::ssize_t i = 0; i < static_cast<py::ssize_t>(v.size()); ++i)
-    a.mutable_at(i) = double(v[std::size_t(i)]);
+  for (py::ssize_t i = 0; i < a.size(); ++i) a.mutable_at(i) = double(v[std::size_t(i)]);
   return a;
 }
 
 /// A fixed-size Eigen matrix (real or complex) as a rows x cols NumPy array (a copy).
 template <typename M>
 py::array_t<typename M::Scalar> to_numpy_matrix(const M& m) {
-  py::array_t<typename M::Scalar> a({py::ssize_t(m.rows()), py::ssize_t(m.cols())});
-  for (long i = 0; i < long(m.rows()); ++i)
-    for (long j = 0; j < long(m.cols()); ++j) a.mutable_at(i, j) = m(i, j);
-  return a;
+  return py::cast(typename M::PlainObject(m));
 }
 
 inline std::string fmt_number(double v) {
@@ -254,6 +229,7 @@ inline std::string fmt_number(double v) {
 // `replace`, `repr` and `inspect.signature` all follow from that one table.
 
 namespace st = nanfsmc::studies;
+using st::FieldKind;
 
 /// Python enums made from the words of choice fields ("form" -> AdaptationForm), by field name.
 inline py::dict& choice_enums() {
@@ -264,12 +240,11 @@ inline py::dict& choice_enums() {
 template <typename P>
 void bind_choice(py::module_& m, const char* cls_name, const st::FieldTable<P>& t, const char* field,
                  const char* doc) {
-  const st::Field<P>* f = t.find(field);
   py::list members;
-  for (const auto& w : f->words) members.append(py::make_tuple(w, w));
+  for (const auto& w : t.find(field)->words) members.append(py::make_tuple(w, w));
   py::object e =
       py::module_::import("enum").attr("Enum")(cls_name, members, py::arg("module") = "nanfsmc._core",
-                                               py::arg("type") = py::module_::import("builtins").attr("str"));
+                                               py::arg("type") = py::type::handle_of(py::str()));
   e.attr("__doc__") = doc;
   m.attr(cls_name) = e;
   choice_enums()[field] = e;
@@ -283,72 +258,64 @@ inline std::string config_name(const ConfigError& e) {
   if (e.channel >= 0) name = "channel[" + std::to_string(e.channel) + "]." + name;
   return name;
 }
-/// Raises ValueError naming the keyword when e holds an error.
-inline void check(const ConfigError& e, const std::string& owner) {
+/// Raises ValueError naming the keyword when e holds an error ("invalid <what> 'k1' = -1: ...").
+inline void check(const ConfigError& e, const std::string& owner, const std::string& what = "()",
+                  const std::string& word = ": invalid argument '") {
   if (e.ok()) return;
-  throw py::value_error(owner + "(): invalid argument '" + config_name(e) + "' = " + fmt_number(e.value) +
-                        ": " + e.requirement);
+  throw py::value_error(owner + what + word + config_name(e) + "' = " + fmt_number(e.value) + ": " +
+                        e.requirement);
 }
 
+/// The NumPy shape of an array field: (size,) or (rows, size / rows).
+template <typename P>
+std::vector<py::ssize_t> field_shape(const st::Field<P>& f) {
+  if (f.rows > 1) return {f.rows, f.size / f.rows};
+  return {f.size};
+}
+
+/// Sets field f of p from the Python value h (type-checked; the table checks the value).
 template <typename P>
 void set_field(const st::Field<P>& f, P& p, py::handle h, const std::string& where) {
   const std::string& n = f.name;
-  auto apply = [&](int i, const st::Value& v) {
+  const auto apply = [&](int i, const st::Value& v) {
     const std::string e = f.set(p, i, v);
     if (!e.empty()) value_error(where, n, e);
   };
-  switch (f.kind) {
-    case st::FieldKind::real: apply(-1, to_double(h, where, n)); return;
-    case st::FieldKind::derived: apply(-1, to_double(h, where, n)); return;
-    case st::FieldKind::integer: {
-      if (is_bool(h) || PyFloat_Check(h.ptr()) || !py::hasattr(h, "__index__"))
-        type_error(where, n, "an integer", h);
-      const auto idx = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
-      apply(-1, PyLong_AsDouble(idx.ptr()));  // the table checks the range of the member's type
-      return;
-    }
-    case st::FieldKind::flag: apply(-1, to_bool(h, where, n) ? 1.0 : 0.0); return;
-    case st::FieldKind::choice: {
-      if (!PyUnicode_Check(h.ptr())) type_error(where, n, "a str (or nanfsmc enum member)", h);
-      apply(-1, st::Value(h.cast<std::string>()));  // a str-valued enum member is a str
-      return;
-    }
-    case st::FieldKind::array: {
-      if (!py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h)) {  // a number for every element
-        apply(-1, to_double(h, where, n));
-        return;
-      }
-      const auto a = to_real_array(h, where, n);
-      const long cols = f.size / f.rows;
-      const bool ok = f.rows > 1 ? (a.ndim() == 2 && a.shape(0) == f.rows && a.shape(1) == cols)
-                                 : (a.ndim() == 1 && a.shape(0) == f.size);
-      if (!ok)
-        value_error(where, n,
-                    "must have shape (" + std::to_string(f.rows > 1 ? f.rows : f.size) +
-                        (f.rows > 1 ? ", " + std::to_string(cols) + ")" : ",)") + ", got shape " +
-                        shape_str(a));
-      for (int i = 0; i < f.size; ++i) apply(i, a.data()[i]);
-      return;
-    }
+  if (f.kind == FieldKind::integer) {
+    if (is_bool(h) || PyFloat_Check(h.ptr()) || !py::hasattr(h, "__index__"))
+      type_error(where, n, "an integer", h);
+    const auto idx = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
+    apply(-1, PyLong_AsDouble(idx.ptr()));  // the table checks the range of the member's type
+  } else if (f.kind == FieldKind::flag) {
+    if (!is_bool(h)) type_error(where, n, "a bool", h);
+    apply(-1, h.cast<bool>() ? 1.0 : 0.0);
+  } else if (f.kind == FieldKind::choice) {
+    if (!PyUnicode_Check(h.ptr())) type_error(where, n, "a str (or nanfsmc enum member)", h);
+    apply(-1, st::Value(h.cast<std::string>()));  // a str-valued enum member is a str
+  } else if (f.kind == FieldKind::array && !is_scalar(h)) {
+    const auto a = to_shaped(h, where, n, field_shape(f));
+    for (int i = 0; i < f.size; ++i) apply(i, a.data()[i]);
+  } else {
+    apply(-1, to_double(h, where, n));  // a real (or derived) field, or a number for every element
   }
 }
 
 template <typename P>
 py::object get_field(const st::Field<P>& f, const P& p) {
+  const double x = f.get(p, 0).number;
   switch (f.kind) {
-    case st::FieldKind::integer: return py::int_((long long)f.get(p, 0).number);
-    case st::FieldKind::flag: return py::bool_(f.get(p, 0).number != 0);
-    case st::FieldKind::choice: {
+    case FieldKind::integer: return py::int_((long long)x);
+    case FieldKind::flag: return py::bool_(x != 0);
+    case FieldKind::choice: {
       py::str w(f.get(p, 0).word);
       return choice_enums().contains(f.name) ? choice_enums()[py::str(f.name)](w) : py::object(w);
     }
-    case st::FieldKind::array: {
-      py::array_t<double> a(f.rows > 1 ? std::vector<py::ssize_t>{f.rows, f.size / f.rows}
-                                       : std::vector<py::ssize_t>{f.size});
+    case FieldKind::array: {
+      py::array_t<double> a(field_shape(f));
       for (int i = 0; i < f.size; ++i) a.mutable_data()[i] = f.get(p, i).number;
       return std::move(a);
     }
-    default: return py::float_(f.get(p, 0).number);
+    default: return py::float_(x);
   }
 }
 
@@ -359,23 +326,31 @@ P parse_kwargs(const st::FieldTable<P>& t, P base, const py::dict& kw, const std
   for (const auto& f : t.fields())
     if (!f.writes.empty() && kw.contains(f.name) && !kw[py::str(f.name)].is_none() && kw.contains(f.writes))
       throw py::type_error(where + " got both '" + f.writes + "' and '" + f.name + "'; give one of them");
-  for (const auto& item : kw) {
-    const std::string key = py::str(item.first);
+  for (const auto& [k, v] : kw) {
+    const std::string key = py::str(k);
     const st::Field<P>* f = t.find(key);
     if (!f)
       throw py::type_error(where + " got an unexpected keyword argument '" + key + "' (valid: " + t.names() +
                            ")");
-    if (f->kind == st::FieldKind::derived && item.second.is_none()) continue;
-    set_field(*f, base, item.second, where);
+    if (f->kind != FieldKind::derived || !v.is_none()) set_field(*f, base, v, where);
   }
   return base;
+}
+
+/// base with kw applied, then validated (a Python constructor's, replace()'s and unpickling's).
+template <typename P, typename Validate>
+P make_params(const st::FieldTable<P>& t, P base, const py::dict& kw, const std::string& owner,
+              Validate validate) {
+  P p = parse_kwargs(t, std::move(base), kw, owner);
+  check(validate(p), owner);
+  return p;
 }
 
 template <typename P>
 py::dict to_dict(const st::FieldTable<P>& t, const P& p) {
   py::dict d;
   for (const auto& f : t.fields())
-    if (f.kind != st::FieldKind::derived) d[py::str(f.name)] = get_field(f, p);
+    if (f.kind != FieldKind::derived) d[py::str(f.name)] = get_field(f, p);
   return d;
 }
 
@@ -383,27 +358,24 @@ template <typename P>
 std::string kwargs_doc(const st::FieldTable<P>& t, const P& defaults) {
   std::string s;
   for (const auto& f : t.fields()) {
-    std::string def = f.kind == st::FieldKind::derived ? "None" : repr_str(get_field(f, defaults));
-    if (def.size() > 60) def = "the preset";
-    s += "    " + f.name + ": " + f.doc + ". Default: " + def + ".\n";
+    std::string def = f.kind == FieldKind::derived ? "None" : repr_str(get_field(f, defaults));
+    s += "    " + f.name + ": " + f.doc + ". Default: " + (def.size() > 60 ? "the preset" : def) + ".\n";
   }
   return s;
 }
 
-/// "Owner(k1=0.1, ...)": every scalar field (arrays are shown by shape).
+/// "Owner(k1=0.1, ...)": every scalar field (arrays are shown by their size).
 template <typename P>
 std::string params_repr(const st::FieldTable<P>& t, const P& p, const std::string& owner) {
-  std::string s = owner + "(";
-  bool first = true;
+  std::string s;
   for (const auto& f : t.fields()) {
-    if (f.kind == st::FieldKind::derived) continue;
-    const std::string v = f.kind == st::FieldKind::array    ? "<" + std::to_string(f.size) + " values>"
-                          : f.kind == st::FieldKind::choice ? "'" + f.get(p, 0).word + "'"
-                                                            : repr_str(get_field(f, p));
-    s += (first ? "" : ", ") + f.name + "=" + v;
-    first = false;
+    if (f.kind == FieldKind::derived) continue;
+    const std::string v = f.kind == FieldKind::array    ? "<" + std::to_string(f.size) + " values>"
+                          : f.kind == FieldKind::choice ? "'" + f.get(p, 0).word + "'"
+                                                        : repr_str(get_field(f, p));
+    s += (s.empty() ? "" : ", ") + f.name + "=" + v;
   }
-  return s + ")";
+  return owner + "(" + s + ")";
 }
 
 /// cls.__signature__: keyword-only parameters with the preset's defaults (inspect.signature(cls)).
@@ -411,12 +383,11 @@ template <typename P, typename Cls>
 void set_signature(Cls& cls, const st::FieldTable<P>& t, const P& defaults, py::list extra = py::list()) {
   py::object inspect = py::module_::import("inspect");
   py::object Param = inspect.attr("Parameter");
-  py::list params = extra;
-  for (const auto& f : t.fields())
-    params.append(
-        Param(f.name, Param.attr("KEYWORD_ONLY"),
-              py::arg("default") = f.kind == st::FieldKind::derived ? py::none() : get_field(f, defaults)));
-  cls.attr("__signature__") = inspect.attr("Signature")(params);
+  for (const auto& f : t.fields()) {
+    const py::object def = f.kind == FieldKind::derived ? py::none() : get_field(f, defaults);
+    extra.append(Param(f.name, Param.attr("KEYWORD_ONLY"), py::arg("default") = def));
+  }
+  cls.attr("__signature__") = inspect.attr("Signature")(extra);
 }
 
 /// Binds a parameter struct P as a Python class: P(**kwargs) over preset(), read-only properties
@@ -428,13 +399,12 @@ py::class_<P> bind_params(py::module_& m, const char* name, const char* what, co
       std::string(what) + "\n\nKeyword arguments (defaults: the preset):\n" + kwargs_doc(t, preset());
   py::class_<P> cls(m, name, doc.c_str());
   const std::string owner = name;
-  cls.def(py::init([&t, preset, validate, owner](py::kwargs k) {
-    P p = parse_kwargs(t, preset(), k, owner);
-    check(validate(p), owner);
-    return p;
-  }));
+  const auto make = [&t, preset, validate, owner](const py::dict& k) {
+    return make_params(t, preset(), k, owner, validate);
+  };
+  cls.def(py::init([make](py::kwargs k) { return make(k); }));
   for (const auto& f : t.fields())
-    if (f.kind != st::FieldKind::derived)
+    if (f.kind != FieldKind::derived)
       cls.def_property_readonly(
           f.name.c_str(), [&f](const P& p) { return get_field(f, p); }, f.doc.c_str());
   cls.def_property_readonly(
@@ -442,19 +412,10 @@ py::class_<P> bind_params(py::module_& m, const char* name, const char* what, co
       "Every keyword argument and its value, as a dict (type(x)(**x.params) makes an equal object).");
   cls.def(
       "replace",
-      [&t, validate, owner](const P& p, py::kwargs kw) {
-        P q = parse_kwargs(t, p, kw, owner);
-        check(validate(q), owner);
-        return q;
-      },
+      [&t, validate, owner](const P& p, py::kwargs kw) { return make_params(t, p, kw, owner, validate); },
       "A copy with the given keyword arguments changed (validated).");
   cls.def("__repr__", [&t, owner](const P& p) { return params_repr(t, p, owner); });
-  cls.def(py::pickle([&t](const P& p) { return to_dict(t, p); },
-                     [&t, preset, validate, owner](const py::dict& d) {
-                       P p = parse_kwargs(t, preset(), d, owner);
-                       check(validate(p), owner);
-                       return p;
-                     }));
+  cls.def(py::pickle([&t](const P& p) { return to_dict(t, p); }, make));
   set_signature(cls, t, preset());
   return cls;
 }
@@ -466,20 +427,10 @@ template <typename T>
 py::array column_view(const std::vector<T>& col, std::size_t rows, int width, py::handle owner,
                       int width2 = -1) {
   std::vector<py::ssize_t> shape{py::ssize_t(rows)};
-  if (width2 >= 0) {  // [rows, width, width2] (per-channel weights)
-    if (width > 1) shape.push_back(width);
-    shape.push_back(width2);
-  } else if (width > 1) {
-    shape.push_back(width);
-  }
-  std::vector<py::ssize_t> strides(shape.size());
-  py::ssize_t s = sizeof(T);
-  for (std::size_t i = shape.size(); i-- > 0;) {
-    strides[i] = s;
-    s *= shape[i];
-  }
-  if (col.empty()) return py::array(py::dtype::of<T>(), shape, strides);  // e.g. PID weights (N, 0)
-  py::array a(py::dtype::of<T>(), shape, strides, col.data(), owner);
+  if (width > 1) shape.push_back(width);                         // [rows, width(, width2)]
+  if (width2 >= 0) shape.push_back(width2);                      // per-channel weights
+  if (col.empty()) return py::array(py::dtype::of<T>(), shape);  // e.g. PID weights (N, 0)
+  py::array a(py::dtype::of<T>(), shape, col.data(), owner);     // C-contiguous strides
   a.attr("setflags")(py::arg("write") = false);
   return a;
 }

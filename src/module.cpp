@@ -16,7 +16,5 @@ PYBIND11_MODULE(_core, m) {
   b::bind_plant_presets(m);
   b::bind_metrics(m);
   b::bind_study(m);
-#ifdef NANFSMC_BIND_MIMO
   b::bind_mimo(m);
-#endif
 }

@@ -310,7 +310,7 @@ class CoupledTank:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def derivative(self, x: typing.Any, u: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    def derivative(self, x: typing.Any, u: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         dx/dt at state x and input u (a number: every input).
         """
@@ -318,7 +318,7 @@ class CoupledTank:
         """
         Equilibrium levels (x1, x2) [cm] for a constant pump voltage voltage_V [V].
         """
-    def output(self, x: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    def output(self, x: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[1, 1]"]:
         """
         y = h(x) [output unit].
         """
@@ -330,7 +330,7 @@ class CoupledTank:
         """
         Pump voltage [V] that holds tank 2 at level2_cm [cm].
         """
-    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> numpy.typing.NDArray[numpy.float64]:
+    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's integrator.
         """
@@ -423,11 +423,11 @@ class DcMotorArm:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def derivative(self, x: typing.Any, u: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    def derivative(self, x: typing.Any, u: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         dx/dt at state x and input u (a number: every input).
         """
-    def output(self, x: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    def output(self, x: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[1, 1]"]:
         """
         y = h(x) [output unit].
         """
@@ -435,7 +435,7 @@ class DcMotorArm:
         """
         A copy with the given keyword arguments changed (validated).
         """
-    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> numpy.typing.NDArray[numpy.float64]:
+    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's integrator.
         """
@@ -552,11 +552,11 @@ class QuadrupleTank:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def derivative(self, x: typing.Any, u: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    def derivative(self, x: typing.Any, u: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         """
         dx/dt at state x and input u (a number: every input).
         """
-    def output(self, x: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    def output(self, x: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         y = h(x) [output unit].
         """
@@ -564,7 +564,7 @@ class QuadrupleTank:
         """
         A copy with the given keyword arguments changed (validated).
         """
-    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> numpy.typing.NDArray[numpy.float64]:
+    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         """
         The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's integrator.
         """
@@ -868,7 +868,7 @@ class Nanfsmc:
         Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).
         """
     @property
-    def weights(self) -> numpy.typing.NDArray[numpy.float64]:
+    def weights(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[15, 1]"]:
         """
         RBF output weights w (a copy).
         """
@@ -981,7 +981,7 @@ class Ansmc:
         Every keyword argument and its value (type(c)(**c.params) is an equal, fresh controller).
         """
     @property
-    def weights(self) -> numpy.typing.NDArray[numpy.float64]:
+    def weights(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[15, 1]"]:
         """
         RBF output weights w (a copy).
         """
@@ -1122,7 +1122,7 @@ class MimoNanfsmc:
         """
         What the last step computed on channel `channel`.
         """
-    def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, dict]:
+    def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Any, dict]:
         """
         The functional step: (command, status, next_state) from `state`, as step() would give from it;
         this controller is not changed.
@@ -1139,18 +1139,18 @@ class MimoNanfsmc:
         """
         The whole internal state as a dict of NumPy arrays and numbers (a copy; see the C++ State).
         """
-    def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, tuple]:
+    def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Any, tuple]:
         """
         One step: references and measurements per channel (N,), dt [s]. Returns (command per
         plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves
         every channel untouched.
         """
-    def weights(self, channel: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+    def weights(self, channel: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[15, 1]"]:
         """
         RBF weights of channel `channel` (a copy).
         """
     @property
-    def last_command(self) -> numpy.typing.NDArray[numpy.float64]:
+    def last_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         the last command [input unit] (MIMO: per plant input)
         """
@@ -1215,7 +1215,7 @@ class MimoAnsmc:
         """
         What the last step computed on channel `channel`.
         """
-    def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, dict]:
+    def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Any, dict]:
         """
         The functional step: (command, status, next_state) from `state`, as step() would give from it;
         this controller is not changed.
@@ -1232,18 +1232,18 @@ class MimoAnsmc:
         """
         The whole internal state as a dict of NumPy arrays and numbers (a copy; see the C++ State).
         """
-    def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, tuple]:
+    def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Any, tuple]:
         """
         One step: references and measurements per channel (N,), dt [s]. Returns (command per
         plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves
         every channel untouched.
         """
-    def weights(self, channel: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+    def weights(self, channel: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[15, 1]"]:
         """
         RBF weights of channel `channel` (a copy).
         """
     @property
-    def last_command(self) -> numpy.typing.NDArray[numpy.float64]:
+    def last_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         the last command [input unit] (MIMO: per plant input)
         """
@@ -1292,7 +1292,7 @@ class DecentralizedPid:
         """
         What the last step computed on channel `channel`.
         """
-    def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, dict]:
+    def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Any, dict]:
         """
         The functional step: (command, status, next_state) from `state`, as step() would give from it;
         this controller is not changed.
@@ -1309,14 +1309,14 @@ class DecentralizedPid:
         """
         The whole internal state as a dict of NumPy arrays and numbers (a copy; see the C++ State).
         """
-    def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, tuple]:
+    def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Any, tuple]:
         """
         One step: references and measurements per channel (N,), dt [s]. Returns (command per
         plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves
         every channel untouched.
         """
     @property
-    def last_command(self) -> numpy.typing.NDArray[numpy.float64]:
+    def last_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         the last command [input unit] (MIMO: per plant input)
         """
@@ -1383,7 +1383,7 @@ class MimoNanfsmcCross:
         """
         What the last step computed on channel `channel`.
         """
-    def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, dict]:
+    def next(self, state: typing.Any, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Any, dict]:
         """
         The functional step: (command, status, next_state) from `state`, as step() would give from it;
         this controller is not changed.
@@ -1400,18 +1400,18 @@ class MimoNanfsmcCross:
         """
         The whole internal state as a dict of NumPy arrays and numbers (a copy; see the C++ State).
         """
-    def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Any, tuple]:
+    def step(self, reference: typing.Any, measurement: typing.Any, dt_s: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Any, tuple]:
         """
         One step: references and measurements per channel (N,), dt [s]. Returns (command per
         plant input (N,), Status, per-channel Status). Atomic: a fault on any channel leaves
         every channel untouched.
         """
-    def weights(self, channel: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+    def weights(self, channel: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[45, 1]"]:
         """
         RBF weights of channel `channel` (a copy).
         """
     @property
-    def last_command(self) -> numpy.typing.NDArray[numpy.float64]:
+    def last_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         the last command [input unit] (MIMO: per plant input)
         """
