@@ -151,7 +151,8 @@ py::array_t<T, py::array::c_style> to_array(py::handle h, const std::string& whe
   if (kind != 'f' && kind != 'i' && kind != 'u' && !(complex && kind == 'c'))
     throw py::type_error(where + ": argument '" + arg + "' must be " + what + ", got dtype " +
                          py::str(a.dtype()).cast<std::string>());
-  return py::array_t<T, py::array::c_style>::ensure(a);
+  return numpy("ascontiguousarray")(a, py::arg("dtype") = complex ? "complex128" : "float64")
+      .template cast<py::array_t<T, py::array::c_style>>();
 }
 inline py::array_t<double, py::array::c_style> to_real_array(py::handle h, const std::string& where,
                                                              const std::string& arg) {
