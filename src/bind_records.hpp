@@ -4,7 +4,7 @@
 // read-only property per member and a repr of its scalar members. Members are shown as
 //   number, bool, str          as such
 //   std::vector<real>          a NumPy array (a copy); std::array<real, N> too
-//   Eigen                      a read-only NumPy view
+//   Eigen                      a read-only NumPy view (a vector also in the repr, as a tuple)
 //   std::vector<record>        a list of the records (views kept alive by the owner)
 //   Status                     nanfsmc.Status
 //   enum with to_string(e)     its word (str)
@@ -52,6 +52,14 @@ template <typename M>
 constexpr bool is_scalar_member =
     std::is_arithmetic_v<M> || std::is_same_v<M, std::string> || std::is_enum_v<M>;
 
+/// A fixed-size Eigen vector (shown in the repr).
+template <typename M, typename = void>
+struct is_eigen_vector : std::false_type {};
+template <typename M>
+struct is_eigen_vector<M, std::enable_if_t<std::is_base_of_v<Eigen::MatrixBase<M>, M>>>
+    : std::bool_constant<M::ColsAtCompileTime == 1 && M::RowsAtCompileTime != Eigen::Dynamic &&
+                         std::is_floating_point_v<typename M::Scalar>> {};
+
 /// Defines the read-only property of one member (see the table at the top).
 template <typename T, typename M>
 void def_member(py::class_<T>& cls, const Member<T, M>& f) {
@@ -93,7 +101,11 @@ std::string member_repr(const M& v) {
     return fmt_number(double(v));
   else if constexpr (std::is_arithmetic_v<M>)
     return std::to_string(v);
-  else
+  else if constexpr (is_eigen_vector<M>::value) {
+    std::string s;
+    for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + fmt_number(double(v(i)));
+    return "(" + s + ")";
+  } else
     return "'" + v + "'";
 }
 
@@ -106,7 +118,7 @@ py::class_<T> bind_record(py::handle scope, const char* name, const char* doc, M
     std::string s;
     const auto add = [&s](const char* n, const auto& v) {
       using V = std::decay_t<decltype(v)>;
-      if constexpr (is_scalar_member<V> || std::is_same_v<V, Status>)
+      if constexpr (is_scalar_member<V> || std::is_same_v<V, Status> || is_eigen_vector<V>::value)
         s += (s.empty() ? "" : ", ") + std::string(n) + "=" + member_repr(v);
     };
     (add(members.name, t.*(members.ptr)), ...);
