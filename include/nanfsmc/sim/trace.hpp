@@ -1,6 +1,7 @@
 #pragma once
 // Recorded closed-loop run. Columns are flat, row-major: sample k, channel c at [k * channels + c].
 // Outputs are in the plant's output unit, commands in its input unit (output_unit, input_unit).
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,6 +29,33 @@ struct Trace {
   std::vector<Scalar> delta_bar;        ///< gain in use    [k*channels + c]
   std::vector<Scalar> w;                ///< weights        [(k*channels + c)*weights + j]
   std::vector<StatusBits> status;       ///< Status bits OR-ed over channels (all 16)
+
+  /// How many values a column holds per sample: one, one per output channel, one per plant input,
+  /// or `weights` per channel.
+  enum class Width { one, channels, inputs, weights };
+  struct Column {
+    const char* name;
+    std::vector<Scalar> Trace::*values;
+    Width width;
+  };
+  /// The real-valued columns in their order (`status` follows them): the keys of a trace and, within
+  /// each run of equal widths channel by channel, the columns of its CSV (write_trace_csv).
+  static constexpr std::array<Column, 10> columns() {
+    return {{{"t_s", &Trace::t_s, Width::one},
+             {"reference", &Trace::reference, Width::channels},
+             {"output_true", &Trace::output_true, Width::channels},
+             {"output_measured", &Trace::output_measured, Width::channels},
+             {"command", &Trace::command, Width::inputs},
+             {"u_hat", &Trace::u_hat, Width::channels},
+             {"u_sd", &Trace::u_sd, Width::channels},
+             {"S", &Trace::S, Width::channels},
+             {"delta_bar", &Trace::delta_bar, Width::channels},
+             {"w", &Trace::w, Width::weights}}};
+  }
+  /// Values per sample of a column of this width.
+  int per_sample(Width width) const {
+    return width == Width::one ? 1 : width == Width::inputs ? inputs : width == Width::channels ? channels : channels * weights;
+  }
 
   std::size_t size() const { return t_s.size(); }
   Scalar at(const std::vector<Scalar>& col, std::size_t k, int c = 0, int width = 1) const {

@@ -31,45 +31,51 @@ inline void append_number(std::string& line, char sep, double x, int precision, 
 }
 }  // namespace detail
 
+/// Calls cell(column, index within the sample, channel or input c, weight j, count n) for every
+/// value of one sample in CSV order: the columns of Trace::columns(), each run of equal widths
+/// channel by channel (reference1, output_true1, output_measured1, reference2, ...).
+template <typename Scalar, typename Cell>
+void for_each_csv_value(const Trace<Scalar>& tr, Cell&& cell) {
+  using W = typename Trace<Scalar>::Width;
+  constexpr auto cols = Trace<Scalar>::columns();
+  for (std::size_t a = 0; a < cols.size();) {
+    std::size_t b = a + 1;
+    while (b < cols.size() && cols[b].width == cols[a].width) ++b;
+    const W width = cols[a].width;
+    const int n = width == W::one ? 1 : (width == W::inputs ? tr.inputs : tr.channels);
+    const int nw = width == W::weights ? tr.weights : 1;
+    for (int c = 0; c < n; ++c)
+      for (std::size_t i = a; i < b; ++i)
+        for (int j = 0; j < nw; ++j) cell(cols[i], c * nw + j, c, j, n);
+    a = b;
+  }
+}
+
 /// Returns false if the file cannot be opened or written.
 template <typename Scalar>
 bool write_trace_csv(const Trace<Scalar>& tr, const std::string& path) {
+  using Column = typename Trace<Scalar>::Column;
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return false;
-  const int ny = tr.channels, nu = tr.inputs, nw = tr.weights;
-  auto sfx = [&](const char* base, int c, int n) {
-    return n == 1 ? std::string(base) : std::string(base) + std::to_string(c + 1);
-  };
-  std::fprintf(f, "t_s");
-  for (int c = 0; c < ny; ++c)
-    std::fprintf(f, ",%s,%s,%s", sfx("reference", c, ny).c_str(), sfx("output_true", c, ny).c_str(),
-                 sfx("output_measured", c, ny).c_str());
-  for (int i = 0; i < nu; ++i) std::fprintf(f, ",%s", sfx("command", i, nu).c_str());
-  for (int c = 0; c < ny; ++c)
-    std::fprintf(f, ",%s,%s,%s,%s", sfx("u_hat", c, ny).c_str(), sfx("u_sd", c, ny).c_str(), sfx("S", c, ny).c_str(),
-                 sfx("delta_bar", c, ny).c_str());
-  for (int c = 0; c < ny; ++c)
-    for (int j = 0; j < nw; ++j) std::fprintf(f, ",w%s_%d", ny == 1 ? "" : std::to_string(c + 1).c_str(), j + 1);
-  std::fprintf(f, ",status\n");
   std::string line;
-  bool ok = true;
+  for_each_csv_value(tr, [&](const Column& col, int, int c, int j, int n) {
+    if (!line.empty()) line += ',';
+    line += col.name;
+    if (col.width == Trace<Scalar>::Width::weights)
+      line += (tr.channels == 1 ? "" : std::to_string(c + 1)) + "_" + std::to_string(j + 1);
+    else if (n > 1)
+      line += std::to_string(c + 1);
+  });
+  line += ",status\n";
+  bool ok = std::fwrite(line.data(), 1, line.size(), f) == line.size();
   for (std::size_t k = 0; k < tr.size() && ok; ++k) {
     line.clear();
-    detail::append_number(line, 0, double(tr.t_s[k]), 4, true);
-    for (int c = 0; c < ny; ++c) {
-      detail::append_number(line, ',', double(tr.reference[k * ny + c]), 6);
-      detail::append_number(line, ',', double(tr.output_true[k * ny + c]), 6);
-      detail::append_number(line, ',', double(tr.output_measured[k * ny + c]), 6);
-    }
-    for (int i = 0; i < nu; ++i) detail::append_number(line, ',', double(tr.command[k * nu + i]), 6);
-    for (int c = 0; c < ny; ++c) {
-      detail::append_number(line, ',', double(tr.u_hat[k * ny + c]), 6);
-      detail::append_number(line, ',', double(tr.u_sd[k * ny + c]), 6);
-      detail::append_number(line, ',', double(tr.S[k * ny + c]), 6);
-      detail::append_number(line, ',', double(tr.delta_bar[k * ny + c]), 6);
-    }
-    for (int c = 0; c < ny; ++c)
-      for (int j = 0; j < nw; ++j) detail::append_number(line, ',', double(tr.w[(k * ny + c) * nw + j]), 6);
+    for_each_csv_value(tr, [&](const Column& col, int index, int, int, int) {
+      const auto per_sample = static_cast<std::size_t>(tr.per_sample(col.width));
+      const double x = double((tr.*col.values)[k * per_sample + static_cast<std::size_t>(index)]);
+      const bool first = line.empty();  // t_s: "%.4f"
+      detail::append_number(line, first ? 0 : ',', x, first ? 4 : 6, first);
+    });
     line += ',';
     line += std::to_string(unsigned(tr.status[k]));
     line += '\n';
