@@ -1,14 +1,15 @@
-// nanfsmc._core: the SISO plants, the coupled tank of the paper (Eq. (1), Table I) and the DC-motor
-// arm; the quadruple tank is in bind_mimo.cpp. Each is bound as its Params over bind_plant.
-#include <nanfsmc/plants/coupled_tank.hpp>
+// nanfsmc._core: the plants, each bound as its Params over bind_plant: the coupled tank of the
+// paper (Eq. (1), Table I), the DC-motor arm and Johansson's quadruple tank (its settings and
+// linearization are in bind_mimo.cpp); and the presets of the paper and of the arm.
 #include <nanfsmc/plants/dc_motor_arm.hpp>
-#include <nanfsmc/plants/quadruple_tank.hpp>
 #include <nanfsmc/presets/dc_motor_arm.hpp>
-#include <nanfsmc/presets/paper.hpp>
+#include <nanfsmc/presets/quadruple_tank.hpp>
 
 #include "bind_concepts.hpp"
 
 namespace nanfsmc::bindings {
+
+using Rig = RigConfig<double>;
 
 void bind_plants(py::module_& m) {
   using Tank = CoupledTank<double>;
@@ -22,7 +23,7 @@ void bind_plants(py::module_& m) {
       "steady_voltage_V", [](const TP& p, double level2_cm) { return Tank(p).steady_voltage_V(level2_cm); },
       py::arg("level2_cm"), "Pump voltage [V] that holds tank 2 at level2_cm [cm].");
   tank.def(
-      "equilibrium", [](const TP& p, double voltage_V) { return to_numpy(Tank(p).equilibrium(voltage_V)); },
+      "equilibrium", [](const TP& p, double voltage_V) { return Tank(p).equilibrium(voltage_V); },
       py::arg("voltage_V"), "Equilibrium levels (x1, x2) [cm] for a constant pump voltage voltage_V [V].");
   tank.def(
       "volume_cm3",
@@ -31,30 +32,52 @@ void bind_plants(py::module_& m) {
       },
       py::arg("x"), "Stored water volume [cm^3] at levels x = (x1, x2) [cm].");
 
-  using Arm = DcMotorArm<double>;
-  bind_plant<Arm>(m, "DcMotorArm",
-                  "DC motor driving a pendulum arm against gravity and friction: state (theta [deg], omega "
-                  "[deg/s], ...),\n"
-                  "armature voltage u [V], output y = theta [deg].",
-                  st::dc_motor_arm_fields(), &dc_motor_arm::plant<double>);
+  bind_plant<DcMotorArm<double>>(
+      m, "DcMotorArm",
+      "DC motor driving a pendulum arm against gravity and friction: state (theta [deg], omega "
+      "[deg/s], ...),\n"
+      "armature voltage u [V], output y = theta [deg].",
+      st::dc_motor_arm_fields(), &dc_motor_arm::plant<double>);
   using QT = QuadrupleTank<double>;
-  auto qt = bind_plant<QT>(
+  bind_plant<QT>(
       m, "QuadrupleTank",
       "Johansson's quadruple-tank process (IEEE TCST 2000, Eq. (1)): levels x = (h1, h2, h3, h4) [cm]\n"
       "(1, 2 lower, 3, 4 upper), pump voltages u = (v1, v2) [V], output y = (h1, h2) [cm]. Pump 1 feeds\n"
       "tank 1 (gamma1) and tank 4; pump 2 feeds tank 2 (gamma2) and tank 3; tank 3 drains into 1, 4 into 2.\n"
       "Defaults: Johansson's geometry with the minimum-phase setting P-.",
-      st::quadruple_tank_fields(), [] { return QT::Params{}; });
-  qt.def(
-      "volume_cm3",
-      [](const QT::Params& p, py::handle x) {
-        return QT(p).volume_cm3(to_fixed_vec<4>(x, "QuadrupleTank.volume_cm3()", "x"));
-      },
-      py::arg("x"), "Stored water volume [cm^3] at levels x (4,) [cm].");
+      st::quadruple_tank_fields(), [] { return QT::Params{}; })
+      .def(
+          "volume_cm3",
+          [](const QT::Params& p, py::handle x) {
+            return QT(p).volume_cm3(to_fixed_vec<4>(x, "QuadrupleTank.volume_cm3()", "x"));
+          },
+          py::arg("x"), "Stored water volume [cm^3] at levels x (4,) [cm].");
 }
 
-/// The arm's presets (after the rig, the scenario and the controllers are bound).
+/// The presets of the paper and of the arm (after the rig, the scenario and the controllers are bound).
 void bind_plant_presets(py::module_& m) {
+  m.def(
+      "benchmark",
+      [](py::handle which) {
+        const long long b = to_int(which, "benchmark()", "which");
+        if (b != 1 && b != 2)
+          value_error("benchmark()", "which",
+                      "must be 1 or 2 (the paper's benchmarks), got " + std::to_string(b));
+        return paper::benchmark<double>(int(b));
+      },
+      py::arg("which"),
+      "The paper's benchmark 1 (reference 10 -> 17 -> 22 -> 13 cm at 0/200/400/600 s, 800 s) or 2\n"
+      "(10 -> 17 -> 20 -> 13 cm, +7 cm of water into tank 2 at 300 s and 500 s).");
+  m.def(
+      "paper_rig",
+      [](double delay_s, double noise_std, std::uint64_t seed) {
+        const auto r = paper::rig<double>(delay_s, noise_std, seed);
+        check(Rig::validate(r), "paper_rig");
+        return r;
+      },
+      py::arg("delay_s") = 0.0, py::arg("noise_std") = 0.0, py::arg("seed") = 1,
+      "The paper rig (Ts = 0.01 s, 1 RK4 step per sample, pump 0..12 V) with the given delay [s], noise\n"
+      "[cm] and seed.");
   m.def(
       "dc_motor_arm_benchmark", [](double k) { return dc_motor_arm::benchmark<double>(k); },
       py::arg("time_scale") = 1.0,
@@ -62,8 +85,8 @@ void bind_plant_presets(py::module_& m) {
   m.def(
       "dc_motor_arm_rig",
       [](std::uint64_t seed, double delay_s, double noise_std) {
-        auto r = dc_motor_arm::rig<double>(seed, delay_s, noise_std);
-        check(RigConfig<double>::validate(r), "dc_motor_arm_rig");
+        const auto r = dc_motor_arm::rig<double>(seed, delay_s, noise_std);
+        check(Rig::validate(r), "dc_motor_arm_rig");
         return r;
       },
       py::arg("seed") = 1, py::arg("delay_s") = 0.002, py::arg("noise_std") = 0.05,

@@ -5,6 +5,7 @@
 #include <nanfsmc/presets/quadruple_tank.hpp>
 
 #include "bind_concepts.hpp"
+#include "bind_records.hpp"
 
 namespace nanfsmc::bindings {
 
@@ -31,30 +32,21 @@ class PythonPlant : public PlantTypes<double, kMaxStates, NU, NY> {
   static ConfigError validate(const Params&) { return {}; }
 
   State derivative(const State& x, const Input& u) const {
-    const auto d = to_vector(p_.rhs(head(x), to_numpy(u)), "PythonPlant.rhs", "return value", p_.state_dim);
+    const auto d = to_vector(p_.rhs(head(x), u), "PythonPlant.rhs", "return value", p_.state_dim);
     State out = State::Zero();
     for (int i = 0; i < p_.state_dim; ++i) out(i) = d[std::size_t(i)];
     return out;
   }
   Output output(const State& x) const {
-    py::object y = p_.output(head(x));
-    Output out;
-    if (NY == 1 && !py::isinstance<py::sequence>(y) && !py::isinstance<py::array>(y)) {
-      out(0) = to_double(y, "PythonPlant.output", "return value");
-      return out;
-    }
-    const auto v = to_vector(y, "PythonPlant.output", "return value", NY);
-    for (int i = 0; i < NY; ++i) out(i) = v[std::size_t(i)];
-    return out;
+    const py::object y = p_.output(head(x));
+    if (NY == 1 && !py::isinstance<py::sequence>(y) && !py::isinstance<py::array>(y))
+      return Output::Constant(to_double(y, "PythonPlant.output", "return value"));
+    return to_fixed_vec<NY>(y, "PythonPlant.output", "return value");
   }
   void project(State&) const {}
 
  private:
-  py::array_t<double> head(const State& x) const {
-    py::array_t<double> a(p_.state_dim);
-    for (int i = 0; i < p_.state_dim; ++i) a.mutable_at(i) = x(i);
-    return a;
-  }
+  Eigen::VectorXd head(const State& x) const { return x.head(p_.state_dim); }
   Params p_;
 };
 
@@ -88,37 +80,31 @@ void def_simulate_python(py::module_& m) {
 }
 
 void bind_python_plant(py::module_& m) {
-  py::class_<PythonPlantSpec> cls(
-      m, "PythonPlant",
-      "A plant given as Python callables, simulated by the rig like the C++ plants (RK4 in C++):\n"
-      "  rhs(x, u) -> dx/dt (state_dim,), output(x) -> y (a float, or (output_dim,)),\n"
-      "x a float64 array (state_dim,), u (input_dim,). For prototyping: every derivative is a Python call.");
-  cls.def(py::init([](py::object rhs, py::object output, int state_dim, int input_dim, int output_dim,
-                      std::string ou, std::string iu) {
-            const char* w = "PythonPlant()";
-            if (!PyCallable_Check(rhs.ptr())) type_error(w, "rhs", "a callable rhs(x, u)", rhs);
-            if (!PyCallable_Check(output.ptr())) type_error(w, "output", "a callable output(x)", output);
-            if (state_dim < 1 || state_dim > kMaxStates)
-              value_error(
-                  w, "state_dim",
-                  "must be in 1.." + std::to_string(kMaxStates) + ", got " + std::to_string(state_dim));
-            if (!((input_dim == 1 && output_dim == 1) || (input_dim == 2 && output_dim == 2)))
-              value_error(w, "input_dim",
-                          "and output_dim must be 1 and 1 (SISO) or 2 and 2 (the MIMO controllers)");
-            return PythonPlantSpec{rhs, output, state_dim, input_dim, output_dim, ou, iu};
-          }),
-          py::arg("rhs"), py::arg("output"), py::kw_only(), py::arg("state_dim"), py::arg("input_dim") = 1,
-          py::arg("output_dim") = 1, py::arg("output_unit") = "", py::arg("input_unit") = "");
-  cls.def_readonly("state_dim", &PythonPlantSpec::state_dim);
-  cls.def_readonly("input_dim", &PythonPlantSpec::input_dim);
-  cls.def_readonly("output_dim", &PythonPlantSpec::output_dim);
-  cls.def_readonly("output_unit", &PythonPlantSpec::output_unit);
-  cls.def_readonly("input_unit", &PythonPlantSpec::input_unit);
-  cls.def("__repr__", [](const PythonPlantSpec& p) {
-    return "PythonPlant(state_dim=" + std::to_string(p.state_dim) +
-           ", input_dim=" + std::to_string(p.input_dim) + ", output_dim=" + std::to_string(p.output_dim) +
-           ", output_unit='" + p.output_unit + "', input_unit='" + p.input_unit + "')";
-  });
+  using S = PythonPlantSpec;
+  bind_record<S>(m, "PythonPlant",
+                 "A plant given as Python callables, simulated by the rig like the C++ plants (RK4 in C++):\n"
+                 "  rhs(x, u) -> dx/dt (state_dim,), output(x) -> y (a float, or (output_dim,)),\n"
+                 "x a float64 array (state_dim,), u (input_dim,). For prototyping: every derivative is a "
+                 "Python call.",
+                 field("state_dim", &S::state_dim), field("input_dim", &S::input_dim),
+                 field("output_dim", &S::output_dim), field("output_unit", &S::output_unit),
+                 field("input_unit", &S::input_unit))
+      .def(py::init([](py::object rhs, py::object output, int state_dim, int input_dim, int output_dim,
+                       std::string ou, std::string iu) {
+             const char* w = "PythonPlant()";
+             if (!PyCallable_Check(rhs.ptr())) type_error(w, "rhs", "a callable rhs(x, u)", rhs);
+             if (!PyCallable_Check(output.ptr())) type_error(w, "output", "a callable output(x)", output);
+             if (state_dim < 1 || state_dim > kMaxStates)
+               value_error(
+                   w, "state_dim",
+                   "must be in 1.." + std::to_string(kMaxStates) + ", got " + std::to_string(state_dim));
+             if (!((input_dim == 1 && output_dim == 1) || (input_dim == 2 && output_dim == 2)))
+               value_error(w, "input_dim",
+                           "and output_dim must be 1 and 1 (SISO) or 2 and 2 (the MIMO controllers)");
+             return S{rhs, output, state_dim, input_dim, output_dim, ou, iu};
+           }),
+           py::arg("rhs"), py::arg("output"), py::kw_only(), py::arg("state_dim"), py::arg("input_dim") = 1,
+           py::arg("output_dim") = 1, py::arg("output_unit") = "", py::arg("input_unit") = "");
 
   def_simulate_python<PythonPlant<1, 1>, paper::NanfsmcController<double>, paper::AnsmcController<double>,
                       Pid<double>>(m);

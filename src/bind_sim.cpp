@@ -1,21 +1,14 @@
 // nanfsmc._core: the rig, the scenarios, the recorded trace and the closed-loop simulation.
 // `simulate` runs a whole experiment in C++ (GIL released) and returns a Trace whose columns are
-// read-only NumPy views.
-#include <nanfsmc/core/adaptive_neural_smc.hpp>
-#include <nanfsmc/core/pid.hpp>
-#include <nanfsmc/core/status.hpp>
-#include <nanfsmc/plants/coupled_tank.hpp>
-#include <nanfsmc/presets/paper.hpp>
-#include <nanfsmc/sim/closed_loop.hpp>
-#include <nanfsmc/sim/trace_csv.hpp>
-#include <nanfsmc/presets/paper_benchmarks.hpp>
-#include <nanfsmc/presets/dc_motor_arm.hpp>
-#include <nanfsmc/presets/quadruple_tank.hpp>
+// read-only NumPy views (nanfsmc/_trace.py adds `in` and to_dict over keys() and trace[key]).
 #include <nanfsmc/plants/dc_motor_arm.hpp>
-#include <nanfsmc/plants/quadruple_tank.hpp>
+#include <nanfsmc/presets/quadruple_tank.hpp>
+#include <nanfsmc/sim/trace_csv.hpp>
 #include <nanfsmc/studies/engine.hpp>
 
 #include <climits>
+#include <optional>
+#include <tuple>
 
 #include "bind_concepts.hpp"
 
@@ -56,8 +49,8 @@ static std::vector<Disturbance<double>> to_disturbances(py::handle h, const std:
   return out;
 }
 
+/// Scenario::validate without the plant's state size (simulate checks that).
 static void check_scenario(const Sc& s) {
-  // The plant is not known yet: check all but the plant's state size (simulate checks that).
   const int state_dim = s.initial_state.empty() ? INT_MAX : int(s.initial_state.size());
   const ConfigError e = Sc::validate(s, int(s.reference.size()), state_dim);
   if (e) {
@@ -68,34 +61,94 @@ static void check_scenario(const Sc& s) {
   }
 }
 
-static py::list steps_list(const ReferenceProfile<double>& r) {
-  py::list l;
-  for (const auto& st : r.steps) l.append(py::make_tuple(st.t_s, st.value));
-  return l;
+using Steps = std::vector<std::pair<double, double>>;
+static Steps steps_of(const ReferenceProfile<double>& r) {
+  Steps s;
+  for (const auto& st : r.steps) s.emplace_back(st.t_s, st.value);
+  return s;
+}
+
+static void bind_scenario(py::module_& m) {
+  py::class_<Sc> sc(
+      m, "Scenario",
+      "A closed-loop experiment: a piecewise-constant reference, disturbances, initial state, duration.");
+  sc.def(py::init([](py::handle reference, py::handle disturbances, double duration_s,
+                     std::optional<std::vector<double>> initial_state, std::string name) {
+           const std::string w = "Scenario()";
+           Sc s{name,
+                duration_s,
+                {to_reference(reference, w)},
+                to_disturbances(disturbances, w),
+                initial_state.value_or(std::vector<double>())};
+           check_scenario(s);
+           return s;
+         }),
+         py::kw_only(), py::arg("reference"), py::arg("disturbances") = py::list(),
+         py::arg("duration_s") = 800.0, py::arg("initial_state") = py::none(), py::arg("name") = "",
+         "reference: [(t_s, value), ...] in increasing t_s; y_d(t) is the level of the last step with t_s <= "
+         "t.\n"
+         "disturbances: [(t_s, tank_index, delta_cm), ...]: at the first sample >= t_s, delta_cm [cm] is "
+         "added at once\n"
+         "  to the level of tank tank_index (0-based; the coupled tank's measured tank is 1).\n"
+         "duration_s: length [s]. initial_state: initial levels [cm] (None: empty tanks).");
+  sc.def_readonly("name", &Sc::name);
+  sc.def_readonly("duration_s", &Sc::duration_s, "[s]");
+  sc.def_property_readonly(
+      "reference", [](const Sc& s) { return s.reference.empty() ? Steps() : steps_of(s.reference[0]); },
+      "[(t_s, value), ...] of channel 0 (see references)");
+  sc.def_property_readonly(
+      "references",
+      [](const Sc& s) {
+        std::vector<Steps> v;
+        for (const auto& r : s.reference) v.push_back(steps_of(r));
+        return v;
+      },
+      "one [(t_s, value), ...] per output channel (a MIMO scenario, e.g. qts_benchmark(), has several)");
+  sc.def_property_readonly(
+      "channels", [](const Sc& s) { return s.reference.size(); }, "number of output channels");
+  sc.def_property_readonly(
+      "disturbances",
+      [](const Sc& s) {
+        std::vector<std::tuple<double, int, double>> v;
+        for (const auto& d : s.disturbances) v.emplace_back(d.t_s, d.state_index, d.delta);
+        return v;
+      },
+      "[(t_s, tank_index, delta_cm), ...]");
+  sc.def_property_readonly(
+      "initial_state", [](const Sc& s) { return to_numpy(s.initial_state); }, "[cm] (empty: zeros)");
+  sc.def_property_readonly("event_times_s", &studies::event_times,
+                           "reference-step and disturbance times [s], sorted (the segments of transients())");
+  sc.def(
+      "reference_at",
+      [](const Sc& s, py::handle t, py::handle channel) {
+        const char* w = "Scenario.reference_at()";
+        const long long c = to_int(channel, w, "channel");
+        if (c < 0 || c >= (long long)s.reference.size())
+          value_error(
+              w, "channel",
+              "must be in 0.." + std::to_string(s.reference.size() - 1) + ", got " + std::to_string(c));
+        const auto& r = s.reference[std::size_t(c)];
+        return map_real(t, w, "t_s", [&r](double x) { return r.at(x); });
+      },
+      py::arg("t_s"), py::arg("channel") = 0, "y_d(t) [cm] of output channel `channel` (0-based)");
+  sc.def("__repr__", [](const Sc& s) {
+    return "<nanfsmc.Scenario '" + s.name + "' " + fmt_number(s.duration_s) + " s, " +
+           std::to_string(s.reference.empty() ? 0 : s.reference[0].steps.size()) + " reference steps, " +
+           std::to_string(s.disturbances.size()) + " disturbances>";
+  });
 }
 
 // ---- traces ----------------------------------------------------------------------------------------
 
-static const char* const kTraceKeys[] = {"t_s",       "reference", "output_true", "output_measured",
-                                         "command",   "u_hat",     "u_sd",        "S",
-                                         "delta_bar", "w",         "status"};
-
-static py::array trace_column(const Tr& tr, const std::string& key, py::handle self) {
-  const std::size_t n = tr.size();
-  if (key == "t_s") return column_view(tr.t_s, n, 1, self);
-  if (key == "command") return column_view(tr.command, n, tr.inputs, self);
-  if (key == "w") return column_view(tr.w, n, tr.channels, self, tr.weights);
-  if (key == "status") return column_view(tr.status, n, 1, self);
-  const std::pair<const char*, std::vector<double> Tr::*> per_channel[] = {
-      {"reference", &Tr::reference},
-      {"output_true", &Tr::output_true},
-      {"output_measured", &Tr::output_measured},
-      {"u_hat", &Tr::u_hat},
-      {"u_sd", &Tr::u_sd},
-      {"S", &Tr::S},
-      {"delta_bar", &Tr::delta_bar}};
-  for (const auto& [k, col] : per_channel)
-    if (key == k) return column_view(tr.*col, n, tr.channels, self);
+/// Column `key` of the Trace self (Trace::columns() or "status"), a read-only NumPy view.
+static py::array trace_column(py::object self, const std::string& key) {
+  const Tr& tr = self.cast<const Tr&>();
+  if (key == "status") return column_view(tr.status, tr.size(), 1, self);
+  for (const auto& c : Tr::columns()) {
+    if (key != c.name) continue;
+    if (c.width == Tr::Width::weights) return column_view(tr.w, tr.size(), tr.channels, self, tr.weights);
+    return column_view(tr.*c.values, tr.size(), tr.per_sample(c.width), self);
+  }
   throw py::key_error(key);
 }
 
@@ -107,32 +160,14 @@ static void bind_trace(py::module_& m) {
       "  t_s [s], reference, output_true, output_measured [output_unit], command, u_hat, u_sd [input_unit],\n"
       "  S [-], delta_bar [input_unit], w (N, n_weights) [input_unit], status (uint16 Status bits).\n"
       "output_unit / input_unit are the plant's (the coupled tank: 'cm', 'V').");
-  for (const char* key : kTraceKeys) {
-    const std::string k = key;
-    cls.def_property_readonly(key,
-                              [k](py::object self) { return trace_column(self.cast<const Tr&>(), k, self); });
-  }
-  cls.def("__getitem__", [](py::object self, const std::string& key) {
-    return trace_column(self.cast<const Tr&>(), key, self);
-  });
-  cls.def("__contains__", [](const Tr&, const std::string& key) {
-    for (const char* k : kTraceKeys)
-      if (key == k) return true;
-    return false;
-  });
-  cls.def("keys", [](const Tr&) {
-    py::list l;
-    for (const char* k : kTraceKeys) l.append(k);
-    return l;
-  });
+  std::vector<std::string> keys;
+  for (const auto& c : Tr::columns()) keys.emplace_back(c.name);
+  keys.emplace_back("status");
+  for (const auto& k : keys)
+    cls.def_property_readonly(k.c_str(), [k](py::object self) { return trace_column(self, k); });
+  cls.def("__getitem__", &trace_column, py::arg("key"));
   cls.def(
-      "to_dict",
-      [](py::object self) {
-        py::dict d;
-        for (const char* k : kTraceKeys) d[k] = trace_column(self.cast<const Tr&>(), k, self);
-        return d;
-      },
-      "The columns as a dict of read-only NumPy arrays.");
+      "keys", [keys](const Tr&) { return keys; }, "The column names.");
   cls.def("__len__", &Tr::size);
   cls.def_readonly("channels", &Tr::channels, "output channels");
   cls.def_readonly("inputs", &Tr::inputs, "plant inputs");
@@ -161,100 +196,7 @@ void bind_sim(py::module_& m) {
       "(defaults: the paper rig, no delay and no noise).",
       st::rig_fields(), [] { return paper::rig<double>(); }, [](const RigP& r) { return RigP::validate(r); });
   rig.def_property_readonly("delay_samples", &RigP::delay_samples, "the delay in whole samples");
-
-  py::class_<Sc> sc(
-      m, "Scenario",
-      "A closed-loop experiment: a piecewise-constant reference, disturbances, initial state, duration.");
-  sc.def(py::init([](py::handle reference, py::handle disturbances, py::handle duration_s,
-                     py::handle initial_state, py::handle name) {
-           const std::string w = "Scenario()";
-           Sc s;
-           s.reference = {to_reference(reference, w)};
-           s.disturbances = to_disturbances(disturbances, w);
-           s.duration_s = to_double(duration_s, w, "duration_s");
-           if (!initial_state.is_none()) s.initial_state = to_vector(initial_state, w, "initial_state");
-           s.name = to_str(name, w, "name");
-           check_scenario(s);
-           return s;
-         }),
-         py::kw_only(), py::arg("reference"), py::arg("disturbances") = py::list(),
-         py::arg("duration_s") = 800.0, py::arg("initial_state") = py::none(), py::arg("name") = "",
-         "reference: [(t_s, value), ...] in increasing t_s; y_d(t) is the level of the last step with t_s <= "
-         "t.\n"
-         "disturbances: [(t_s, tank_index, delta_cm), ...]: at the first sample >= t_s, delta_cm [cm] is "
-         "added at once\n"
-         "  to the level of tank tank_index (0-based; the coupled tank's measured tank is 1).\n"
-         "duration_s: length [s]. initial_state: initial levels [cm] (None: empty tanks).");
-  sc.def_readonly("name", &Sc::name);
-  sc.def_readonly("duration_s", &Sc::duration_s, "[s]");
-  sc.def_property_readonly(
-      "reference", [](const Sc& s) { return s.reference.empty() ? py::list() : steps_list(s.reference[0]); },
-      "[(t_s, value), ...] of channel 0 (see references)");
-  sc.def_property_readonly(
-      "references",
-      [](const Sc& s) {
-        py::list out;
-        for (const auto& r : s.reference) out.append(steps_list(r));
-        return out;
-      },
-      "one [(t_s, value), ...] per output channel (a MIMO scenario, e.g. qts_benchmark(), has several)");
-  sc.def_property_readonly(
-      "channels", [](const Sc& s) { return s.reference.size(); }, "number of output channels");
-  sc.def_property_readonly(
-      "disturbances",
-      [](const Sc& s) {
-        py::list l;
-        for (const auto& d : s.disturbances) l.append(py::make_tuple(d.t_s, d.state_index, d.delta));
-        return l;
-      },
-      "[(t_s, tank_index, delta_cm), ...]");
-  sc.def_property_readonly(
-      "initial_state", [](const Sc& s) { return to_numpy(s.initial_state); }, "[cm] (empty: zeros)");
-  sc.def_property_readonly(
-      "event_times_s", [](const Sc& s) { return studies::event_times(s); },
-      "reference-step and disturbance times [s], sorted (the segments of transients())");
-  sc.def(
-      "reference_at",
-      [](const Sc& s, py::handle t, py::handle channel) {
-        const char* w = "Scenario.reference_at()";
-        const long long c = to_int(channel, w, "channel");
-        if (c < 0 || c >= (long long)s.reference.size())
-          value_error(
-              w, "channel",
-              "must be in 0.." + std::to_string(s.reference.size() - 1) + ", got " + std::to_string(c));
-        const auto& r = s.reference[std::size_t(c)];
-        return map_real(t, w, "t_s", [&r](double x) { return r.at(x); });
-      },
-      py::arg("t_s"), py::arg("channel") = 0, "y_d(t) [cm] of output channel `channel` (0-based)");
-  sc.def("__repr__", [](const Sc& s) {
-    return "<nanfsmc.Scenario '" + s.name + "' " + fmt_number(s.duration_s) + " s, " +
-           std::to_string(s.reference.empty() ? 0 : s.reference[0].steps.size()) + " reference steps, " +
-           std::to_string(s.disturbances.size()) + " disturbances>";
-  });
-
-  m.def(
-      "benchmark",
-      [](py::handle which) {
-        const long long b = to_int(which, "benchmark()", "which");
-        if (b != 1 && b != 2)
-          value_error("benchmark()", "which",
-                      "must be 1 or 2 (the paper's benchmarks), got " + std::to_string(b));
-        return paper::benchmark<double>(int(b));
-      },
-      py::arg("which"),
-      "The paper's benchmark 1 (reference 10 -> 17 -> 22 -> 13 cm at 0/200/400/600 s, 800 s) or 2\n"
-      "(10 -> 17 -> 20 -> 13 cm, +7 cm of water into tank 2 at 300 s and 500 s).");
-  m.def(
-      "paper_rig",
-      [](double delay_s, double noise_std, std::uint64_t seed) {
-        auto r = paper::rig<double>(delay_s, noise_std, seed);
-        check(RigP::validate(r), "paper_rig");
-        return r;
-      },
-      py::arg("delay_s") = 0.0, py::arg("noise_std") = 0.0, py::arg("seed") = 1,
-      "The paper rig (Ts = 0.01 s, 1 RK4 step per sample, pump 0..12 V) with the given delay [s], noise\n"
-      "[cm] and seed.");
-
+  bind_scenario(m);
   bind_trace(m);
 }
 

@@ -92,6 +92,7 @@ from ._core import (
     quadruple_tank_params,
     quadruple_tank_v0,
 )
+from . import _trace  # noqa: F401, E402  (Trace: `key in trace`, to_dict)
 
 
 
