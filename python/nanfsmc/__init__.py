@@ -73,6 +73,7 @@ from ._batch import calibrate, paper_study, qts_table, run_batch  # the long cal
 # the quadruple tank (MIMO on the same core)
 from ._core import (
     QTS_CONTROLLERS,
+    QTS_PAIRINGS,
     QTS_SETTINGS,
     QtsTable,
     QtsTableRow,
@@ -83,7 +84,6 @@ from ._core import (
     qts_linearization_summary,
     qts_pairing,
     qts_rig,
-    qts_run,
     quadruple_tank_equilibrium,
     quadruple_tank_linearize,
     quadruple_tank_minimum_phase,
@@ -92,6 +92,8 @@ from ._core import (
     quadruple_tank_params,
     quadruple_tank_v0,
 )
+from .qts import qts_run  # the QTS benchmark run over simulate
+
 from . import _trace  # noqa: F401, E402  (Trace: `key in trace`, to_dict)
 
 

@@ -186,8 +186,9 @@ def run_paper(out: str, *, seeds: int = 5, quick: bool = False, threads: int = 0
 def qts_traces(seed: int = 1, pairing: str = "rga") -> dict:
     """One QTS run per setting and controller: ``{'P-': {'NANFSMC': trace, ...}, 'P+': {...}}``."""
     from . import _core
+    from .qts import qts_run
 
-    return {s: {name: _core.qts_run(s, key, seed, pairing) for key, name in _core.QTS_CONTROLLERS.items()}
+    return {s: {name: qts_run(s, key, seed, pairing) for key, name in _core.QTS_CONTROLLERS.items()}
             for s in _core.QTS_SETTINGS}
 
 

@@ -1,6 +1,6 @@
 """The paper's figures (Figs. 10-16) drawn from our own runs, a chart of our metrics next to the
 paper's, and the figures of the quadruple-tank (QTS) benchmark (qts_responses, qts_commands,
-qts_delta_bar; 2-channel traces of ``_core.qts_run``). One function per figure; each returns a
+qts_delta_bar; 2-channel traces of ``nanfsmc.qts_run``). One function per figure; each returns a
 :class:`matplotlib.figure.Figure`. Beyond selecting samples, the figures compute only display aids:
 min/max thinning of long series and moving means drawn over the noisy delta_bar(t) (1 s) and the
 QTS pump voltages (10 s).
@@ -17,9 +17,9 @@ Typical use::
     plots.save_figure(plots.fig11_responses_benchmark1(rep.traces(1)), "fig11")   # fig11.png, fig11.pdf
     plots.paper_figures(rep, "figs")                                           # all of them
 
-    from nanfsmc import _core
-    qts = {s: {name: _core.qts_run(s, key, seed=1) for key, name in _core.QTS_CONTROLLERS.items()}
-           for s in _core.QTS_SETTINGS}
+    import nanfsmc as nf
+    qts = {s: {name: nf.qts_run(s, key, seed=1) for key, name in nf.QTS_CONTROLLERS.items()}
+           for s in nf.QTS_SETTINGS}
     plots.save_figure(plots.qts_responses(qts), "qts_responses")
 """
 from __future__ import annotations
@@ -649,7 +649,7 @@ def _qts_settings(traces, setting: Optional[str], where: str) -> List[Tuple[str,
         other = [(n, t) for n, t in by_ctrl.items() if n not in QTS_ORDER]
         for _n, tr in known + other:
             if _col(tr, "reference").ndim != 2:
-                raise ValueError(f"{where}: the traces must have 2 channels (from _core.qts_run)")
+                raise ValueError(f"{where}: the traces must have 2 channels (from qts_run)")
         out.append((s, other + known))
     return out
 
@@ -696,7 +696,7 @@ def qts_responses(
     """QTS benchmark: the lower-tank levels h1 (channel y1) and h2 (y2) of each controller with their
     references, one column per setting. *traces*: ``{'P-': {'NANFSMC': trace, ...}, 'P+': {...}}`` (one
     or both settings) or ``{'NANFSMC': trace, ...}`` for one setting named by *setting*; traces from
-    ``_core.qts_run`` with the given *pairing* (it only labels the columns). *scenario* (default
+    ``qts_run`` with the given *pairing* (it only labels the columns). *scenario* (default
     ``_core.qts_benchmark()``) marks the disturbance."""
     groups = _qts_settings(traces, setting, "qts_responses()")
     if signal not in ("true", "measured"):

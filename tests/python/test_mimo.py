@@ -35,7 +35,7 @@ def table1():
 @pytest.fixture(scope="module")
 def short_runs():
     """Every controller in both settings on the benchmark shortened to 1/5 (360 s)."""
-    return {s: {name: _core.qts_run(s, key, 1, time_scale=0.2) for key, name in _core.QTS_CONTROLLERS.items()}
+    return {s: {name: nf.qts_run(s, key, 1, time_scale=0.2) for key, name in _core.QTS_CONTROLLERS.items()}
             for s in SETTINGS}
 
 
@@ -128,15 +128,31 @@ def test_qts_trace_shapes(short_runs):
 
 
 def test_qts_run_is_reproducible_and_takes_a_rig():
-    a = _core.qts_run("P+", "pid", 3, time_scale=0.05)
-    b = _core.qts_run("P+", "PID", seed=3, time_scale=0.05)
+    a = nf.qts_run("P+", "pid", 3, time_scale=0.05)
+    b = nf.qts_run("P+", "PID", seed=3, time_scale=0.05)
     np.testing.assert_array_equal(a.output_measured, b.output_measured)
-    c = _core.qts_run("P+", "pid", rig=_core.qts_rig(seed=3), time_scale=0.05)  # seed taken from the rig
+    c = nf.qts_run("P+", "pid", rig=_core.qts_rig(seed=3), time_scale=0.05)  # seed taken from the rig
     np.testing.assert_array_equal(a.output_measured, c.output_measured)
-    quiet = _core.qts_run("P+", "pid", rig=_core.qts_rig(noise_std=0.0, delay_s=0.0), time_scale=0.05)
+    quiet = nf.qts_run("P+", "pid", rig=_core.qts_rig(noise_std=0.0, delay_s=0.0), time_scale=0.05)
     np.testing.assert_array_equal(quiet.output_measured, quiet.output_true)
     assert _core.qts_pairing("P-") == (0, 1) and _core.qts_pairing("P+") == (1, 0)
     assert _core.qts_pairing("P+", "diagonal") == (0, 1) and _core.qts_pairing("P-", "swapped") == (1, 0)
+    assert _core.QTS_PAIRINGS == ("rga", "diagonal", "swapped") and _core.QTS_SETTINGS == ("P-", "P+")
+
+
+@pytest.mark.parametrize("setting, controller, pairing", [("P-", "nanfsmc", "rga"), ("P+", "nanfsmc_cross", "diagonal"),
+                                                       ("P+", "pid", "swapped"), ("P-", "ansmc", "swapped")])
+def test_qts_run_gives_the_engine_trace(setting, controller, pairing):
+    """qts_run (Python over simulate) runs what the C++ study engine runs for the same case: every column equal."""
+    plant = "quadruple_tank_minimum_phase" if setting == "P-" else "quadruple_tank_nonminimum_phase"
+    row = _core.run_batch([{"plant": plant, "controller": controller, "scenario": "benchmark", "rig.seed": 4,
+                            "controller.pairing": pairing, "scenario.time_scale": 0.05, "keep_trace": True}])[0]
+    assert row["error"] == ""
+    tr = nf.qts_run(setting, controller, 4, pairing, time_scale=0.05)
+    assert len(tr) == len(row["trace"]) == 900 and "w" in tr and "bogus" not in tr
+    for key in tr.keys():
+        np.testing.assert_array_equal(tr[key], row["trace"][key], err_msg=key)
+    assert tr.to_dict().keys() == set(tr.keys())
 
 
 def test_engine_rows_equal_the_table(table1):
@@ -283,16 +299,16 @@ def test_qts_bad_options(argv, message, capsys):
 # ---- bad arguments -----------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("call, exc, pattern", [
-    (lambda: _core.qts_run("P0"), ValueError, "qts_run\\(\\): argument 'setting' must be one of 'P-'"),
-    (lambda: _core.qts_run("P-", "lqr"), ValueError, "argument 'controller' must be one of 'nanfsmc'"),
-    (lambda: _core.qts_run("P-", "pid", 1, "rgb"), ValueError, "argument 'pairing' must be one of 'rga'"),
-    (lambda: _core.qts_run(1), TypeError, "argument 'setting' must be a str, got int"),
-    (lambda: _core.qts_run("P-", "pid", 1.5), TypeError, "argument 'seed' must be an integer"),
-    (lambda: _core.qts_run("P-", "pid", -1), ValueError, "argument 'seed' must be >= 0"),
-    (lambda: _core.qts_run("P-", "pid", time_scale=0), ValueError, "argument 'time_scale' must be finite and > 0"),
-    (lambda: _core.qts_run("P-", "pid", rig="fast"), TypeError, "argument 'rig' must be a Rig or None"),
-    (lambda: _core.qts_run("P-", "pid", rig=_core.Rig(), time_scale=0.01), None, None),
-    (lambda: _core.qts_run(bogus=1), TypeError, "bogus"),
+    (lambda: nf.qts_run("P0"), ValueError, "qts_run\\(\\): argument 'setting' must be one of 'P-'"),
+    (lambda: nf.qts_run("P-", "lqr"), ValueError, "argument 'controller' must be one of 'nanfsmc'"),
+    (lambda: nf.qts_run("P-", "pid", 1, "rgb"), ValueError, "argument 'pairing' must be one of 'rga'"),
+    (lambda: nf.qts_run(1), TypeError, "argument 'setting' must be a str, got int"),
+    (lambda: nf.qts_run("P-", "pid", 1.5), TypeError, "argument 'seed' must be an integer"),
+    (lambda: nf.qts_run("P-", "pid", -1), ValueError, "argument 'seed' must be >= 0"),
+    (lambda: nf.qts_run("P-", "pid", time_scale=0), ValueError, "argument 'time_scale' must be finite and > 0"),
+    (lambda: nf.qts_run("P-", "pid", rig="fast"), TypeError, "argument 'rig' must be a Rig or None"),
+    (lambda: nf.qts_run("P-", "pid", rig=_core.Rig(), time_scale=0.01), None, None),
+    (lambda: nf.qts_run(bogus=1), TypeError, "bogus"),
     (lambda: nf.qts_table([]), ValueError, "argument 'seeds' must not be empty"),
     (lambda: nf.qts_table([1], threads=-1), ValueError, "argument 'threads'"),
     (lambda: _core.qts_rig(noise_std=-1), ValueError, "'noise_std'"),
