@@ -1,6 +1,7 @@
 // nanfsmc._core: the rig, the scenarios, the recorded trace and the closed-loop simulation.
 // `simulate` runs a whole experiment in C++ (GIL released) and returns a Trace whose columns are
-// read-only NumPy views (nanfsmc/_trace.py adds `in` and to_dict over keys() and trace[key]).
+// read-only NumPy views. Conveniences over these (`key in trace`, to_dict, reprs, a scenario's
+// reference and channels) are Python: nanfsmc/_sim.py.
 #include <nanfsmc/plants/dc_motor_arm.hpp>
 #include <nanfsmc/presets/quadruple_tank.hpp>
 #include <nanfsmc/sim/trace_csv.hpp>
@@ -94,9 +95,6 @@ static void bind_scenario(py::module_& m) {
   sc.def_readonly("name", &Sc::name);
   sc.def_readonly("duration_s", &Sc::duration_s, "[s]");
   sc.def_property_readonly(
-      "reference", [](const Sc& s) { return s.reference.empty() ? Steps() : steps_of(s.reference[0]); },
-      "[(t_s, value), ...] of channel 0 (see references)");
-  sc.def_property_readonly(
       "references",
       [](const Sc& s) {
         std::vector<Steps> v;
@@ -104,8 +102,6 @@ static void bind_scenario(py::module_& m) {
         return v;
       },
       "one [(t_s, value), ...] per output channel (a MIMO scenario, e.g. qts_benchmark(), has several)");
-  sc.def_property_readonly(
-      "channels", [](const Sc& s) { return s.reference.size(); }, "number of output channels");
   sc.def_property_readonly(
       "disturbances",
       [](const Sc& s) {
@@ -131,11 +127,6 @@ static void bind_scenario(py::module_& m) {
         return map_real(t, w, "t_s", [&r](double x) { return r.at(x); });
       },
       py::arg("t_s"), py::arg("channel") = 0, "y_d(t) [cm] of output channel `channel` (0-based)");
-  sc.def("__repr__", [](const Sc& s) {
-    return "<nanfsmc.Scenario '" + s.name + "' " + fmt_number(s.duration_s) + " s, " +
-           std::to_string(s.reference.empty() ? 0 : s.reference[0].steps.size()) + " reference steps, " +
-           std::to_string(s.disturbances.size()) + " disturbances>";
-  });
 }
 
 // ---- traces ----------------------------------------------------------------------------------------
@@ -183,10 +174,6 @@ static void bind_trace(py::module_& m) {
           throw py::value_error("Trace.to_csv(): argument 'path': cannot write " + path);
       },
       py::arg("path"), "Writes the trace as CSV (the format of the C++ example's traces/*.csv).");
-  cls.def("__repr__", [](const Tr& tr) {
-    return "<nanfsmc.Trace " + std::to_string(tr.size()) + " samples, " + std::to_string(tr.channels) +
-           " channel(s), " + std::to_string(tr.weights) + " weights>";
-  });
 }
 
 void bind_sim(py::module_& m) {

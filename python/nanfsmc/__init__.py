@@ -94,7 +94,7 @@ from ._core import (
 )
 from .qts import qts_run  # the QTS benchmark run over simulate
 
-from . import _trace  # noqa: F401, E402  (Trace: `key in trace`, to_dict)
+from . import _sim  # noqa: F401, E402  (Trace and Scenario conveniences)
 
 
 
