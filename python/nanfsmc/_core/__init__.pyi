@@ -134,7 +134,7 @@ class Scenario:
     """
     A closed-loop experiment: a piecewise-constant reference, disturbances, initial state, duration.
     """
-    def __init__(self, *, reference: typing.Any, disturbances: typing.Any = [], duration_s: typing.Any = 800.0, initial_state: typing.Any = None, name: typing.Any = '') -> None:
+    def __init__(self, *, reference: typing.Any, disturbances: typing.Any = [], duration_s: typing.SupportsFloat | typing.SupportsIndex = 800.0, initial_state: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] | None = None, name: str = '') -> None:
         """
         reference: [(t_s, value), ...] in increasing t_s; y_d(t) is the level of the last step with t_s <= t.
         disturbances: [(t_s, tank_index, delta_cm), ...]: at the first sample >= t_s, delta_cm [cm] is added at once
@@ -153,7 +153,7 @@ class Scenario:
         number of output channels
         """
     @property
-    def disturbances(self) -> list:
+    def disturbances(self) -> list[tuple[float, int, float]]:
         """
         [(t_s, tank_index, delta_cm), ...]
         """
@@ -176,12 +176,12 @@ class Scenario:
     def name(self) -> str:
         ...
     @property
-    def reference(self) -> list:
+    def reference(self) -> list[tuple[float, float]]:
         """
         [(t_s, value), ...] of channel 0 (see references)
         """
     @property
-    def references(self) -> list:
+    def references(self) -> list[list[tuple[float, float]]]:
         """
         one [(t_s, value), ...] per output channel (a MIMO scenario, e.g. qts_benchmark(), has several)
         """
@@ -195,16 +195,18 @@ class Trace:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
-    def __contains__(self, arg0: str) -> bool:
+    def __contains__(self, key: typing.Any) -> bool:
         ...
-    def __getitem__(self, arg0: str) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+    def __getitem__(self, key: str) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
         ...
     def __len__(self) -> int:
         ...
     def __repr__(self) -> str:
         ...
-    def keys(self) -> list:
-        ...
+    def keys(self) -> list[str]:
+        """
+        The column names.
+        """
     def to_csv(self, path: str) -> None:
         """
         Writes the trace as CSV (the format of the C++ example's traces/*.csv).
@@ -314,7 +316,7 @@ class CoupledTank:
         """
         dx/dt at state x and input u (a number: every input).
         """
-    def equilibrium(self, voltage_V: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+    def equilibrium(self, voltage_V: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         Equilibrium levels (x1, x2) [cm] for a constant pump voltage voltage_V [V].
         """
@@ -1925,12 +1927,12 @@ class QuadrupleTankOperatingPoint:
         v finite and >= 0 and every level within [0, height_cm] (False e.g. for gamma1 + gamma2 = 1)
         """
     @property
-    def h_cm(self) -> numpy.typing.NDArray[numpy.float64]:
+    def h_cm(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         """
         equilibrium levels (h1, h2, h3, h4) [cm]
         """
     @property
-    def v_V(self) -> numpy.typing.NDArray[numpy.float64]:
+    def v_V(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         pump voltages (v1, v2) [V]
         """
@@ -1949,32 +1951,32 @@ class QuadrupleTankLinearization:
         shape s.shape + (2, 2).
         """
     @property
-    def A(self) -> numpy.typing.NDArray[numpy.float64]:
+    def A(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
         """
         A (4, 4) [1/s]
         """
     @property
-    def B(self) -> numpy.typing.NDArray[numpy.float64]:
+    def B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 2]"]:
         """
         B (4, 2) [cm/(V s)]
         """
     @property
-    def C(self) -> numpy.typing.NDArray[numpy.float64]:
+    def C(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 4]"]:
         """
         C (2, 4) [V/cm]
         """
     @property
-    def T_s(self) -> numpy.typing.NDArray[numpy.float64]:
+    def T_s(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         """
         time constants T_i = A_i/a_i sqrt(2 h0_i/g) (4,) [s]
         """
     @property
-    def dc_gain(self) -> numpy.typing.NDArray[numpy.float64]:
+    def dc_gain(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         """
         steady-state gain G(0) = -C A^-1 B (2, 2) [V/V]
         """
     @property
-    def h0_cm(self) -> numpy.typing.NDArray[numpy.float64]:
+    def h0_cm(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         """
         equilibrium levels (4,) [cm]
         """
@@ -1994,17 +1996,17 @@ class QuadrupleTankLinearization:
         the QuadrupleTank linearized
         """
     @property
-    def rga(self) -> numpy.typing.NDArray[numpy.float64]:
+    def rga(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         """
         relative gain array G0 .* (G0^-1)^T (2, 2)
         """
     @property
-    def transmission_zeros(self) -> numpy.typing.NDArray[numpy.complex128]:
+    def transmission_zeros(self) -> typing.Annotated[numpy.typing.NDArray[numpy.complex128], "[2, 1]"]:
         """
         the two transmission zeros [rad/s] (complex, real-valued), sorted by real part
         """
     @property
-    def v0_V(self) -> numpy.typing.NDArray[numpy.float64]:
+    def v0_V(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         operating voltages (2,) [V]
         """
@@ -2084,27 +2086,16 @@ def qts_pairing(setting: typing.Any = 'P-', pairing: typing.Any = 'rga') -> tupl
     """
     The pump (0-based) each channel drives: (pump of y1, pump of y2). 'rga': diagonal in P-, swapped in P+.
     """
-def qts_rig(seed: typing.Any = 1, delay_s: typing.Any = 1.0, noise_std: typing.Any = 0.1) -> Rig:
+def qts_rig(seed: typing.SupportsInt | typing.SupportsIndex = 1, delay_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, noise_std: typing.SupportsFloat | typing.SupportsIndex = 0.1) -> Rig:
     """
     The QTS rig: Ts = 0.01 s, 1 RK4 step per sample, pumps [0, 10] V, measurement delay [s], sensor
     noise [cm], noise seed; every 10th sample traced (0.1 s).
-    """
-def qts_run(setting: typing.Any = 'P-', controller: typing.Any = 'nanfsmc', seed: typing.Any = None, pairing: typing.Any = 'rga', *, time_scale: typing.Any = 1.0, rig: typing.Any = None) -> Trace:
-    """
-    One run of the QTS benchmark, wholly in C++ (qts::run): setting 'P-' or 'P+'; controller 'nanfsmc',
-    'ansmc', 'pid' or 'nanfsmc_cross' (NANFSMC+x, the other channel's error as a third RBF input), each with
-    its preset for the setting; pairing 'rga' (diagonal in P-, swapped in P+), 'diagonal' or 'swapped'.
-    rig: None for qts_rig() (1 s delay, 0.1 cm noise); seed (default: 1, or rig.seed when a rig is given)
-    replaces the rig's noise seed. time_scale < 1 shortens the benchmark (qts_benchmark(time_scale)).
-    Returns a Trace with channels = inputs = 2, one row per 0.1 s: reference, output_true,
-    output_measured, u_hat, u_sd, S, delta_bar of shape (N, 2) [channel c = output y_c]; command (N, 2)
-    [column i = pump i, after the pairing]; w (N, 2, n_weights) (15 per channel, 45 for nanfsmc_cross, 0 for PID).
     """
 def qts_table(seeds: typing.Any, threads: typing.Any, control: BatchControl) -> QtsTable:
     """
     The QTS table over `seeds` (nanfsmc.qts_table waits for it).
     """
-def quadruple_tank_equilibrium(params: typing.Any, v_V: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+def quadruple_tank_equilibrium(params: typing.Any, v_V: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
     """
     Equilibrium levels (h1, h2, h3, h4) [cm] for constant pump voltages v_V (a pair, or one value for both) [V].
     Levels above the tank height are returned as computed (the tank would overflow).
@@ -2130,7 +2121,7 @@ def quadruple_tank_params(setting: typing.Any) -> QuadrupleTank:
     """
     The plant of setting 'P-' or 'P+'.
     """
-def quadruple_tank_v0(setting: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+def quadruple_tank_v0(setting: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
     """
     Johansson's operating voltages (v1, v2) [V] of setting 'P-' (3.00 V) or 'P+' (3.15 V).
     """
@@ -2277,6 +2268,7 @@ def transients(t_s: typing.Any, reference: typing.Any, output: typing.Any, event
     total variation of the command over the segment [V].
     """
 QTS_CONTROLLERS: dict = {'nanfsmc': 'NANFSMC', 'ansmc': 'ANSMC', 'pid': 'PID', 'nanfsmc_cross': 'NANFSMC+x'}
+QTS_PAIRINGS: tuple = ('rga', 'diagonal', 'swapped')
 QTS_SETTINGS: tuple = ('P-', 'P+')
 STATUS_FLAGS: dict = {'ok': 0, 'measurement_invalid': 1, 'reference_invalid': 2, 'dt_invalid': 4, 'saturated_low': 8, 'saturated_high': 16, 'internal_fault': 32, 'measurement_implausible': 64, 'not_configured': 128, 'reference_clamped': 256, 'hold_timeout': 512}
 __version__: str = '0.2.0'
