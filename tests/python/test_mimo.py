@@ -145,7 +145,7 @@ def test_qts_run_is_reproducible_and_takes_a_rig():
 def test_qts_run_gives_the_engine_trace(setting, controller, pairing):
     """qts_run (Python over simulate) runs what the C++ study engine runs for the same case: every column equal."""
     plant = "quadruple_tank_minimum_phase" if setting == "P-" else "quadruple_tank_nonminimum_phase"
-    row = _core.run_batch([{"plant": plant, "controller": controller, "scenario": "benchmark", "rig.seed": 4,
+    row = nf.run_batch([{"plant": plant, "controller": controller, "scenario": "benchmark", "rig.seed": 4,
                             "controller.pairing": pairing, "scenario.time_scale": 0.05, "keep_trace": True}])[0]
     assert row["error"] == ""
     tr = nf.qts_run(setting, controller, 4, pairing, time_scale=0.05)
