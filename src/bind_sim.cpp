@@ -8,7 +8,6 @@
 #include <nanfsmc/studies/engine.hpp>
 
 #include <climits>
-#include <optional>
 #include <tuple>
 
 #include "bind_concepts.hpp"
@@ -73,25 +72,26 @@ static void bind_scenario(py::module_& m) {
   py::class_<Sc> sc(
       m, "Scenario",
       "A closed-loop experiment: a piecewise-constant reference, disturbances, initial state, duration.");
-  sc.def(py::init([](py::handle reference, py::handle disturbances, double duration_s,
-                     std::optional<std::vector<double>> initial_state, std::string name) {
-           const std::string w = "Scenario()";
-           Sc s{name,
-                duration_s,
-                {to_reference(reference, w)},
-                to_disturbances(disturbances, w),
-                initial_state.value_or(std::vector<double>())};
-           check_scenario(s);
-           return s;
-         }),
-         py::kw_only(), py::arg("reference"), py::arg("disturbances") = py::list(),
-         py::arg("duration_s") = 800.0, py::arg("initial_state") = py::none(), py::arg("name") = "",
-         "reference: [(t_s, value), ...] in increasing t_s; y_d(t) is the level of the last step with t_s <= "
-         "t.\n"
-         "disturbances: [(t_s, tank_index, delta_cm), ...]: at the first sample >= t_s, delta_cm [cm] is "
-         "added at once\n"
-         "  to the level of tank tank_index (0-based; the coupled tank's measured tank is 1).\n"
-         "duration_s: length [s]. initial_state: initial levels [cm] (None: empty tanks).");
+  sc.def(
+      py::init([](py::handle reference, py::handle disturbances, py::handle duration_s,
+                  py::handle initial_state, py::handle name) {
+        const std::string w = "Scenario()";
+        Sc s{to_str(name, w, "name"),
+             to_double(duration_s, w, "duration_s"),
+             {to_reference(reference, w)},
+             to_disturbances(disturbances, w),
+             initial_state.is_none() ? std::vector<double>() : to_vector(initial_state, w, "initial_state")};
+        check_scenario(s);
+        return s;
+      }),
+      py::kw_only(), py::arg("reference"), py::arg("disturbances") = py::list(),
+      py::arg("duration_s") = 800.0, py::arg("initial_state") = py::none(), py::arg("name") = "",
+      "reference: [(t_s, value), ...] in increasing t_s; y_d(t) is the level of the last step with t_s <= "
+      "t.\n"
+      "disturbances: [(t_s, tank_index, delta_cm), ...]: at the first sample >= t_s, delta_cm [cm] is "
+      "added at once\n"
+      "  to the level of tank tank_index (0-based; the coupled tank's measured tank is 1).\n"
+      "duration_s: length [s]. initial_state: initial levels [cm] (None: empty tanks).");
   sc.def_readonly("name", &Sc::name);
   sc.def_readonly("duration_s", &Sc::duration_s, "[s]");
   sc.def_property_readonly(

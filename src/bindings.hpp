@@ -212,12 +212,6 @@ py::array_t<double> to_numpy(const Vec& v) {
   return a;
 }
 
-/// A fixed-size Eigen matrix (real or complex) as a rows x cols NumPy array (a copy).
-template <typename M>
-py::array_t<typename M::Scalar> to_numpy_matrix(const M& m) {
-  return py::cast(typename M::PlainObject(m));
-}
-
 inline std::string fmt_number(double v) {
   char b[64];
   std::snprintf(b, sizeof b, "%.9g", v);

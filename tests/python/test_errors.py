@@ -70,6 +70,12 @@ def test_scenario_and_simulate_errors():
         nf.Scenario(reference=[(0, 1), (0, 2)])
     with pytest.raises(ValueError, match="'duration_s'"):
         nf.Scenario(reference=[(0, 1)], duration_s=0)
+    with pytest.raises(TypeError, match="'duration_s' must be a real number"):
+        nf.Scenario(reference=[(0, 1)], duration_s="800")
+    with pytest.raises(ValueError, match="'initial_state' must be 1-D"):
+        nf.Scenario(reference=[(0, 1)], initial_state=[[1.0, 2.0]])
+    with pytest.raises(TypeError, match="'name' must be a str"):
+        nf.Scenario(reference=[(0, 1)], name=3)
     with pytest.raises(ValueError, match=r"disturbances\[0\]"):
         nf.Scenario(reference=[(0, 1)], disturbances=[(1, 2)])
     with pytest.raises(TypeError, match=r"disturbances\[0\].tank_index' must be an integer"):

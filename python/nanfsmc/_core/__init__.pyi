@@ -134,7 +134,7 @@ class Scenario:
     """
     A closed-loop experiment: a piecewise-constant reference, disturbances, initial state, duration.
     """
-    def __init__(self, *, reference: typing.Any, disturbances: typing.Any = [], duration_s: typing.SupportsFloat | typing.SupportsIndex = 800.0, initial_state: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] | None = None, name: str = '') -> None:
+    def __init__(self, *, reference: typing.Any, disturbances: typing.Any = [], duration_s: typing.Any = 800.0, initial_state: typing.Any = None, name: typing.Any = '') -> None:
         """
         reference: [(t_s, value), ...] in increasing t_s; y_d(t) is the level of the last step with t_s <= t.
         disturbances: [(t_s, tank_index, delta_cm), ...]: at the first sample >= t_s, delta_cm [cm] is added at once
