@@ -13,7 +13,7 @@ if(NOT DEFINED pybind11_DIR AND NOT SKBUILD)
     set(pybind11_DIR "${_nanfsmc_pybind11_dir}" CACHE PATH "pybind11 CMake package (from `python -m pybind11 --cmakedir`)")
   endif()
 endif()
-find_package(pybind11 2.10 CONFIG REQUIRED)
+find_package(pybind11 2.12 CONFIG REQUIRED)  # 2.12: py::typing (typed lists in the stubs)
 
 pybind11_add_module(_core MODULE module.cpp bind_plants.cpp bind_controllers.cpp bind_sim.cpp bind_python_plant.cpp
                     bind_metrics.cpp bind_study.cpp bind_mimo.cpp)

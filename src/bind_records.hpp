@@ -9,6 +9,8 @@
 //   Status                     nanfsmc.Status
 //   enum with to_string(e)     its word (str)
 //   anything else              the bound class of its type (a view kept alive by the owner)
+#include <pybind11/typing.h>
+
 #include <nanfsmc/core/status.hpp>
 
 #include <array>
@@ -78,7 +80,7 @@ void def_member(py::class_<T>& cls, const Member<T, M>& f) {
     cls.def_property_readonly(
         f.name,
         [p](py::object self) {
-          py::list l;
+          py::typing::List<E> l;  // typed: the stubs say list[E]
           for (const auto& x : self.cast<const T&>().*p)
             l.append(py::cast(&x, py::return_value_policy::reference_internal, self));
           return l;

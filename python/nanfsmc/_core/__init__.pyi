@@ -1585,7 +1585,7 @@ class ChannelResult:
         ErrorIndices on the sensor signal
         """
     @property
-    def transients(self) -> list:
+    def transients(self) -> list[Transient]:
         """
         Transient per event, on the true output
         """
@@ -1603,7 +1603,7 @@ class RunRow:
     def __repr__(self) -> str:
         ...
     @property
-    def channels(self) -> list:
+    def channels(self) -> list[ChannelResult]:
         ...
     @property
     def error(self) -> str:
@@ -1684,7 +1684,7 @@ class BenchmarkRuns:
         'NANFSMC', 'ANSMC' or 'PID'
         """
     @property
-    def runs(self) -> list:
+    def runs(self) -> list[RunRow]:
         """
         RunRow per seed
         """
@@ -1766,7 +1766,7 @@ class CalibrationResult:
     def grid(self) -> CalibrationGrid:
         ...
     @property
-    def points(self) -> list:
+    def points(self) -> list[CalibrationPoint]:
         ...
 class VariantResult:
     """
@@ -1831,7 +1831,7 @@ class PaperStudy:
         Trace of PID cases 1..7 on benchmark 1 of the calibrated rig, seed 1
         """
     @property
-    def runs(self) -> list:
+    def runs(self) -> list[BenchmarkRuns]:
         """
         6 BenchmarkRuns: benchmark 1 (NANFSMC, ANSMC, PID), then benchmark 2
         """
@@ -1842,7 +1842,7 @@ class PaperStudy:
     def settling_band(self) -> float:
         ...
     @property
-    def variants(self) -> list:
+    def variants(self) -> list[VariantResult]:
         ...
 class QtsTableRow:
     """
@@ -1908,7 +1908,7 @@ class QtsTable:
         what the C++ example prints: linearizations, benchmark, Markdown table
         """
     @property
-    def rows(self) -> list:
+    def rows(self) -> list[QtsTableRow]:
         ...
     @property
     def seeds(self) -> list[int]:
