@@ -178,11 +178,14 @@ py::class_<C> bind_controller(py::module_& m, const char* name, const std::strin
   };
   const auto to_d = [&t](const P& p) {
     if constexpr (mimo) {
-      py::list ch, cross;
+      py::list ch;
       for (const auto& c : p.channel) ch.append(to_dict(t, c));
       py::dict d(py::arg("channel") = ch, py::arg("pairing") = py::tuple(py::cast(p.pairing)));
-      for (const auto& row : p.cross) cross.append(py::tuple(py::cast(row)));
-      if (C::ExtraInputs > 0) d["cross"] = cross;
+      if constexpr (C::ExtraInputs > 0) {
+        py::list cross;
+        for (const auto& row : p.cross) cross.append(py::tuple(py::cast(row)));
+        d["cross"] = cross;
+      }
       return d;
     } else {
       return to_dict(t, p);

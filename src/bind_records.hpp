@@ -36,7 +36,7 @@ Member<T, M> field(const char* name, M T::*ptr, const char* doc = "") {
   return {name, ptr, doc};
 }
 
-/// The element type of a std::vector member (void for any other member).
+/// The element type of a std::vector or std::array member (void for any other member).
 template <typename>
 struct element {
   using type = void;
@@ -120,7 +120,7 @@ py::class_<T> bind_record(py::handle scope, const char* name, const char* doc, M
     std::string s;
     const auto add = [&s](const char* n, const auto& v) {
       using V = std::decay_t<decltype(v)>;
-      if constexpr (is_scalar_member<V> || std::is_same_v<V, Status> || is_eigen_vector<V>::value)
+      if constexpr (is_scalar_member<V> || is_eigen_vector<V>::value)  // Status is an enum
         s += (s.empty() ? "" : ", ") + std::string(n) + "=" + member_repr(v);
     };
     (add(members.name, t.*(members.ptr)), ...);

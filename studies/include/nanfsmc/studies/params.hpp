@@ -117,7 +117,7 @@ const FieldTable<typename Controller::Params>& adaptive_fields() {
 template <typename Controller>
 const FieldTable<typename Controller::State>& state_fields() {
   using S = typename Controller::State;
-  constexpr bool adaptive = !std::is_same_v<S, Pid<double>::State>;
+  constexpr bool adaptive = !std::is_same_v<Controller, Pid<typename Controller::Scalar>>;
   static const FieldTable<S> table = [] {
     FieldTable<S> t("state");
     if constexpr (adaptive)
