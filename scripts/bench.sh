@@ -17,7 +17,7 @@ reps="${BENCH_REPETITIONS:-9}"
 min_time="${BENCH_MIN_TIME:-0.2}"
 work="$root/build/bench"
 mkdir -p "$work" docs
-bash scripts/setup.sh
+bash scripts/setup.sh test
 # fuzzylite 6 is the peer of the fuzzy stage: optional for the build (skipped with a message), needed here.
 if [ $firmware_only -eq 0 ] && ! dpkg -s libfuzzylite-dev >/dev/null 2>&1; then
   sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"

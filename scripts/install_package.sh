@@ -27,5 +27,6 @@ if [ "${NANFSMC_FORCE_INSTALL:-0}" != 1 ] && [ -n "$hash" ] && [ -f "$stamp" ] &
   exit 0
 fi
 rm -f "$stamp"
-"$py" -m pip install -q --no-build-isolation "$root"
+echo "install: pip install . into .venv (compiles the module with CMake; its output follows)"
+"$py" -m pip install -v --progress-bar off --no-build-isolation "$root"
 if [ -n "$hash" ]; then echo "$hash" >"$stamp"; fi

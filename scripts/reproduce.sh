@@ -4,13 +4,20 @@
 # tables (Markdown, CSV), traces (CSV) and the figures to out/ (or $1). The study is computed once,
 # in C++ (nanfsmc::studies, through the Python module); Python only draws the figures.
 # The C++ example build/examples/02_paper_reproduction runs the same study without Python.
-set -euo pipefail
+# Installs only what this job needs (scripts/setup.sh main).
+set -Eeuo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 out="${1:-out}"
-bash scripts/setup.sh
+# shellcheck source=scripts/stages.sh
+source scripts/stages.sh
+stage setup "Debian packages and .venv for the main job (first run on a fresh machine: about 3 min)" \
+  bash scripts/setup.sh main
 py="$root/.venv/bin/python"
 # pip only when the package's sources changed since the last install (scripts/install_package.sh);
 # then incremental: scikit-build-core keeps its CMake build in build-py/.
-bash scripts/install_package.sh
-"$py" -m nanfsmc paper --out "$out"
+stage module "pip install . (builds the pybind11 module, about 3 min the first time; skipped when unchanged)" \
+  bash scripts/install_package.sh
+stage paper "the paper reproduction (python -m nanfsmc paper --out $out; about 15-60 s)" \
+  "$py" -m nanfsmc paper --out "$out"
+stage_summary
