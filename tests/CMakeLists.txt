@@ -40,6 +40,10 @@ add_test(NAME firmware_size
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/firmware_size.sh --check --out ${CMAKE_BINARY_DIR}/firmware)
 set_tests_properties(firmware_size PROPERTIES TIMEOUT 900 LABELS firmware)
 
+# The logic of scripts/setup.sh (fake dpkg-query, apt-get, sudo and python3 on PATH; touches nothing).
+add_test(NAME setup_logic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_setup.sh)
+set_tests_properties(setup_logic PROPERTIES TIMEOUT 120 LABELS setup)
+
 # A consumer project built three ways: against the installed package (find_package), and from the
 # source tree by add_subdirectory and by FetchContent (local SOURCE_DIR, no network).
 foreach(_mode find_package add_subdirectory fetchcontent)
