@@ -30,6 +30,8 @@ import sys
 import time
 from typing import List, Optional, Sequence
 
+from . import _extras
+
 
 def _int_at_least(name: str, lowest: int, note: str = ""):
     """argparse type: an integer >= lowest, with an error naming the option."""
@@ -60,7 +62,11 @@ def _version() -> str:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="nanfsmc", description="nanfsmc: the paper reproduction, the QTS benchmark, studies.")
+    p = argparse.ArgumentParser(prog="nanfsmc", description="nanfsmc: the paper reproduction, the QTS benchmark, studies.",
+                                epilog="exit status: 0 everything written; 2 the command could not run (a bad argument, "
+                                       "or a missing optional package: the message names the extra to install); 3 it "
+                                       "ran but skipped a part that needs a missing package (e.g. the figures without "
+                                       "matplotlib; the tables are written)")
     p.add_argument("--version", action="version", version=f"nanfsmc {_version()}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
@@ -161,6 +167,8 @@ def run_paper(out: str, *, seeds: int = 5, quick: bool = False, threads: int = 0
     """The ``paper`` command as a function; returns the paths it wrote."""
     from . import _core, paper_study
 
+    if figures:
+        _extras.require("the paper figures", ["matplotlib"])
     t0 = time.time()
     total = _core.paper_study_runs(quick=quick, seeds=seeds)
     print(f"paper study: calibration on Table III, then benchmarks 1 and 2 over {seeds} seed(s): {total} runs",
@@ -197,6 +205,8 @@ def run_qts(out: str, *, seeds: int = 5, threads: int = 0, formats: Sequence[str
     """The ``qts`` command as a function; returns the paths it wrote."""
     from . import qts_table
 
+    if figures:
+        _extras.require("the QTS figures", ["matplotlib"])
     t0 = time.time()
     os.makedirs(out, exist_ok=True)
     print(f"QTS benchmark: 3 cases x 4 controllers x {seeds} seed(s)", file=sys.stderr)
@@ -281,6 +291,8 @@ def run_study(spec_file: str, out: str, *, executor: str = "local", scheduler: O
 
     t0 = time.time()
     specs, meta = study.from_file(spec_file)
+    skipped = _plan_figures(f"study {os.path.basename(spec_file)}", figures and bool(meta.get("figures")))
+    figures = figures and skipped is None
     print(f"study {meta.get('name', os.path.basename(spec_file))!r}: {len(specs)} runs on the {executor} executor",
           file=sys.stderr)
     os.makedirs(out, exist_ok=True)
@@ -303,26 +315,74 @@ def run_study(spec_file: str, out: str, *, executor: str = "local", scheduler: O
         _figures(lambda o, f, p: study_plots.study_figures(df, meta["figures"], o, formats=f, progress=p), out, formats,
                  len(meta["figures"]), progress)
     print(f"{summary}; {time.time() - t0:.0f} s", file=sys.stderr)
+    if skipped:
+        df.attrs["skipped"] = skipped
     return df
 
 
+def _plan_figures(command: str, figures: bool) -> Optional[str]:
+    """Before the work: the figures need matplotlib. When it is missing, say so now and return what will
+    be skipped (the tables and traces are still worth writing); None when nothing is skipped."""
+    if not figures or not _extras.missing(["matplotlib"]):
+        return None
+    what = f"the figures (they need {_extras.hint(['matplotlib'])}; or pass --no-figures)"
+    print(f"nanfsmc {command}: skipping {what}; the other files are written", file=sys.stderr)
+    return what
+
+
+def _needs(args) -> List[str]:
+    """The optional modules a command cannot do without (checked before its expensive part)."""
+    need: List[str] = []
+    if args.command == "study":
+        if args.spec == "verdict":
+            need += ["matplotlib"]
+        elif args.spec in ("robustness", "tune"):
+            need += ["pandas", "pyarrow", "matplotlib"] + (["optuna"] if args.spec == "tune" else [])
+        else:
+            need += ["pandas", "pyarrow"] + _extras.toml_modules()
+        if args.executor == "dask":
+            need += ["dask", "distributed"]
+    return need
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
+    """Run a command; exit code 0 when everything was written, 2 when the command could not run (a missing
+    optional package, named with its extra), 3 when it ran but skipped a part that needs a missing package."""
     args = build_parser().parse_args(argv)
-    kw = dict(threads=args.threads, formats=args.formats, figures=not args.no_figures, progress=not args.no_progress,
-              quiet=args.quiet)
-    if args.command == "paper":
-        run_paper(args.out, seeds=args.seeds, quick=args.quick, **kw)
-    elif args.command == "qts":
-        run_qts(args.out, seeds=args.seeds, **kw)
-    elif args.spec in ("verdict", "robustness", "tune"):
-        run_claims_study(args.spec, args.out, executor=args.executor, scheduler=args.scheduler, workers=args.workers,
-                         threads=args.threads, trials=args.trials, draws=args.draws, tuned=args.tuned, quick=args.quick,
-                         quiet=args.quiet)
-    else:
-        if not os.path.isfile(args.spec):
-            build_parser().error(f"study file {args.spec!r} does not exist")
-        run_study(args.spec, args.out, executor=args.executor, scheduler=args.scheduler, workers=args.workers,
-                  batch_size=args.batch_size, **kw)
+    name = args.command if args.command != "study" else f"study {args.spec}"
+    try:
+        _extras.require(f"nanfsmc {name}", _needs(args))
+        skipped = None
+        if args.command in ("paper", "qts"):
+            skipped = _plan_figures(name, not args.no_figures)
+        kw = dict(threads=args.threads, formats=args.formats, figures=not args.no_figures and skipped is None,
+                  progress=not args.no_progress, quiet=args.quiet)
+        if args.command == "paper":
+            run_paper(args.out, seeds=args.seeds, quick=args.quick, **kw)
+        elif args.command == "qts":
+            run_qts(args.out, seeds=args.seeds, **kw)
+        elif args.spec in ("verdict", "robustness", "tune"):
+            run_claims_study(args.spec, args.out, executor=args.executor, scheduler=args.scheduler, workers=args.workers,
+                             threads=args.threads, trials=args.trials, draws=args.draws, tuned=args.tuned, quick=args.quick,
+                             quiet=args.quiet)
+        else:
+            if not os.path.isfile(args.spec):
+                build_parser().error(f"study file {args.spec!r} does not exist")
+            df = run_study(args.spec, args.out, executor=args.executor, scheduler=args.scheduler, workers=args.workers,
+                           batch_size=args.batch_size, **kw)
+            skipped = df.attrs.get("skipped")
+    except _extras.MissingExtra as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except ModuleNotFoundError as e:  # an optional import this table did not foresee: still one line
+        top = (e.name or "").split(".")[0]
+        if top not in _extras.EXTRA_OF:
+            raise
+        print(f"error: nanfsmc {name} needs {_extras.hint([top])}", file=sys.stderr)
+        return 2
+    if skipped:
+        print(f"nanfsmc {name}: done, but skipped {skipped}", file=sys.stderr)
+        return 3
     return 0
 
 

@@ -1,0 +1,112 @@
+"""Each optional extra, hidden: every command of ``python -m nanfsmc`` says in one line which extra to
+install (never a traceback), checks before its expensive part, and still writes what is useful."""
+import os
+import pathlib
+import subprocess
+import sys
+import textwrap
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+STUDY = ROOT / "examples" / "studies" / "plant_draws.toml"
+
+# a sitecustomize that makes the named top-level packages unimportable, as if not installed
+_HIDER = textwrap.dedent('''
+    import os, sys
+    _HIDDEN = set(filter(None, os.environ.get("NANFSMC_TEST_HIDE", "").split(",")))
+    class _Hide:
+        def find_spec(self, name, path=None, target=None):
+            if name.split(".")[0] in _HIDDEN:
+                raise ModuleNotFoundError(f"No module named {name!r}", name=name)
+            return None
+    sys.meta_path.insert(0, _Hide())
+''')
+
+
+def run_cli(tmp_path, hide, *args, timeout=300):
+    site = tmp_path / "hide"
+    site.mkdir(exist_ok=True)
+    (site / "sitecustomize.py").write_text(_HIDER)
+    env = dict(os.environ, NANFSMC_TEST_HIDE=",".join(hide), PYTHONPATH=str(site))
+    return subprocess.run([sys.executable, "-m", "nanfsmc", *args], capture_output=True, text=True, env=env,
+                          timeout=timeout, cwd=str(tmp_path))
+
+
+def assert_one_line_hint(r, extra):
+    assert "Traceback" not in r.stderr, r.stderr
+    lines = [l for l in r.stderr.splitlines() if f"nanfsmc[{extra}]" in l]
+    assert lines, r.stderr
+
+
+def test_the_hider_hides(tmp_path):
+    site = tmp_path / "hide"
+    site.mkdir()
+    (site / "sitecustomize.py").write_text(_HIDER)
+    env = dict(os.environ, NANFSMC_TEST_HIDE="matplotlib", PYTHONPATH=str(site))
+    r = subprocess.run([sys.executable, "-c", "import matplotlib"], capture_output=True, text=True, env=env)
+    assert r.returncode != 0 and "ModuleNotFoundError" in r.stderr
+
+
+def test_paper_without_plots_writes_the_tables_and_names_the_extra(tmp_path):
+    r = run_cli(tmp_path, ["matplotlib"], "paper", "--quick", "--seeds", "1", "--out", "o", "--no-progress", "--quiet")
+    assert r.returncode == 3, r.stderr
+    assert_one_line_hint(r, "plots")
+    # said before the work: the notice comes before the study's first line
+    err = r.stderr
+    assert err.index("skipping the figures") < err.index("paper study:"), err
+    assert (tmp_path / "o" / "tables.md").is_file() and (tmp_path / "o" / "tables.csv").is_file()
+    assert not list((tmp_path / "o").glob("*.png"))
+
+
+def test_qts_without_plots(tmp_path):
+    r = run_cli(tmp_path, ["matplotlib"], "qts", "--seeds", "1", "--out", "o", "--no-progress", "--quiet")
+    assert r.returncode == 3, r.stderr
+    assert_one_line_hint(r, "plots")
+    assert (tmp_path / "o" / "qts_table.md").is_file()
+
+
+def test_paper_without_tqdm_runs_without_progress_bars(tmp_path):
+    r = run_cli(tmp_path, ["tqdm"], "paper", "--quick", "--seeds", "1", "--out", "o", "--no-figures", "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("hide", ["pandas", "pyarrow"])
+def test_study_file_without_studies_fails_before_the_work(tmp_path, hide):
+    r = run_cli(tmp_path, [hide], "study", str(STUDY), "--out", "d", "--no-progress", "--quiet")
+    assert r.returncode == 2, r.stderr
+    assert_one_line_hint(r, "studies")
+    assert "runs on the" not in r.stderr  # nothing was started
+    assert not (tmp_path / "d").exists()
+
+
+def test_study_file_without_plots_writes_the_rows(tmp_path):
+    r = run_cli(tmp_path, ["matplotlib"], "study", str(STUDY), "--out", "d", "--no-progress", "--quiet")
+    assert r.returncode == 3, r.stderr
+    assert_one_line_hint(r, "plots")
+    assert (tmp_path / "d" / "results.parquet").is_file()
+
+
+def test_dask_executor_without_dask(tmp_path):
+    r = run_cli(tmp_path, ["distributed", "dask"], "study", str(STUDY), "--executor", "dask", "--out", "d", "--quiet")
+    assert r.returncode == 2, r.stderr
+    assert_one_line_hint(r, "studies")
+
+
+@pytest.mark.parametrize("spec,hide,extra", [("tune", "optuna", "studies"), ("robustness", "pandas", "studies"),
+                                             ("verdict", "matplotlib", "plots")])
+def test_claims_studies_check_first(tmp_path, spec, hide, extra):
+    r = run_cli(tmp_path, [hide], "study", spec, "--out", "d", "--quiet", timeout=60)
+    assert r.returncode == 2, r.stderr
+    assert_one_line_hint(r, extra)
+
+
+def test_control_adapter_without_control_names_the_extra(tmp_path):
+    site = tmp_path / "hide"
+    site.mkdir()
+    (site / "sitecustomize.py").write_text(_HIDER)
+    env = dict(os.environ, NANFSMC_TEST_HIDE="control", PYTHONPATH=str(site))
+    r = subprocess.run([sys.executable, "-c", "import nanfsmc.control"], capture_output=True, text=True, env=env)
+    assert r.returncode != 0
+    assert "nanfsmc[control]" in r.stderr, r.stderr
