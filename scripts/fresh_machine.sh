@@ -101,6 +101,10 @@ case "$mode" in
     step="clone the checkout"
     say "cloning $(git -C "$root" rev-parse --short HEAD) of $root into the root's /root/nanfsmc"
     git clone -q --no-hardlinks "$root" "$chroot_dir/root/nanfsmc"
+    # a user who cloned the repository has git; nothing else is installed
+    step="install git in the root"
+    say "installing git in the root (a user who cloned has it)"
+    in_root "apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends git >/dev/null"
     cmd="bash scripts/reproduce.sh"
     [ "$mode" = reproduce ] || cmd="bash scripts/test.sh"
     step="$cmd in the fresh root"
@@ -108,6 +112,18 @@ case "$mode" in
     t0=$(date +%s)
     rc=0
     in_root "cd /root/nanfsmc && $cmd" || rc=$?
+    if [ $rc -eq 0 ] && [ "$mode" = reproduce ]; then
+      # the quick start can be run again: the second run installs nothing and rebuilds nothing
+      t_first=$(( $(date +%s) - t0 ))
+      say "first run passed in $t_first s; running \`$cmd\` again (it must install and rebuild nothing)"
+      t_again=$(date +%s)
+      in_root "cd /root/nanfsmc && $cmd" >"$chroot_dir/root/again.log" 2>&1 || rc=$?
+      grep -E '^(setup|install):' "$chroot_dir/root/again.log" || true
+      if [ $rc -eq 0 ] && grep -qE 'installing|compiles the module' "$chroot_dir/root/again.log"; then
+        say "the second run installed or rebuilt something"; rc=1
+      fi
+      say "second run: exit $rc in $(( $(date +%s) - t_again )) s"
+    fi
     ;;
   wheel)
     step="build the wheel on the host"
@@ -135,7 +151,7 @@ case "$mode" in
 esac
 t1=$(date +%s)
 if [ $rc -eq 0 ]; then
-  say "PASS: $mode on a fresh Debian 12 root in $((t1 - t0)) s"
+  say "PASS: $mode on a fresh Debian 12 root in $((t1 - t0)) s${t_first:+ (first run $t_first s)}"
 else
   say "FAIL: $mode on a fresh Debian 12 root (exit $rc) after $((t1 - t0)) s"
 fi

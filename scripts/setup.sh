@@ -81,7 +81,7 @@ if [ ${#missing[@]} -gt 0 ] || [ ${#missing_norec[@]} -gt 0 ]; then
   [ ${#missing[@]} -eq 0 ] || apt_install -- "${missing[@]}"
   [ ${#missing_norec[@]} -eq 0 ] || apt_install --no-install-recommends -- "${missing_norec[@]}"
 else
-  say "Debian packages: all present (${debs[*]} ${debs_norec[*]+${debs_norec[*]}})"
+  say "Debian packages: all present (${debs[*]}${debs_norec[*]+ ${debs_norec[*]}})"
 fi
 
 # --- the Python virtual environment ----------------------------------------------------------
