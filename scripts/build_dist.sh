@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The Python distributions, for users without a compiler:
 #
-#   bash scripts/build_dist.sh [--no-check]
+#   bash scripts/build_dist.sh [--no-check] [--no-build]
 #
 #  1. the sdist and, built from it, the binary wheel (python -m build; the wheel's compile proves the
 #     sdist holds everything the build needs);
@@ -10,26 +10,36 @@
 #  3. unless --no-check: the sdist unpacked into a temporary folder, the repaired wheel installed
 #     with the test packages into a temporary venv, and the Python tests run from the unpacked
 #     sdist's own tree (so nothing they need is missing from it).
+# --no-build repairs and checks the sdist and wheel already in dist/raw (from an earlier run).
 # Writes dist/nanfsmc-<version>.tar.gz and dist/nanfsmc-<version>-<tags>.manylinux*.whl.
 # Installs what it needs (scripts/setup.sh main, then build, auditwheel and patchelf into .venv).
 set -Eeuo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-check=1
-[ "${1:-}" = "--no-check" ] && check=0
+check=1 build=1
+for a in "$@"; do
+  case "$a" in
+    --no-check) check=0 ;;
+    --no-build) build=0 ;;
+    *) echo "usage: bash scripts/build_dist.sh [--no-check] [--no-build]" >&2; exit 2 ;;
+  esac
+done
 # shellcheck source=scripts/stages.sh
 source scripts/stages.sh
 stage setup "Debian packages and .venv for the build (scripts/setup.sh main)" bash scripts/setup.sh main
 py="$root/.venv/bin/python"
+export PATH="$root/.venv/bin:$PATH"  # auditwheel runs the patchelf that pip installs there
 stage tools "build, auditwheel, patchelf into .venv" \
   "$py" -m pip install --progress-bar off "build>=1.0" "auditwheel>=6.0" "patchelf>=0.17"
 
-rm -rf dist/raw
-mkdir -p dist/raw
-# --no-isolation: the build dependencies are those of .venv (scripts/setup.sh); its own build folder,
-# so the wheel is compiled from the sdist's tree, not from the incremental build-py/ of this checkout
-stage build "sdist, then the wheel from the sdist (compiles the module: a few minutes)" \
-  "$py" -m build --no-isolation --outdir dist/raw -C build-dir=build-dist/{wheel_tag} .
+if [ $build -eq 1 ]; then
+  rm -rf dist/raw
+  mkdir -p dist/raw
+  # --no-isolation: the build dependencies are those of .venv (scripts/setup.sh); the wheel is
+  # compiled from the unpacked sdist's tree, not from the incremental build-py/ of this checkout
+  stage build "sdist, then the wheel from the sdist (compiles the module: a few minutes)" \
+    "$py" -m build --no-isolation --outdir dist/raw .
+fi
 sdist="$(ls dist/raw/nanfsmc-*.tar.gz)"
 wheel="$(ls dist/raw/nanfsmc-*.whl)"
 rm -f dist/nanfsmc-*

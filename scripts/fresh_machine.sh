@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The quick start tried on a fresh machine, not assumed:
 #
-#   bash scripts/fresh_machine.sh reproduce|test|wheel
+#   bash scripts/fresh_machine.sh reproduce|test|wheel [--reuse-dist]
 #
 # builds (once; cached as a tarball) a minimal Debian 12 root with debootstrap, clones this checkout's
 # committed HEAD into it and runs, as root inside it with chroot:
@@ -10,6 +10,7 @@
 #   wheel      the wheel of scripts/build_dist.sh (built here, on the host), installed with pip into a
 #              venv on a root that has only python3-venv (no compiler, no CMake, no Eigen), then
 #              `python -m nanfsmc paper --quick` and the Python examples
+# (wheel --reuse-dist: the wheel already in dist/, from an earlier scripts/build_dist.sh)
 # and prints PASS or FAIL with the wall time. The root differs from the host only in what is
 # installed: it gets the host's network settings (resolv.conf, hosts, apt sources and apt
 # configuration), certificate authorities (/usr/local/share/ca-certificates and the system bundle)
@@ -127,8 +128,12 @@ case "$mode" in
     ;;
   wheel)
     step="build the wheel on the host"
-    say "building the sdist and the wheel on the host (scripts/build_dist.sh)"
-    bash "$root/scripts/build_dist.sh"
+    if [ "${2:-}" = --reuse-dist ] && compgen -G "$root/dist/nanfsmc-*manylinux*.whl" >/dev/null; then
+      say "using the wheel already in dist/ (--reuse-dist)"
+    else
+      say "building the sdist and the wheel on the host (scripts/build_dist.sh)"
+      bash "$root/scripts/build_dist.sh"
+    fi
     wheel="$(ls -t "$root"/dist/nanfsmc-*manylinux*.whl | head -n 1)"
     mkdir -p "$chroot_dir/root/dist" "$chroot_dir/root/examples"
     cp "$wheel" "$chroot_dir/root/dist/"
