@@ -103,7 +103,9 @@ TEST(MimoController, NanSampleFaultsAndLeavesStateUntouched) {
   EXPECT_FALSE(r.ok());
   EXPECT_TRUE(r.command.allFinite());
   EXPECT_EQ(r.command, u_before);
-  EXPECT_TRUE(has(r.channel_status[0], Status::measurement_invalid));  // the whole step is rejected
+  EXPECT_TRUE(has(r.channel_status[1], Status::measurement_invalid));  // the whole step is rejected ...
+  EXPECT_FALSE(has(r.channel_status[0], Status::measurement_invalid));  // ... but only y2's channel is flagged
+  EXPECT_EQ(a.last_command(), u_before);
   EXPECT_TRUE(has(a.diagnostics(1).status, Status::measurement_invalid));
   r = a.step(Nan2::Vector(kNaN, 11), y, 0.01);
   EXPECT_TRUE(has(r.status, Status::reference_invalid));

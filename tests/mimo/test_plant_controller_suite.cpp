@@ -215,7 +215,7 @@ TYPED_TEST(PlantControllerSuite, RunClosedLoopReachesReferences) {
       int m = 0;
       for (std::size_t k = 0; k < tr.size(); ++k)
         if (double(tr.t_s[k]) >= a && double(tr.t_s[k]) < b) {
-          sum += std::fabs(double(tr.at(tr.reference, k, c, ny)) - double(tr.at(tr.output_true, k, c, ny)));
+          sum += std::fabs(double(tr.at(tr.reference, k, c)) - double(tr.at(tr.output_true, k, c)));
           ++m;
         }
       ASSERT_GT(m, 0);

@@ -137,12 +137,20 @@ class MimoController : public detail::neurons_of<Channel_> {
   }
 
   /// One step: references y_d and measurements y per channel [output unit], dt since the last step [s].
+  /// `status` is the OR of every channel's (any fault: every channel held its command);
+  /// channel_status[c] carries the faults of channel c's own samples (and a bad dt on every channel).
   Result step(const Vector& reference, const Vector& measurement, Scalar dt_s) noexcept {
     Status st = Status::ok;
-    if (!(std::isfinite(dt_s) && dt_s > Scalar(0))) st |= Status::dt_invalid;
-    if (!measurement.allFinite()) st |= Status::measurement_invalid;
-    if (!reference.allFinite()) st |= Status::reference_invalid;
-    if (is_fault(st)) return reject(st);
+    std::array<Status, Size> ch_st{};
+    const Status dt_st = std::isfinite(dt_s) && dt_s > Scalar(0) ? Status::ok : Status::dt_invalid;
+    for (int c = 0; c < channels; ++c) {
+      Status& s = ch_st[std::size_t(c)];
+      s = dt_st;
+      if (!std::isfinite(measurement(c))) s |= Status::measurement_invalid;
+      if (!std::isfinite(reference(c))) s |= Status::reference_invalid;
+      st |= s;
+    }
+    if (is_fault(st)) return reject(st, ch_st);
 
     Vector e_bar = Vector::Zero();
     if constexpr (ExtraInputs > 0)
@@ -258,12 +266,12 @@ class MimoController : public detail::neurons_of<Channel_> {
   const Vector& last_command() const { return u_last_; }
 
  private:
-  Result reject(Status st, const std::array<Status, Size>& ch_st = {}) {
+  Result reject(Status st, const std::array<Status, Size>& ch_st) {
     Result r;
     r.command = u_last_;
     r.status = st;
     for (int c = 0; c < channels; ++c) {
-      r.channel_status[std::size_t(c)] = ch_st[std::size_t(c)] | (st & kFaultMask);
+      r.channel_status[std::size_t(c)] = ch_st[std::size_t(c)] & (kFaultMask | Status::hold_timeout);  // its own faults
       if (!rejected_) diag_[std::size_t(c)] = channels_[std::size_t(c)].diagnostics();
       diag_[std::size_t(c)].status = r.channel_status[std::size_t(c)];
       diag_[std::size_t(c)].command = u_last_(p_.pairing[std::size_t(c)]);

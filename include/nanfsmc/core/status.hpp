@@ -12,12 +12,13 @@ using StatusBits = std::uint16_t;
 /// `dt_invalid`, `internal_fault`, `measurement_implausible`, `not_configured`) mean the step left
 /// the controller state untouched and returned the held command (or the safe command, see
 /// `hold_timeout` and `not_configured`). The other bits are information: the command was clipped
-/// to its limits, the reference was clamped to its range, or the hold timed out.
+/// to its limits, the reference was clamped to its range, or the hold timed out; `actuator_clipped`
+/// is added by a simulation rig whose input limits clipped the command further (sim/closed_loop.hpp).
 enum class Status : StatusBits {
   ok = 0,
   measurement_invalid = 1u << 0,      ///< y was NaN/inf: sample rejected
   reference_invalid = 1u << 1,        ///< y_d was NaN/inf: sample rejected
-  dt_invalid = 1u << 2,               ///< dt_s <= 0 or not finite: sample rejected
+  dt_invalid = 1u << 2,               ///< dt_s <= 0, not finite or > guard.dt_max_s: sample rejected
   saturated_low = 1u << 3,            ///< command clipped to u_min
   saturated_high = 1u << 4,           ///< command clipped to u_max
   internal_fault = 1u << 5,           ///< a non-finite intermediate value: step discarded
@@ -25,6 +26,7 @@ enum class Status : StatusBits {
   not_configured = 1u << 7,           ///< step() before a successful configure(): safe command
   reference_clamped = 1u << 8,        ///< y_d outside its allowed range: clamped to it, step taken
   hold_timeout = 1u << 9,             ///< rejected too long: the safe command replaces the held one
+  actuator_clipped = 1u << 10,        ///< set by the rig (sim/), never by step(): its input limits clipped the command
 };
 
 /// The name of every Status flag, in bit order (for front-ends and logs that print statuses).
@@ -44,6 +46,7 @@ inline constexpr StatusName kStatusNames[] = {
     {"not_configured", Status::not_configured},
     {"reference_clamped", Status::reference_clamped},
     {"hold_timeout", Status::hold_timeout},
+    {"actuator_clipped", Status::actuator_clipped},
 };
 constexpr bool status_names_in_bit_order() {
   for (unsigned i = 1; i < sizeof kStatusNames / sizeof kStatusNames[0]; ++i)

@@ -7,7 +7,8 @@
 //  - after hold_timeout_s of consecutive rejected samples the held command gives way to
 //    safe_command (Status::hold_timeout) until a sample is accepted again;
 //  - a controller that was never configured returns safe_command (Status::not_configured).
-// The guard also screens the basic faults (NaN/inf samples, dt_s <= 0) and keeps the few numbers
+// The guard also screens the basic faults (NaN/inf samples, dt_s <= 0 or above dt_max_s: a clock
+// fault, Status::dt_invalid; dt_max_s is on by default at one hour) and keeps the few numbers
 // the checks need; `screen` is pure, `accept` / `reject` commit.
 #include <algorithm>
 #include <cmath>
@@ -31,6 +32,7 @@ class StepGuard {
     Scalar reference_max = kInf;
     Scalar hold_timeout_s = kInf;         ///< longest hold of the last command [s] (> 0)
     Scalar safe_command = Scalar(0);      ///< command after a hold time-out [input unit], clipped to the limits
+    Scalar dt_max_s = Scalar(3600);       ///< longest plausible dt_s [s] (> 0, or +inf); longer: dt_invalid
   };
 
   static constexpr ConfigError validate(const Params& p) {
@@ -46,6 +48,7 @@ class StepGuard {
       return detail::error("reference_max", double(p.reference_max), "must be >= reference_min");
     if (!(p.hold_timeout_s > Scalar(0))) return detail::error("hold_timeout_s", double(p.hold_timeout_s), "must be > 0 (or +inf)");
     if (auto e = detail::require_finite("safe_command", p.safe_command)) return e;
+    if (!(p.dt_max_s > Scalar(0))) return detail::error("dt_max_s", double(p.dt_max_s), "must be > 0 (or +inf)");
     return {};
   }
 
@@ -57,7 +60,7 @@ class StepGuard {
   /// Checks one sample; pure.
   Screened screen(const Params& p, Scalar reference, Scalar measurement, Scalar dt_s) const {
     Status st = Status::ok;
-    const bool dt_ok = std::isfinite(dt_s) && dt_s > Scalar(0);
+    const bool dt_ok = dt_valid(p, dt_s);
     if (!dt_ok) st |= Status::dt_invalid;
     if (!std::isfinite(measurement)) {
       st |= Status::measurement_invalid;
@@ -87,12 +90,14 @@ class StepGuard {
   /// The sample was rejected: the hold grows by dt_s (or by the last valid dt when dt_s is bad).
   /// Returns true when the hold has now lasted hold_timeout_s or longer.
   bool reject(const Params& p, Scalar dt_s) {
-    const Scalar dt = std::isfinite(dt_s) && dt_s > Scalar(0) ? dt_s : last_dt_s_;
+    const Scalar dt = dt_valid(p, dt_s) ? dt_s : last_dt_s_;
     since_accepted_s_ = std::min(since_accepted_s_ + dt, std::numeric_limits<Scalar>::max());
     held_s_ = std::min(held_s_ + dt, std::numeric_limits<Scalar>::max());
     return timed_out(p);
   }
   bool timed_out(const Params& p) const { return held_s_ >= p.hold_timeout_s; }
+  /// dt_s finite, > 0 and <= dt_max_s.
+  static bool dt_valid(const Params& p, Scalar dt_s) { return std::isfinite(dt_s) && dt_s > Scalar(0) && dt_s <= p.dt_max_s; }
   Scalar held_s() const { return held_s_; }
   static Scalar safe_command(const Params& p, Scalar u_min, Scalar u_max) { return std::clamp(p.safe_command, u_min, u_max); }
 

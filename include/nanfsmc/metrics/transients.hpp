@@ -11,13 +11,17 @@
 // TransientAccumulator computes them one sample at a time while a run goes on (a sample belongs to
 // the segment of the last event at or before it; the target is the reference one sample after the
 // event, so a segment's first sample is held until its second arrives); transients() over recorded
-// vectors is that accumulator run over them.
+// vectors is that accumulator run over them. Both throw std::invalid_argument for a band that is
+// not finite and > 0 or a non-finite event time; transients() also for columns whose sizes differ
+// from t_s's (command: empty or the same size) and times not finite and strictly increasing.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <utility>
 #include <vector>
+
+#include "nanfsmc/metrics/error_indices.hpp"
 
 namespace nanfsmc {
 
@@ -40,6 +44,8 @@ class TransientAccumulator {
   /// add() is given the command (else total_variation_command stays NaN).
   TransientAccumulator(std::vector<double> event_times_s, double band, bool with_command)
       : events_(std::move(event_times_s)), band_(band), with_command_(with_command) {
+    throw_if_error(detail::require_positive("band", band));
+    for (std::size_t i = 0; i < events_.size(); ++i) throw_if_error(detail::require_finite("event_times_s", events_[i], int(i)));
     std::sort(events_.begin(), events_.end());
   }
 
@@ -132,7 +138,11 @@ template <typename Scalar>
 std::vector<Transient> transients(const std::vector<Scalar>& t_s, const std::vector<Scalar>& reference,
                                   const std::vector<Scalar>& output, std::vector<double> event_times_s,
                                   double band = 0.5, const std::vector<Scalar>& command = {}) {
-  const bool with_command = command.size() == t_s.size();
+  detail::require_same_size("reference.size", reference, t_s.size());
+  detail::require_same_size("output.size", output, t_s.size());
+  if (!command.empty()) detail::require_same_size("command.size", command, t_s.size());
+  detail::require_increasing_times(t_s);
+  const bool with_command = !command.empty();
   TransientAccumulator acc(std::move(event_times_s), band, with_command);
   for (std::size_t k = 0; k < t_s.size(); ++k)
     acc.add(double(t_s[k]), double(reference[k]), double(output[k]), with_command ? double(command[k]) : 0.0);

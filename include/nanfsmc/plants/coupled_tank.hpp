@@ -46,7 +46,7 @@ class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
     if (auto e = detail::require_positive("C2", p.C2)) return e;
     if (auto e = detail::require_positive("g_cm_s2", p.g_cm_s2)) return e;
     if (auto e = detail::require_positive("Kp_cm3_s_V", p.Kp_cm3_s_V)) return e;
-    if (!(p.height_cm > Scalar(0))) return detail::error("height_cm", double(p.height_cm), "must be > 0");
+    if (auto e = detail::require_positive("height_cm", p.height_cm)) return e;
     return {};
   }
 
@@ -55,9 +55,10 @@ class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
   const Params& params() const { return p_; }
 
   /// Outflow of tank i [cm^3/s]: b C sqrt(2 g max(x, 0)).
-  /// (x > 0 ? x : 0 is max(x, 0), NaN -> 0 as std::fmax, without its libm call: the rig's inner loop.)
-  Scalar outflow1(Scalar x1) const { return p_.b1_cm2 * p_.C1 * std::sqrt(Scalar(2) * p_.g_cm_s2 * (x1 > Scalar(0) ? x1 : Scalar(0))); }
-  Scalar outflow2(Scalar x2) const { return p_.b2_cm2 * p_.C2 * std::sqrt(Scalar(2) * p_.g_cm_s2 * (x2 > Scalar(0) ? x2 : Scalar(0))); }
+  /// (max(x, 0) without a libm call, the rig's inner loop; a NaN level stays NaN, so a NaN state
+  /// gives a NaN derivative, not the finite one of an empty tank.)
+  Scalar outflow1(Scalar x1) const { return p_.b1_cm2 * p_.C1 * std::sqrt(Scalar(2) * p_.g_cm_s2 * non_negative(x1)); }
+  Scalar outflow2(Scalar x2) const { return p_.b2_cm2 * p_.C2 * std::sqrt(Scalar(2) * p_.g_cm_s2 * non_negative(x2)); }
 
   /// Eq. (1).
   State derivative(const State& x, const Input& u) const {
@@ -71,9 +72,15 @@ class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
   void project(State& x) const { x = x.cwiseMax(Scalar(0)).cwiseMin(p_.height_cm); }
 
   /// Steady pump voltage holding tank 2 at level2_cm: Kp u = b2 C2 sqrt(2 g x2).
-  Scalar steady_voltage_V(Scalar level2_cm) const { return outflow2(level2_cm) / p_.Kp_cm3_s_V; }
-  /// Equilibrium state for a constant voltage voltage_V >= 0.
+  /// Throws std::invalid_argument for a non-finite level.
+  Scalar steady_voltage_V(Scalar level2_cm) const {
+    throw_if_error(detail::require_finite("level2_cm", level2_cm));
+    return outflow2(level2_cm) / p_.Kp_cm3_s_V;
+  }
+  /// Equilibrium state for a constant voltage voltage_V >= 0 (a negative one is taken as 0).
+  /// Throws std::invalid_argument for a non-finite voltage.
   State equilibrium(Scalar voltage_V) const {
+    throw_if_error(detail::require_finite("voltage_V", voltage_V));
     const Scalar q = p_.Kp_cm3_s_V * std::fmax(voltage_V, Scalar(0));
     State x;
     const Scalar bc1 = p_.b1_cm2 * p_.C1, bc2 = p_.b2_cm2 * p_.C2;
@@ -85,6 +92,7 @@ class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
   Scalar volume_cm3(const State& x) const { return p_.A1_cm2 * x(0) + p_.A2_cm2 * x(1); }
 
  private:
+  static Scalar non_negative(Scalar x) { return x > Scalar(0) ? x : (x != x ? x : Scalar(0)); }
   Params p_{};
 };
 

@@ -69,9 +69,9 @@ class QuadrupleTank : public PlantTypes<Scalar_, 4, 2, 2> {
   explicit QuadrupleTank(const Params& p) : p_(p) { throw_if_error(validate(p)); }
   const Params& params() const { return p_; }
 
-  /// Outflow of tank i (0-based) [cm^3/s]: a_i sqrt(2 g max(h_i, 0)).
+  /// Outflow of tank i (0-based) [cm^3/s]: a_i sqrt(2 g max(h_i, 0)); NaN for a NaN level.
   Scalar outflow(int i, Scalar h_cm) const {
-    return p_.outlet(i) * std::sqrt(Scalar(2) * p_.g_cm_s2 * std::fmax(h_cm, Scalar(0)));
+    return p_.outlet(i) * std::sqrt(Scalar(2) * p_.g_cm_s2 * (h_cm != h_cm ? h_cm : std::fmax(h_cm, Scalar(0))));
   }
 
   /// Johansson Eq. (1).

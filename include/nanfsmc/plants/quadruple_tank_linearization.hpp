@@ -26,10 +26,12 @@
 namespace nanfsmc {
 
 /// Equilibrium levels h0 [cm] for constant pump voltages v [V] (negative voltages taken as 0).
-/// Levels above the tank height are returned as computed (the tank would overflow).
+/// Levels above the tank height are returned as computed (the tank would overflow). Throws
+/// std::invalid_argument for a non-finite voltage.
 template <typename Scalar>
 typename QuadrupleTank<Scalar>::State quadruple_tank_equilibrium(const typename QuadrupleTank<Scalar>::Params& p,
                                                                const typename QuadrupleTank<Scalar>::Input& v_V) {
+  for (int i = 0; i < 2; ++i) throw_if_error(detail::require_finite("v_V", v_V(i), i));
   const Scalar f1 = p.k1_cm3_Vs * std::fmax(v_V(0), Scalar(0)), f2 = p.k2_cm3_Vs * std::fmax(v_V(1), Scalar(0));
   const Scalar q3 = (Scalar(1) - p.gamma2) * f2, q4 = (Scalar(1) - p.gamma1) * f1;  // = a3 sqrt(2 g h3), a4 sqrt(2 g h4)
   const Scalar q1 = p.gamma1 * f1 + q3, q2 = p.gamma2 * f2 + q4;
@@ -53,9 +55,12 @@ struct QuadrupleTankOperatingPoint {
 };
 
 /// Voltages that hold the lower tanks at (h1_cm, h2_cm) at equilibrium, with the upper levels.
+/// Throws std::invalid_argument for a non-finite level.
 template <typename Scalar>
 QuadrupleTankOperatingPoint<Scalar> quadruple_tank_operating_point(const typename QuadrupleTank<Scalar>::Params& p,
                                                                    Scalar h1_cm, Scalar h2_cm) {
+  throw_if_error(detail::require_finite("h1_cm", h1_cm));
+  throw_if_error(detail::require_finite("h2_cm", h2_cm));
   QuadrupleTankOperatingPoint<Scalar> op;
   const Scalar q1 = p.outlet1_cm2 * std::sqrt(Scalar(2) * p.g_cm_s2 * std::fmax(h1_cm, Scalar(0)));
   const Scalar q2 = p.outlet2_cm2 * std::sqrt(Scalar(2) * p.g_cm_s2 * std::fmax(h2_cm, Scalar(0)));

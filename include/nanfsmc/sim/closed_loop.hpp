@@ -19,6 +19,12 @@
 // The trace records u_hat, u_sd, S and delta_bar when the diagnostics have those members
 // (ChannelDiagnostics of the adaptive controllers), zeros otherwise (PidDiagnostics, none).
 // The trace's output_unit / input_unit are the plant's.
+//
+// The rig's input limits [u_min, u_max] come after the controller's own: when they clip a command,
+// that sample's status carries Status::actuator_clipped (the command the controller computed is
+// not the one applied). rig_limits_mismatch(controller, rig) says beforehand whether that can
+// happen: it names the rig limit that lies inside the controller's range (a warning, never thrown
+// by the runner). The controller's and the plant's Scalar must be the same type.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -92,6 +98,49 @@ struct LoopSample {
   Status status;
 };
 
+namespace detail {
+template <typename C, typename = void>
+struct has_siso_limits : std::false_type {};
+template <typename C>
+struct has_siso_limits<C, std::void_t<decltype(std::declval<const C&>().params().u_min),
+                                      decltype(std::declval<const C&>().params().u_max)>> : std::true_type {};
+template <typename C, typename = void>
+struct has_channel_limits : std::false_type {};
+template <typename C>
+struct has_channel_limits<C, std::void_t<decltype(std::declval<const C&>().params().channel[0].u_min),
+                                         decltype(std::declval<const C&>().params().channel[0].u_max)>> : std::true_type {};
+template <typename Scalar>
+ConfigError limits_inside(Scalar u_min, Scalar u_max, const RigConfig<Scalar>& rig, int channel) {
+  ConfigError e;
+  if (rig.u_max < u_max) e = error("rig.u_max", double(rig.u_max), "below the controller's u_max: the rig clips commands (Status::actuator_clipped)");
+  else if (rig.u_min > u_min) e = error("rig.u_min", double(rig.u_min), "above the controller's u_min: the rig clips commands (Status::actuator_clipped)");
+  e.channel = e.ok() ? -1 : channel;
+  return e;
+}
+}  // namespace detail
+
+/// A warning, not an error: the rig limit ("rig.u_max" or "rig.u_min", with the controller channel
+/// for a MIMO controller) that lies inside the controller's command range, so that the rig can clip
+/// a command the controller takes as applied; ok when the rig's range holds the controller's, or
+/// when the controller has no u_min / u_max in its params().
+template <typename Controller, typename Scalar>
+ConfigError rig_limits_mismatch(const Controller& controller, const RigConfig<Scalar>& rig) {
+  if constexpr (detail::has_siso_limits<Controller>::value) {
+    const auto& p = controller.params();
+    return detail::limits_inside(Scalar(p.u_min), Scalar(p.u_max), rig, -1);
+  } else if constexpr (detail::has_channel_limits<Controller>::value) {
+    const auto& p = controller.params();
+    for (int c = 0; c < int(p.channel.size()); ++c)
+      if (auto e = detail::limits_inside(Scalar(p.channel[std::size_t(c)].u_min), Scalar(p.channel[std::size_t(c)].u_max), rig, c))
+        return e;
+    return {};
+  } else {
+    (void)controller;
+    (void)rig;
+    return {};
+  }
+}
+
 /// The number of samples of a run; throws std::invalid_argument naming the parameter when the rig
 /// or the scenario is invalid for the plant (initial state outside its range, a sample count that
 /// does not fit, ...).
@@ -110,8 +159,11 @@ long validate_run(const Plant& plant, const Scenario<typename Plant::Scalar>& sc
 template <typename Plant, typename Controller, typename Observer>
 void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<typename Plant::Scalar>& scenario,
                      const RigConfig<typename Plant::Scalar>& rig, Observer&& observe) {
-  static_assert(is_plant_v<Plant>, "run_closed_loop: Plant does not satisfy plants/plant.hpp");
+  static_assert(check_plant<Plant>(), "run_closed_loop: Plant does not satisfy plants/plant.hpp (the errors above name the member)");
   using Scalar = typename Plant::Scalar;
+  static_assert(std::is_same_v<typename Controller::Scalar, Scalar>,
+                "run_closed_loop: the controller's Scalar differs from the plant's (e.g. a double controller on a "
+                "float plant): use one scalar type for both");
   using State = typename Plant::State;
   using Input = typename Plant::Input;
   using Output = typename Plant::Output;
@@ -150,7 +202,9 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
       u(0) = r.command;
       st = r.status;
     }
-    u = u.cwiseMax(rig.u_min).cwiseMin(rig.u_max);  // the rig's input limits
+    const Input u_rig = u.cwiseMax(rig.u_min).cwiseMin(rig.u_max);  // the rig's input limits
+    if ((u_rig.array() != u.array()).any()) st |= Status::actuator_clipped;
+    u = u_rig;
     const LoopSample<Plant> sample{k, t, yd, y_true, y_meas, u, st};
     if constexpr (std::is_same_v<decltype(observe(sample, std::as_const(controller))), bool>) {
       if (!observe(sample, std::as_const(controller))) return;

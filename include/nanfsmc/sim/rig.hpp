@@ -71,7 +71,8 @@ struct RigConfig {
     return {};
   }
 
-  /// The rig effects of sim/sensor.hpp and sim/actuator.hpp: each finite and >= 0.
+  /// The rig effects of sim/sensor.hpp and sim/actuator.hpp: each finite and >= 0; the dead zone
+  /// narrower than the input range, 1 / quantization finite.
   static ConfigError validate_effects(const RigConfig& r) {
     if (auto e = detail::require_non_negative("sensor_tau_s", r.sensor_tau_s)) return e;
     if (auto e = detail::require_non_negative("noise_tau_s", r.noise_tau_s)) return e;
@@ -80,6 +81,12 @@ struct RigConfig {
     if (auto e = detail::require_non_negative("quantization", r.quantization)) return e;
     if (auto e = detail::require_non_negative("pump_tau_s", r.pump_tau_s)) return e;
     if (auto e = detail::require_non_negative("pump_dead_zone", r.pump_dead_zone)) return e;
+    // a dead zone as wide as the input range would leave the pump at rest for every command
+    const Scalar reach = std::fmax(std::fabs(r.u_min), std::fabs(r.u_max));
+    if (r.pump_dead_zone > Scalar(0) && !(r.pump_dead_zone < reach))
+      return detail::error("pump_dead_zone", double(r.pump_dead_zone), "must be < max(|u_min|, |u_max|): the pump would never deliver");
+    if (r.quantization > Scalar(0) && !detail::finite(Scalar(1) / r.quantization))
+      return detail::error("quantization", double(r.quantization), "too small: 1 / quantization overflows");
     return {};
   }
 };

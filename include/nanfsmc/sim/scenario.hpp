@@ -28,6 +28,7 @@ struct ReferenceProfile {
   static ConfigError validate(const ReferenceProfile& p) {
     if (p.steps.empty()) return detail::error("reference.steps.size", 0.0, "needs at least one step");
     for (std::size_t i = 0; i < p.steps.size(); ++i) {
+      if (auto e = detail::require_finite("reference.t_s", p.steps[i].t_s, int(i))) return e;
       if (auto e = detail::require_finite("reference.value", p.steps[i].value, int(i))) return e;
       if (i > 0 && !(p.steps[i].t_s > p.steps[i - 1].t_s))
         return detail::error("reference.t_s", double(p.steps[i].t_s), "step times must be increasing", int(i));

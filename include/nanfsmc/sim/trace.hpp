@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "nanfsmc/core/config_error.hpp"
 #include "nanfsmc/core/status.hpp"
 
 namespace nanfsmc {
@@ -58,15 +59,42 @@ struct Trace {
   }
 
   std::size_t size() const { return t_s.size(); }
-  Scalar at(const std::vector<Scalar>& col, std::size_t k, int c = 0, int width = 1) const {
-    return col[k * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)];
+  /// Values per sample of `col`, one of this trace's columns (found by its address); throws
+  /// std::invalid_argument for a vector that is not one of them or a column of the wrong length.
+  std::size_t width_of(const std::vector<Scalar>& col) const {
+    for (const auto& column : columns())
+      if (&(this->*column.values) == &col) {
+        const auto width = static_cast<std::size_t>(per_sample(column.width));
+        if (col.size() != size() * width)
+          throw_if_error(detail::error(column.name, double(col.size()), "column size is not samples * values per sample"));
+        return width;
+      }
+    throw_if_error(detail::error("col", double(col.size()), "not a column of this trace"));
+    return 0;
   }
-  /// One channel of a [k*channels + c] column as its own vector.
-  std::vector<Scalar> channel(const std::vector<Scalar>& col, int c, int width) const {
+  /// Value c of sample k in column `col` (one of this trace's columns: its width is the trace's).
+  Scalar at(const std::vector<Scalar>& col, std::size_t k, int c = 0) const {
+    const std::size_t width = width_of(col);
+    if (k >= size()) throw_if_error(detail::error("k", double(k), "out of range of the samples"));
+    if (c < 0 || static_cast<std::size_t>(c) >= width) throw_if_error(detail::error("c", double(c), "out of range of the column's channels"));
+    return col[k * width + static_cast<std::size_t>(c)];
+  }
+  /// One channel c (or input, for `command`) of a column of this trace as its own vector; the
+  /// channel count is the trace's (channels, inputs or channels * weights per sample).
+  std::vector<Scalar> channel(const std::vector<Scalar>& col, int c) const {
+    const std::size_t width = width_of(col);
+    if (c < 0 || static_cast<std::size_t>(c) >= width) throw_if_error(detail::error("c", double(c), "out of range of the column's channels"));
     std::vector<Scalar> out;
     out.reserve(size());
-    for (std::size_t k = 0; k < size(); ++k) out.push_back(col[k * width + c]);
+    for (std::size_t k = 0; k < size(); ++k) out.push_back(col[k * width + static_cast<std::size_t>(c)]);
     return out;
+  }
+  /// Deprecated: the width is the trace's; `width` must equal it (std::invalid_argument otherwise).
+  [[deprecated("Trace::channel(col, c): the trace knows the column's width")]]
+  std::vector<Scalar> channel(const std::vector<Scalar>& col, int c, int width) const {
+    if (width < 0 || static_cast<std::size_t>(width) != width_of(col))
+      throw_if_error(detail::error("width", double(width), "differs from the column's values per sample"));
+    return channel(col, c);
   }
   /// Bytes one recorded sample takes in the columns above (the estimate of a run's memory).
   static std::size_t bytes_per_sample(int channels, int inputs, int weights) {
