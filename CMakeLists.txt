@@ -8,7 +8,18 @@ else()
   set(NANFSMC_TOP_LEVEL OFF)
 endif()
 
-option(NANFSMC_BUILD_TESTS "Build the GoogleTest suite" ${NANFSMC_TOP_LEVEL})
+# The tests are on by default only when top-level *and* GoogleTest is found, so that configuring
+# for a header-only install needs nothing beyond Eigen (-DNANFSMC_BUILD_TESTS=ON requires GTest).
+set(_nanfsmc_tests_default OFF)
+if(NANFSMC_TOP_LEVEL AND NOT DEFINED NANFSMC_BUILD_TESTS)
+  find_package(GTest QUIET)
+  if(GTest_FOUND)
+    set(_nanfsmc_tests_default ON)
+  else()
+    message(STATUS "nanfsmc: tests off (GoogleTest not found); -DNANFSMC_BUILD_TESTS=ON to require it")
+  endif()
+endif()
+option(NANFSMC_BUILD_TESTS "Build the GoogleTest suite" ${_nanfsmc_tests_default})
 option(NANFSMC_BUILD_EXAMPLES "Build the example programs" ${NANFSMC_TOP_LEVEL})
 option(NANFSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${NANFSMC_TOP_LEVEL})
 # The Python module is on by default only when top-level *and* the interpreter (NANFSMC_PYTHON, or
@@ -35,8 +46,12 @@ if(NANFSMC_TOP_LEVEL AND NOT DEFINED NANFSMC_BUILD_PYTHON)
 endif()
 option(NANFSMC_BUILD_PYTHON "Build the pybind11 module" ${_nanfsmc_python_default})
 # install: headers + the package config of the header-only nanfsmc::nanfsmc under share/ (one
-# config for every architecture); with the studies also nanfsmc::studies, a static library, as the
-# separate package nanfsmc_studies under lib/ (architecture-dependent).
+# config for every architecture). A plain install is that alone and needs no build:
+#   cmake -S . -B b && cmake --install b --prefix P
+# The compiled study layer nanfsmc::studies (a static library, the separate package nanfsmc_studies
+# under lib/, architecture-dependent) is the opt-in install component `studies`, added after the
+# plain install and a build of it:
+#   cmake --build b --target nanfsmc_studies && cmake --install b --component studies --prefix P
 option(NANFSMC_INSTALL "Generate the install target" ${NANFSMC_TOP_LEVEL})
 # Default on only when top-level: a project that adds nanfsmc as a subdirectory or with
 # FetchContent gets the header-only library and compiles nothing of it.

@@ -18,16 +18,19 @@ target_link_libraries(nanfsmc_studies PUBLIC nanfsmc::nanfsmc Threads::Threads)
 target_compile_options(nanfsmc_studies PRIVATE ${NANFSMC_WARNINGS})
 
 if(NANFSMC_INSTALL)
-  # a package of its own under lib/: the library is architecture-dependent, nanfsmc's config is not
+  # a package of its own under lib/: the library is architecture-dependent, nanfsmc's config is not.
+  # Only in the install component `studies` (EXCLUDE_FROM_ALL): a plain `cmake --install` stays
+  # header-only and needs no build; `cmake --install b --component studies` after building it.
   include(CMakePackageConfigHelpers)
-  install(TARGETS nanfsmc_studies EXPORT nanfsmc_studiesTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY include/nanfsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  set(_in COMPONENT studies EXCLUDE_FROM_ALL)
+  install(TARGETS nanfsmc_studies EXPORT nanfsmc_studiesTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} ${_in})
+  install(DIRECTORY include/nanfsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${_in})
   set(_dir ${CMAKE_INSTALL_LIBDIR}/cmake/nanfsmc_studies)
-  install(EXPORT nanfsmc_studiesTargets NAMESPACE nanfsmc:: DESTINATION ${_dir})
+  install(EXPORT nanfsmc_studiesTargets NAMESPACE nanfsmc:: DESTINATION ${_dir} ${_in})
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/nanfsmc_studiesConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/nanfsmc_studiesConfig.cmake INSTALL_DESTINATION ${_dir})
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/nanfsmc_studiesConfigVersion.cmake
     VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/nanfsmc_studiesConfig.cmake
-                ${CMAKE_CURRENT_BINARY_DIR}/nanfsmc_studiesConfigVersion.cmake DESTINATION ${_dir})
+                ${CMAKE_CURRENT_BINARY_DIR}/nanfsmc_studiesConfigVersion.cmake DESTINATION ${_dir} ${_in})
 endif()

@@ -42,8 +42,10 @@ add_test(NAME firmware_size
 set_tests_properties(firmware_size PROPERTIES TIMEOUT 900 LABELS firmware)
 
 # A consumer project built three ways: against the installed package (find_package), and from the
-# source tree by add_subdirectory and by FetchContent (local SOURCE_DIR, no network).
-foreach(_mode find_package add_subdirectory fetchcontent)
+# source tree by add_subdirectory and by FetchContent (local SOURCE_DIR, no network); and against the
+# package the README's install line gives (header_only_install: configure with the defaults, then
+# `cmake --install`, no build step).
+foreach(_mode find_package add_subdirectory fetchcontent header_only_install)
   set(_name consumer_${_mode})
   if(_mode STREQUAL "find_package")
     set(_name install_consumer)
@@ -103,6 +105,23 @@ foreach(_cxx g++ clang++)
     COMMAND ${_exe} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Werror
             -I${PROJECT_SOURCE_DIR}/include ${_isys} ${CMAKE_CURRENT_SOURCE_DIR}/warnings/strict_warnings.cpp)
   set_tests_properties(strict_warnings_${_cxx} PROPERTIES LABELS warnings)
+endforeach()
+
+# Readable compile errors: a plant that lacks a member, or a controller whose scalar type differs
+# from the plant's, fails with the static_assert that names it (each case must fail with that text).
+set(_nanfsmc_static_cases
+  "1|missing member `void project\\(State& x\\) const`"
+  "2|missing `struct Params` or `static ConfigError validate"
+  "3|missing `static constexpr const char\\* output_unit`"
+  "4|the controller's Scalar differs from the plant's")
+foreach(_case ${_nanfsmc_static_cases})
+  string(REPLACE "|" ";" _parts "${_case}")
+  list(GET _parts 0 _n)
+  list(GET _parts 1 _expect)
+  add_test(NAME static_assert_message_${_n}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DNANFSMC_CASE=${_n}
+            -I${PROJECT_SOURCE_DIR}/include ${_isys} ${CMAKE_CURRENT_SOURCE_DIR}/warnings/static_assert_messages.cpp)
+  set_tests_properties(static_assert_message_${_n} PROPERTIES LABELS warnings PASS_REGULAR_EXPRESSION "${_expect}")
 endforeach()
 
 # The example's command line: clear errors and exit codes (no study is run).

@@ -1,6 +1,9 @@
 # Builds and runs the consumer project (tests/consumer) against nanfsmc from SOURCE_DIR, the way
 # MODE says: find_package (install into WORK_DIR/prefix first; the config must land in
-# share/cmake/nanfsmc, architecture-independent), add_subdirectory or fetchcontent.
+# share/cmake/nanfsmc, architecture-independent), add_subdirectory or fetchcontent; header_only_install
+# runs the install line of the README as it is, with every option at its default and no build:
+#   cmake -S <source> -B <build> && cmake --install <build> --prefix <prefix>
+# and then checks that only headers and package configs were installed (no library).
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 function(run)
@@ -17,6 +20,17 @@ if(MODE STREQUAL "find_package")
   if(NOT EXISTS ${prefix}/share/cmake/nanfsmc/nanfsmcConfig.cmake)
     message(FATAL_ERROR "the package config is not under share/cmake/nanfsmc")
   endif()
+elseif(MODE STREQUAL "header_only_install")
+  run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/b)
+  run(${CMAKE_COMMAND} --install ${WORK_DIR}/b --prefix ${prefix})
+  if(NOT EXISTS ${prefix}/share/cmake/nanfsmc/nanfsmcConfig.cmake OR NOT EXISTS ${prefix}/include/nanfsmc/nanfsmc.hpp)
+    message(FATAL_ERROR "the headers or the package config were not installed under ${prefix}")
+  endif()
+  file(GLOB_RECURSE _libs ${prefix}/*.a ${prefix}/*.so ${prefix}/*.so.*)
+  if(_libs)
+    message(FATAL_ERROR "the header-only install installed libraries: ${_libs}")
+  endif()
+  set(MODE find_package)
 endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/app -G ${GENERATOR}
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release -DNANFSMC_CONSUME=${MODE} -DNANFSMC_SOURCE_DIR=${SOURCE_DIR})

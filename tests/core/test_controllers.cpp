@@ -179,6 +179,7 @@ TEST(Nanfsmc, FloatInstantiationRunsAndStaysFinite) {
 
 TEST(Pid, Eq31WithFilteredDerivative) {
   Pid<double>::Params p;
+  p.u_min = 0;  // a pump: the defaults are unbounded
   p.kp = 2;
   p.ki = 0.5;
   p.kd = 0;
@@ -240,4 +241,50 @@ TEST(Pid, DiagnosticsHoldTheThreeTermsOfEq31) {
   static_assert(std::is_same_v<Pid<double>::Diagnostics, PidDiagnostics<double>>);
   static_assert(std::is_same_v<DecentralizedPid<double, 2>::Diagnostics, PidDiagnostics<double>>);
   static_assert(std::is_same_v<MimoNanfsmc<double, 2>::Diagnostics, ChannelDiagnostics<double>>);
+}
+
+// The generic Params carry no tank numbers: unbounded limits, unit normalization, a unit P
+// controller, no start-up schedule; the tank's values are the presets'.
+TEST(NeutralDefaults, GenericParamsAreNotTheTanks) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const Pid<double>::Params pid;
+  EXPECT_EQ(pid.u_min, -inf);
+  EXPECT_EQ(pid.u_max, inf);
+  EXPECT_EQ(pid.kp, 1.0);
+  EXPECT_EQ(pid.ki, 0.0);
+  EXPECT_EQ(pid.kd, 0.0);
+  const paper::NanfsmcController<double>::Params n;
+  EXPECT_EQ(n.u_min, -inf);
+  EXPECT_EQ(n.u_max, inf);
+  EXPECT_EQ(n.surface.k_e2, 1.0);
+  EXPECT_EQ(n.surface.k_e2dot, 1.0);
+  EXPECT_EQ(n.startup.duration_s, 0.0);
+  // a negative command on a plant that needs one (a mass-spring-damper below its rest position)
+  Pid<double> c(pid);
+  const auto r = c.step(-2.0, 0.0, 0.01);
+  EXPECT_EQ(r.command, -2.0);
+  EXPECT_FALSE(has(r.status, Status::saturated_low));
+  paper::NanfsmcController<double> a(paper::nanfsmc<double>());
+  // the presets keep the paper's numbers
+  const auto pp = paper::pid<double>(1);
+  EXPECT_EQ(pp.u_min, 0.0);
+  EXPECT_EQ(pp.u_max, 12.0);
+  EXPECT_EQ(pp.ki, 0.0458);
+  EXPECT_EQ(pp.kd, 1.2);
+  const auto pn = paper::nanfsmc<double>();
+  EXPECT_EQ(pn.u_min, 0.0);
+  EXPECT_EQ(pn.u_max, 12.0);
+  EXPECT_EQ(pn.surface.k_e2, 1.0 / 30.0);
+  EXPECT_EQ(pn.surface.k_e2dot, 1.0 / 30.0);
+  EXPECT_EQ(pn.startup.duration_s, 11.0);
+  EXPECT_EQ(pn.startup.Q_inv, 0.046);
+  EXPECT_EQ(pn.startup.delta_bar, 0.3);
+  EXPECT_TRUE(a.step(10, 5, 0.01).ok());
+  // unbounded limits validate; NaN or an inverted range do not
+  auto q = pid;
+  q.u_min = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_STREQ(Pid<double>::validate(q).parameter, "u_min");
+  q = pid;
+  q.u_max = -inf;
+  EXPECT_STREQ(Pid<double>::validate(q).parameter, "u_max");
 }

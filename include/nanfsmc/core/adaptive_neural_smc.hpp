@@ -65,8 +65,10 @@ struct AdaptiveNeuralSmcParams {
   typename SmcTerm<Scalar>::Params smc{};
   StartupSchedule<Scalar> startup{};
   GainParams gain{};
-  Scalar u_min = Scalar(0);   ///< command limits [input unit] (a pump cannot drain: 0)
-  Scalar u_max = Scalar(12);  ///< the paper gives none; its figures stay below ~6 V
+  /// Command limits [input unit]: unbounded by default (state the actuator's; the paper presets:
+  /// [0, 12] V, a pump cannot drain).
+  Scalar u_min = -std::numeric_limits<Scalar>::infinity();
+  Scalar u_max = std::numeric_limits<Scalar>::infinity();
   UpdateOrder order = UpdateOrder::update_then_output;
   /// Option (not in the paper): skip the weight update while the command is clipped in the
   /// direction the update would push it (anti-windup of the neural integrator).
@@ -133,9 +135,7 @@ class AdaptiveNeuralSmc {
     if (auto e = SmcTerm<Scalar>::validate(p.smc)) return e;
     if (auto e = StartupSchedule<Scalar>::validate(p.startup)) return e;
     if (auto e = GainPolicy::validate(p.gain)) return e;
-    if (auto e = detail::require_finite("u_min", p.u_min)) return e;
-    if (auto e = detail::require_positive("u_max", p.u_max)) return e;
-    if (!(p.u_max > p.u_min)) return detail::error("u_max", double(p.u_max), "must be > u_min");
+    if (auto e = detail::validate_limits(p.u_min, p.u_max)) return e;
     if (auto e = StepGuard<Scalar>::validate(p.guard)) return e;
     return validate_operable(p);
   }
@@ -231,8 +231,8 @@ class AdaptiveNeuralSmc {
     typename AdaptiveLaw<Scalar>::Params law{};
     typename SmcTerm<Scalar>::Params smc{};
     StartupSchedule<Scalar> startup{};
-    Scalar u_min = Scalar(0);
-    Scalar u_max = Scalar(12);
+    Scalar u_min = -std::numeric_limits<Scalar>::infinity();
+    Scalar u_max = std::numeric_limits<Scalar>::infinity();
     UpdateOrder order = UpdateOrder::update_then_output;
     bool freeze_adaptation_when_saturated = false;
     typename StepGuard<Scalar>::Params guard{};

@@ -72,6 +72,14 @@ constexpr ConfigError require_finite(const char* name, S v, int index = -1) {
   if (!finite(v)) return error(name, static_cast<double>(v), "must be finite", index);
   return {};
 }
+// Command limits u_min < u_max; either may be infinite (unbounded on that side), neither NaN.
+template <typename S>
+constexpr ConfigError validate_limits(S u_min, S u_max) {
+  if (is_nan(u_min) || !(u_min < S(0) || finite(u_min))) return error("u_min", static_cast<double>(u_min), "must be finite or -inf");
+  if (is_nan(u_max) || !(u_max > S(0) || finite(u_max))) return error("u_max", static_cast<double>(u_max), "must be finite or +inf");
+  if (!(u_max > u_min)) return error("u_max", static_cast<double>(u_max), "must be > u_min");
+  return {};
+}
 }  // namespace detail
 
 /// Throws std::invalid_argument carrying `e.message()` when `e` holds an error.

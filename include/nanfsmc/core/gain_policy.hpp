@@ -69,10 +69,10 @@ class FuzzyGain {
 };
 
 /// Start-up schedule: while t < duration_s use Q_inv and delta_bar below.
-/// duration_s = 0 disables it.
+/// duration_s = 0 (the default) disables it; the paper presets: 11 s.
 template <typename Scalar>
 struct StartupSchedule {
-  Scalar duration_s = Scalar(11);   ///< [s]
+  Scalar duration_s = Scalar(0);    ///< [s]
   Scalar Q_inv = Scalar(0.046);     ///< Q_0^-1 during start-up
   Scalar delta_bar = Scalar(0.3);   ///< delta_bar during start-up [input unit]
 

@@ -11,6 +11,7 @@
 // command, guard memory); `next(s, y_d, y, dt)` is the functional step (u_k, s_{k+1}) = f(Params, s_k, ...).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "nanfsmc/core/config_error.hpp"
 #include "nanfsmc/core/derivative_filter.hpp"
@@ -30,12 +31,13 @@ class Pid {
   using Diagnostics = PidDiagnostics<Scalar>;
 
   struct Params {
-    Scalar kp = Scalar(1);        ///< [input unit/output unit]
-    Scalar ki = Scalar(0.0458);   ///< [input unit/(output unit s)]
-    Scalar kd = Scalar(1.2);      ///< [input unit s/output unit]
+    Scalar kp = Scalar(1);        ///< [input unit/output unit]; default: a unit P controller
+    Scalar ki = Scalar(0);        ///< [input unit/(output unit s)] (Table II: paper::pid())
+    Scalar kd = Scalar(0);        ///< [input unit s/output unit]
     typename DerivativeFilter<Scalar>::Params derivative{};
-    Scalar u_min = Scalar(0);     ///< command limits [input unit]
-    Scalar u_max = Scalar(12);
+    /// Command limits [input unit]: unbounded by default (the paper presets: [0, 12] V).
+    Scalar u_min = -std::numeric_limits<Scalar>::infinity();
+    Scalar u_max = std::numeric_limits<Scalar>::infinity();
     AntiWindup anti_windup = AntiWindup::none;
     Scalar kt = Scalar(1);        ///< back-calculation tracking gain [1/s] (> 0)
     DerivativeOn derivative_on = DerivativeOn::error;  ///< Eq. (31): on the error
@@ -48,9 +50,7 @@ class Pid {
     if (auto e = detail::require_non_negative("ki", p.ki)) return e;
     if (auto e = detail::require_non_negative("kd", p.kd)) return e;
     if (auto e = DerivativeFilter<Scalar>::validate(p.derivative)) return e;
-    if (auto e = detail::require_finite("u_min", p.u_min)) return e;
-    if (auto e = detail::require_positive("u_max", p.u_max)) return e;
-    if (!(p.u_max > p.u_min)) return detail::error("u_max", double(p.u_max), "must be > u_min");
+    if (auto e = detail::validate_limits(p.u_min, p.u_max)) return e;
     if (auto e = detail::require_positive("kt", p.kt)) return e;
     if (p.anti_windup == AntiWindup::back_calculation && p.ki > Scalar(0) && !detail::finite(p.kt / p.ki))
       return detail::error("ki", double(p.ki), "kt / ki overflows (back-calculation)");

@@ -1,7 +1,7 @@
 #pragma once
 // Normalized errors and the sliding surface, paper Sec. III.A and Eqs. (16)-(17):
 //   e2 = y_d - y                            Eq. (17)
-//   e_bar = k_e2 e2,  e_bar_dot = k_e2dot e2_dot   (k = 1/30 in the paper)
+//   e_bar = k_e2 e2,  e_bar_dot = k_e2dot e2_dot   (k = 1/30 in the paper; 1 by default)
 //   S = e_bar_dot + k1 e_bar                Eq. (16)
 // The text says "normalized to [0, 1]" but the RBF centres span [-1, 1] (Fig. 5): the scaling is
 // signed, optionally clipped to [-1, 1].
@@ -15,8 +15,8 @@ template <typename Scalar>
 struct SlidingSurface {
   struct Params {
     Scalar k1 = Scalar(0.1);             ///< surface slope k1 > 0, Eq. (16)
-    Scalar k_e2 = Scalar(1.0 / 30.0);    ///< normalization gain of e2 [1/output unit]
-    Scalar k_e2dot = Scalar(1.0 / 30.0); ///< normalization gain of e2_dot [s/output unit]
+    Scalar k_e2 = Scalar(1);             ///< normalization gain of e2 [1/output unit] (paper: 1/30 cm)
+    Scalar k_e2dot = Scalar(1);          ///< normalization gain of e2_dot [s/output unit] (paper: 1/30)
     bool clip_normalized = false;        ///< clip e_bar, e_bar_dot to [-1, 1]
   };
   static constexpr ConfigError validate(const Params& p) {

@@ -37,7 +37,9 @@ void add_guard_fields(FieldTable<P>& t) {
       .real("guard_hold_timeout_s", "longest hold of the last command [s] before the safe command (inf: forever)",
             [](P& p) -> auto& { return p.guard.hold_timeout_s; })
       .real("guard_safe_command", "command after a hold time-out or before configuration [command unit]",
-            [](P& p) -> auto& { return p.guard.safe_command; });
+            [](P& p) -> auto& { return p.guard.safe_command; })
+      .real("guard_dt_max_s", "longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound)",
+            [](P& p) -> auto& { return p.guard.dt_max_s; });
 }
 template <typename P>
 void add_gain_fields(FieldTable<P>& t, const FixedGain<double>*) {
