@@ -34,7 +34,7 @@ std::vector<std::vector<double>> read_csv(const std::string& name) {
 
 CoupledTank<double> unbounded_tank() {
   auto p = paper::coupled_tank<double>();
-  p.height_cm = std::numeric_limits<double>::infinity();  // the reference has no tank top
+  p.height_cm = std::numeric_limits<double>::max();  // the reference has no tank top (a finite height: inf is refused)
   return CoupledTank<double>(p);
 }
 }  // namespace

@@ -65,6 +65,15 @@ TEST(EntryChecks, RigRejectsADeadZoneWiderThanTheInputRange) {
   r = paper::rig<double>();
   r.quantization = 1e-320;  // 1 / q overflows: every measurement would be inf
   expect_names(RigConfig<double>::validate(r), "quantization");
+  // a delay as long as the run: the controller would see only the initial level (and the delay
+  // line would be allocated for 10^8 samples)
+  r = paper::rig<double>();
+  r.delay_s = 1e6;
+  expect_throw_naming([&] { (void)validate_run(CoupledTank<double>{}, paper::benchmark1<double>(), r); }, "delay_s");
+  r.delay_s = 800;  // 80,000 samples: as long as the run
+  expect_throw_naming([&] { (void)validate_run(CoupledTank<double>{}, paper::benchmark1<double>(), r); }, "delay_s");
+  r.delay_s = 3;
+  EXPECT_EQ(validate_run(CoupledTank<double>{}, paper::benchmark1<double>(), r), 80000);
 }
 
 TEST(EntryChecks, PlantsRejectNonFiniteParameters) {

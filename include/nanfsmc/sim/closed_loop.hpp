@@ -70,6 +70,22 @@ struct has_smc_diagnostics<D, std::void_t<decltype(std::declval<const D&>().u_ha
                                           decltype(std::declval<const D&>().S), decltype(std::declval<const D&>().delta_bar)>>
     : std::true_type {};
 struct NoDiagnostics {};
+/// The controller's scalar type: its Scalar, else (a SISO controller without one) the type of its
+/// step's command for plant-Scalar arguments, else S itself (a MIMO step on S vectors).
+template <typename C, typename S, typename = void>
+struct controller_scalar_of {
+  using type = S;
+};
+template <typename C, typename S>
+struct controller_scalar_of<C, S, std::enable_if_t<!is_mimo<C>::value, std::void_t<decltype(std::declval<C&>().step(S(), S(), S()).command)>>> {
+  using type = std::decay_t<decltype(std::declval<C&>().step(S(), S(), S()).command)>;
+};
+template <typename C, typename S, typename = void>
+struct controller_scalar : controller_scalar_of<C, S> {};
+template <typename C, typename S>
+struct controller_scalar<C, S, std::void_t<typename C::Scalar>> {
+  using type = typename C::Scalar;
+};
 template <typename Scalar, typename D>
 void record_smc_diagnostics(Trace<Scalar>& tr, const D& d) {
   if constexpr (has_smc_diagnostics<D>::value) {
@@ -143,7 +159,8 @@ ConfigError rig_limits_mismatch(const Controller& controller, const RigConfig<Sc
 
 /// The number of samples of a run; throws std::invalid_argument naming the parameter when the rig
 /// or the scenario is invalid for the plant (initial state outside its range, a sample count that
-/// does not fit, ...).
+/// does not fit, a transport delay as long as the run: the controller would never see the plant, and
+/// the delay line would hold more samples than the run has, ...).
 template <typename Plant>
 long validate_run(const Plant& plant, const Scenario<typename Plant::Scalar>& scenario,
                   const RigConfig<typename Plant::Scalar>& rig) {
@@ -151,6 +168,8 @@ long validate_run(const Plant& plant, const Scenario<typename Plant::Scalar>& sc
   throw_if_error(Scenario<typename Plant::Scalar>::validate_for(scenario, plant));
   long n = 0;
   throw_if_error(rig.sample_count(scenario.duration_s, n));
+  if (long(rig.delay_samples()) >= n)
+    throw_if_error(detail::error("delay_s", double(rig.delay_s), "must be shorter than the scenario's duration_s"));
   return n;
 }
 
@@ -161,7 +180,7 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
                      const RigConfig<typename Plant::Scalar>& rig, Observer&& observe) {
   static_assert(check_plant<Plant>(), "run_closed_loop: Plant does not satisfy plants/plant.hpp (the errors above name the member)");
   using Scalar = typename Plant::Scalar;
-  static_assert(std::is_same_v<typename Controller::Scalar, Scalar>,
+  static_assert(std::is_same_v<typename detail::controller_scalar<Controller, Scalar>::type, Scalar>,
                 "run_closed_loop: the controller's Scalar differs from the plant's (e.g. a double controller on a "
                 "float plant): use one scalar type for both");
   using State = typename Plant::State;
