@@ -10,9 +10,10 @@
 // normalized error in a MIMO controller).
 //
 // Real-time contract of `step`: no allocation, no exceptions, no I/O, O(Inputs * Neurons) time.
-// A non-finite sample or dt <= 0 leaves the state untouched and returns the last command; so does
-// a measurement the plausibility guards (Params::guard, off by default) reject. A hold longer than
-// guard.hold_timeout_s, and a step before any successful configure(), return the safe command.
+// A non-finite sample or dt <= 0 (or > guard.dt_max_s) leaves the state untouched and returns the
+// last command; so does a measurement the plausibility guards (Params::guard, off by default)
+// reject. A hold longer than guard.hold_timeout_s, and a step before any successful configure(),
+// return the safe command.
 //
 // State as data: the controller is (Params, State) with State = (w, derivative filter memory
 // (e2_{k-1}, e2_dot_{k-1}, primed), start-up clock t_k (with its compensation term), last command
