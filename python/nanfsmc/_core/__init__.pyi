@@ -669,6 +669,7 @@ the command was clipped."""
     not_configured = 128
     reference_clamped = 256
     hold_timeout = 512
+    actuator_clipped = 1024
 class AdaptationForm(str, enum.Enum):
     """Discrete form of the adaptive law, Eq. (26)."""
     per_sample = 'per_sample'
@@ -798,6 +799,7 @@ class Nanfsmc:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Nanfsmc:
@@ -806,7 +808,7 @@ class Nanfsmc:
         ...
     def __getstate__(self) -> tuple[dict, dict]:
         ...
-    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., e: float | numpy.typing.ArrayLike = ..., delta_bar: float | numpy.typing.ArrayLike = ..., delta_bar_scale: float | None = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
+    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., e: float | numpy.typing.ArrayLike = ..., delta_bar: float | numpy.typing.ArrayLike = ..., delta_bar_scale: float | None = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ..., guard_dt_max_s: float = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -911,6 +913,7 @@ class Ansmc:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Ansmc:
@@ -919,7 +922,7 @@ class Ansmc:
         ...
     def __getstate__(self) -> tuple[dict, dict]:
         ...
-    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., delta_bar: float = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
+    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., delta_bar: float = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ..., guard_dt_max_s: float = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1008,6 +1011,7 @@ class Pid:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Pid:
@@ -1016,7 +1020,7 @@ class Pid:
         ...
     def __getstate__(self) -> tuple[dict, dict]:
         ...
-    def __init__(self, *, case: int = ..., kp: float = ..., ki: float = ..., kd: float = ..., derivative_tau_s: float = ..., u_min: float = ..., u_max: float = ..., anti_windup: AntiWindup | str = ..., kt: float = ..., derivative_on: DerivativeOn | str = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
+    def __init__(self, *, case: int = ..., kp: float = ..., ki: float = ..., kd: float = ..., derivative_tau_s: float = ..., u_min: float = ..., u_max: float = ..., anti_windup: AntiWindup | str = ..., kt: float = ..., derivative_on: DerivativeOn | str = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ..., guard_dt_max_s: float = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1105,6 +1109,7 @@ class MimoNanfsmc:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     ), pairing (plant input per channel).
     """
     channels: typing.ClassVar[int] = 2
@@ -1198,6 +1203,7 @@ class MimoAnsmc:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     ), pairing (plant input per channel).
     """
     channels: typing.ClassVar[int] = 2
@@ -1275,6 +1281,7 @@ class DecentralizedPid:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     ), pairing (plant input per channel).
     """
     channels: typing.ClassVar[int] = 2
@@ -1366,6 +1373,7 @@ class MimoNanfsmcCross:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     ), pairing (plant input per channel), cross (the channels whose e_bar feed each RBF).
     """
     channels: typing.ClassVar[int] = 2
@@ -2270,5 +2278,5 @@ def transients(t_s: typing.Any, reference: typing.Any, output: typing.Any, event
 QTS_CONTROLLERS: dict = {'nanfsmc': 'NANFSMC', 'ansmc': 'ANSMC', 'pid': 'PID', 'nanfsmc_cross': 'NANFSMC+x'}
 QTS_PAIRINGS: tuple = ('rga', 'diagonal', 'swapped')
 QTS_SETTINGS: tuple = ('P-', 'P+')
-STATUS_FLAGS: dict = {'ok': 0, 'measurement_invalid': 1, 'reference_invalid': 2, 'dt_invalid': 4, 'saturated_low': 8, 'saturated_high': 16, 'internal_fault': 32, 'measurement_implausible': 64, 'not_configured': 128, 'reference_clamped': 256, 'hold_timeout': 512}
+STATUS_FLAGS: dict = {'ok': 0, 'measurement_invalid': 1, 'reference_invalid': 2, 'dt_invalid': 4, 'saturated_low': 8, 'saturated_high': 16, 'internal_fault': 32, 'measurement_implausible': 64, 'not_configured': 128, 'reference_clamped': 256, 'hold_timeout': 512, 'actuator_clipped': 1024}
 __version__: str = '0.2.0'
