@@ -28,6 +28,7 @@ nanfsmc_add_gtest(test_plant_sim
   sim/test_rig_substeps.cpp
   sim/test_trace_csv.cpp)
 nanfsmc_add_gtest(test_closed_loop sim/test_closed_loop.cpp)
+nanfsmc_add_gtest(test_entry_checks sim/test_entry_checks.cpp)
 nanfsmc_add_gtest(test_studies studies/test_engine.cpp studies/test_verdict.cpp)
 target_link_libraries(test_studies PRIVATE nanfsmc::studies)
 nanfsmc_add_gtest(test_fast_paths core/test_fast_paths.cpp)
@@ -45,8 +46,10 @@ add_test(NAME setup_logic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_
 set_tests_properties(setup_logic PROPERTIES TIMEOUT 120 LABELS setup)
 
 # A consumer project built three ways: against the installed package (find_package), and from the
-# source tree by add_subdirectory and by FetchContent (local SOURCE_DIR, no network).
-foreach(_mode find_package add_subdirectory fetchcontent)
+# source tree by add_subdirectory and by FetchContent (local SOURCE_DIR, no network); and against the
+# package the README's install line gives (header_only_install: configure with the defaults, then
+# `cmake --install`, no build step).
+foreach(_mode find_package add_subdirectory fetchcontent header_only_install)
   set(_name consumer_${_mode})
   if(_mode STREQUAL "find_package")
     set(_name install_consumer)
@@ -106,6 +109,23 @@ foreach(_cxx g++ clang++)
     COMMAND ${_exe} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Werror
             -I${PROJECT_SOURCE_DIR}/include ${_isys} ${CMAKE_CURRENT_SOURCE_DIR}/warnings/strict_warnings.cpp)
   set_tests_properties(strict_warnings_${_cxx} PROPERTIES LABELS warnings)
+endforeach()
+
+# Readable compile errors: a plant that lacks a member, or a controller whose scalar type differs
+# from the plant's, fails with the static_assert that names it (each case must fail with that text).
+set(_nanfsmc_static_cases
+  "1|missing member `void project\\(State& x\\) const`"
+  "2|missing `struct Params` or `static ConfigError validate"
+  "3|missing `static constexpr const char\\* output_unit`"
+  "4|the controller's Scalar differs from the plant's")
+foreach(_case ${_nanfsmc_static_cases})
+  string(REPLACE "|" ";" _parts "${_case}")
+  list(GET _parts 0 _n)
+  list(GET _parts 1 _expect)
+  add_test(NAME static_assert_message_${_n}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DNANFSMC_CASE=${_n}
+            -I${PROJECT_SOURCE_DIR}/include ${_isys} ${CMAKE_CURRENT_SOURCE_DIR}/warnings/static_assert_messages.cpp)
+  set_tests_properties(static_assert_message_${_n} PROPERTIES LABELS warnings PASS_REGULAR_EXPRESSION "${_expect}")
 endforeach()
 
 # The example's command line: clear errors and exit codes (no study is run).
