@@ -80,6 +80,7 @@ if(NANFSMC_INSTALL)
   include(CMakePackageConfigHelpers)
   install(TARGETS nanfsmc EXPORT nanfsmcTargets)
   install(DIRECTORY include/nanfsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/nanfsmc)
   install(EXPORT nanfsmcTargets NAMESPACE nanfsmc:: DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/nanfsmc)
   configure_package_config_file(cmake/nanfsmcConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/nanfsmcConfig.cmake
