@@ -58,15 +58,23 @@ enum class UpdateOrder {
 /// Params or ConstexprParams).
 template <typename Scalar, typename RbfParams, typename GainParams>
 struct AdaptiveNeuralSmcParams {
+  /// RBF network: centres and widths rho (Eqs. 7-8). Plant-scaled through the normalized errors.
   RbfParams rbf{};
+  /// Sliding surface (Eq. 16) and the error normalization k_e2, k_e2dot (plant-scaled: 1 / error range).
   typename SlidingSurface<Scalar>::Params surface{};
+  /// Filter of the error derivative e2_dot (time constant tau_s [s]).
   typename DerivativeFilter<Scalar>::Params derivative{};
+  /// Adaptive law of w (Eq. 26): gain Q_inv, discrete form, bounded-adaptation options.
   typename AdaptiveLaw<Scalar>::Params law{};
+  /// Robust term u_sd (Eq. 28): gamma, b_lower, boundary layer.
   typename SmcTerm<Scalar>::Params smc{};
+  /// Start-up schedule: Q_inv and delta_bar used for the first duration_s seconds.
   StartupSchedule<Scalar> startup{};
+  /// The gain policy's parameters: FixedGain (delta_bar, ANSMC) or the TS table (NANFSMC).
   GainParams gain{};
   Scalar u_min = Scalar(0);   ///< command limits [input unit] (a pump cannot drain: 0)
   Scalar u_max = Scalar(12);  ///< the paper gives none; its figures stay below ~6 V
+  /// Order of the weight update and the network output in a step (Fig. 6: update first).
   UpdateOrder order = UpdateOrder::update_then_output;
   /// Option (not in the paper): skip the weight update while the command is clipped in the
   /// direction the update would push it (anti-windup of the neural integrator).
@@ -78,18 +86,25 @@ struct AdaptiveNeuralSmcParams {
 /// Where a controller keeps the settings step() reads (see the header comment): in the object,
 /// written by configure() (default) ...
 struct RuntimeSettings {
+  /// The settings type is stored as it is.
   template <typename Settings>
   using Holder = Settings;
+  /// Settings are written by configure() at run time.
   static constexpr bool kRuntime = true;
 };
 /// ... or as the constants of a constexpr P (a ConstexprParams; the controller is then configured
 /// by configure(Verified<P>{}) only). The members mirror AdaptiveNeuralSmc's Settings.
 template <const auto& P>
 struct ConstexprSettings {
+  /// The holder is this type itself: its members are P's constants.
   template <typename Settings>
   using Holder = ConstexprSettings;
+  /// Settings are compile-time constants; only configure(Verified<P>{}) configures.
   static constexpr bool kRuntime = false;
+  /// The constexpr parameters P.
   static constexpr const auto& params = P;
+  /// @{
+  /// P's fields that step() reads, as compile-time constants.
   static constexpr auto surface = P.surface;
   static constexpr auto law = P.law;
   static constexpr auto smc = P.smc;
@@ -99,26 +114,49 @@ struct ConstexprSettings {
   static constexpr auto order = P.order;
   static constexpr auto freeze_adaptation_when_saturated = P.freeze_adaptation_when_saturated;
   static constexpr auto guard = P.guard;
+/// @}
 };
 
+/// The adaptive neural sliding-mode controller of one channel (paper Sec. III, Fig. 6):
+/// u = u_hat + u_sd (Eq. 13) with u_hat = h^T w from an RBF network adapted online (Eqs. 6-9, 26)
+/// and the sliding-mode term u_sd (Eq. 28) whose gain delta_bar comes from the GainPolicy.
+/// \n \tparam Scalar_ float or double.
+/// \tparam Neurons_ number of RBF neurons (15 in the paper).
+/// \tparam GainPolicy_ FixedGain (ANSMC) or FuzzyGain (NANFSMC).
+/// \tparam Inputs_ RBF inputs: e_bar, e_bar_dot and Inputs_ - 2 extra inputs given to step().
+/// \tparam SettingsStore_ RuntimeSettings (default) or ConstexprSettings<P> (firmware).
+/// \n step() allocates nothing, throws nothing and runs in O(Inputs * Neurons). A rejected sample
+/// (a fault bit in the Status) leaves the state untouched and returns the last command.
 template <typename Scalar_, int Neurons_, typename GainPolicy_, int Inputs_ = 2, typename SettingsStore_ = RuntimeSettings>
 class AdaptiveNeuralSmc {
   static_assert(Inputs_ >= 2, "AdaptiveNeuralSmc: the first two RBF inputs are e_bar and e_bar_dot");
 
  public:
+  /// The scalar type (float or double).
   using Scalar = Scalar_;
+  /// FixedGain (ANSMC) or FuzzyGain (NANFSMC).
   using GainPolicy = GainPolicy_;
+  /// Where the settings live: RuntimeSettings or ConstexprSettings<P>.
   using SettingsStore = SettingsStore_;
+  /// Number of RBF neurons.
   static constexpr int Neurons = Neurons_;
+  /// Number of RBF inputs (2 + ExtraInputs).
   static constexpr int Inputs = Inputs_;
+  /// RBF inputs beyond e_bar and e_bar_dot, given to step() as `extra`.
   static constexpr int ExtraInputs = Inputs_ - 2;
+  /// The RBF network type.
   using Rbf = RbfNetwork<Scalar, Inputs, Neurons>;
+  /// The output weights w (Neurons x 1).
   using Weights = typename Rbf::Weights;
+  /// The extra RBF inputs of one step (size ExtraInputs, at least 1).
   using Extra = Eigen::Matrix<Scalar, (ExtraInputs > 0 ? ExtraInputs : 1), 1>;
+  /// What diagnostics() returns: ChannelDiagnostics.
   using Diagnostics = ChannelDiagnostics<Scalar>;
 
+  /// The parameters with a given network parameter type (Params or ConstexprParams of the network).
   template <typename RbfParams>
   using ParamsWith = AdaptiveNeuralSmcParams<Scalar, RbfParams, typename GainPolicy::Params>;
+  /// The run-time parameters (see AdaptiveNeuralSmcParams for every field).
   using Params = ParamsWith<typename Rbf::Params>;
   /// The same fields as a literal type: a constexpr configuration (see the header comment).
   using ConstexprParams = ParamsWith<typename Rbf::ConstexprParams>;
@@ -249,15 +287,20 @@ class AdaptiveNeuralSmc {
   /// holds only those configure(Verified<P>{}) reads.
   template <const ConstexprParams& P>
   struct Verified {
+    /// verify(P): the compile-time check's result (ok, or static_assert fails).
     static constexpr ConfigError error = verify(P);
     static_assert(error.ok(), "nanfsmc: invalid constexpr parameters: Controller::verify(P) names the parameter");
+    /// The gain policy configured from P.gain at compile time.
     static constexpr GainPolicy gain = [] {
       GainPolicy g{};
       (void)g.configure(P.gain);
       return g;
     }();
+    /// P's network, as a constant.
     static constexpr typename Rbf::ConstexprParams rbf = P.rbf;
+    /// P's derivative filter, as a constant.
     static constexpr typename DerivativeFilter<Scalar>::Params derivative = P.derivative;
+    /// P's other settings, as a constant.
     static constexpr Settings settings = settings_of(P);
   };
 
@@ -309,9 +352,11 @@ class AdaptiveNeuralSmc {
   struct Pending {
     Diagnostics diag;                        ///< what the step computed; diag.status, diag.command: its result
     Scalar w[Rbf::kLanes];                   ///< w after Eq. (26), on lanes
+    /// The measurement [output unit] and dt [s] of the prepared step.
     Scalar measurement = 0, dt_s = 0;
     bool freeze = false;                     ///< keep the old w (freeze_adaptation_when_saturated)
   };
+  /// First phase of step(): computes the step into s from the current state, changes nothing.
   NANFSMC_ALWAYS_INLINE void prepare(Pending& s, Scalar reference, Scalar measurement, Scalar dt_s, const Extra& extra = Extra::Zero()) const noexcept {
     const auto& w_old = rbf_.lane_weights();  // the working copy of w, written on every path
     for (std::size_t i = 0; i < Rbf::kLanes; ++i) s.w[i] = w_old[i];
@@ -382,11 +427,15 @@ class AdaptiveNeuralSmc {
   };
   /// The result, next state and diagnostics of one functional step.
   struct Transition {
+    /// The command and status of the step.
     StepResult<Scalar> result;
+    /// The state after the step.
     State state;
+    /// The diagnostics of the step.
     Diagnostics diagnostics;
   };
 
+  /// The controller's state (a copy): weights, filter memory, clock, last command, guard memory.
   State state() const { return {rbf_.weights(), derivative_.state(), elapsed_s_, elapsed_carry_, u_last_, guard_.state()}; }
   /// Non-throwing; leaves the controller unchanged on error (a non-finite value, u_last outside
   /// [u_min, u_max], a negative clock).
@@ -400,6 +449,8 @@ class AdaptiveNeuralSmc {
     if (!(s.u_last >= p_.u_min && s.u_last <= p_.u_max)) return detail::error("u_last", double(s.u_last), "must be within [u_min, u_max]");
     return {};
   }
+  /// Sets the state after validate_state(); resets the diagnostics (command = u_last). Non-throwing:
+  /// returns the error and leaves the controller unchanged when s is invalid.
   ConfigError set_state(const State& s) {
     if (auto e = validate_state(s)) return e;
     rbf_.set_weights(s.w);
@@ -427,10 +478,15 @@ class AdaptiveNeuralSmc {
     return {r, c.state(), c.diag_};
   }
 
+  /// The intermediate values of the last step (e2, e2_dot, S, u_hat, u_sd, delta_bar, Q_inv, command,
+  /// status). After a rejected step only `status` and `command` (the held or safe command) are new: e2,
+  /// e2_dot, S, u_hat, u_sd, delta_bar and Q_inv still hold the last accepted step's values.
   const Diagnostics& diagnostics() const { return diag_; }
   /// w, Eq. (9) (a copy).
   Weights weights() const { return rbf_.weights(); }
+  /// The RBF network (centres, widths, weights).
   const Rbf& network() const { return rbf_; }
+  /// The gain policy (its delta_bar table or constant).
   const GainPolicy& gain_policy() const { return gain_; }
   /// The parameters as configured, rebuilt from the parts that hold them (not stored twice).
   Params params() const {
@@ -449,8 +505,11 @@ class AdaptiveNeuralSmc {
     p.guard = p_.guard;
     return p;
   }
+  /// Time since the last reset [s], the start-up schedule's clock.
   Scalar elapsed_s() const { return elapsed_s_; }
+  /// The last command [input unit] (the one held after a rejected sample).
   Scalar last_command() const { return u_last_; }
+  /// True while the start-up schedule applies (elapsed_s() < startup.duration_s).
   bool in_startup() const { return elapsed_s_ < p_.startup.duration_s; }
 
  private:

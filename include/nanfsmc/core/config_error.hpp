@@ -20,7 +20,7 @@ struct ConfigError {
   int channel = -1;                 ///< MIMO channel whose parameter it is, -1 otherwise
 
   constexpr bool ok() const { return parameter == nullptr; }
-  explicit constexpr operator bool() const { return !ok(); }  // true when there is an error
+  explicit constexpr operator bool() const { return !ok(); }  ///< true when there is an error
   /// True when the error names `name` (compares the text: usable in a static_assert).
   constexpr bool names(const char* name) const {
     if (ok() || name == nullptr) return false;

@@ -37,7 +37,9 @@ template <typename Scalar, int Channels>
 struct MimoStepResult {
   Eigen::Matrix<Scalar, Channels, 1> command;    ///< commands per plant input [input unit], always finite
   Status status = Status::ok;                ///< OR of the channel statuses
+  /// Status of each channel (indexed by channel, not plant input).
   std::array<Status, std::size_t(Channels)> channel_status{};
+  /// True when no fault bit is set (the step was accepted).
   bool ok() const { return !is_fault(status); }
 };
 
@@ -67,23 +69,38 @@ constexpr std::array<std::array<int, std::size_t(E)>, std::size_t(N)> next_chann
 }
 }  // namespace detail
 
+/// A MIMO controller of Channels SISO channels (NANFSMC, ANSMC or PID), each driving one plant
+/// input (pairing). The step is atomic: a fault on any channel leaves every channel's state
+/// untouched and returns the last command vector.
+/// \n \tparam Channel_ the SISO controller type of every channel.
+/// \tparam Channels_ the number of channels (= plant outputs = plant inputs).
 template <typename Channel_, int Channels_>
 class MimoController : public detail::neurons_of<Channel_> {
   static_assert(Channels_ >= 1, "MimoController: Channels must be >= 1");
 
  public:
+  /// The SISO controller type of each channel.
   using Channel = Channel_;
+  /// The scalar type.
   using Scalar = typename Channel::Scalar;
+  /// The number of channels.
   static constexpr int channels = Channels_;
+  /// Extra RBF inputs per channel (the other channels' e_bar); 0 for PID.
   static constexpr int ExtraInputs = detail::extra_inputs_of<Channel>::value;
+  /// Slots of Params::cross per channel (ExtraInputs, at least 1).
   static constexpr int CrossSlots = ExtraInputs > 0 ? ExtraInputs : 1;
   static constexpr std::size_t Size = std::size_t(Channels_);      ///< Channels as a std::array size
+  /// CrossSlots as a std::array size.
   static constexpr std::size_t CrossSize = std::size_t(CrossSlots);
+  /// A vector over channels (references, measurements) or plant inputs (commands).
   using Vector = Eigen::Matrix<Scalar, Channels_, 1>;
+  /// The result of step().
   using Result = MimoStepResult<Scalar, Channels_>;
   using Diagnostics = typename Channel::Diagnostics;  ///< the channel's own (ChannelDiagnostics or PidDiagnostics)
+  /// The parameters of one channel.
   using ChannelParams = typename Channel::Params;
 
+  /// The parameters: one channel parameter set each, the pairing and the cross inputs.
   struct Params {
     std::array<ChannelParams, Size> channel{};                      ///< one SISO parameter set per channel
     std::array<int, Size> pairing = detail::identity_pairing<Channels_>();  ///< plant input driven by channel c
@@ -126,6 +143,7 @@ class MimoController : public detail::neurons_of<Channel_> {
     reset();
     return {};
   }
+  /// Resets every channel (w <- 0, filters, clocks); the commands become the channels' held ones.
   void reset() {
     for (int c = 0; c < channels; ++c) {
       auto& ch = channels_[std::size_t(c)];
@@ -204,13 +222,16 @@ class MimoController : public detail::neurons_of<Channel_> {
 
   /// State as data: the channels' states (the last command vector follows from them and the pairing).
   struct State {
+    /// The state of each channel.
     std::array<typename Channel::State, Size> channel{};
   };
+  /// The controller's state (a copy).
   State state() const {
     State s;
     for (int c = 0; c < channels; ++c) s.channel[std::size_t(c)] = channels_[std::size_t(c)].state();
     return s;
   }
+  /// Non-throwing check of a state: the first invalid channel's error, naming the channel.
   ConfigError validate_state(const State& s) const {
     for (int c = 0; c < channels; ++c)
       if (auto e = channels_[std::size_t(c)].validate_state(s.channel[std::size_t(c)])) {
@@ -231,8 +252,11 @@ class MimoController : public detail::neurons_of<Channel_> {
     rejected_ = false;  // diagnostics from the channels
     return {};
   }
+  /// The result and next state of one functional step.
   struct Transition {
+    /// The commands and status of the step.
     Result result;
+    /// The state after the step.
     State state;
   };
   /// The functional step: `step` from state s on a copy; this controller is unchanged.
@@ -246,13 +270,17 @@ class MimoController : public detail::neurons_of<Channel_> {
     return {r, c.state()};
   }
 
+  /// Diagnostics of channel c. After a rejected step, the channel's last accepted values with
+  /// the new status and the held command.
   const Diagnostics& diagnostics(int c) const {
     return rejected_ ? diag_[std::size_t(c)] : channels_[std::size_t(c)].diagnostics();
   }
   /// RBF weights of channel c, a copy (only for channels that have them).
   template <typename C = Channel>
   typename C::Weights weights(int c) const { return channels_[std::size_t(c)].weights(); }
+  /// The SISO controller of channel c.
   const Channel& channel(int c) const { return channels_[std::size_t(c)]; }
+  /// The parameters as configured.
   const Params& params() const { return p_; }
   /// Last command per plant input [input unit].
   const Vector& last_command() const { return u_last_; }

@@ -21,21 +21,32 @@
 namespace nanfsmc {
 
 enum class AntiWindup { none, clamping, back_calculation };
+/// Anti-windup of the PID integrator (not in the paper).
 enum class DerivativeOn { error, measurement };
+/// What the PID's derivative term differentiates.
 
+/// The PID baseline of the paper, Eq. (31): u = kp e2 + ki int e2 dt + kd e2_dot, clipped to
+/// [u_min, u_max]. The same real-time contract, guards and state-as-data as AdaptiveNeuralSmc.
+/// \tparam Scalar_ float or double.
 template <typename Scalar_>
 class Pid {
  public:
+  /// The scalar type.
   using Scalar = Scalar_;
+  /// What diagnostics() returns: PidDiagnostics.
   using Diagnostics = PidDiagnostics<Scalar>;
 
+  /// The PID gains, filter, limits, anti-windup and guards (paper Table II case 1 by default).
   struct Params {
     Scalar kp = Scalar(1);        ///< [input unit/output unit]
     Scalar ki = Scalar(0.0458);   ///< [input unit/(output unit s)]
     Scalar kd = Scalar(1.2);      ///< [input unit s/output unit]
+    /// Filter of e2_dot (tau_s [s]; 0 = raw difference).
     typename DerivativeFilter<Scalar>::Params derivative{};
     Scalar u_min = Scalar(0);     ///< command limits [input unit]
+    /// Upper command limit [input unit].
     Scalar u_max = Scalar(12);
+    /// Anti-windup of the integrator (none in Eq. 31).
     AntiWindup anti_windup = AntiWindup::none;
     Scalar kt = Scalar(1);        ///< back-calculation tracking gain [1/s] (> 0)
     DerivativeOn derivative_on = DerivativeOn::error;  ///< Eq. (31): on the error
@@ -43,6 +54,7 @@ class Pid {
     typename StepGuard<Scalar>::Params guard{};
   };
 
+  /// Checks every field; the error names the first bad parameter and its value.
   static ConfigError validate(const Params& p) {
     if (auto e = detail::require_non_negative("kp", p.kp)) return e;
     if (auto e = detail::require_non_negative("ki", p.ki)) return e;
@@ -60,8 +72,10 @@ class Pid {
     return {};
   }
 
+  /// Throws std::invalid_argument naming the bad parameter.
   explicit Pid(const Params& p) { throw_if_error(configure(p)); }
   Pid() = default;
+  /// Non-throwing configuration; resets the state. Leaves the controller unchanged on error.
   ConfigError configure(const Params& p) {
     if (auto e = validate(p)) return e;
     p_ = p;
@@ -70,6 +84,7 @@ class Pid {
     reset();
     return {};
   }
+  /// Integral and derivative filter reset; the held command becomes 0 clipped to [u_min, u_max].
   void reset() {
     integral_ = 0;
     derivative_.reset();
@@ -79,6 +94,8 @@ class Pid {
     diag_.command = u_last_;
   }
 
+  /// One control step: reference y_d and measurement y [output unit], dt since the last step [s].
+  /// No allocation, no exception; a rejected sample holds the last command.
   StepResult<Scalar> step(Scalar reference, Scalar measurement, Scalar dt_s) noexcept {
     if (!configured_) return {StepGuard<Scalar>::safe_command(p_.guard, p_.u_min, p_.u_max), Status::not_configured};
     const auto screened = guard_.screen(p_.guard, reference, measurement, dt_s);
@@ -115,18 +132,25 @@ class Pid {
     return {u, st};
   }
 
+  /// Everything a step changes.
   struct State {
     Scalar integral = 0;                                    ///< int e2 dt [output unit s]
     typename DerivativeFilter<Scalar>::State derivative{};  ///< memory of the derivative filter
     Scalar u_last = 0;                                      ///< last command [input unit]
     typename StepGuard<Scalar>::State guard{};              ///< memory of the plausibility guards
   };
+  /// The result, next state and diagnostics of one functional step.
   struct Transition {
+    /// The command and status of the step.
     StepResult<Scalar> result;
+    /// The state after the step.
     State state;
+    /// The diagnostics of the step.
     Diagnostics diagnostics;
   };
+  /// The controller's state (a copy).
   State state() const { return {integral_, derivative_.state(), u_last_, guard_.state()}; }
+  /// Non-throwing check of a state (finite values, u_last within the limits).
   ConfigError validate_state(const State& s) const {
     if (auto e = detail::require_finite("integral", s.integral)) return e;
     if (auto e = DerivativeFilter<Scalar>::validate_state(s.derivative)) return e;
@@ -156,9 +180,13 @@ class Pid {
     return {r, c.state(), c.diag_};
   }
 
+  /// The terms of the last step (e2, e2_dot, p, i, d, raw and clipped command, status). After a
+  /// rejected step only `status` and `command` are new; the other fields hold the last accepted step's.
   const Diagnostics& diagnostics() const { return diag_; }
+  /// The parameters as configured.
   const Params& params() const { return p_; }
   Scalar integral() const { return integral_; }  ///< int e2 dt [output unit s]
+  /// The last command [input unit] (the one held after a rejected sample).
   Scalar last_command() const { return u_last_; }
 
  private:

@@ -2,6 +2,7 @@
 // Status of one control step: bit flags, never an exception.
 #include <cstdint>
 
+/// Adaptive neural fuzzy sliding-mode control: controllers, plants, the virtual rig, metrics, presets.
 namespace nanfsmc {
 
 /// Underlying type of Status (a Trace stores all of it). Every fault bit lies in the low 8 bits, so a

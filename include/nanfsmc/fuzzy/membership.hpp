@@ -2,6 +2,7 @@
 // Membership functions of the Takagi-Sugeno gain table, Sec. III.B / Fig. 7.
 #include <limits>
 
+/// Membership functions of fuzzy sets.
 namespace nanfsmc::fuzzy {
 
 /// Triangle with feet a < c and peak b (a <= b <= c):

@@ -16,6 +16,7 @@
 #include "nanfsmc/sim/rig.hpp"
 #include "nanfsmc/sim/scenario.hpp"
 
+/// Presets of the DC-motor arm: plant, rig, benchmark and controller parameters scaled to it.
 namespace nanfsmc::dc_motor_arm {
 
 constexpr double kVoltageMax_V = 12;  ///< amplifier limits +-12 V

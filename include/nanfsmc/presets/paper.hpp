@@ -11,6 +11,8 @@
 #include "nanfsmc/plants/coupled_tank.hpp"
 #include "nanfsmc/presets/paper_constexpr.hpp"
 
+/// The paper's presets: controller parameters, the coupled tank, the calibrated rig, the benchmarks,
+/// the published values.
 namespace nanfsmc::paper {
 
 // The controller presets (NanfsmcController, AnsmcController, rbf(), fuzzy_table(), nanfsmc(),

@@ -71,6 +71,7 @@ typename QuadrupleTank<Scalar>::Input quadruple_tank_v0(QtsSetting s) {
   return QuadrupleTank<Scalar>::Input::Constant(s == QtsSetting::minimum_phase ? Scalar(3.00) : Scalar(3.15));
 }
 
+/// Presets of the quadruple-tank study (QTS): controllers per setting, the benchmark and its rig.
 namespace qts {
 
 constexpr int kChannels = 2;

@@ -13,6 +13,7 @@
 // seeds in README "Reliability".
 #include "nanfsmc/presets/paper.hpp"
 
+/// The robust presets: the paper's parameters plus bounded adaptation, anti-windup and guards.
 namespace nanfsmc::robust {
 
 /// Adaptation settings chosen by scripts/choose_robust.cpp (see README "Reliability").
