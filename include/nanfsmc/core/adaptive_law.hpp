@@ -33,6 +33,7 @@
 
 namespace nanfsmc {
 
+/// Discrete form of the adaptive law (Eq. 26); the paper does not say which it uses.
 enum class AdaptationForm { continuous, per_sample };
 /// How w_max bounds the weights.
 enum class WeightProjection {
@@ -40,18 +41,24 @@ enum class WeightProjection {
   ball,  ///< ||w||_2 <= w_max (radial scaling, keeps the direction of w)
 };
 
+/// The adaptive law of the RBF output weights, Eq. (26): w_dot = Q^-1 h S, w(0) = 0, with optional
+/// bounded adaptation (sigma- and e-modification, dead zone, projection; all off by default).
 template <typename Scalar>
 struct AdaptiveLaw {
+  /// Gain, discrete form and bounded-adaptation options.
   struct Params {
     Scalar Q_inv = Scalar(0.012);  ///< adaptation gain Q^-1 after start-up (> 0)
+    /// continuous (w += Q^-1 h S dt) or per_sample (w += Q^-1 h S, the preset).
     AdaptationForm form = AdaptationForm::per_sample;
     /// Optional bound on w (projection); +inf (default) is the paper's law.
     Scalar w_max = std::numeric_limits<Scalar>::infinity();
+    /// Box or ball bound (used when w_max is finite).
     WeightProjection projection = WeightProjection::box;
     Scalar sigma = Scalar(0);      ///< sigma-modification leakage (>= 0); 0 = paper
     Scalar nu = Scalar(0);         ///< e-modification leakage (>= 0); 0 = paper
     Scalar dead_zone = Scalar(0);  ///< no adaptation while |S| <= dead_zone (>= 0); 0 = paper
   };
+  /// Checks every field; the error names the first bad parameter and its value.
   static constexpr ConfigError validate(const Params& p) {
     if (auto e = detail::require_positive("Q_inv", p.Q_inv)) return e;
     if (!(p.w_max > Scalar(0))) return detail::error("w_max", double(p.w_max), "must be > 0 (or +inf)");

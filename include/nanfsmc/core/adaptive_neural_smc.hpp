@@ -352,8 +352,10 @@ class AdaptiveNeuralSmc {
   struct Pending {
     Diagnostics diag;                        ///< what the step computed; diag.status, diag.command: its result
     Scalar w[Rbf::kLanes];                   ///< w after Eq. (26), on lanes
+    ///@{
     /// The measurement [output unit] and dt [s] of the prepared step.
     Scalar measurement = 0, dt_s = 0;
+    ///@}
     bool freeze = false;                     ///< keep the old w (freeze_adaptation_when_saturated)
   };
   /// First phase of step(): computes the step into s from the current state, changes nothing.

@@ -12,6 +12,8 @@
 
 namespace nanfsmc {
 
+/// A configuration error: the parameter (as the user spells it), its element index or channel,
+/// its value and the requirement it fails. Default-constructed = no error. Constexpr, no allocation.
 struct ConfigError {
   const char* parameter = nullptr;  ///< e.g. "rho", "Ts_s"; nullptr when valid
   double value = 0.0;               ///< the offending value
@@ -19,6 +21,7 @@ struct ConfigError {
   int index = -1;                   ///< element index for array parameters, -1 otherwise
   int channel = -1;                 ///< MIMO channel whose parameter it is, -1 otherwise
 
+  /// True when there is no error.
   constexpr bool ok() const { return parameter == nullptr; }
   explicit constexpr operator bool() const { return !ok(); }  ///< true when there is an error
   /// True when the error names `name` (compares the text: usable in a static_assert).
@@ -30,6 +33,7 @@ struct ConfigError {
     return parameter[i] == name[i];
   }
 
+  /// The text, e.g. "nanfsmc: invalid parameter rho[3] = 0: must be finite and > 0" ("ok" when valid). Allocates.
   std::string message() const {
     if (ok()) return "ok";
     char buf[64];

@@ -8,17 +8,24 @@
 
 namespace nanfsmc {
 
+/// Filtered derivative of e2: tau d' + d = dx/dt, backward Euler per sample,
+/// d_k = (tau d_{k-1} + x_k - x_{k-1}) / (tau + dt); tau_s = 0 is the raw backward difference.
 template <typename Scalar>
 class DerivativeFilter {
  public:
+  /// The filter's time constant.
   struct Params {
     Scalar tau_s = Scalar(1);  ///< filter time constant [s], >= 0
   };
+  /// Checks tau_s (finite, >= 0); the error names it derivative_tau_s.
   static constexpr ConfigError validate(const Params& p) { return detail::require_non_negative("derivative_tau_s", p.tau_s); }
 
   DerivativeFilter() = default;
+  /// Throws std::invalid_argument naming the bad parameter.
   explicit DerivativeFilter(const Params& p) : p_(p) { throw_if_error(validate(p)); }
+  /// Sets the parameters without a check (the caller validated them).
   void set_params(const Params& p) { p_ = p; }
+  /// The parameters.
   const Params& params() const { return p_; }
 
   /// The derivative that `commit` would store for input x after dt_s; pure.
@@ -26,31 +33,41 @@ class DerivativeFilter {
     if (!primed_) return Scalar(0);
     return (p_.tau_s * d_ + (x - x_prev_)) / (p_.tau_s + dt_s);
   }
+  /// Stores input x and its derivative d (from peek) as the last sample.
   void commit(Scalar x, Scalar d) {
     x_prev_ = x;
     d_ = d;
     primed_ = true;
   }
+  /// peek then commit: the derivative of x after dt_s [unit of x / s].
   Scalar update(Scalar x, Scalar dt_s) {
     const Scalar d = peek(x, dt_s);
     commit(x, d);
     return d;
   }
+  /// The last derivative.
   Scalar value() const { return d_; }
+  /// Forgets the last sample: the next derivative is 0.
   void reset() { primed_ = false; d_ = Scalar(0); x_prev_ = Scalar(0); }
 
   /// The filter's whole memory: the last input x_{k-1}, the last derivative d_{k-1}, and whether
   /// there is a last sample (before the first one the derivative is 0).
   struct State {
+    /// The last input x_{k-1}.
     Scalar x_prev = 0;
+    /// The last derivative d_{k-1}.
     Scalar d = 0;
+    /// Whether there is a last sample.
     bool primed = false;
   };
+  /// The memory (a copy).
   State state() const { return {x_prev_, d_, primed_}; }
+  /// Checks a state (finite values); the error names derivative_x_prev or derivative_d.
   static ConfigError validate_state(const State& s) {
     if (auto e = detail::require_finite("derivative_x_prev", s.x_prev)) return e;
     return detail::require_finite("derivative_d", s.d);
   }
+  /// Sets the memory (validate it first).
   void set_state(const State& s) {
     x_prev_ = s.x_prev;
     d_ = s.d;

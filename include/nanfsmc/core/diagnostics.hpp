@@ -16,6 +16,7 @@ struct ChannelDiagnostics {
   Scalar delta_bar = 0;     ///< robustness gain in use [input unit]
   Scalar Q_inv = 0;         ///< adaptation gain in use
   Scalar command = 0;       ///< u = u_hat + u_sd after limits, Eq. (13) [input unit]
+  /// Status flags of the step.
   Status status = Status::ok;
 };
 
@@ -29,6 +30,7 @@ struct PidDiagnostics {
   Scalar d = 0;             ///< kd e2_dot [input unit] (derivative on the measurement: kd d(-y)/dt)
   Scalar raw_command = 0;   ///< p + i + d before the limits [input unit]
   Scalar command = 0;       ///< command after limits [input unit]
+  /// Status flags of the step.
   Status status = Status::ok;
 };
 

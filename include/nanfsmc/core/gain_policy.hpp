@@ -13,38 +13,57 @@
 
 namespace nanfsmc {
 
+/// ANSMC's gain policy: a constant delta_bar. \tparam Scalar_ float or double.
 template <typename Scalar_>
 class FixedGain {
  public:
+  /// The scalar type.
   using Scalar = Scalar_;
+  /// The constant gain.
   struct Params {
     Scalar delta_bar = Scalar(0.1);  ///< fixed robustness gain [input unit]
   };
+  /// Checks delta_bar (finite, >= 0).
   static constexpr ConfigError validate(const Params& p) { return detail::require_non_negative("delta_bar", p.delta_bar); }
   FixedGain() = default;
+  /// A policy with gain p.delta_bar (not checked).
   explicit FixedGain(const Params& p) : p_(p) {}
+  /// Checks and sets the parameters; unchanged on error.
   constexpr ConfigError configure(const Params& p) {
     if (auto e = validate(p)) return e;
     p_ = p;
     return {};
   }
+  /// The robustness gain delta_bar of Eq. (28) [input unit]: the constant, whatever e2.
   Scalar delta_bar(Scalar /*e2*/) const { return p_.delta_bar; }
+  /// The parameters.
   const Params& params() const { return p_; }
 
  private:
   Params p_{};
 };
 
+/// NANFSMC's gain policy: delta_bar from the Takagi-Sugeno table of e2, Eq. (30).
+/// \tparam Scalar_ float or double.
+/// \tparam Breakpoints the table's breakpoints (16 in the paper: 31 mirrored sets).
+/// \tparam Inference automatic (chosen by configure()), or interpolation / max_min fixed in the type.
 template <typename Scalar_, int Breakpoints, FuzzyInference Inference = FuzzyInference::automatic>
 class FuzzyGain {
  public:
+  /// The scalar type.
   using Scalar = Scalar_;
+  /// The TS table type.
   using Table = TsGainTable<Scalar, Breakpoints>;
+  /// The table's parameters (breakpoints e, gains delta_bar, inference).
   using Params = typename Table::Params;
+  /// The inference fixed by the type (automatic: none fixed).
   static constexpr FuzzyInference kInference = Inference;
+  /// Checks the table's parameters.
   static constexpr ConfigError validate(const Params& p) { return Table::validate(p); }
   FuzzyGain() = default;
+  /// Throws std::invalid_argument naming the bad parameter.
   explicit FuzzyGain(const Params& p) { throw_if_error(configure(p)); }
+  /// Checks and sets the table; refuses a table the fixed inference cannot evaluate.
   constexpr ConfigError configure(const Params& p) {
     if constexpr (Inference == FuzzyInference::automatic) {
       return table_.configure(p);
@@ -56,12 +75,15 @@ class FuzzyGain {
       return table_.configure(fixed);
     }
   }
+  /// delta_bar for error e2 [output unit], Eq. (30) [input unit].
   Scalar delta_bar(Scalar e2) const {
     if constexpr (Inference == FuzzyInference::interpolation) return table_.evaluate_interpolation(e2);
     else if constexpr (Inference == FuzzyInference::max_min) return table_.evaluate_max_min(e2);
     else return table_.evaluate(e2);
   }
+  /// The table's parameters.
   constexpr const Params& params() const { return table_.params(); }
+  /// The configured table.
   constexpr const Table& table() const { return table_; }
 
  private:
@@ -76,6 +98,7 @@ struct StartupSchedule {
   Scalar Q_inv = Scalar(0.046);     ///< Q_0^-1 during start-up
   Scalar delta_bar = Scalar(0.3);   ///< delta_bar during start-up [input unit]
 
+  /// Checks the schedule; errors name startup.duration_s, startup.Q_inv, startup.delta_bar.
   static constexpr ConfigError validate(const StartupSchedule& s) {
     if (auto e = detail::require_non_negative("startup.duration_s", s.duration_s)) return e;
     if (auto e = detail::require_positive("startup.Q_inv", s.Q_inv)) return e;

@@ -20,10 +20,10 @@
 
 namespace nanfsmc {
 
-enum class AntiWindup { none, clamping, back_calculation };
 /// Anti-windup of the PID integrator (not in the paper).
+enum class AntiWindup { none, clamping, back_calculation };
+/// What the PID's derivative term differentiates: the error (Eq. 31) or minus the measurement.
 enum class DerivativeOn { error, measurement };
-/// What the PID's derivative term differentiates.
 
 /// The PID baseline of the paper, Eq. (31): u = kp e2 + ki int e2 dt + kd e2_dot, clipped to
 /// [u_min, u_max]. The same real-time contract, guards and state-as-data as AdaptiveNeuralSmc.

@@ -48,25 +48,35 @@ enum class RbfExp {
   std_exp,  ///< std::exp per neuron (reference)
 };
 
+/// Gaussian RBF network, Eqs. (6)-(9): h_i(x) = exp(-||x - c_i||^2 / (2 rho_i^2)), u_hat = h^T w.
+/// Sizes are compile-time; no allocation after construction.
+/// \tparam Scalar_ float or double. \tparam Inputs_ input dimension. \tparam Neurons_ number of neurons.
 template <typename Scalar_, int Inputs_, int Neurons_>
 class RbfNetwork {
   static_assert(Inputs_ >= 1, "RbfNetwork: Inputs must be >= 1");
   static_assert(Neurons_ >= 1, "RbfNetwork: Neurons must be >= 1");
 
  public:
+  /// The scalar type.
   using Scalar = Scalar_;
+  /// Input dimension.
   static constexpr int Inputs = Inputs_;
+  /// Number of neurons.
   static constexpr int Neurons = Neurons_;
+  /// An input x (normalized errors).
   using Input = Eigen::Matrix<Scalar, Inputs, 1>;
   using Activations = Eigen::Matrix<Scalar, Neurons, 1>;  ///< h, Eq. (7)
   using Weights = Eigen::Matrix<Scalar, Neurons, 1>;      ///< w, Eq. (9)
   using Centres = Eigen::Matrix<Scalar, Inputs, Neurons>; ///< column i = c_i
   /// Neurons rounded up to Eigen's packet size for Scalar (1 without SIMD).
   static constexpr int Packet = Eigen::internal::packet_traits<Scalar>::size;
+  /// Neurons rounded up to a multiple of Packet: the slots the step computes on.
   static constexpr int Lanes = (Neurons + Packet - 1) / Packet * Packet;
+  /// Values on all lanes.
   using LaneArray = Eigen::Array<Scalar, Lanes, 1>;
   static constexpr std::size_t kLanes = std::size_t(Lanes);  ///< Lanes as an array bound
 
+  /// Centres and widths, in normalized units (the controller scales errors by k_e2, k_e2dot first).
   struct Params {
     Centres centres = Centres::Zero();             ///< c_i, in normalized units
     Activations rho = Activations::Constant(Scalar(1));  ///< widths rho_i (> 0)
@@ -79,6 +89,7 @@ class RbfNetwork {
     detail::LiteralMatrix<Scalar, Inputs, Neurons> centres{};  ///< c_i, in normalized units
     detail::LiteralMatrix<Scalar, Neurons, 1> rho = ones();    ///< widths rho_i (> 0)
 
+    /// Equal widths rho_i = rho (the paper: rho^2 = 0.35).
     constexpr void set_equal_width(Scalar rho_all) { rho.setConstant(rho_all); }
 
    private:
@@ -101,6 +112,7 @@ class RbfNetwork {
   }
 
   RbfNetwork() { store(ConstexprParams{}); }  // the defaults of Params, without building Eigen matrices
+  /// Throws std::invalid_argument naming the bad parameter.
   explicit RbfNetwork(const Params& p) {
     throw_if_error(validate(p));
     store(p);
@@ -150,6 +162,7 @@ class RbfNetwork {
       for (std::size_t i = 0; i < kLanes; ++i) h[i] = kPadMask.v[i] > Scalar(0) ? e[i] : Scalar(0);
     }
   }
+  /// h(x), Eq. (8), on all lanes, as an array.
   template <RbfExp E = RbfExp::lanes>
   LaneArray lane_activations(const Input& x) const {
     Scalar h[kLanes];
@@ -181,13 +194,16 @@ class RbfNetwork {
   }
   /// u_hat = h^T w, Eq. (6).
   Scalar output(const Activations& h) const { return h.dot(weights()); }
+  /// u_hat at input x: output(activations(x)).
   Scalar output_at(const Input& x) const { return output(activations(x)); }
 
   /// w, Eq. (9) (a copy: the weights are stored on the padded lanes).
   Weights weights() const { return Eigen::Map<const Weights>(w_); }
+  /// Sets w (the padding lanes become 0).
   void set_weights(const Weights& w) {
     for (int i = 0; i < Lanes; ++i) w_[i] = i < Neurons ? w(i) : Scalar(0);
   }
+  /// w <- 0, Eq. (26)'s initial condition.
   void reset_weights() {
     for (int i = 0; i < Lanes; ++i) w_[i] = Scalar(0);
   }

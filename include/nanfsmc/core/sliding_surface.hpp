@@ -11,14 +11,18 @@
 
 namespace nanfsmc {
 
+/// Normalized errors and the sliding surface, Sec. III.A and Eqs. (16)-(17):
+/// e_bar = k_e2 e2, e_bar_dot = k_e2dot e2_dot, S = e_bar_dot + k1 e_bar.
 template <typename Scalar>
 struct SlidingSurface {
+  /// Slope and normalization. k_e2 and k_e2dot are plant-scaled: 1 / the error range (30 cm tank: 1/30).
   struct Params {
     Scalar k1 = Scalar(0.1);             ///< surface slope k1 > 0, Eq. (16)
     Scalar k_e2 = Scalar(1.0 / 30.0);    ///< normalization gain of e2 [1/output unit]
     Scalar k_e2dot = Scalar(1.0 / 30.0); ///< normalization gain of e2_dot [s/output unit]
     bool clip_normalized = false;        ///< clip e_bar, e_bar_dot to [-1, 1]
   };
+  /// Checks every field; the error names the first bad parameter and its value.
   static constexpr ConfigError validate(const Params& p) {
     if (auto e = detail::require_positive("k1", p.k1)) return e;
     if (auto e = detail::require_positive("k_e2", p.k_e2)) return e;
@@ -26,9 +30,14 @@ struct SlidingSurface {
     return {};
   }
 
+  /// The normalized errors and S of one sample.
   struct Value {
+    ///@{
+    /// e_bar, e_bar_dot (RBF inputs) and S, Eq. (16).
     Scalar e_bar, e_bar_dot, S;
+    ///@}
   };
+  /// Normalizes e2 [output unit] and e2_dot [output unit/s] and evaluates S, Eq. (16).
   static Value evaluate(const Params& p, Scalar e2, Scalar e2_dot) {
     Scalar eb = p.k_e2 * e2, ebd = p.k_e2dot * e2_dot;
     if (p.clip_normalized) {

@@ -11,13 +11,17 @@
 
 namespace nanfsmc {
 
+/// The sliding-mode term of Eq. (28): u_sd = (delta_bar + gamma / (2 b_lower^2) |S|) sgn(S),
+/// with an optional boundary layer phi (sat(S / phi) instead of sgn S).
 template <typename Scalar>
 struct SmcTerm {
+  /// gamma, b_lower and the boundary layer (gamma = 0, no boundary layer in the preset).
   struct Params {
     Scalar gamma = Scalar(0);          ///< bound on |b_dot|, Assumption 3 (>= 0)
     Scalar b_lower = Scalar(1);        ///< lower bound of b(x), Assumption 2 (> 0)
     Scalar boundary_layer = Scalar(0); ///< phi >= 0; 0 = sgn(S) as in Eq. (28)
   };
+  /// Checks every field; the error names the first bad parameter and its value.
   static constexpr ConfigError validate(const Params& p) {
     if (auto e = detail::require_non_negative("gamma", p.gamma)) return e;
     if (auto e = detail::require_positive("b_lower", p.b_lower)) return e;
@@ -29,13 +33,14 @@ struct SmcTerm {
       return detail::error("boundary_layer", double(p.boundary_layer), "1 / boundary_layer overflows");
     return {};
   }
+  /// sgn(S), or sat(S / phi) with a boundary layer phi > 0.
   static Scalar switching(const Params& p, Scalar S) {
     if (p.boundary_layer > Scalar(0)) return std::clamp(S / p.boundary_layer, Scalar(-1), Scalar(1));
     return Scalar(int(S > Scalar(0)) - int(S < Scalar(0)));  // sgn: set-on-compare, no branch on a noisy sign
   }
-  /// u_sd [input unit], Eq. (28).
   /// The coefficient gamma / (2 b_lower^2) of |S| in Eq. (28).
   static constexpr Scalar gain(const Params& p) { return p.gamma / (Scalar(2) * p.b_lower * p.b_lower); }
+  /// u_sd [input unit], Eq. (28).
   static Scalar evaluate(const Params& p, Scalar delta_bar, Scalar S) {
     const Scalar abs_s = std::fabs(S);
     return (delta_bar + p.gamma / (Scalar(2) * p.b_lower * p.b_lower) * abs_s) * switching(p, S);

@@ -30,9 +30,12 @@ enum class Status : StatusBits {
 
 /// The name of every Status flag, in bit order (for front-ends and logs that print statuses).
 struct StatusName {
+  /// The flag's name, e.g. "measurement_invalid".
   const char* name;
+  /// The flag.
   Status flag;
 };
+/// ok, then one name per bit in bit order.
 inline constexpr StatusName kStatusNames[] = {
     {"ok", Status::ok},
     {"measurement_invalid", Status::measurement_invalid},
@@ -46,6 +49,7 @@ inline constexpr StatusName kStatusNames[] = {
     {"reference_clamped", Status::reference_clamped},
     {"hold_timeout", Status::hold_timeout},
 };
+/// True when kStatusNames lists the bits in order (checked by a static_assert).
 constexpr bool status_names_in_bit_order() {
   for (unsigned i = 1; i < sizeof kStatusNames / sizeof kStatusNames[0]; ++i)
     if (static_cast<unsigned>(kStatusNames[i].flag) != (1u << (i - 1))) return false;
@@ -53,15 +57,20 @@ constexpr bool status_names_in_bit_order() {
 }
 static_assert(status_names_in_bit_order(), "kStatusNames: ok, then one name per bit, in bit order");
 
+/// Union of flags.
 constexpr Status operator|(Status a, Status b) {
   return static_cast<Status>(static_cast<StatusBits>(static_cast<StatusBits>(a) | static_cast<StatusBits>(b)));
 }
+/// Intersection of flags.
 constexpr Status operator&(Status a, Status b) {
   return static_cast<Status>(static_cast<StatusBits>(static_cast<StatusBits>(a) & static_cast<StatusBits>(b)));
 }
+/// Adds flags.
 constexpr Status& operator|=(Status& a, Status b) { return a = a | b; }
+/// True when s has any bit of flag.
 constexpr bool has(Status s, Status flag) { return (s & flag) != Status::ok; }
 
+/// Every fault bit: a step with one of them was rejected.
 constexpr Status kFaultMask = Status::measurement_invalid | Status::reference_invalid | Status::dt_invalid |
                               Status::internal_fault | Status::measurement_implausible | Status::not_configured;
 static_assert(static_cast<StatusBits>(kFaultMask) <= 0xFFu, "fault bits must fit in the low byte");
@@ -74,6 +83,7 @@ template <typename Scalar>
 struct StepResult {
   Scalar command;  ///< command [input unit], always finite
   Status status;   ///< see Status
+  /// True when no fault bit is set (the step was accepted).
   constexpr bool ok() const { return !is_fault(status); }
 };
 

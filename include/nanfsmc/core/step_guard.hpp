@@ -18,21 +18,27 @@
 
 namespace nanfsmc {
 
+/// Run-time plausibility guards shared by the controllers (off by default): measurement range and
+/// rate, reference range, hold time-out, not-configured; also screens NaN/inf samples and bad dt.
 template <typename Scalar>
 class StepGuard {
   static constexpr Scalar kInf = std::numeric_limits<Scalar>::infinity();
 
  public:
+  /// The guard settings (+-inf: off). Plant-scaled: ranges and rate in the plant's output unit.
   struct Params {
     Scalar measurement_min = -kInf;       ///< plausible measurement range [output unit]
+    /// Upper end of the plausible measurement range [output unit].
     Scalar measurement_max = kInf;
     Scalar measurement_rate_max = kInf;   ///< plausible |dy/dt| [output unit/s] (> 0)
     Scalar reference_min = -kInf;         ///< allowed reference range [output unit]
+    /// Upper end of the allowed reference range [output unit].
     Scalar reference_max = kInf;
     Scalar hold_timeout_s = kInf;         ///< longest hold of the last command [s] (> 0)
     Scalar safe_command = Scalar(0);      ///< command after a hold time-out [input unit], clipped to the limits
   };
 
+  /// Checks every field; the error names the first bad parameter and its value.
   static constexpr ConfigError validate(const Params& p) {
     if (detail::is_nan(p.measurement_min)) return detail::error("measurement_min", double(p.measurement_min), "must not be NaN");
     if (detail::is_nan(p.measurement_max)) return detail::error("measurement_max", double(p.measurement_max), "must not be NaN");
@@ -49,6 +55,7 @@ class StepGuard {
     return {};
   }
 
+  /// The result of screening one sample.
   struct Screened {
     Status status;     ///< fault bits and reference_clamped
     Scalar reference;  ///< the reference, clamped to its range
@@ -92,10 +99,14 @@ class StepGuard {
     held_s_ = std::min(held_s_ + dt, std::numeric_limits<Scalar>::max());
     return timed_out(p);
   }
+  /// True when the current hold has lasted hold_timeout_s or longer.
   bool timed_out(const Params& p) const { return held_s_ >= p.hold_timeout_s; }
+  /// Length of the current hold [s].
   Scalar held_s() const { return held_s_; }
+  /// The safe command clipped to [u_min, u_max].
   static Scalar safe_command(const Params& p, Scalar u_min, Scalar u_max) { return std::clamp(p.safe_command, u_min, u_max); }
 
+  /// Forgets the memory (no accepted measurement, no hold).
   void reset() {
     y_accepted_ = since_accepted_s_ = held_s_ = last_dt_s_ = Scalar(0);
     primed_ = false;
@@ -109,13 +120,16 @@ class StepGuard {
     Scalar last_dt_s = 0;         ///< last valid dt [s]
     bool primed = false;          ///< a measurement was accepted
   };
+  /// The memory (a copy).
   State state() const { return {y_accepted_, since_accepted_s_, held_s_, last_dt_s_, primed_}; }
+  /// Checks a state (finite, non-negative times); the error names the field.
   static ConfigError validate_state(const State& s) {
     if (auto e = detail::require_finite("guard_y_accepted", s.y_accepted)) return e;
     if (auto e = detail::require_non_negative("guard_since_accepted_s", s.since_accepted_s)) return e;
     if (auto e = detail::require_non_negative("guard_held_s", s.held_s)) return e;
     return detail::require_non_negative("guard_last_dt_s", s.last_dt_s);
   }
+  /// Sets the memory (validate it first).
   void set_state(const State& s) {
     y_accepted_ = s.y_accepted;
     since_accepted_s_ = s.since_accepted_s;
