@@ -40,21 +40,30 @@ namespace nanfsmc {
 /// Inference of the TS gain table (see ts_gain_table.hpp).
 enum class FuzzyInference : unsigned char { automatic, max_min, interpolation };
 
+/// The Takagi-Sugeno gain table of Sec. III.B, Eq. (30): delta_bar(e) is the weighted average of the
+/// singletons delta_bar_i over the firing strengths of the sets on |e| (symmetric in e).
+/// Evaluated by MAX-MIN as written, or by interpolation between the two neighbouring breakpoints
+/// when the sets form the symmetric triangular partition (the same function).
+/// \tparam Scalar_ float or double. \tparam Breakpoints_ the breakpoints e_0 = 0 < e_1 < ... (16: 31 sets).
 template <typename Scalar_, int Breakpoints_>
 class TsGainTable {
   static_assert(Breakpoints_ >= 2, "TsGainTable: needs at least 2 breakpoints");
 
  public:
+  /// The scalar type.
   using Scalar = Scalar_;
+  /// Number of breakpoints.
   static constexpr int Breakpoints = Breakpoints_;
   static constexpr std::size_t kN = std::size_t(Breakpoints_);  ///< Breakpoints as an index bound
 
+  /// Breakpoints, singleton gains and inference. The breakpoints are plant-scaled [output unit].
   struct Params {
     std::array<Scalar, std::size_t(Breakpoints)> e{};          ///< breakpoints on |e|: e_0 = 0 < e_1 < ... [output unit]
     std::array<Scalar, std::size_t(Breakpoints)> delta_bar{};  ///< singleton outputs delta_bar_i (>= 0)
     FuzzyInference inference = FuzzyInference::automatic;       ///< see above; all give Eq. (30)
   };
 
+  /// Checks the table: e_0 = 0, strictly increasing finite breakpoints, gains >= 0.
   static constexpr ConfigError validate(const Params& p) {
     if (!(p.e[0] == Scalar(0))) return detail::error("e", double(p.e[0]), "e_0 must be 0 (table is symmetric in e)", 0);
     for (int i = 0; i < Breakpoints; ++i) {
@@ -68,7 +77,9 @@ class TsGainTable {
   }
 
   TsGainTable() = default;
+  /// Throws std::invalid_argument naming the bad parameter.
   explicit TsGainTable(const Params& p) { throw_if_error(configure(p)); }
+  /// Checks and sets the table, and resolves `automatic`; unchanged on error.
   constexpr ConfigError configure(const Params& p) {
     if (auto e = validate(p)) return e;
     p_ = p;
@@ -81,6 +92,7 @@ class TsGainTable {
                                                    : (partition ? FuzzyInference::interpolation : FuzzyInference::max_min);
     return {};
   }
+  /// The parameters.
   constexpr const Params& params() const { return p_; }
   /// The inference evaluate() uses: max_min or interpolation (automatic resolved at configure()).
   constexpr FuzzyInference inference() const { return mode_; }

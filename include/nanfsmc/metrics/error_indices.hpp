@@ -14,14 +14,22 @@
 
 namespace nanfsmc {
 
+/// Error indices of one run (standard definitions in seconds, rectangle rule).
 struct ErrorIndices {
+  /// @{
+  /// IAE [unit s], ISE [unit^2 s], MAE [unit], ITAE [unit s^2] (unit: the plant's output unit).
   double IAE = 0, ISE = 0, MAE = 0, ITAE = 0;
+  /// @}
+  /// Number of samples summed.
   std::size_t samples = 0;
 };
 
+/// The error indices computed one sample at a time while a run goes on.
 class ErrorIndexAccumulator {
  public:
+  /// An accumulator for samples Ts_s [s] apart.
   explicit ErrorIndexAccumulator(double Ts_s = 0) : Ts_(Ts_s) {}
+  /// Adds the error e [output unit] of the sample at time t_s [s].
   void add(double t_s, double e) {
     const double a = std::fabs(e);
     m_.IAE += a * Ts_;
@@ -29,6 +37,7 @@ class ErrorIndexAccumulator {
     m_.ITAE += t_s * a * Ts_;
     ++m_.samples;
   }
+  /// The indices of the samples so far.
   ErrorIndices result() const {
     ErrorIndices r = m_;
     r.MAE = r.samples > 0 ? r.IAE / (Ts_ * double(r.samples)) : 0.0;
@@ -43,11 +52,13 @@ class ErrorIndexAccumulator {
 /// Total variation sum |u_k - u_{k-1}|, one sample at a time.
 class TotalVariationAccumulator {
  public:
+  /// Adds the command u [input unit] of the next sample.
   void add(double u) {
     if (primed_) tv_ += std::fabs(u - last_);
     last_ = u;
     primed_ = true;
   }
+  /// sum |u_k - u_{k-1}| so far [input unit].
   double result() const { return tv_; }
 
  private:

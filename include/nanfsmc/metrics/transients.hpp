@@ -21,18 +21,28 @@
 
 namespace nanfsmc {
 
+/// Transient figures of one event (reference step or disturbance), read as in Figs. 11-12.
 struct Transient {
+  /// Time of the event [s].
   double t_event_s = 0;
+  /// Reference after the event [output unit].
   double target = 0;
+  /// Largest output after the first crossing of the target [output unit] (NaN if none).
   double peak = std::numeric_limits<double>::quiet_NaN();
+  /// Smallest output after the first crossing of the target [output unit] (NaN if none).
   double trough = std::numeric_limits<double>::quiet_NaN();
+  /// max(0, peak - target) [output unit].
   double overshoot = 0;
+  /// max(0, target - trough) [output unit].
   double undershoot = 0;
+  /// Time from the event until the output stays within +-band of the target [s] (NaN: never).
   double settling_s = std::numeric_limits<double>::quiet_NaN();
+  /// The settling band used [output unit].
   double band = 0;
   double total_variation_command = std::numeric_limits<double>::quiet_NaN();  ///< NaN when u not given
 };
 
+/// The transients of every event computed one sample at a time while a run goes on.
 class TransientAccumulator {
  public:
   TransientAccumulator() = default;
@@ -43,6 +53,7 @@ class TransientAccumulator {
     std::sort(events_.begin(), events_.end());
   }
 
+  /// Adds a sample: time t_s [s], reference and output [output unit], command [input unit].
   void add(double t_s, double reference, double output, double command = 0) {
     std::size_t seg = next_;
     while (seg < events_.size() && events_[seg] <= t_s) ++seg;
@@ -128,6 +139,8 @@ class TransientAccumulator {
   std::vector<Transient> out_;
 };
 
+/// The transients of every event in event_times_s [s] over recorded vectors (settling band +-band
+/// [output unit]; command optional, for total_variation_command).
 template <typename Scalar>
 std::vector<Transient> transients(const std::vector<Scalar>& t_s, const std::vector<Scalar>& reference,
                                   const std::vector<Scalar>& output, std::vector<double> event_times_s,

@@ -14,9 +14,12 @@
 
 namespace nanfsmc {
 
+/// The coupled tank system of the paper, Eq. (1)/(3) and Table I: two tanks in series, a pump
+/// into tank 1, y = x2 (level of tank 2). State x = (x1, x2) [cm], input u [V]. \tparam Scalar_ float or double.
 template <typename Scalar_>
 class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
  public:
+  /// The dimensions and vector types (2 states, 1 input, 1 output).
   using Base = PlantTypes<Scalar_, 2, 1, 1>;
   using typename Base::Input;
   using typename Base::Output;
@@ -25,6 +28,7 @@ class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
   static constexpr const char* output_unit = "cm";  ///< unit of y (references, errors)
   static constexpr const char* input_unit = "V";    ///< unit of u (commands)
 
+  /// Geometry and coefficients (Table I; C1, C2 and the height are not in the paper).
   struct Params {
     Scalar A1_cm2 = Scalar(16.619);    ///< Table I
     Scalar A2_cm2 = Scalar(16.619);    ///< Table I
@@ -37,6 +41,7 @@ class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
     Scalar height_cm = Scalar(30);     ///< not in the paper (Quanser tanks: 30 cm); overflow level
   };
 
+  /// Checks every field; the error names the first bad parameter and its value.
   static ConfigError validate(const Params& p) {
     if (auto e = detail::require_positive("A1_cm2", p.A1_cm2)) return e;
     if (auto e = detail::require_positive("A2_cm2", p.A2_cm2)) return e;
@@ -51,12 +56,15 @@ class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
   }
 
   CoupledTank() = default;
+  /// Throws std::invalid_argument naming the bad parameter.
   explicit CoupledTank(const Params& p) : p_(p) { throw_if_error(validate(p)); }
+  /// The parameters.
   const Params& params() const { return p_; }
 
   /// Outflow of tank i [cm^3/s]: b C sqrt(2 g max(x, 0)).
   /// (x > 0 ? x : 0 is max(x, 0), NaN -> 0 as std::fmax, without its libm call: the rig's inner loop.)
   Scalar outflow1(Scalar x1) const { return p_.b1_cm2 * p_.C1 * std::sqrt(Scalar(2) * p_.g_cm_s2 * (x1 > Scalar(0) ? x1 : Scalar(0))); }
+  /// Outflow of tank 2 [cm^3/s]: b2 C2 sqrt(2 g max(x2, 0)).
   Scalar outflow2(Scalar x2) const { return p_.b2_cm2 * p_.C2 * std::sqrt(Scalar(2) * p_.g_cm_s2 * (x2 > Scalar(0) ? x2 : Scalar(0))); }
 
   /// Eq. (1).
@@ -68,6 +76,7 @@ class CoupledTank : public PlantTypes<Scalar_, 2, 1, 1> {
     return d;
   }
   Output output(const State& x) const { return Output::Constant(x(1)); }  ///< y = x2 [cm]
+  /// Keeps the levels in [0, height_cm] (an empty tank, overflow).
   void project(State& x) const { x = x.cwiseMax(Scalar(0)).cwiseMin(p_.height_cm); }
 
   /// Steady pump voltage holding tank 2 at level2_cm: Kp u = b2 C2 sqrt(2 g x2).

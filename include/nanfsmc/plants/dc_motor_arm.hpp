@@ -19,9 +19,13 @@
 
 namespace nanfsmc {
 
+/// A geared DC motor turning an arm against gravity and Coulomb friction, in the form
+/// y'' = a(x) + b u of Eq. (4): a plant beyond tanks. State x = (theta [deg], omega [deg/s]), input u [V].
+/// \tparam Scalar_ float or double.
 template <typename Scalar_>
 class DcMotorArm : public PlantTypes<Scalar_, 2, 1, 1> {
  public:
+  /// The dimensions and vector types (2 states, 1 input, 1 output).
   using Base = PlantTypes<Scalar_, 2, 1, 1>;
   using typename Base::Input;
   using typename Base::Output;
@@ -30,6 +34,7 @@ class DcMotorArm : public PlantTypes<Scalar_, 2, 1, 1> {
   static constexpr const char* output_unit = "deg";  ///< unit of y (references, errors)
   static constexpr const char* input_unit = "V";    ///< unit of u (commands)
 
+  /// Motor, gear and arm (SI units as named).
   struct Params {
     Scalar R_ohm = Scalar(2.6);             ///< armature resistance [ohm]
     Scalar kt_Nm_A = Scalar(7.68e-3);       ///< torque constant [N m/A]
@@ -47,6 +52,7 @@ class DcMotorArm : public PlantTypes<Scalar_, 2, 1, 1> {
     Scalar theta_stop_deg = Scalar(170);    ///< mechanical stops [deg]
   };
 
+  /// Checks every field; the error names the first bad parameter and its value.
   static ConfigError validate(const Params& p) {
     if (auto e = detail::require_positive("R_ohm", p.R_ohm)) return e;
     if (auto e = detail::require_positive("kt_Nm_A", p.kt_Nm_A)) return e;
@@ -66,9 +72,12 @@ class DcMotorArm : public PlantTypes<Scalar_, 2, 1, 1> {
   }
 
   DcMotorArm() = default;
+  /// Throws std::invalid_argument naming the bad parameter.
   explicit DcMotorArm(const Params& p) : p_(p) { throw_if_error(validate(p)); }
+  /// The parameters.
   const Params& params() const { return p_; }
 
+  /// pi / 180.
   static constexpr Scalar rad_per_deg() { return Scalar(3.14159265358979323846 / 180.0); }
 
   /// b of Eq. (4) [rad/s^2 per V] (constant for this plant).
@@ -80,6 +89,7 @@ class DcMotorArm : public PlantTypes<Scalar_, 2, 1, 1> {
              p_.tau_c_Nm * std::tanh(omega_rad_s / p_.omega_s_rad_s)) / p_.J_kgm2;
   }
 
+  /// x_dot = (omega, a(x) + b u) [deg/s, deg/s^2].
   State derivative(const State& x, const Input& u) const {
     const Scalar k = rad_per_deg();
     State d;
@@ -88,6 +98,7 @@ class DcMotorArm : public PlantTypes<Scalar_, 2, 1, 1> {
     return d;
   }
   Output output(const State& x) const { return Output::Constant(x(0)); }  ///< theta [deg]
+  /// Stops the arm at +-theta_stop_deg (the mechanical stops).
   void project(State& x) const {
     if (x(0) > p_.theta_stop_deg) { x(0) = p_.theta_stop_deg; x(1) = std::fmin(x(1), Scalar(0)); }
     if (x(0) < -p_.theta_stop_deg) { x(0) = -p_.theta_stop_deg; x(1) = std::fmax(x(1), Scalar(0)); }

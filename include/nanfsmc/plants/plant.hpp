@@ -16,14 +16,23 @@
 
 namespace nanfsmc {
 
+/// The sizes and vector types of a plant; a plant derives from it (see the interface above).
+/// \tparam Scalar_ float or double. \tparam StateDim, InputDim, OutputDim the dimensions of x, u and y.
 template <typename Scalar_, int StateDim, int InputDim, int OutputDim>
 struct PlantTypes {
+  /// The scalar type.
   using Scalar = Scalar_;
+  /// Dimension of the state x.
   static constexpr int state_dim = StateDim;
+  /// Dimension of the input u.
   static constexpr int input_dim = InputDim;
+  /// Dimension of the output y.
   static constexpr int output_dim = OutputDim;
+  /// The state x.
   using State = Eigen::Matrix<Scalar, StateDim, 1>;
+  /// The input u [input unit].
   using Input = Eigen::Matrix<Scalar, InputDim, 1>;
+  /// The output y [output unit].
   using Output = Eigen::Matrix<Scalar, OutputDim, 1>;
 };
 

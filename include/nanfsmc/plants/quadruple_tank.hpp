@@ -19,9 +19,13 @@
 
 namespace nanfsmc {
 
+/// Johansson's quadruple-tank process (IEEE TCST 8(3), 2000, Eq. (1)): four tanks, two pumps,
+/// outputs the lower levels (h1, h2) [cm]. State x = (h1, h2, h3, h4) [cm], input u = (v1, v2) [V].
+/// \tparam Scalar_ float or double.
 template <typename Scalar_>
 class QuadrupleTank : public PlantTypes<Scalar_, 4, 2, 2> {
  public:
+  /// The dimensions and vector types (4 states, 2 inputs, 2 outputs).
   using Base = PlantTypes<Scalar_, 4, 2, 2>;
   using typename Base::Input;
   using typename Base::Output;
@@ -32,8 +36,14 @@ class QuadrupleTank : public PlantTypes<Scalar_, 4, 2, 2> {
 
   /// Defaults: Johansson's geometry with the minimum-phase setting P- (presets/quadruple_tank.hpp).
   struct Params {
+    /// @{
+    /// Cross sections A1..A4 [cm^2].
     Scalar A1_cm2 = Scalar(28), A2_cm2 = Scalar(32), A3_cm2 = Scalar(28), A4_cm2 = Scalar(32);  ///< cross sections
+    /// @}
+    /// @{
+    /// Outlet holes a1..a4 of Eq. (1) [cm^2].
     Scalar outlet1_cm2 = Scalar(0.071), outlet2_cm2 = Scalar(0.057), outlet3_cm2 = Scalar(0.071), outlet4_cm2 = Scalar(0.057);  ///< outlet holes a1..a4 of Eq. (1)
+    /// @}
     Scalar k1_cm3_Vs = Scalar(3.33);  ///< pump 1 gain [cm^3/(V s)]
     Scalar k2_cm3_Vs = Scalar(3.35);  ///< pump 2 gain [cm^3/(V s)]
     Scalar gamma1 = Scalar(0.70);     ///< valve 1: fraction of pump 1 flow into tank 1, in [0, 1]
@@ -42,10 +52,13 @@ class QuadrupleTank : public PlantTypes<Scalar_, 4, 2, 2> {
     Scalar g_cm_s2 = Scalar(981);     ///< gravity [cm/s^2]
     Scalar height_cm = Scalar(20);    ///< tank height: overflow level [cm]
 
+    /// Cross section A_(i+1) [cm^2], i = 0..3.
     Scalar A(int i) const { const Scalar v[4] = {A1_cm2, A2_cm2, A3_cm2, A4_cm2}; return v[i]; }
+    /// Outlet hole a_(i+1) [cm^2], i = 0..3.
     Scalar outlet(int i) const { const Scalar v[4] = {outlet1_cm2, outlet2_cm2, outlet3_cm2, outlet4_cm2}; return v[i]; }
   };
 
+  /// Checks every field; the error names the first bad parameter and its value.
   static ConfigError validate(const Params& p) {
     if (auto e = detail::require_positive("A1_cm2", p.A1_cm2)) return e;
     if (auto e = detail::require_positive("A2_cm2", p.A2_cm2)) return e;
@@ -66,7 +79,9 @@ class QuadrupleTank : public PlantTypes<Scalar_, 4, 2, 2> {
   }
 
   QuadrupleTank() = default;
+  /// Throws std::invalid_argument naming the bad parameter.
   explicit QuadrupleTank(const Params& p) : p_(p) { throw_if_error(validate(p)); }
+  /// The parameters.
   const Params& params() const { return p_; }
 
   /// Outflow of tank i (0-based) [cm^3/s]: a_i sqrt(2 g max(h_i, 0)).
@@ -87,6 +102,7 @@ class QuadrupleTank : public PlantTypes<Scalar_, 4, 2, 2> {
   }
   /// y = (h1, h2) [cm] (multiply by kc for Johansson's [V]).
   Output output(const State& x) const { return Output(x(0), x(1)); }
+  /// Keeps the levels in [0, height_cm].
   void project(State& x) const { x = x.cwiseMax(Scalar(0)).cwiseMin(p_.height_cm); }
 
   /// Stored water volume [cm^3] (for mass-balance checks).

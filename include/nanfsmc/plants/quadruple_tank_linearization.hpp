@@ -45,7 +45,9 @@ typename QuadrupleTank<Scalar>::State quadruple_tank_equilibrium(const typename 
 /// An operating point: voltages v [V] and the equilibrium levels h [cm] they give.
 template <typename Scalar>
 struct QuadrupleTankOperatingPoint {
+  /// The voltages (v1, v2) [V].
   typename QuadrupleTank<Scalar>::Input v_V;
+  /// The equilibrium levels (h1..h4) [cm].
   typename QuadrupleTank<Scalar>::State h_cm;
   /// v finite and >= 0 and every level within [0, height_cm]. False e.g. when gamma1 + gamma2 = 1
   /// (singular) or when the lower-tank levels asked for need a negative pump flow.
@@ -81,21 +83,33 @@ QuadrupleTankOperatingPoint<Scalar> quadruple_tank_operating_point(const typenam
 /// Linear model at an operating point (Johansson Sec. III), with its frequency-domain views.
 template <typename Scalar>
 struct QuadrupleTankLinearization {
+  /// The plant's parameters.
   using Params = typename QuadrupleTank<Scalar>::Params;
+  /// A state deviation (4 levels).
   using State = Eigen::Matrix<Scalar, 4, 1>;
+  /// An input deviation (2 voltages).
   using Input = Eigen::Matrix<Scalar, 2, 1>;
+  /// The 4 x 4 system matrix.
   using MatrixA = Eigen::Matrix<Scalar, 4, 4>;
+  /// The 4 x 2 input matrix.
   using MatrixB = Eigen::Matrix<Scalar, 4, 2>;
+  /// The 2 x 4 output matrix.
   using MatrixC = Eigen::Matrix<Scalar, 2, 4>;
+  /// A 2 x 2 real matrix (RGA, G(0)).
   using Matrix2 = Eigen::Matrix<Scalar, 2, 2>;
+  /// A complex scalar (s, zeros).
   using Complex = std::complex<Scalar>;
+  /// A 2 x 2 complex matrix (G(s)).
   using ComplexMatrix2 = Eigen::Matrix<Complex, 2, 2>;
 
+  /// The plant's parameters at linearization.
   Params plant{};
   Input v0_V = Input::Zero();  ///< operating voltages [V]
   State h0_cm = State::Zero(); ///< equilibrium levels [cm]
   State T_s = State::Zero();   ///< time constants T_i [s]
+  /// The system matrix A (deviations of the levels).
   MatrixA A = MatrixA::Zero();
+  /// The input matrix B.
   MatrixB B = MatrixB::Zero();
   MatrixC C = MatrixC::Zero();  ///< kc on h1, h2: y in [V]
 
