@@ -21,11 +21,14 @@ namespace nanfsmc::dc_motor_arm {
 
 constexpr double kVoltageMax_V = 12;  ///< amplifier limits +-12 V
 
+/// NANFSMC as in the paper (15 neurons, 16 breakpoints), with the arm's parameters.
 template <typename Scalar>
 using NanfsmcController = Nanfsmc<Scalar, paper::kNeurons, paper::kBreakpoints>;
+/// ANSMC as in the paper, with the arm's parameters.
 template <typename Scalar>
 using AnsmcController = Ansmc<Scalar, paper::kNeurons>;
 
+/// The arm's parameters: DcMotorArm::Params defaults.
 template <typename Scalar>
 typename DcMotorArm<Scalar>::Params plant() { return {}; }
 
@@ -58,6 +61,8 @@ RigConfig<Scalar> rig(std::uint64_t seed = 1, Scalar delay_s = Scalar(0.002), Sc
   return r;
 }
 
+/// The paper's adaptive preset rescaled to the arm: k1 = 3, k_e2 = 1/90 [1/deg],
+/// k_e2dot = 0.001 [s/deg], tau_s = 0.02 s, Q_inv = 0.01, a 1 s start-up, anti-windup, +-12 V.
 template <typename Controller>
 typename Controller::Params adaptive_common() {
   using Scalar = typename Controller::Scalar;
@@ -74,18 +79,21 @@ typename Controller::Params adaptive_common() {
   return p;
 }
 
+/// NANFSMC on the arm: adaptive_common() with the paper's fuzzy table.
 template <typename Scalar>
 typename NanfsmcController<Scalar>::Params nanfsmc() {
   auto p = adaptive_common<NanfsmcController<Scalar>>();
   p.gain = paper::fuzzy_table<Scalar>();
   return p;
 }
+/// ANSMC on the arm: adaptive_common() with delta_bar = 0.1.
 template <typename Scalar>
 typename AnsmcController<Scalar>::Params ansmc() {
   auto p = adaptive_common<AnsmcController<Scalar>>();
   p.gain.delta_bar = Scalar(0.1);
   return p;
 }
+/// PID on the arm.
 template <typename Scalar>
 typename Pid<Scalar>::Params pid() {
   auto p = paper::pid<Scalar>(1);

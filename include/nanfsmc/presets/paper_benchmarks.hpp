@@ -29,7 +29,9 @@ Scenario<Scalar> benchmark(int which) {
   }
   return s;
 }
+/// Benchmark 1: benchmark<Scalar>(1).
 template <typename Scalar> Scenario<Scalar> benchmark1() { return benchmark<Scalar>(1); }
+/// Benchmark 2: benchmark<Scalar>(2).
 template <typename Scalar> Scenario<Scalar> benchmark2() { return benchmark<Scalar>(2); }
 
 /// RK4 sub-steps per sample of the paper rig. One suffices: against 64 sub-steps the level differs by
@@ -55,7 +57,9 @@ RigConfig<Scalar> rig(Scalar delay_s = Scalar(0), Scalar noise_std = Scalar(0), 
 /// (printed by examples/02_paper_reproduction; tests/sim/test_closed_loop.cpp re-checks that the
 /// calibration still lands here). The delay/noise trade-off is a shallow valley: see README.
 constexpr double kCalibratedDelay_s = 1.75;
+/// The calibrated sensor-noise standard deviation [cm].
 constexpr double kCalibratedNoiseStd_cm = 0.55;
+/// The calibrated rig: rig(kCalibratedDelay_s, kCalibratedNoiseStd_cm, seed).
 template <typename Scalar>
 RigConfig<Scalar> calibrated_rig(std::uint64_t seed = 1) {
   return rig<Scalar>(Scalar(kCalibratedDelay_s), Scalar(kCalibratedNoiseStd_cm), seed);

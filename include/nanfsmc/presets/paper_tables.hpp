@@ -7,8 +7,12 @@
 
 namespace nanfsmc::paper {
 
+/// Published error indices of one controller and benchmark (the paper's own scale).
 struct PublishedIndices {
+  /// @{
+  /// IAE, MAE, ITAE as printed in Tables III-V.
   double IAE, MAE, ITAE;
+/// @}
 };
 
 /// Table III: PID cases 1..7 on benchmark 1.
@@ -24,6 +28,7 @@ constexpr std::array<PublishedIndices, 7> kTable3 = {{{478.467, 0.808, 2.832e6},
 constexpr std::array<PublishedIndices, 3> kTable4 = {{{444.0404, 0.7518, 2.6225e6},
                                                       {582.5631, 0.9864, 3.4406e6},
                                                       {478.4671, 0.8101, 2.8258e6}}};
+/// Table V (benchmark 2): {NANFSMC, ANSMC, PID case 1}.
 constexpr std::array<PublishedIndices, 3> kTable5 = {{{587.664, 0.9955, 3.469e6},
                                                       {761.7629, 1.2905, 4.4967e6},
                                                       {684.7973, 1.1601, 4.0424e6}}};
@@ -32,15 +37,24 @@ constexpr std::array<PublishedIndices, 3> kTable5 = {{{587.664, 0.9955, 3.469e6}
 /// (or recovery) time [s]. NaN = not quoted; "no overshoot/undershoot" is quoted as the target;
 /// settling quoted as "more than 100 s" is stored as 100 with at_least = true.
 struct PublishedTransient {
+  /// Benchmark 1 or 2.
   int benchmark;
+  /// Time of the event [s].
   double t_event_s;
+  /// Reference after the event [cm].
   double target;
   int controller;  ///< 0 NANFSMC, 1 ANSMC, 2 PID
+  /// @{
+  /// Peak and trough levels [cm], settling time [s] (NaN: not quoted).
   double peak, trough, settling_s;
+  /// @}
+  /// True when the settling time is quoted as "more than".
   bool at_least;
 };
 
+/// Quiet NaN: a figure the text does not quote.
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// The transients quoted in the text (Figs. 11-12, Sec. IV).
 constexpr std::array<PublishedTransient, 15> kTransients = {{
     // Benchmark 1 (Fig. 11, Sec. IV.A)
     {1, 200, 17, 2, 21.4, 15.5, 100, false},

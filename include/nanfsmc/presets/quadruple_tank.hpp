@@ -22,15 +22,20 @@
 
 namespace nanfsmc {
 
+/// The quadruple tank's setting: minimum phase (P-) or non-minimum phase (P+).
 enum class QtsSetting { minimum_phase, nonminimum_phase };  ///< P-, P+
+/// The controllers of the QTS benchmark (nanfsmc_cross: each channel also sees the other's error).
 enum class QtsController { nanfsmc, ansmc, pid, nanfsmc_cross };
 /// Which pump each channel drives: `rga` picks diagonal in P- and swapped in P+ (the RGA pairing).
 enum class QtsPairing { rga, diagonal, swapped };
+/// "rga", "diagonal" or "swapped".
 inline const char* to_string(QtsPairing p) {
   return p == QtsPairing::rga ? "rga" : (p == QtsPairing::diagonal ? "diagonal" : "swapped");
 }
 
+/// "P-" or "P+".
 inline const char* to_string(QtsSetting s) { return s == QtsSetting::minimum_phase ? "P-" : "P+"; }
+/// The controller's name as the tables print it, e.g. "NANFSMC".
 inline const char* to_string(QtsController c) {
   switch (c) {
     case QtsController::nanfsmc: return "NANFSMC";
@@ -61,6 +66,7 @@ typename QuadrupleTank<Scalar>::Params quadruple_tank_nonminimum_phase() {
   p.gamma2 = Scalar(0.34);
   return p;
 }
+/// Johansson's parameters of setting s.
 template <typename Scalar>
 typename QuadrupleTank<Scalar>::Params quadruple_tank_params(QtsSetting s) {
   return s == QtsSetting::minimum_phase ? quadruple_tank_minimum_phase<Scalar>() : quadruple_tank_nonminimum_phase<Scalar>();
@@ -74,13 +80,17 @@ typename QuadrupleTank<Scalar>::Input quadruple_tank_v0(QtsSetting s) {
 /// Presets of the quadruple-tank study (QTS): controllers per setting, the benchmark and its rig.
 namespace qts {
 
+/// Channels of the QTS controllers (outputs h1, h2).
 constexpr int kChannels = 2;
 constexpr double kPumpMax_V = 10;  ///< pump limit Vmax [V] (Johansson's rig: 0..10 V)
 
+/// MIMO NANFSMC with two paper-sized channels.
 template <typename Scalar>
 using NanfsmcController = MimoNanfsmc<Scalar, kChannels, paper::kNeurons, paper::kBreakpoints>;
+/// MIMO ANSMC with two paper-sized channels.
 template <typename Scalar>
 using AnsmcController = MimoAnsmc<Scalar, kChannels, paper::kNeurons>;
+/// Decentralized PID with two channels.
 template <typename Scalar>
 using PidController = DecentralizedPid<Scalar, kChannels>;
 
@@ -144,6 +154,7 @@ typename ChannelController::Params adaptive_channel(QtsSetting s) {
   return p;
 }
 
+/// The QTS NANFSMC of setting s (tuned once per setting), paired by pr.
 template <typename Scalar>
 typename NanfsmcController<Scalar>::Params nanfsmc(QtsSetting s, QtsPairing pr = QtsPairing::rga) {
   typename NanfsmcController<Scalar>::Params p;
@@ -155,6 +166,7 @@ typename NanfsmcController<Scalar>::Params nanfsmc(QtsSetting s, QtsPairing pr =
   return p;
 }
 
+/// The QTS ANSMC of setting s, paired by pr.
 template <typename Scalar>
 typename AnsmcController<Scalar>::Params ansmc(QtsSetting s, QtsPairing pr = QtsPairing::rga) {
   typename AnsmcController<Scalar>::Params p;
@@ -171,9 +183,11 @@ typename AnsmcController<Scalar>::Params ansmc(QtsSetting s, QtsPairing pr = Qts
 /// {-0.5, 0, 0.5}. Q^-1 is halved against nanfsmc(): sum h^2 near the origin doubles with the
 /// third axis, so this keeps the same effective adaptation gain. Otherwise as nanfsmc().
 constexpr int kCrossNeurons = 45;
+/// The two-channel NANFSMC with the cross input (3 RBF inputs, 45 neurons).
 template <typename Scalar>
 using NanfsmcCrossController = MimoNanfsmc<Scalar, kChannels, kCrossNeurons, paper::kBreakpoints, 3>;
 
+/// The QTS NANFSMC with the cross input, setting s, paired by pr.
 template <typename Scalar>
 typename NanfsmcCrossController<Scalar>::Params nanfsmc_cross(QtsSetting s, QtsPairing pr = QtsPairing::rga) {
   using Ch = typename NanfsmcController<Scalar>::Channel;

@@ -13,10 +13,14 @@
 
 namespace nanfsmc {
 
+/// The rig's pump model between the command and the plant input: dead zone, then first-order lag
+/// (RigConfig::pump_dead_zone, pump_tau_s; both off at 0). \tparam Vector an Eigen vector of commands.
 template <typename Vector>
 class ActuatorModel {
  public:
+  /// The scalar type.
   using Scalar = typename Vector::Scalar;
+  /// A pump per input, at rest, from the rig's settings.
   ActuatorModel(const RigConfig<Scalar>& rig, int inputs)
       : dead_zone_(rig.pump_dead_zone), lag_(rig.pump_tau_s > Scalar(0)), p_(Vector::Zero(inputs)) {
     a_ = lag_ ? std::exp(-rig.Ts_s / rig.pump_tau_s) : Scalar(0);

@@ -83,12 +83,18 @@ void record_smc_diagnostics(Trace<Scalar>& tr, const D& d) {
 /// What the runner hands an observer after the control step of sample k (t_s = k Ts).
 template <typename Plant>
 struct LoopSample {
+  /// The sample index.
   long k;
+  /// Its time, k Ts [s].
   typename Plant::Scalar t_s;
+  /// The reference y_d [output unit].
   const typename Plant::Output& reference;
+  /// The plant's true output [output unit].
   const typename Plant::Output& output_true;
+  /// What the sensor showed the controller [output unit].
   const typename Plant::Output& output_measured;
   const typename Plant::Input& command;  ///< after the rig's input limits
+  /// The controller's status of this step.
   Status status;
 };
 
@@ -174,7 +180,9 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
 template <typename Plant, typename Controller>
 class TraceRecorder {
  public:
+  /// The scalar type.
   using Scalar = typename Plant::Scalar;
+  /// A recorder for runs of the plant on rig (the trace takes the plant's units).
   TraceRecorder(const Plant&, const RigConfig<Scalar>& rig) : rig_(rig), every_(rig.record_every > 0 ? rig.record_every : 1) {
     tr_.channels = Plant::output_dim;
     tr_.inputs = Plant::input_dim;
@@ -193,6 +201,7 @@ class TraceRecorder {
   std::size_t bytes(const Scenario<Scalar>& scenario) const {
     return rows(scenario) * Trace<Scalar>::bytes_per_sample(tr_.channels, tr_.inputs, tr_.weights);
   }
+  /// Records sample s (every record_every-th) with the controller's diagnostics and weights.
   void operator()(const LoopSample<Plant>& s, const Controller& controller) {
     constexpr bool mimo = detail::is_mimo<Controller>::value;
     if (s.k % every_ != 0) return;
@@ -217,7 +226,9 @@ class TraceRecorder {
       }
     }
   }
+  /// The trace recorded so far.
   const Trace<Scalar>& trace() const { return tr_; }
+  /// Moves the trace out.
   Trace<Scalar> take() { return std::move(tr_); }
 
  private:

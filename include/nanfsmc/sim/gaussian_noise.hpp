@@ -7,9 +7,13 @@
 
 namespace nanfsmc {
 
+/// Seeded Gaussian noise (Marsaglia polar method on xoshiro256**): the same seed gives the same
+/// numbers on every standard library, in C++ and Python.
 class GaussianNoise {
  public:
+  /// A stream seeded with seed.
   explicit GaussianNoise(std::uint64_t seed = 1) { reseed(seed); }
+  /// Restarts the stream from seed.
   void reseed(std::uint64_t seed) {
     std::uint64_t z = seed;
     for (auto& s : s_) s = splitmix64(z);
@@ -31,6 +35,7 @@ class GaussianNoise {
     has_spare_ = true;
     return u * f;
   }
+  /// A normal deviate with standard deviation sigma.
   double operator()(double sigma) { return sigma * standard_normal(); }
 
  private:

@@ -16,6 +16,9 @@ enum class MetricSignal {
   truth,     ///< the plant's true output
 };
 
+/// The virtual rig: sample time, RK4 sub-steps, transport delay, seeded sensor noise, input limits,
+/// and the optional sensor and actuator effects. Its units are the plant's (output unit, input unit).
+/// \tparam Scalar float or double.
 template <typename Scalar>
 struct RigConfig {
   Scalar Ts_s = Scalar(0.01);       ///< sample time [s]; the paper gives none: 100 Hz, usual for such a rig
@@ -56,6 +59,7 @@ struct RigConfig {
     return {};
   }
 
+  /// Checks every field; the error names the first bad parameter and its value.
   static ConfigError validate(const RigConfig& r) {
     if (auto e = detail::require_positive("Ts_s", r.Ts_s)) return e;
     if (r.substeps < 1) return detail::error("substeps", r.substeps, "must be >= 1");

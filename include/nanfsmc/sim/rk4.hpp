@@ -5,6 +5,7 @@
 
 namespace nanfsmc {
 
+/// One classical RK4 step of length h [s] of plant from x with input u held.
 template <typename Plant>
 typename Plant::State rk4_step(const Plant& plant, const typename Plant::State& x, const typename Plant::Input& u,
                                typename Plant::Scalar h) {

@@ -9,6 +9,7 @@
 
 namespace nanfsmc {
 
+/// One step of a reference profile: from t_s on, the reference is value.
 template <typename Scalar>
 struct ReferenceStep {
   Scalar t_s;       ///< from this time on [s]
@@ -18,13 +19,16 @@ struct ReferenceStep {
 /// Piecewise-constant reference y_d(t): the value of the last step with t_s <= t.
 template <typename Scalar>
 struct ReferenceProfile {
+  /// The steps, in increasing t_s (the first one's value also holds before its time).
   std::vector<ReferenceStep<Scalar>> steps;
+  /// y_d at time t_s [output unit].
   Scalar at(Scalar t_s) const {
     Scalar v = steps.empty() ? Scalar(0) : steps.front().value;
     for (const auto& s : steps)
       if (s.t_s <= t_s) v = s.value;
     return v;
   }
+  /// Checks the profile (at least one step, finite values, increasing times).
   static ConfigError validate(const ReferenceProfile& p) {
     if (p.steps.empty()) return detail::error("reference.steps.size", 0.0, "needs at least one step");
     for (std::size_t i = 0; i < p.steps.size(); ++i) {
@@ -36,6 +40,7 @@ struct ReferenceProfile {
   }
 };
 
+/// An instantaneous change of one plant state at a time (e.g. water poured into a tank).
 template <typename Scalar>
 struct Disturbance {
   Scalar t_s;         ///< applied at the first sample instant >= t_s [s]
@@ -43,14 +48,20 @@ struct Disturbance {
   Scalar delta;       ///< added to that state (for tanks: level [cm])
 };
 
+/// A closed-loop experiment: one reference profile per output, disturbances, the initial state and
+/// the duration. E.g. two steps: `s.reference = {ReferenceProfile<double>{{{0, 10}, {200, 18}}}};`
 template <typename Scalar>
 struct Scenario {
+  /// A name for tables and files.
   std::string name;
+  /// Length of the run [s].
   Scalar duration_s = Scalar(800);
   std::vector<ReferenceProfile<Scalar>> reference;  ///< one per output channel
+  /// Disturbance events.
   std::vector<Disturbance<Scalar>> disturbances;
   std::vector<Scalar> initial_state;                ///< empty = all zeros (empty tanks)
 
+  /// Checks the scenario against the plant's output and state dimensions.
   static ConfigError validate(const Scenario& s, int output_dim, int state_dim) {
     if (auto e = detail::require_positive("duration_s", s.duration_s)) return e;
     if (int(s.reference.size()) != output_dim)

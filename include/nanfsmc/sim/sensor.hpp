@@ -19,10 +19,15 @@
 
 namespace nanfsmc {
 
+/// The rig's sensor model from the delayed true output to the measurement: low-pass, white or coloured
+/// noise scaled by level and flow, quantization (RigConfig; all off at 0 but white noise_std).
+/// \tparam Vector an Eigen vector of outputs.
 template <typename Vector>
 class SensorModel {
  public:
+  /// The scalar type.
   using Scalar = typename Vector::Scalar;
+  /// A sensor from the rig's settings, its low-pass started at initial_output.
   SensorModel(const RigConfig<Scalar>& rig, const Vector& initial_output)
       : rig_(rig), noise_(rig.seed), y_f_(initial_output), n_(Vector::Zero(initial_output.size())) {
     a_s_ = rig.sensor_tau_s > Scalar(0) ? std::exp(-rig.Ts_s / rig.sensor_tau_s) : Scalar(0);

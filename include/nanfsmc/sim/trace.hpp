@@ -10,6 +10,8 @@
 
 namespace nanfsmc {
 
+/// A recorded closed-loop run: flat, row-major columns (sample k, channel c at k * channels + c).
+/// Outputs in the plant's output unit, commands in its input unit. \tparam Scalar float or double.
 template <typename Scalar>
 struct Trace {
   int channels = 1;  ///< output channels (y, y_d, S, delta_bar, ...)
@@ -18,6 +20,7 @@ struct Trace {
   std::string output_unit;  ///< the plant's output unit (e.g. "cm"), set by run_closed_loop
   std::string input_unit;   ///< the plant's input unit (e.g. "V"), set by run_closed_loop
 
+  /// Sample times [s].
   std::vector<Scalar> t_s;
   std::vector<Scalar> reference;        ///< y_d            [k*channels + c]
   std::vector<Scalar> output_true;      ///< true output y  [k*channels + c]
@@ -33,9 +36,13 @@ struct Trace {
   /// How many values a column holds per sample: one, one per output channel, one per plant input,
   /// or `weights` per channel.
   enum class Width { one, channels, inputs, weights };
+  /// A column's name, member and width (Trace::columns()).
   struct Column {
+    /// The key and CSV header, e.g. "output_true".
     const char* name;
+    /// The member holding it.
     std::vector<Scalar> Trace::*values;
+    /// How many values it holds per sample.
     Width width;
   };
   /// The real-valued columns in their order (`status` follows them): the keys of a trace and, within
@@ -57,7 +64,9 @@ struct Trace {
     return width == Width::one ? 1 : width == Width::inputs ? inputs : width == Width::channels ? channels : channels * weights;
   }
 
+  /// Number of recorded samples.
   std::size_t size() const { return t_s.size(); }
+  /// Value of column col at sample k, channel c, for a column of width values per sample.
   Scalar at(const std::vector<Scalar>& col, std::size_t k, int c = 0, int width = 1) const {
     return col[k * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)];
   }
@@ -74,6 +83,7 @@ struct Trace {
     return sizeof(Scalar) * (1 + 7 * c + static_cast<std::size_t>(inputs) + c * static_cast<std::size_t>(weights)) +
            sizeof(StatusBits);
   }
+  /// Reserves n samples in every column.
   void reserve(std::size_t n) {
     for (auto* v : {&t_s}) v->reserve(n);
     for (auto* v : {&reference, &output_true, &output_measured, &u_hat, &u_sd, &S, &delta_bar})

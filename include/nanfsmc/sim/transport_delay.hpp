@@ -5,12 +5,15 @@
 
 namespace nanfsmc {
 
+/// Transport delay by a whole number of samples (ring buffer); push neither allocates nor throws.
+/// \tparam T the delayed value's type.
 template <typename T>
 class TransportDelay {
  public:
   TransportDelay() = default;
   /// delay_samples >= 0; the line starts filled with `initial`.
   TransportDelay(int delay_samples, const T& initial) { reset(delay_samples, initial); }
+  /// Refills the line with initial for a delay of delay_samples (>= 0) samples. Allocates.
   void reset(int delay_samples, const T& initial) {
     buf_.assign(static_cast<std::size_t>(delay_samples > 0 ? delay_samples : 0) + 1, initial);
     head_ = 0;
@@ -22,6 +25,7 @@ class TransportDelay {
     if (++head_ == buf_.size()) head_ = 0;  // no integer division per sample
     return buf_[head_];  // the oldest sample (== x when the delay is 0)
   }
+  /// The delay in samples.
   int delay_samples() const { return buf_.empty() ? 0 : static_cast<int>(buf_.size()) - 1; }
 
  private:
