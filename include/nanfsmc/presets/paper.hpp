@@ -1,6 +1,6 @@
 #pragma once
 // The paper preset: every number the paper fixes, and for each choice it leaves open the reading
-// documented in README "Choices the paper leaves open". References are to the paper's equations,
+// documented in docs/explanation/open_choices.md. References are to the paper's equations,
 // tables and sections.
 #include <array>
 #include <cmath>
@@ -32,7 +32,7 @@ constexpr std::array<std::array<double, 3>, 7> kPidCases = {{{1.0, 0.0458, 1.2},
                                                              {1.0, 0.0468, 1.2}}};
 
 /// PID of Eq. (31), Table II case `case_no` (1..7), derivative filter tau = 1 s, limits [0, 12] V,
-/// no anti-windup (Eq. (31) as written; see README).
+/// no anti-windup (Eq. (31) as written; see docs/explanation/open_choices.md).
 template <typename Scalar>
 typename Pid<Scalar>::Params pid(int case_no = 1) {
   typename Pid<Scalar>::Params p;

@@ -55,7 +55,7 @@ RigConfig<Scalar> rig(Scalar delay_s = Scalar(0), Scalar noise_std = Scalar(0), 
 
 /// The rig as calibrated on Table III by study::calibrate with CalibrationGrid::standard()
 /// (printed by examples/02_paper_reproduction; tests/sim/test_closed_loop.cpp re-checks that the
-/// calibration still lands here). The delay/noise trade-off is a shallow valley: see README.
+/// calibration still lands here). The delay/noise trade-off is a shallow valley: see docs/explanation/verdict.md.
 constexpr double kCalibratedDelay_s = 1.75;
 /// The calibrated sensor-noise standard deviation [cm].
 constexpr double kCalibratedNoiseStd_cm = 0.55;

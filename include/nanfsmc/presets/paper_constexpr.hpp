@@ -2,8 +2,8 @@
 // The paper's controller numbers as compile-time constants, and the NANFSMC/ANSMC parameter sets
 // built from them without std::vector, std::string or a heap: what firmware includes (presets/
 // paper.hpp adds the PID cases, the plant, the rig and the benchmarks for the desktop, from these
-// same constants). Sec. III-IV; the choices the paper leaves open are those of README "Choices the
-// paper leaves open".
+// same constants). Sec. III-IV; the choices the paper leaves open are those of
+// docs/explanation/open_choices.md.
 //
 // One assembly (with_common) fills either parameter type: nanfsmc() / ansmc() return Params (Eigen,
 // run-time configure()), kNanfsmc / kAnsmc are the same values as constexpr ConstexprParams, verified

@@ -10,13 +10,13 @@
 //    [0, 28] cm (the tank is 30 cm high); after 5 s without a usable reading the pump stops.
 // The adaptation settings were chosen by scripts/choose_robust.cpp on a training set of rigs and
 // seeds (delays 1.5, 1.75, 2.0 s; noise 0.4, 0.55 cm; seeds 101-105) and are reported on held-out
-// seeds in README "Reliability".
+// seeds in docs/howto/robust.md.
 #include "nanfsmc/presets/paper.hpp"
 
 /// The robust presets: the paper's parameters plus bounded adaptation, anti-windup and guards.
 namespace nanfsmc::robust {
 
-/// Adaptation settings chosen by scripts/choose_robust.cpp (see README "Reliability").
+/// Adaptation settings chosen by scripts/choose_robust.cpp (see docs/howto/robust.md).
 constexpr double kNu = 0.05;           ///< e-modification leakage nu
 constexpr double kSigma = 0.0;         ///< sigma-modification leakage
 constexpr double kDeadZone = 0.005;    ///< dead zone on |S|
