@@ -14,6 +14,7 @@ import nanfsmc
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(here)
+sys.path.insert(0, os.path.join(here, "_ext"))
 
 project = "nanfsmc"
 author = "the nanfsmc authors"
@@ -29,12 +30,13 @@ extensions = [
     "sphinx.ext.doctest",
     "sphinx.ext.mathjax",
     "sphinxcontrib.programoutput",
+    "nanfsmc_generated",  # docs/_ext: fragments generated from the installed module
 ]
 
 source_suffix = {".md": "markdown"}
 root_doc = "index"
 # results/ holds table fragments that pages include; they are no pages of their own
-exclude_patterns = ["_build", "results", "Doxyfile", "README.md"]
+exclude_patterns = ["_build", "_ext", "results", "benchmarks.md", "Doxyfile"]
 
 myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]
 myst_heading_anchors = 3

@@ -5,6 +5,7 @@ function(nanfsmc_add_example name)
   target_compile_options(${name} PRIVATE ${NANFSMC_WARNINGS})
 endfunction()
 
+nanfsmc_add_example(00_quick_start 00_quick_start.cpp)
 nanfsmc_add_example(01_single_step 01_single_step.cpp)
 nanfsmc_add_example(03_warm_start 03_warm_start.cpp)
 nanfsmc_add_example(04_closed_loop 04_closed_loop.cpp)

@@ -1,0 +1,121 @@
+"""Writes the docs' generated fragments into docs/_build/generated/ before the pages are read, from
+the installed module, so the pages that include them cannot drift from the code:
+
+- paper_tables.md: the paper reproduction's tables (``nanfsmc.paper_study(seeds=5).tables_markdown()``,
+  what examples/02_paper_reproduction and ``nanfsmc paper`` write to out/tables.md);
+- status.md: every ``nf.Status`` flag, its bit and whether it is a fault (``nf.is_fault``);
+- spec_keys.md: every key a study spec accepts (``nf.spec_parameters``), per plant and controller.
+
+The paper study (about 2,500 runs) is cached by the module's version and source hash in
+_build/generated/.paper_tables.key; set NANFSMC_DOCS_REGENERATE=1 to recompute it anyway.
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+
+
+def _md_escape(text: str) -> str:
+    return str(text).replace("|", "\\|").replace("\n", " ")
+
+
+def _status_table(nf) -> str:
+    rows = ["| flag | bit | value | kind |", "|---|---|---|---|"]
+    for flag in nf.Status:
+        v = int(flag)
+        bit = "-" if v == 0 else str(v.bit_length() - 1)
+        kind = "ok" if v == 0 else ("**fault**: sample rejected" if nf.is_fault(v) else "information")
+        rows.append(f"| `{flag.name}` | {bit} | `0x{v:04x}` | {kind} |")
+    return "\n".join(rows) + "\n"
+
+
+def _spec_keys(nf) -> str:
+    plants, controllers = list(nf.plant_kinds()), list(nf.controller_kinds())
+    seen: dict[str, dict[str, str]] = {}
+    where: dict[str, list[str]] = {}
+    for p in plants:
+        for c in controllers:
+            try:
+                keys = nf.spec_parameters(p, c)
+            except Exception:  # a controller that does not fit the plant
+                continue
+            for k, meaning in keys.items():
+                group = k.split(".", 1)[0]
+                seen.setdefault(group, {})
+                if k not in seen[group]:
+                    seen[group][k] = meaning
+                where.setdefault(k, [])
+                tag = f"{p}/{c}"
+                if tag not in where[k]:
+                    where[k].append(tag)
+    combos = {f"{p}/{c}" for p in plants for c in controllers}
+    out = [f"Plants: {', '.join('`%s`' % p for p in plants)}. Controllers: "
+           f"{', '.join('`%s`' % c for c in controllers)}.\n"]
+    for group in sorted(seen):
+        out.append(f"### `{group}.*`\n")
+        out.append("| key | meaning | for |")
+        out.append("|---|---|---|")
+        for k in sorted(seen[group]):
+            tags = where[k]
+            valid = {t for t in combos if _fits(nf, t)}
+            scope = "every plant and controller" if set(tags) >= valid else ", ".join(f"`{t}`" for t in tags)
+            out.append(f"| `{k}` | {_md_escape(seen[group][k])} | {scope} |")
+        out.append("")
+    return "\n".join(out) + "\n"
+
+
+_fits_cache: dict[str, bool] = {}
+
+
+def _fits(nf, tag: str) -> bool:
+    if tag not in _fits_cache:
+        p, c = tag.split("/")
+        try:
+            nf.spec_parameters(p, c)
+            _fits_cache[tag] = True
+        except Exception:
+            _fits_cache[tag] = False
+    return _fits_cache[tag]
+
+
+def _module_key(nf) -> str:
+    h = hashlib.sha256(nf.__version__.encode())
+    so = getattr(nf._core, "__file__", None)
+    if so and os.path.exists(so):
+        with open(so, "rb") as f:
+            h.update(f.read())
+    return h.hexdigest()
+
+
+def generate(app) -> None:
+    import nanfsmc as nf
+
+    out = os.path.join(app.srcdir, "_build", "generated")
+    os.makedirs(out, exist_ok=True)
+
+    def write(name: str, text: str) -> None:
+        path = os.path.join(out, name)
+        old = open(path).read() if os.path.exists(path) else None
+        if old != text:  # unchanged files keep their time stamp: no needless re-read of the pages
+            with open(path, "w") as f:
+                f.write(text)
+
+    write("status.md", _status_table(nf))
+    write("spec_keys.md", _spec_keys(nf))
+    key_file = os.path.join(out, ".paper_tables.key")
+    key = _module_key(nf)
+    have = os.path.exists(os.path.join(out, "paper_tables.md")) and os.path.exists(key_file) and \
+        open(key_file).read() == key
+    if not have or os.environ.get("NANFSMC_DOCS_REGENERATE") == "1":
+        from sphinx.util import logging
+
+        logging.getLogger(__name__).info("nanfsmc: running the paper study for the reproduction tables (about 2,500 runs)")
+        tables = nf.paper_study(seeds=5).tables_markdown()
+        write("paper_tables.md", tables)
+        with open(key_file, "w") as f:
+            f.write(key)
+
+
+def setup(app):
+    app.connect("builder-inited", generate)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
