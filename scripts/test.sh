@@ -2,8 +2,9 @@
 # The whole test suite: C++ (GoogleTest via ctest, including the install/find_package consumer)
 # and Python (pytest on the package installed from this tree with pip, which builds the module;
 # so the CMake build here leaves NANFSMC_BUILD_PYTHON off), then the C++ suite under ASan + UBSan
-# (scripts/sanitize.sh) and the libFuzzer harness (scripts/fuzz.sh). Installs what it lacks
-# (scripts/setup.sh test) and ends with the wall time of each stage.
+# (scripts/sanitize.sh), the libFuzzer harness (scripts/fuzz.sh) and the documentation site
+# (scripts/docs.sh). Installs what it lacks (scripts/setup.sh test docs) and ends with the wall time
+# of each stage.
 set -Eeuo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -11,7 +12,7 @@ cd "$root"
 source scripts/stages.sh
 
 stage setup "Debian packages and .venv (first run on a fresh machine: about 6 min)" \
-  bash scripts/setup.sh test
+  bash scripts/setup.sh test docs
 py="$root/.venv/bin/python"
 build="${BUILD_DIR:-$root/build}"
 
@@ -35,6 +36,8 @@ if [ "${NANFSMC_SKIP_SANITIZERS:-0}" != 1 ]; then
   stage_soft fuzz "the libFuzzer harness for ${NANFSMC_FUZZ_SECONDS:-60} s" \
     bash scripts/fuzz.sh "${NANFSMC_FUZZ_SECONDS:-60}" || status=1
 fi
+stage_soft docs "the documentation site: Doxygen, Sphinx (-W), doctests, internal links, headless Chromium" \
+  bash scripts/docs.sh || status=1
 export NANFSMC_CPP_REPRODUCTION="$build/examples/02_paper_reproduction"
 stage_soft pytest "the Python suite (pytest)" \
   "$py" -m pytest -q tests/python || status=1
