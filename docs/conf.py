@@ -8,6 +8,7 @@ the Python API from the installed module's docstrings (sphinx.ext.autodoc); the 
 from __future__ import annotations
 
 import os
+import re
 import sys
 
 import nanfsmc
@@ -26,11 +27,11 @@ extensions = [
     "myst_parser",
     "breathe",
     "sphinx.ext.autodoc",
-    "sphinx.ext.napoleon",
     "sphinx.ext.doctest",
     "sphinx.ext.mathjax",
     "sphinxcontrib.programoutput",
     "nanfsmc_generated",  # docs/_ext: fragments generated from the installed module
+    "breathe_file_paths",  # docs/_ext: doxygenfile by path (two headers share a name)
 ]
 
 source_suffix = {".md": "markdown"}
@@ -40,8 +41,9 @@ exclude_patterns = ["_build", "_ext", "results", "benchmarks.md", "Doxyfile"]
 
 myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]
 myst_heading_anchors = 3
-# included study outputs start at their own heading level (### ...)
-suppress_warnings = ["myst.header"]
+# included study outputs start at their own heading level (### ...); every per-header page of the C++
+# reference shows the namespace nanfsmc of its header's symbols (one namespace, declared on each page)
+suppress_warnings = ["myst.header", "duplicate_declaration.cpp"]
 
 # --- C++: Breathe over Doxygen's XML -------------------------------------------------------------
 breathe_projects = {"nanfsmc": os.path.join(here, "_build", "doxygen", "xml")}
@@ -54,12 +56,12 @@ cpp_index_common_prefix = ["nanfsmc::"]
 autodoc_default_options = {"members": True, "show-inheritance": True, "member-order": "bysource"}
 autodoc_typehints = "description"
 autodoc_class_signature = "mixed"
-napoleon_google_docstring = True
-napoleon_numpy_docstring = True
 
 # --- the command line's --help, run from the repository root with the venv's python -----------------
 programoutput_use_ansi = False
 os.environ.setdefault("COLUMNS", "100")  # argparse wraps --help to this width
+# the `nanfsmc` console script of the interpreter that runs Sphinx (the venv)
+os.environ["PATH"] = os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", "")
 
 # --- HTML -----------------------------------------------------------------------------------------
 html_theme = "furo"
@@ -71,3 +73,37 @@ html_copy_source = False
 # no network here: external links are not checked (scripts/docs.sh checks internal links offline)
 linkcheck_ignore = [r"https?://.*"]
 nitpicky = False
+
+
+def _from_core(obj) -> bool:
+    """Whether obj's docstring comes from the compiled module (pybind11: plain text, not reST)."""
+    for cand in (obj, getattr(obj, "fget", None), getattr(obj, "__func__", None)):
+        if cand is None:
+            continue
+        module = getattr(cand, "__module__", None)
+        if isinstance(module, str):
+            if module.startswith("nanfsmc._core"):
+                return True
+        elif type(cand).__name__ in ("builtin_function_or_method", "instancemethod"):
+            return True
+    return False
+
+
+def _escape(line: str) -> str:
+    out = line.replace("\\", "\\\\")
+    for ch in "*`|":
+        out = out.replace(ch, "\\" + ch)
+    return re.sub(r"(?<=\w)_(?=\W|$)", r"\\_", out)
+
+
+def _plain_docstring(app, what, name, obj, options, lines) -> None:
+    """The compiled module's docstrings are plain text with their own line layout (keyword lists,
+    |x| and *args): shown as reST line blocks, line for line, so that nothing in them is read as
+    markup."""
+    if not lines or not _from_core(obj):
+        return
+    lines[:] = [("| " + _escape(ln.rstrip())) if ln.strip() else "" for ln in lines]
+
+
+def setup(app):
+    app.connect("autodoc-process-docstring", _plain_docstring)

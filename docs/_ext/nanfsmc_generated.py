@@ -30,52 +30,33 @@ def _status_table(nf) -> str:
 
 
 def _spec_keys(nf) -> str:
-    plants, controllers = list(nf.plant_kinds()), list(nf.controller_kinds())
-    seen: dict[str, dict[str, str]] = {}
+    combos = [(p, c) for p in nf.plant_kinds() for c in nf.controller_kinds(p)]
+    meaning: dict[str, str] = {}
     where: dict[str, list[str]] = {}
-    for p in plants:
-        for c in controllers:
-            try:
-                keys = nf.spec_parameters(p, c)
-            except Exception:  # a controller that does not fit the plant
-                continue
-            for k, meaning in keys.items():
-                group = k.split(".", 1)[0]
-                seen.setdefault(group, {})
-                if k not in seen[group]:
-                    seen[group][k] = meaning
-                where.setdefault(k, [])
-                tag = f"{p}/{c}"
-                if tag not in where[k]:
-                    where[k].append(tag)
-    combos = {f"{p}/{c}" for p in plants for c in controllers}
+    for p, c in combos:
+        for k, text in nf.spec_parameters(p, c).items():
+            meaning.setdefault(k, text)
+            where.setdefault(k, []).append(f"{p}/{c}")
+    plants = list(dict.fromkeys(p for p, _ in combos))
+    controllers = list(dict.fromkeys(c for _, c in combos))
     out = [f"Plants: {', '.join('`%s`' % p for p in plants)}. Controllers: "
-           f"{', '.join('`%s`' % c for c in controllers)}.\n"]
-    for group in sorted(seen):
-        out.append(f"### `{group}.*`\n")
-        out.append("| key | meaning | for |")
-        out.append("|---|---|---|")
-        for k in sorted(seen[group]):
+           f"{', '.join('`%s`' % c for c in controllers)} (`nf.controller_kinds(plant)` lists those that fit a plant).\n"]
+    for group in sorted({k.split(".", 1)[0] for k in meaning}):
+        out += [f"### `{group}.*`\n", "| key | meaning | for |", "|---|---|---|"]
+        for k in sorted(x for x in meaning if x.split(".", 1)[0] == group):
             tags = where[k]
-            valid = {t for t in combos if _fits(nf, t)}
-            scope = "every plant and controller" if set(tags) >= valid else ", ".join(f"`{t}`" for t in tags)
-            out.append(f"| `{k}` | {_md_escape(seen[group][k])} | {scope} |")
+            if len(tags) == len(combos):
+                scope = "every plant and controller"
+            else:
+                ps = sorted({t.split("/")[0] for t in tags})
+                cs = sorted({t.split("/")[1] for t in tags})
+                if len(tags) == sum(1 for p, c in combos if p in ps and c in cs):
+                    scope = f"plants {', '.join('`%s`' % x for x in ps)}; controllers {', '.join('`%s`' % x for x in cs)}"
+                else:
+                    scope = ", ".join(f"`{t}`" for t in tags)
+            out.append(f"| `{k}` | {_md_escape(meaning[k])} | {scope} |")
         out.append("")
     return "\n".join(out) + "\n"
-
-
-_fits_cache: dict[str, bool] = {}
-
-
-def _fits(nf, tag: str) -> bool:
-    if tag not in _fits_cache:
-        p, c = tag.split("/")
-        try:
-            nf.spec_parameters(p, c)
-            _fits_cache[tag] = True
-        except Exception:
-            _fits_cache[tag] = False
-    return _fits_cache[tag]
 
 
 def _module_key(nf) -> str:

@@ -193,6 +193,7 @@ def run(specs: Sequence[Mapping[str, Any]], *, executor: Optional[_futures.Execu
         (0 there means 1).
     out: a directory for the rows as Parquet (``rows/part-*.parquet``, then ``results.parquet``); specs
         whose hash is already there are not run again. ``df.attrs["computed"]`` says how many were.
+
     batch_size: specs per batch (default: enough for about 20 batches, at least 1).
     progress: True for a tqdm bar on stderr, False for none, or a callable ``progress(done, total)``.
     on_batch: called as ``on_batch(done, total)`` after each batch is stored (for tests and logs).

@@ -5,6 +5,7 @@
 - ``{kind = "improvement", x = ..., y = ..., metric = "iae", a = "nanfsmc", b = "pid"}``: the
   improvement of controller a over b, 100 (b - a) / b per cell, with the line where it changes sign;
 - ``{kind = "distribution", metric = "iae", by = "controller"}``: the spread of the metric per group.
+
 Each may have ``name`` (the file stem; default kind_metric) and ``title``.
 """
 from __future__ import annotations
