@@ -57,6 +57,9 @@ autodoc_default_options = {"members": True, "show-inheritance": True, "member-or
 autodoc_typehints = "description"
 autodoc_class_signature = "mixed"
 
+# only the pages' {doctest} blocks run (the docstrings' >>> lines are illustrations)
+doctest_test_doctest_blocks = ""
+
 # --- the command line's --help, run from the repository root with the venv's python -----------------
 programoutput_use_ansi = False
 os.environ.setdefault("COLUMNS", "100")  # argparse wraps --help to this width

@@ -25,8 +25,8 @@ stage module "the Python module (autodoc reads the installed one)" bash scripts/
 mkdir -p "$out/doxygen"
 stage doxygen "Doxygen XML of include/nanfsmc (warnings are errors)" \
   bash -c 'cd docs && doxygen Doxyfile && if [ -s _build/doxygen/warnings.log ]; then cat _build/doxygen/warnings.log >&2; exit 1; fi'
-stage html "sphinx-build -W --keep-going -b html" \
-  "$py" -m sphinx -W --keep-going -b html -d "$out/doctrees" docs "$out/html"
+stage html "sphinx-build -E -W --keep-going -b html (a fresh environment: no stale cross-references)" \
+  "$py" -m sphinx -E -W --keep-going -b html -d "$out/doctrees" docs "$out/html"
 stage doctest "sphinx-build -b doctest (the pages' doctest blocks)" \
   "$py" -m sphinx -W --keep-going -b doctest -d "$out/doctrees" docs "$out/doctest"
 stage links "every internal link and anchor of the built site" \
