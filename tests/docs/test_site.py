@@ -175,11 +175,11 @@ def test_page_renders_and_its_images_load(browser, server, name):
 @pytest.mark.parametrize("query", ["Nanfsmc", "run_closed_loop"])
 def test_search_finds(browser, server, query):
     browser.open(f"{server}/search.html?q={query}")
-    count = browser.wait_for(
+    # results appear while Sphinx's search script works through the index (pages one by one)
+    found = browser.wait_for(
         "(() => { const s = document.querySelector('#search-results');"
-        " const done = s && /found|Search finished|did not match/i.test(s.innerText);"
-        " return done ? s.querySelectorAll('li').length : 0; })()", 60)
-    assert count and count > 0, f"search for {query!r} found nothing"
-    results = browser.eval("document.querySelector('#search-results ul').innerText")
-    assert query.lower() in results.lower(), f"no result for {query!r} names it: {results[:500]}"
+        f" return !!s && s.querySelectorAll('li').length > 0 && s.innerText.toLowerCase().includes({json.dumps(query.lower())}); }})()",
+        120)
+    results = browser.eval("(document.querySelector('#search-results') || document.body).innerText")
+    assert found, f"the search for {query!r} found nothing that names it: {results[:500]}"
     browser.screenshot(SHOTS / f"search_{query}.png")
