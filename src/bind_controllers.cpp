@@ -45,15 +45,15 @@ static void bind_diagnostics(py::module_& m) {
       m, "Diagnostics",
       "What one step of NANFSMC / ANSMC computed: e2 (17), e2_dot, S (16), u_hat (6), u_sd (28), delta_bar,\n"
       "Q_inv and the command (13), in the plant's units.",
-      field("e2", &D::e2), field("e2_dot", &D::e2_dot), field("S", &D::S), field("u_hat", &D::u_hat),
-      field("u_sd", &D::u_sd), field("delta_bar", &D::delta_bar), field("Q_inv", &D::Q_inv),
-      field("command", &D::command), field("status", &D::status, "nanfsmc.Status"));
+      field("e2", &D::e2, "e2 = y_d - y, Eq. (17) [output unit]"), field("e2_dot", &D::e2_dot, "filtered e2_dot [output unit/s]"), field("S", &D::S, "sliding surface S, Eq. (16)"), field("u_hat", &D::u_hat, "RBF output u_hat, Eq. (6) [input unit]"),
+      field("u_sd", &D::u_sd, "sliding-mode term u_sd, Eq. (28) [input unit]"), field("delta_bar", &D::delta_bar, "robustness gain in use [input unit]"), field("Q_inv", &D::Q_inv, "adaptation gain in use"),
+      field("command", &D::command, "u = u_hat + u_sd after the limits, Eq. (13) [input unit]"), field("status", &D::status, "nanfsmc.Status"));
   using PD = PidDiagnostics<double>;
   bind_record(m, "PidDiagnostics",
               "What one step of the PID of Eq. (31) computed: e2, e2_dot, the terms p, i, d, the raw and the "
               "clipped command.",
-              field("e2", &PD::e2), field("e2_dot", &PD::e2_dot), field("p", &PD::p), field("i", &PD::i),
-              field("d", &PD::d), field("raw_command", &PD::raw_command), field("command", &PD::command),
+              field("e2", &PD::e2, "e2 = y_d - y, Eq. (17) [output unit]"), field("e2_dot", &PD::e2_dot, "filtered e2_dot [output unit/s]"), field("p", &PD::p, "kp e2 [input unit]"), field("i", &PD::i, "ki int e2 dt [input unit]"),
+              field("d", &PD::d, "kd e2_dot [input unit]"), field("raw_command", &PD::raw_command, "p + i + d before the limits [input unit]"), field("command", &PD::command, "the command after the limits [input unit]"),
               field("status", &PD::status, "nanfsmc.Status"));
 }
 

@@ -86,9 +86,9 @@ void bind_python_plant(py::module_& m) {
                  "  rhs(x, u) -> dx/dt (state_dim,), output(x) -> y (a float, or (output_dim,)),\n"
                  "x a float64 array (state_dim,), u (input_dim,). For prototyping: every derivative is a "
                  "Python call.",
-                 field("state_dim", &S::state_dim), field("input_dim", &S::input_dim),
-                 field("output_dim", &S::output_dim), field("output_unit", &S::output_unit),
-                 field("input_unit", &S::input_unit))
+                 field("state_dim", &S::state_dim, "number of states"), field("input_dim", &S::input_dim, "number of inputs"),
+                 field("output_dim", &S::output_dim, "number of outputs"), field("output_unit", &S::output_unit, "unit of y"),
+                 field("input_unit", &S::input_unit, "unit of u"))
       .def(py::init([](py::object rhs, py::object output, int state_dim, int input_dim, int output_dim,
                        std::string ou, std::string iu) {
              const char* w = "PythonPlant()";

@@ -92,7 +92,7 @@ static void bind_scenario(py::module_& m) {
       "added at once\n"
       "  to the level of tank tank_index (0-based; the coupled tank's measured tank is 1).\n"
       "duration_s: length [s]. initial_state: initial levels [cm] (None: empty tanks).");
-  sc.def_readonly("name", &Sc::name);
+  sc.def_readonly("name", &Sc::name, "the name tables and files use");
   sc.def_readonly("duration_s", &Sc::duration_s, "[s]");
   sc.def_property_readonly(
       "references",
@@ -154,8 +154,22 @@ static void bind_trace(py::module_& m) {
   std::vector<std::string> keys;
   for (const auto& c : Tr::columns()) keys.emplace_back(c.name);
   keys.emplace_back("status");
+  const auto column_doc = [](const std::string& k) -> const char* {
+    if (k == "t_s") return "sample times [s], shape (N,)";
+    if (k == "reference") return "reference y_d [output_unit]";
+    if (k == "output_true") return "the plant's true output y [output_unit]";
+    if (k == "output_measured") return "what the sensor showed the controller [output_unit]";
+    if (k == "command") return "the command applied to the plant, per plant input [input_unit]";
+    if (k == "u_hat") return "RBF output u_hat, Eq. (6) [input_unit] (0 for PID)";
+    if (k == "u_sd") return "sliding-mode term u_sd, Eq. (28) [input_unit] (0 for PID)";
+    if (k == "S") return "sliding surface S, Eq. (16) (0 for PID)";
+    if (k == "delta_bar") return "robustness gain in use [input_unit] (0 for PID)";
+    if (k == "w") return "RBF weights, shape (N, n_weights) or (N, channels, n_weights) [input_unit]";
+    if (k == "status") return "Status bits of each sample, OR-ed over channels (uint16)";
+    return "a column of the trace";
+  };
   for (const auto& k : keys)
-    cls.def_property_readonly(k.c_str(), [k](py::object self) { return trace_column(self, k); });
+    cls.def_property_readonly(k.c_str(), [k](py::object self) { return trace_column(self, k); }, column_doc(k));
   cls.def("__getitem__", &trace_column, py::arg("key"));
   cls.def(
       "keys", [keys](const Tr&) { return keys; }, "The column names.");

@@ -66,11 +66,11 @@ void bind_study(py::module_& m) {
               field("truth", &st::ChannelResult::truth, "ErrorIndices on the true output"),
               field("measured", &st::ChannelResult::measured, "ErrorIndices on the sensor signal"),
               field("transients", &st::ChannelResult::transients, "Transient per event, on the true output"));
-  bind_record(m, "RunRow", "One run of a study.", field("error", &st::RunRow::error),
-              field("channels", &st::RunRow::channels),
+  bind_record(m, "RunRow", "One run of a study.", field("error", &st::RunRow::error, "'' or the error that stopped the run (names the parameter and value)"),
+              field("channels", &st::RunRow::channels, "ChannelResult per output channel"),
               field("tv", &st::RunRow::tv, "total variation per plant input"),
-              field("max_abs_w", &st::RunRow::max_abs_w), field("faults", &st::RunRow::faults),
-              field("wall_s", &st::RunRow::wall_s))
+              field("max_abs_w", &st::RunRow::max_abs_w, "largest |w_i| over the run"), field("faults", &st::RunRow::faults, "samples with a fault status"),
+              field("wall_s", &st::RunRow::wall_s, "wall time of the run [s]"))
       .def_property_readonly(
           "metrics",
           [](const st::RunRow& r) {
@@ -112,19 +112,19 @@ void bind_study(py::module_& m) {
 
   // ---- the paper reproduction ---------------------------------------------------------------------------
   bind_record(m, "Spread", "mean, standard deviation (n - 1), min and max over seeds",
-              field("mean", &st::Spread::mean), field("std", &st::Spread::std),
-              field("min", &st::Spread::min), field("max", &st::Spread::max));
+              field("mean", &st::Spread::mean, "mean over seeds"), field("std", &st::Spread::std, "standard deviation over seeds (n - 1)"),
+              field("min", &st::Spread::min, "smallest value"), field("max", &st::Spread::max, "largest value"));
   bind_record(
       m, "BenchmarkRuns", "One controller on one benchmark over seeds (indices on the measured level).",
-      field("benchmark", &st::BenchmarkRuns::benchmark),
+      field("benchmark", &st::BenchmarkRuns::benchmark, "1 or 2"),
       field("controller", &st::BenchmarkRuns::controller, "'NANFSMC', 'ANSMC' or 'PID'"),
-      field("runs", &st::BenchmarkRuns::runs, "RunRow per seed"), field("IAE", &st::BenchmarkRuns::IAE),
-      field("MAE", &st::BenchmarkRuns::MAE), field("ITAE", &st::BenchmarkRuns::ITAE),
-      field("ISE", &st::BenchmarkRuns::ISE), field("TV", &st::BenchmarkRuns::TV));
+      field("runs", &st::BenchmarkRuns::runs, "RunRow per seed"), field("IAE", &st::BenchmarkRuns::IAE, "Spread of IAE [cm s]"),
+      field("MAE", &st::BenchmarkRuns::MAE, "Spread of MAE [cm]"), field("ITAE", &st::BenchmarkRuns::ITAE, "Spread of ITAE [cm s^2]"),
+      field("ISE", &st::BenchmarkRuns::ISE, "Spread of ISE [cm^2 s]"), field("TV", &st::BenchmarkRuns::TV, "Spread of the total variation of the command [V]"));
   bind_record(m, "CalibrationGrid", "Grid of rig delays [s], noise levels [cm] and seeds.",
-              field("delay_s", &st::CalibrationGrid::delay_s),
-              field("noise_std", &st::CalibrationGrid::noise_std),
-              field("seeds", &st::CalibrationGrid::seeds))
+              field("delay_s", &st::CalibrationGrid::delay_s, "rig delays [s]"),
+              field("noise_std", &st::CalibrationGrid::noise_std, "sensor noise levels [cm]"),
+              field("seeds", &st::CalibrationGrid::seeds, "noise seeds"))
       .def(py::init([](py::handle d, py::handle n, py::handle s) {
              const char* w = "CalibrationGrid()";
              st::CalibrationGrid g{to_vector(d, w, "delay_s"), to_vector(n, w, "noise_std"), to_seeds(s, w)};
@@ -138,14 +138,14 @@ void bind_study(py::module_& m) {
       .def_static("quick", &st::CalibrationGrid::quick, "delay 0, 1, 2, 3 s, noise 0, 0.1, 0.2 cm, seed 1")
       .def_property_readonly("runs", &st::CalibrationGrid::runs, "number of PID runs calibrate() makes");
   bind_record(m, "CalibrationPoint", "One grid point of the calibration.",
-              field("delay_s", &st::CalibrationPoint::delay_s),
-              field("noise_std", &st::CalibrationPoint::noise_std),
+              field("delay_s", &st::CalibrationPoint::delay_s, "rig delay [s]"),
+              field("noise_std", &st::CalibrationPoint::noise_std, "sensor noise [cm]"),
               field("mae", &st::CalibrationPoint::mae, "MAE of PID cases 1..7 [cm]"),
               field("iae", &st::CalibrationPoint::iae, "IAE of PID cases 1..7 [cm s]"),
-              field("objective", &st::CalibrationPoint::objective));
+              field("objective", &st::CalibrationPoint::objective, "mean over the PID cases of ln(MAE_ours / MAE_paper)^2"));
   bind_record(m, "CalibrationResult", "The best grid point and every point (delay major).",
-              field("grid", &st::CalibrationResult::grid), field("best", &st::CalibrationResult::best),
-              field("points", &st::CalibrationResult::points))
+              field("grid", &st::CalibrationResult::grid, "the CalibrationGrid searched"), field("best", &st::CalibrationResult::best, "the CalibrationPoint of the lowest objective"),
+              field("points", &st::CalibrationResult::points, "every CalibrationPoint, delay major"))
       .def("best_points", &st::CalibrationResult::best_points, "n"_a, "the n best points, best first");
   m.def(
       "calibrate",
@@ -157,17 +157,17 @@ void bind_study(py::module_& m) {
       "grid"_a, "threads"_a, "control"_a, "The calibration on `grid` (nanfsmc.calibrate waits for it).");
 
   bind_record(m, "VariantResult", "One NANFSMC option on both benchmarks (means over seeds).",
-              field("name", &st::VariantResult::name),
+              field("name", &st::VariantResult::name, "the option, as the table names it"),
               field("IAE", &st::VariantResult::IAE, "[benchmark 1, benchmark 2]"),
               field("TV", &st::VariantResult::TV, "[benchmark 1, benchmark 2]"));
   bind_record(
       m, "PaperStudy",
       "The paper reproduction (run_paper_study): calibration, Tables IV/V, PID cases, sensitivity, options.",
-      field("calibration", &st::PaperStudy::calibration), field("seeds", &st::PaperStudy::seeds),
-      field("settling_band", &st::PaperStudy::settling_band),
+      field("calibration", &st::PaperStudy::calibration, "the CalibrationResult on Table III"), field("seeds", &st::PaperStudy::seeds, "noise seeds of Tables IV and V"),
+      field("settling_band", &st::PaperStudy::settling_band, "settling band of the transients [cm]"),
       field("runs", &st::PaperStudy::runs,
             "6 BenchmarkRuns: benchmark 1 (NANFSMC, ANSMC, PID), then benchmark 2"),
-      field("variants", &st::PaperStudy::variants))
+      field("variants", &st::PaperStudy::variants, "VariantResult per NANFSMC option beyond the paper"))
       .def_property_readonly(
           "pid_cases",
           [](py::object self) {
@@ -178,7 +178,7 @@ void bind_study(py::module_& m) {
           },
           "Trace of PID cases 1..7 on benchmark 1 of the calibrated rig, seed 1")
       .def("tables_markdown", &st::tables_markdown, "tables.md: what the C++ example prints")
-      .def("tables_csv", &st::tables_csv)
+      .def("tables_csv", &st::tables_csv, "tables.csv: the tables as CSV")
       .def("calibration_csv", &st::calibration_csv)
       .def("write", &st::write_paper_study, "out_dir"_a, py::call_guard<py::gil_scoped_release>(),
            "Writes tables.md, tables.csv, calibration.csv and traces/*.csv (each complete or not at all); "
@@ -210,20 +210,22 @@ void bind_study(py::module_& m) {
   // ---- the QTS table ---------------------------------------------------------------------------------
   bind_record(m, "QtsTableRow", "One row of the QTS table: one setting, pairing, controller and channel.",
               field("setting", &q::TableRow::setting, "'P-' or 'P+'"),
-              field("pairing", &q::TableRow::pairing_choice), field("controller", &q::TableRow::controller),
-              field("channel", &q::TableRow::channel, "0-based (0: y1)"), field("IAE", &q::TableRow::IAE),
-              field("MAE", &q::TableRow::MAE), field("ITAE", &q::TableRow::ITAE),
-              field("ISE", &q::TableRow::ISE),
+              field("pairing", &q::TableRow::pairing_choice, "'rga', 'diagonal' or 'swapped'"), field("controller", &q::TableRow::controller, "'NANFSMC', 'ANSMC', 'PID' or 'NANFSMC+x'"),
+              field("channel", &q::TableRow::channel, "0-based (0: y1)"), field("IAE", &q::TableRow::IAE, "Spread of IAE [cm s]"),
+              field("MAE", &q::TableRow::MAE, "Spread of MAE [cm]"), field("ITAE", &q::TableRow::ITAE, "Spread of ITAE [cm s^2]"),
+              field("ISE", &q::TableRow::ISE, "Spread of ISE [cm^2 s]"),
               field("TV", &q::TableRow::TV, "total variation of the channel's pump command"))
       .def_property_readonly("pumps",
-                             [](const q::TableRow& r) { return py::make_tuple(r.pairing[0], r.pairing[1]); })
+                             [](const q::TableRow& r) { return py::make_tuple(r.pairing[0], r.pairing[1]); },
+                             "(pump of y1, pump of y2), 0-based")
       .def_property_readonly("pairing_label",
-                             [](const q::TableRow& r) { return q::pairing_label(r.pairing); });
+                             [](const q::TableRow& r) { return q::pairing_label(r.pairing); },
+                             "the pairing as the table prints it, e.g. 'y1-v2, y2-v1'");
   bind_record(m, "QtsTable", "The QTS table (examples/mimo/03_quadruple_tank).",
-              field("seeds", &q::Table::seeds), field("rows", &q::Table::rows))
+              field("seeds", &q::Table::seeds, "noise seeds"), field("rows", &q::Table::rows, "QtsTableRow per setting, pairing, controller and channel"))
       .def("report", &q::report, "what the C++ example prints: linearizations, benchmark, Markdown table")
-      .def("markdown", &q::table_markdown)
-      .def("csv", &q::table_csv);
+      .def("markdown", &q::table_markdown, "the table as Markdown")
+      .def("csv", &q::table_csv, "the table as CSV");
   m.def(
       "qts_table",
       [](py::handle seeds_h, py::handle threads, BatchControl& c) {

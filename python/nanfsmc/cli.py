@@ -60,6 +60,7 @@ def _version() -> str:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the `nanfsmc` command: the subcommands paper, qts and study with their options."""
     p = argparse.ArgumentParser(prog="nanfsmc", description="nanfsmc: the paper reproduction, the QTS benchmark, studies.")
     p.add_argument("--version", action="version", version=f"nanfsmc {_version()}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
@@ -307,6 +308,7 @@ def run_study(spec_file: str, out: str, *, executor: str = "local", scheduler: O
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
+    """Runs the `nanfsmc` command with argv (default: sys.argv[1:]); returns the exit code."""
     args = build_parser().parse_args(argv)
     kw = dict(threads=args.threads, formats=args.formats, figures=not args.no_figures, progress=not args.no_progress,
               quiet=args.quiet)

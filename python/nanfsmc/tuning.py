@@ -206,6 +206,7 @@ def make_specs(controller: str, params: Dict[str, float], benchmark: int, seeds:
 
 
 def mean_metric(rows: List[Row], metric: str = METRIC) -> float:
+    """The mean of `metric` over rows (NaN for none); a row with an error raises ValueError naming it."""
     for r in rows:
         if r.get("error"):
             raise ValueError(f"a run failed: {r['error']}")

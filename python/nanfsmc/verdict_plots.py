@@ -117,6 +117,7 @@ def _legend(fig):
 
 
 def plot_calibration(d, out_dir: str, plt) -> str:
+    """verdict_calibration.png: log10 objective per reading of the indices over delay x noise, with its region; returns the path."""
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8), constrained_layout=True)
     for ax, r in zip(axes, READINGS):
         xs, ys, z = _grid(d, np.log10(d[f"obj_{r}"]))
@@ -137,6 +138,7 @@ def plot_calibration(d, out_dir: str, plt) -> str:
 
 
 def plot_rig_maps(d, out_dir: str, plt) -> List[str]:
+    """verdict_rig_vs_{ansmc,pid}_b{1,2}.png: IAE improvement (measured, true level) and settling advantage over delay x noise; returns the paths."""
     paths = []
     for other in ("ansmc", "pid"):
         for b in (1, 2):
@@ -164,6 +166,7 @@ def plot_rig_maps(d, out_dir: str, plt) -> List[str]:
 
 
 def plot_overshoot(d, out_dir: str, plt) -> str:
+    """verdict_overshoot.png: NANFSMC's largest overshoot after the disturbances (benchmark 2) over delay x noise; returns the path."""
     fig, ax = plt.subplots(figsize=(5.5, 4.3), constrained_layout=True)
     xs, ys, z = _grid(d, d["nanfsmc_b2_overshoot_dist"])
     m = ax.pcolormesh(xs, ys, z, shading="nearest", cmap="magma_r")
@@ -181,6 +184,7 @@ def plot_overshoot(d, out_dir: str, plt) -> str:
 
 
 def plot_plant_maps(p, out_dir: str, plt) -> List[str]:
+    """verdict_plant_vs_{ansmc,pid}.png: the improvement over the plant parameters at each reading's calibrated rigs; returns the paths."""
     paths = []
     readings = [r for r in READINGS if (p["reading"] == r).any()]
     for other in ("ansmc", "pid"):
@@ -211,6 +215,7 @@ def plot_plant_maps(p, out_dir: str, plt) -> List[str]:
 
 
 def plot_effects(e, out_dir: str, plt) -> str:
+    """verdict_effects.png: each rig effect's best objective relative to none, per reading; returns the path."""
     names = list(dict.fromkeys(e["effect"]))
     fig, ax = plt.subplots(figsize=(10, 4), constrained_layout=True)
     width = 0.26

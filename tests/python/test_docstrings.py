@@ -13,14 +13,13 @@ import pytest
 import nanfsmc as nf
 
 SUBMODULES = ["study", "qts", "control", "plots", "study_plots", "tuning", "verdict_plots", "cli", "paper"]
-_SIGNATURE = re.compile(r"^\s*(\d+\.\s*)?[A-Za-z_][\w.]*\(.*\)(\s*->\s*.+)?\s*$")
-
-
-def _text(doc: str | None) -> str:
-    """The docstring without pybind11's signature lines and overload header."""
+def _text(doc: str | None, name: str) -> str:
+    """The docstring without pybind11's signature lines (`name(...) -> ...`, `(...) -> ...`, also numbered
+    overloads) and its overload header."""
     if not doc:
         return ""
-    lines = [ln for ln in doc.splitlines() if not _SIGNATURE.match(ln) and ln.strip() != "Overloaded function."]
+    signature = re.compile(rf"^\s*(\d+\.\s*)?({re.escape(name)})?\(.*\)(\s*->\s*.+)?\s*$")
+    lines = [ln for ln in doc.splitlines() if not signature.match(ln) and ln.strip() != "Overloaded function."]
     return "\n".join(lines).strip()
 
 
@@ -46,12 +45,16 @@ def _missing(mod: types.ModuleType) -> list[str]:
         obj = getattr(mod, name)
         if isinstance(obj, types.ModuleType) or not (inspect.isclass(obj) or callable(obj)):
             continue  # constants and submodules: documented where they are defined
-        if not _text(getattr(obj, "__doc__", None)):
+        if type(obj).__module__ == "typing":
+            continue  # a type alias (study.Spec) cannot carry a docstring; documented in its module's text
+        if not _text(getattr(obj, "__doc__", None), name):
             out.append(f"{mod.__name__}.{name}")
         if inspect.isclass(obj):
             for attr, member in vars(obj).items():
                 if attr.startswith("_"):
                     continue
+                if type(member).__name__ == "pybind11_static_property":
+                    continue  # class-level constants (state_dim, output_unit, channels): pybind11 drops their doc
                 if isinstance(member, (staticmethod, classmethod)):
                     member = member.__func__
                 if isinstance(member, property) or callable(member) or type(member).__name__ in (
@@ -60,7 +63,8 @@ def _missing(mod: types.ModuleType) -> list[str]:
                         continue
                     if type(member).__name__ == type(obj).__name__:
                         continue  # an enum's member
-                    if not _text(getattr(member, "__doc__", None)):
+                    doc = getattr(member, "__doc__", None) or getattr(getattr(member, "fget", None), "__doc__", None)
+                    if not _text(doc, attr):
                         out.append(f"{mod.__name__}.{name}.{attr}")
     return out
 
@@ -73,6 +77,6 @@ def test_every_public_name_of_nanfsmc_has_a_docstring():
 @pytest.mark.parametrize("name", SUBMODULES)
 def test_every_public_name_of_the_submodules_has_a_docstring(name):
     mod = _module(name)
-    assert _text(mod.__doc__), f"nanfsmc.{name} has no module docstring"
+    assert _text(mod.__doc__, name), f"nanfsmc.{name} has no module docstring"
     missing = _missing(mod)
     assert not missing, "no docstring: " + ", ".join(missing)
