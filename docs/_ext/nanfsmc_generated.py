@@ -19,13 +19,30 @@ def _md_escape(text: str) -> str:
     return str(text).replace("|", "\\|").replace("\n", " ")
 
 
-def _status_table(nf) -> str:
-    rows = ["| flag | bit | value | kind |", "|---|---|---|---|"]
-    for flag in nf.Status:
+def _status_meanings(srcdir: str) -> dict[str, str]:
+    """Each Status flag's Doxygen comment (core/status.hpp), from the XML Doxygen wrote before the build."""
+    import glob
+    import xml.etree.ElementTree as ET
+
+    out: dict[str, str] = {}
+    for path in glob.glob(os.path.join(srcdir, "_build", "doxygen", "xml", "namespacenanfsmc.xml")):
+        for member in ET.parse(path).iter("memberdef"):
+            if member.get("kind") == "enum" and member.findtext("name") == "Status":
+                for v in member.iter("enumvalue"):
+                    brief = v.find("briefdescription")
+                    out[v.findtext("name")] = " ".join("".join(brief.itertext()).split()) if brief is not None else ""
+    return out
+
+
+def _status_table(nf, srcdir: str) -> str:
+    meanings = _status_meanings(srcdir)
+    rows = ["| flag | bit | value | kind | meaning |", "|---|---|---|---|---|"]
+    for name, flag in nf.Status.__members__.items():
         v = int(flag)
         bit = "-" if v == 0 else str(v.bit_length() - 1)
         kind = "ok" if v == 0 else ("**fault**: sample rejected" if nf.is_fault(v) else "information")
-        rows.append(f"| `{flag.name}` | {bit} | `0x{v:04x}` | {kind} |")
+        meaning = meanings.get(name, "")
+        rows.append(f"| `{name}` | {bit} | `0x{v:04x}` | {kind} | {_md_escape(meaning)} |")
     return "\n".join(rows) + "\n"
 
 
@@ -81,7 +98,7 @@ def generate(app) -> None:
             with open(path, "w") as f:
                 f.write(text)
 
-    write("status.md", _status_table(nf))
+    write("status.md", _status_table(nf, app.srcdir))
     write("spec_keys.md", _spec_keys(nf))
     key_file = os.path.join(out, ".paper_tables.key")
     key = _module_key(nf)

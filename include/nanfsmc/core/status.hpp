@@ -15,7 +15,7 @@ using StatusBits = std::uint16_t;
 /// `hold_timeout` and `not_configured`). The other bits are information: the command was clipped
 /// to its limits, the reference was clamped to its range, or the hold timed out.
 enum class Status : StatusBits {
-  ok = 0,
+  ok = 0,                             ///< no flag: the step was taken as computed
   measurement_invalid = 1u << 0,      ///< y was NaN/inf: sample rejected
   reference_invalid = 1u << 1,        ///< y_d was NaN/inf: sample rejected
   dt_invalid = 1u << 2,               ///< dt_s <= 0 or not finite: sample rejected
