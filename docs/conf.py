@@ -60,7 +60,7 @@ autodoc_class_signature = "mixed"
 # only the pages' {doctest} blocks run (the docstrings' >>> lines are illustrations)
 doctest_test_doctest_blocks = ""
 
-# --- the command line's --help, run from the repository root with the venv's python -----------------
+# --- the command line's --help, run with the console script of the venv that runs Sphinx -----------
 programoutput_use_ansi = False
 os.environ.setdefault("COLUMNS", "100")  # argparse wraps --help to this width
 # the `nanfsmc` console script of the interpreter that runs Sphinx (the venv)
