@@ -179,7 +179,7 @@ void bind_study(py::module_& m) {
           "Trace of PID cases 1..7 on benchmark 1 of the calibrated rig, seed 1")
       .def("tables_markdown", &st::tables_markdown, "tables.md: what the C++ example prints")
       .def("tables_csv", &st::tables_csv, "tables.csv: the tables as CSV")
-      .def("calibration_csv", &st::calibration_csv)
+      .def("calibration_csv", &st::calibration_csv, "calibration.csv: every grid point of the calibration")
       .def("write", &st::write_paper_study, "out_dir"_a, py::call_guard<py::gil_scoped_release>(),
            "Writes tables.md, tables.csv, calibration.csv and traces/*.csv (each complete or not at all); "
            "returns the paths.");
