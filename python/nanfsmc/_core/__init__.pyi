@@ -174,7 +174,9 @@ class Scenario:
         """
     @property
     def name(self) -> str:
-        ...
+        """
+        the name tables and files use
+        """
     @property
     def reference(self) -> list[tuple[float, float]]:
         """
@@ -226,7 +228,9 @@ class Trace:
         """
     @property
     def S(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        sliding surface S, Eq. (16) (0 for PID)
+        """
     @property
     def channels(self) -> int:
         """
@@ -234,10 +238,14 @@ class Trace:
         """
     @property
     def command(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        the command applied to the plant, per plant input [input_unit]
+        """
     @property
     def delta_bar(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        robustness gain in use [input_unit] (0 for PID)
+        """
     @property
     def input_unit(self) -> str:
         """
@@ -255,10 +263,14 @@ class Trace:
         """
     @property
     def output_measured(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        what the sensor showed the controller [output_unit]
+        """
     @property
     def output_true(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        the plant's true output y [output_unit]
+        """
     @property
     def output_unit(self) -> str:
         """
@@ -266,22 +278,34 @@ class Trace:
         """
     @property
     def reference(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        reference y_d [output_unit]
+        """
     @property
     def status(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        Status bits of each sample, OR-ed over channels (uint16)
+        """
     @property
     def t_s(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        sample times [s], shape (N,)
+        """
     @property
     def u_hat(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        RBF output u_hat, Eq. (6) [input_unit] (0 for PID)
+        """
     @property
     def u_sd(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        sliding-mode term u_sd, Eq. (28) [input_unit] (0 for PID)
+        """
     @property
     def w(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        RBF weights, shape (N, n_weights) or (N, channels, n_weights) [input_unit]
+        """
 class CoupledTank:
     """
     Coupled tank system of the paper, Eq. (1) and Table I; levels x1, x2 [cm], pump voltage u [V],
@@ -697,22 +721,34 @@ class Diagnostics:
         ...
     @property
     def Q_inv(self) -> float:
-        ...
+        """
+        adaptation gain in use
+        """
     @property
     def S(self) -> float:
-        ...
+        """
+        sliding surface S, Eq. (16)
+        """
     @property
     def command(self) -> float:
-        ...
+        """
+        u = u_hat + u_sd after the limits, Eq. (13) [input unit]
+        """
     @property
     def delta_bar(self) -> float:
-        ...
+        """
+        robustness gain in use [input unit]
+        """
     @property
     def e2(self) -> float:
-        ...
+        """
+        e2 = y_d - y, Eq. (17) [output unit]
+        """
     @property
     def e2_dot(self) -> float:
-        ...
+        """
+        filtered e2_dot [output unit/s]
+        """
     @property
     def status(self) -> typing.Any:
         """
@@ -720,10 +756,14 @@ class Diagnostics:
         """
     @property
     def u_hat(self) -> float:
-        ...
+        """
+        RBF output u_hat, Eq. (6) [input unit]
+        """
     @property
     def u_sd(self) -> float:
-        ...
+        """
+        sliding-mode term u_sd, Eq. (28) [input unit]
+        """
 class PidDiagnostics:
     """
     What one step of the PID of Eq. (31) computed: e2, e2_dot, the terms p, i, d, the raw and the clipped command.
@@ -734,25 +774,39 @@ class PidDiagnostics:
         ...
     @property
     def command(self) -> float:
-        ...
+        """
+        the command after the limits [input unit]
+        """
     @property
     def d(self) -> float:
-        ...
+        """
+        kd e2_dot [input unit]
+        """
     @property
     def e2(self) -> float:
-        ...
+        """
+        e2 = y_d - y, Eq. (17) [output unit]
+        """
     @property
     def e2_dot(self) -> float:
-        ...
+        """
+        filtered e2_dot [output unit/s]
+        """
     @property
     def i(self) -> float:
-        ...
+        """
+        ki int e2 dt [input unit]
+        """
     @property
     def p(self) -> float:
-        ...
+        """
+        kp e2 [input unit]
+        """
     @property
     def raw_command(self) -> float:
-        ...
+        """
+        p + i + d before the limits [input unit]
+        """
     @property
     def status(self) -> typing.Any:
         """
@@ -1434,19 +1488,29 @@ class PythonPlant:
         ...
     @property
     def input_dim(self) -> int:
-        ...
+        """
+        number of inputs
+        """
     @property
     def input_unit(self) -> str:
-        ...
+        """
+        unit of u
+        """
     @property
     def output_dim(self) -> int:
-        ...
+        """
+        number of outputs
+        """
     @property
     def output_unit(self) -> str:
-        ...
+        """
+        unit of y
+        """
     @property
     def state_dim(self) -> int:
-        ...
+        """
+        number of states
+        """
 class ErrorIndices:
     """
     Error-based indices, standard definitions in seconds on e = y_d - y (rectangle rule).
@@ -1604,16 +1668,24 @@ class RunRow:
         ...
     @property
     def channels(self) -> list[ChannelResult]:
-        ...
+        """
+        ChannelResult per output channel
+        """
     @property
     def error(self) -> str:
-        ...
+        """
+        '' or the error that stopped the run (names the parameter and value)
+        """
     @property
     def faults(self) -> int:
-        ...
+        """
+        samples with a fault status
+        """
     @property
     def max_abs_w(self) -> float:
-        ...
+        """
+        largest |w_i| over the run
+        """
     @property
     def metrics(self) -> dict:
         """
@@ -1631,7 +1703,9 @@ class RunRow:
         """
     @property
     def wall_s(self) -> float:
-        ...
+        """
+        wall time of the run [s]
+        """
 class Spread:
     """
     mean, standard deviation (n - 1), min and max over seeds
@@ -1642,16 +1716,24 @@ class Spread:
         ...
     @property
     def max(self) -> float:
-        ...
+        """
+        largest value
+        """
     @property
     def mean(self) -> float:
-        ...
+        """
+        mean over seeds
+        """
     @property
     def min(self) -> float:
-        ...
+        """
+        smallest value
+        """
     @property
     def std(self) -> float:
-        ...
+        """
+        standard deviation over seeds (n - 1)
+        """
 class BenchmarkRuns:
     """
     One controller on one benchmark over seeds (indices on the measured level).
@@ -1662,22 +1744,34 @@ class BenchmarkRuns:
         ...
     @property
     def IAE(self) -> Spread:
-        ...
+        """
+        Spread of IAE [cm s]
+        """
     @property
     def ISE(self) -> Spread:
-        ...
+        """
+        Spread of ISE [cm^2 s]
+        """
     @property
     def ITAE(self) -> Spread:
-        ...
+        """
+        Spread of ITAE [cm s^2]
+        """
     @property
     def MAE(self) -> Spread:
-        ...
+        """
+        Spread of MAE [cm]
+        """
     @property
     def TV(self) -> Spread:
-        ...
+        """
+        Spread of the total variation of the command [V]
+        """
     @property
     def benchmark(self) -> int:
-        ...
+        """
+        1 or 2
+        """
     @property
     def controller(self) -> str:
         """
@@ -1708,10 +1802,14 @@ class CalibrationGrid:
         ...
     @property
     def delay_s(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        rig delays [s]
+        """
     @property
     def noise_std(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        sensor noise levels [cm]
+        """
     @property
     def runs(self) -> int:
         """
@@ -1719,7 +1817,9 @@ class CalibrationGrid:
         """
     @property
     def seeds(self) -> list[int]:
-        ...
+        """
+        noise seeds
+        """
 class CalibrationPoint:
     """
     One grid point of the calibration.
@@ -1730,7 +1830,9 @@ class CalibrationPoint:
         ...
     @property
     def delay_s(self) -> float:
-        ...
+        """
+        rig delay [s]
+        """
     @property
     def iae(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1743,10 +1845,14 @@ class CalibrationPoint:
         """
     @property
     def noise_std(self) -> float:
-        ...
+        """
+        sensor noise [cm]
+        """
     @property
     def objective(self) -> float:
-        ...
+        """
+        mean over the PID cases of ln(MAE_ours / MAE_paper)^2
+        """
 class CalibrationResult:
     """
     The best grid point and every point (delay major).
@@ -1761,13 +1867,19 @@ class CalibrationResult:
         """
     @property
     def best(self) -> CalibrationPoint:
-        ...
+        """
+        the CalibrationPoint of the lowest objective
+        """
     @property
     def grid(self) -> CalibrationGrid:
-        ...
+        """
+        the CalibrationGrid searched
+        """
     @property
     def points(self) -> list[CalibrationPoint]:
-        ...
+        """
+        every CalibrationPoint, delay major
+        """
 class VariantResult:
     """
     One NANFSMC option on both benchmarks (means over seeds).
@@ -1788,7 +1900,9 @@ class VariantResult:
         """
     @property
     def name(self) -> str:
-        ...
+        """
+        the option, as the table names it
+        """
 class PaperStudy:
     """
     The paper reproduction (run_paper_study): calibration, Tables IV/V, PID cases, sensitivity, options.
@@ -1802,9 +1916,13 @@ class PaperStudy:
         The three BenchmarkRuns (NANFSMC, ANSMC, PID) of benchmark 1 or 2.
         """
     def calibration_csv(self) -> str:
-        ...
+        """
+        calibration.csv: every grid point of the calibration
+        """
     def tables_csv(self) -> str:
-        ...
+        """
+        tables.csv: the tables as CSV
+        """
     def tables_markdown(self) -> str:
         """
         tables.md: what the C++ example prints
@@ -1824,7 +1942,9 @@ class PaperStudy:
         """
     @property
     def calibration(self) -> CalibrationResult:
-        ...
+        """
+        the CalibrationResult on Table III
+        """
     @property
     def pid_cases(self) -> list:
         """
@@ -1837,13 +1957,19 @@ class PaperStudy:
         """
     @property
     def seeds(self) -> list[int]:
-        ...
+        """
+        noise seeds of Tables IV and V
+        """
     @property
     def settling_band(self) -> float:
-        ...
+        """
+        settling band of the transients [cm]
+        """
     @property
     def variants(self) -> list[VariantResult]:
-        ...
+        """
+        VariantResult per NANFSMC option beyond the paper
+        """
 class QtsTableRow:
     """
     One row of the QTS table: one setting, pairing, controller and channel.
@@ -1854,16 +1980,24 @@ class QtsTableRow:
         ...
     @property
     def IAE(self) -> Spread:
-        ...
+        """
+        Spread of IAE [cm s]
+        """
     @property
     def ISE(self) -> Spread:
-        ...
+        """
+        Spread of ISE [cm^2 s]
+        """
     @property
     def ITAE(self) -> Spread:
-        ...
+        """
+        Spread of ITAE [cm s^2]
+        """
     @property
     def MAE(self) -> Spread:
-        ...
+        """
+        Spread of MAE [cm]
+        """
     @property
     def TV(self) -> Spread:
         """
@@ -1876,16 +2010,24 @@ class QtsTableRow:
         """
     @property
     def controller(self) -> str:
-        ...
+        """
+        'NANFSMC', 'ANSMC', 'PID' or 'NANFSMC+x'
+        """
     @property
     def pairing(self) -> str:
-        ...
+        """
+        'rga', 'diagonal' or 'swapped'
+        """
     @property
     def pairing_label(self) -> str:
-        ...
+        """
+        the pairing as the table prints it, e.g. 'y1-v2, y2-v1'
+        """
     @property
     def pumps(self) -> tuple[int, int]:
-        ...
+        """
+        (pump of y1, pump of y2), 0-based
+        """
     @property
     def setting(self) -> str:
         """
@@ -1900,19 +2042,27 @@ class QtsTable:
     def __repr__(self) -> str:
         ...
     def csv(self) -> str:
-        ...
+        """
+        the table as CSV
+        """
     def markdown(self) -> str:
-        ...
+        """
+        the table as Markdown
+        """
     def report(self) -> str:
         """
         what the C++ example prints: linearizations, benchmark, Markdown table
         """
     @property
     def rows(self) -> list[QtsTableRow]:
-        ...
+        """
+        QtsTableRow per setting, pairing, controller and channel
+        """
     @property
     def seeds(self) -> list[int]:
-        ...
+        """
+        noise seeds
+        """
 class QuadrupleTankOperatingPoint:
     """
     Pump voltages and the equilibrium levels they give.
