@@ -62,6 +62,7 @@ def _version() -> str:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the `nanfsmc` command: the subcommands paper, qts and study with their options."""
     p = argparse.ArgumentParser(prog="nanfsmc", description="nanfsmc: the paper reproduction, the QTS benchmark, studies.",
                                 epilog="exit status: 0 everything written; 2 the command could not run (a bad argument, "
                                        "or a missing optional package: the message names the extra to install); 3 it "
@@ -346,8 +347,9 @@ def _needs(args) -> List[str]:
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
-    """Run a command; exit code 0 when everything was written, 2 when the command could not run (a missing
-    optional package, named with its extra), 3 when it ran but skipped a part that needs a missing package."""
+    """Runs the `nanfsmc` command with argv (default: sys.argv[1:]); returns the exit code: 0 when everything
+    was written, 2 when the command could not run (a missing optional package, named with its extra), 3 when
+    it ran but skipped a part that needs a missing package."""
     args = build_parser().parse_args(argv)
     name = args.command if args.command != "study" else f"study {args.spec}"
     try:

@@ -2,6 +2,7 @@
 // Status of one control step: bit flags, never an exception.
 #include <cstdint>
 
+/// Adaptive neural fuzzy sliding-mode control: controllers, plants, the virtual rig, metrics, presets.
 namespace nanfsmc {
 
 /// Underlying type of Status (a Trace stores all of it). Every fault bit lies in the low 8 bits, so a
@@ -15,7 +16,7 @@ using StatusBits = std::uint16_t;
 /// to its limits, the reference was clamped to its range, or the hold timed out; `actuator_clipped`
 /// is added by a simulation rig whose input limits clipped the command further (sim/closed_loop.hpp).
 enum class Status : StatusBits {
-  ok = 0,
+  ok = 0,                             ///< no flag: the step was taken as computed
   measurement_invalid = 1u << 0,      ///< y was NaN/inf: sample rejected
   reference_invalid = 1u << 1,        ///< y_d was NaN/inf: sample rejected
   dt_invalid = 1u << 2,               ///< dt_s <= 0, not finite or > guard.dt_max_s: sample rejected
@@ -31,9 +32,12 @@ enum class Status : StatusBits {
 
 /// The name of every Status flag, in bit order (for front-ends and logs that print statuses).
 struct StatusName {
+  /// The flag's name, e.g. "measurement_invalid".
   const char* name;
+  /// The flag.
   Status flag;
 };
+/// ok, then one name per bit in bit order.
 inline constexpr StatusName kStatusNames[] = {
     {"ok", Status::ok},
     {"measurement_invalid", Status::measurement_invalid},
@@ -48,6 +52,7 @@ inline constexpr StatusName kStatusNames[] = {
     {"hold_timeout", Status::hold_timeout},
     {"actuator_clipped", Status::actuator_clipped},
 };
+/// True when kStatusNames lists the bits in order (checked by a static_assert).
 constexpr bool status_names_in_bit_order() {
   for (unsigned i = 1; i < sizeof kStatusNames / sizeof kStatusNames[0]; ++i)
     if (static_cast<unsigned>(kStatusNames[i].flag) != (1u << (i - 1))) return false;
@@ -55,15 +60,20 @@ constexpr bool status_names_in_bit_order() {
 }
 static_assert(status_names_in_bit_order(), "kStatusNames: ok, then one name per bit, in bit order");
 
+/// Union of flags.
 constexpr Status operator|(Status a, Status b) {
   return static_cast<Status>(static_cast<StatusBits>(static_cast<StatusBits>(a) | static_cast<StatusBits>(b)));
 }
+/// Intersection of flags.
 constexpr Status operator&(Status a, Status b) {
   return static_cast<Status>(static_cast<StatusBits>(static_cast<StatusBits>(a) & static_cast<StatusBits>(b)));
 }
+/// Adds flags.
 constexpr Status& operator|=(Status& a, Status b) { return a = a | b; }
+/// True when s has any bit of flag.
 constexpr bool has(Status s, Status flag) { return (s & flag) != Status::ok; }
 
+/// Every fault bit: a step with one of them was rejected.
 constexpr Status kFaultMask = Status::measurement_invalid | Status::reference_invalid | Status::dt_invalid |
                               Status::internal_fault | Status::measurement_implausible | Status::not_configured;
 static_assert(static_cast<StatusBits>(kFaultMask) <= 0xFFu, "fault bits must fit in the low byte");
@@ -76,6 +86,7 @@ template <typename Scalar>
 struct StepResult {
   Scalar command;  ///< command [input unit], always finite
   Status status;   ///< see Status
+  /// True when no fault bit is set (the step was accepted).
   constexpr bool ok() const { return !is_fault(status); }
 };
 
