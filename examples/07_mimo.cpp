@@ -60,8 +60,8 @@ int main() {
   rig.u_max = 10.0;
   controller.reset();
   const Trace<double> trace = run_closed_loop(plant, controller, scenario, rig);
-  const auto y1 = trace.channel(trace.output_true, 0, trace.channels);
-  const auto y2 = trace.channel(trace.output_true, 1, trace.channels);
+  const auto y1 = trace.channel(trace.output_true, 0);
+  const auto y2 = trace.channel(trace.output_true, 1);
   // [mimo-closed-loop]
   std::printf("closed loop: y1 = %.2f cm (y_d 14), y2 = %.2f cm (y_d 13) at %.0f s\n", y1.back(), y2.back(),
               double(trace.t_s.back()));
