@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.16)
 project(nanfsmc VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Adaptive neural fuzzy sliding-mode control (header-only C++17)")

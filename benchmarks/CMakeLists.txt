@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "nanfsmc: Google Benchmark not found, benchmarks skipped")

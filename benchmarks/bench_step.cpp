@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cost of the control step and of its stages (Google Benchmark). Run by scripts/bench.sh, which
 // builds Release at -O3 -march=native and at -O2, repeats, and turns the medians into the ratio
 // table of docs/benchmarks.md. Compare as ratios within one run; quote medians.

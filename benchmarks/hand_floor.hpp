@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The hand floor: the same NANFSMC equations as the library's step, written for this one
 // configuration (2 inputs, paper table, gamma = 0, no boundary layer, per-sample law, update then

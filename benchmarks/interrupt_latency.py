@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Time from SIGINT to KeyboardInterrupt in a long call: a child process starts a run of 10^8
 samples (SISO: the coupled tank with NANFSMC; MIMO: the quadruple tank with MimoNanfsmc) or a batch
 of 2000 benchmark-1 runs on one thread (batch: nf.run_batch, which stops at the end of the run in

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The 800 s benchmark-2 run in plain Python and in NumPy against the library, same model, same rig,
 same controller: the coupled tank of Eq. (1), the paper rig (Ts = 0.01 s, RK4 with the rig's
 sub-steps, zero-order hold, transport delay 1.75 s, seeded Gaussian sensor noise sigma = 0.55 cm from

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Cost of a plant written in Python (nf.PythonPlant) against the C++ plant, same scenario, same
 controller, same rig: the coupled tank of Eq. (1) in NumPy-free Python, benchmark 2 (800 s, 80 000
 samples, the paper rig: 4 rhs calls per RK4 sub-step). Prints the median of `repeats` runs of each,

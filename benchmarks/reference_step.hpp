@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The straightforward NANFSMC step: the paper's equations written out as they read, with no
 // layout or inference tricks -- one std::exp per neuron (Eq. 8), the Sugeno weighted average over

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Throughput of the study engine (a benchmark, not a test): runs per second per core for an 800 s run of
 benchmark 2 (NANFSMC, calibrated rig), locally and through Dask; a study of N runs, wall time; the
 scaling of the Dask path from 1 to 2 workers; the overhead per Dask task.

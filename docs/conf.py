@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Sphinx configuration of the nanfsmc documentation (built by scripts/docs.sh).
 
 MyST Markdown pages; the C++ API from Doxygen's XML through Breathe (docs/Doxyfile, run first);

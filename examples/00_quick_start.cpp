@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // 00 - The README's example: configure NANFSMC, close the loop on the simulated coupled tank.
 #include <nanfsmc/simulation.hpp>
 

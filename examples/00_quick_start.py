@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """00 - The README's example: the paper's benchmark 2 on the calibrated rig, one C++ call."""
 import nanfsmc as nf
 

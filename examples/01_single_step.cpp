@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // 01 - Driving the controller yourself, one sample at a time, as firmware would.
 // Configure once (validated, may fail with a message), then call step() every Ts: it returns the
 // pump command [V] and a status; a bad sample is rejected and the last command held.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """01 - Driving the controller yourself, one sample at a time (the pair of 01_single_step.cpp).
 Configure once (keywords, validated), then call step() every Ts: it returns the pump command [V]
 and a nf.Status; a bad sample is rejected and the last command held."""

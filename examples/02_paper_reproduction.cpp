@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // 02 - The paper reproduction (the README's main job), a thin front-end on the study layer:
 //  1. calibrates the rig's transport delay and sensor noise on Table III (PID cases 1-7) alone;
 //  2. runs NANFSMC, ANSMC and PID case 1 on benchmarks 1 and 2 of the calibrated rig over seeds;

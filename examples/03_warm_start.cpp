@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // 03 - State as data: learn on one controller, save its State, restore it into a new one (a warm
 // start, e.g. after a firmware reset), and take a step with the pure functional step next().
 #include <nanfsmc/nanfsmc.hpp>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """03 - State as data (the pair of 03_warm_start.cpp): learn on one controller, save its state,
 restore it into a new one (or pickle the controller to a worker), and use the functional step."""
 import pickle

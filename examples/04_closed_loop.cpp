@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // 04 - A whole closed-loop run on the virtual rig: a Scenario (reference steps, a disturbance),
 // a RigConfig (sample time, delay, noise, pump limits), run_closed_loop -> Trace, then the error
 // indices and the transients of each event. Desktop code: <nanfsmc/simulation.hpp>.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """04 - A whole closed-loop run on the virtual rig (the pair of 04_closed_loop.cpp): a Scenario
 (reference steps, a disturbance), a Rig (sample time, delay, noise, pump limits), nf.simulate ->
 Trace (the run is one C++ call), then the error indices and the transients of each event."""

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // 05 - The verdict study, a thin front-end on nanfsmc::studies::run_verdict_study:
 //  1. calibrates the rig's delay x white noise on the PID evidence alone under each reading of the
 //     paper's indices (MAE in cm, IAE in cm s, scale-free transients and IAE ratios), with each

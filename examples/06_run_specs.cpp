@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // 06 - Run specs from a script: one spec per line on stdin, one JSON row per line on stdout, in
 // input order (the study engine's run_batch on every core). A line is whitespace-separated
 // key=value pairs: plant=, controller=, scenario= name the kinds (defaults: coupled_tank, nanfsmc,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // 07 - MIMO through the header-only API: a two-channel NANFSMC (MimoNanfsmc) on Johansson's
 // quadruple tank, minimum-phase setting P-. Each channel is the SISO controller itself, with its
 // own parameters (here the paper preset rescaled to the 20 cm tanks and the 10 V pumps); the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """08 - A study on the engine: specs as data (a grid and random plant draws), run locally on every
 core, one row per spec as a pandas DataFrame and Parquet files (the 'studies' extra: pandas,
 pyarrow). The same call runs on a Dask cluster with executor=Client(...).get_executor()."""

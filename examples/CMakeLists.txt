@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Numbered examples; each is one program.
 function(nanfsmc_add_example name)
   add_executable(${name} ${ARGN})

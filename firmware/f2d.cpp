@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // float -> double for the configuration-error path. ConfigError carries the offending value as a
 // double (for its message); on a single-precision FPU the compiler calls the run-time helper
 // __aeabi_f2d for that, and libgcc keeps it in one object with the soft-double adder (~1.4 KB of

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Cortex-M4F memory map of QEMU's mps2-an386 (code SRAM at 0, data SRAM at 0x20000000); the sizes
    reported by scripts/firmware_size.sh do not depend on it. */
 MEMORY

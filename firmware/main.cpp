@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Minimal Cortex-M4F image: one SISO NANFSMC controller in float with the paper's parameters from
 // presets/paper_constexpr.hpp, stepped on a first-order tank model. Built by
 // scripts/firmware_size.sh (flash, RAM, instructions per step). No heap, no exceptions, no RTTI,

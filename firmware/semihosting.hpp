@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // ARM semihosting exit (SYS_EXIT, ADP_Stopped_ApplicationExit): ends the run under an emulator
 // (qemu-system-arm -semihosting). On a board without a debugger it would halt at the breakpoint.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Vector table and reset handler for a Cortex-M4F: copy .data, zero .bss, enable the FPU (CP10,
 // CP11 full access), run the static constructors, call main(). Nothing else: no heap, no libc init.
 #include <cstdint>

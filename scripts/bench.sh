@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks of the control step: builds bench_step in Release at -O3 -march=native and at -O2,
 # runs each with repetitions, builds the firmware image (scripts/firmware_size.sh) when the ARM
 # toolchain is installed, and writes docs/benchmarks.md (tables, each goal's ratio next to its peer,

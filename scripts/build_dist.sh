@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The Python distributions, for users without a compiler:
 #
 #   bash scripts/build_dist.sh [--no-check] [--no-build]

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Checks every internal link and anchor of a built HTML site, offline.
 
     python scripts/check_links.py docs/_build/html

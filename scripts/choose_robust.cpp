@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Chooses the bounded-adaptation settings of presets/robust.hpp on a training set, then reports
 // the committed preset on held-out seeds (README "Reliability"). Usage:
 //   build/tests/choose_robust            (prints the candidate table, the choice and the held-out report)

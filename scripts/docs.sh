@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds the documentation site into docs/_build/html and checks it:
 #   1. installs what it needs (scripts/setup.sh docs: Doxygen, Chromium, python/requirements-docs.txt)
 #      and the Python module (scripts/install_package.sh; autodoc reads its docstrings);

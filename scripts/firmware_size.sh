@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds the minimal Cortex-M4F image of firmware/ (one SISO NANFSMC controller in float, configured
 # from presets/paper_constexpr.hpp) with Debian's gcc-arm-none-eabi + newlib nano, at -Os and -O2
 # (-fno-exceptions -fno-rtti, -flto, no heap), in two variants of the same controller (firmware/main.cpp):

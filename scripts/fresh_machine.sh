@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The quick start tried on a fresh machine, not assumed:
 #
 #   bash scripts/fresh_machine.sh reproduce|test|wheel [--reuse-dist]

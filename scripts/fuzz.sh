@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds the libFuzzer harness tests/fuzz/fuzz_step.cpp with clang++ (ASan + UBSan) and runs it
 # for a bounded time on a copy of the committed seed corpus tests/fuzz/corpus.
 #   bash scripts/fuzz.sh [seconds=60]

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Generates the type stubs of nanfsmc._core (python/nanfsmc/_core/*.pyi) from the built module.
 
 pybind11-stubgen writes the stubs from the module's signatures and docstrings; the constructors

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the Python package of this tree into .venv (`pip install --no-build-isolation .`; the
 # CMake build is kept in build-py/, so a changed tree recompiles only what changed), and skips pip
 # altogether when the package's inputs are the ones last installed: a SHA-256 over the content and

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The main job: the paper reproduction. Calibrates the rig on Table III, runs both benchmarks for
 # NANFSMC, ANSMC and PID over seeds, prints Tables III-V side by side with the paper's and writes
 # tables (Markdown, CSV), traces (CSV) and the figures to out/ (or $1). The study is computed once,

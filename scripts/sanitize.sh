@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The C++ test suite under AddressSanitizer + UndefinedBehaviorSanitizer (g++), in its own build
 # directory (build-asan). Any report fails the run (-fno-sanitize-recover=all).
 #   bash scripts/sanitize.sh

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs what one purpose needs, if it is missing; can be run again (a second run installs nothing).
 #
 #   bash scripts/setup.sh [main] [test] [docs]      (no argument: main)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Soak benchmark: hours of simulated time at 100 Hz on the calibrated rig (tests/sim/soak_loop.hpp
 // has the schedule: periodic reference changes, an unreachable-reference hour, a stuck-sensor
 // minute), faithful paper preset vs robust preset. Writes one CSV row per period and preset:

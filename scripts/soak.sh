@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Soak benchmark (not a CI test): 24 h of simulated time at 100 Hz on the calibrated rig,
 # faithful paper preset vs robust preset; writes build/soak/soak.csv and build/soak/soak.png.
 #   bash scripts/soak.sh [hours=24] [seed=1]

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Plots the per-period soak statistics written by the soak program (scripts/soak.sh).
 
 Usage: python scripts/soak_plot.py soak.csv soak.png

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Sourced by the top-level scripts: run a named stage with an announcement and its wall time, and
 # print every stage's time at the end (stage_summary), so the cost of each part is visible.
 #   stage NAME "what it does" CMD...       a failure stops the script with a message naming the stage

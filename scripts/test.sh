@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The whole test suite: C++ (GoogleTest via ctest, including the install/find_package consumer)
 # and Python (pytest on the package installed from this tree with pip, which builds the module;
 # so the CMake build here leaves NANFSMC_BUILD_PYTHON off), then the C++ suite under ASan + UBSan

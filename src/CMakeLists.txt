@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # nanfsmc._core, the pybind11 module (NANFSMC_BUILD_PYTHON=ON; pyproject.toml sets it for pip).
 # pybind11 comes from PyPI (the build environment of scikit-build-core, or `pip install pybind11`
 # in the interpreter given by NANFSMC_PYTHON / Python_EXECUTABLE); nothing is downloaded here.

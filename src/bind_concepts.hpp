@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One binding template per concept, so that binding a class is a few lines (bind_*.cpp):
 //   bind_controller<C>       a controller: AdaptiveNeuralSmc of any gain policy, Pid, a MimoController

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nanfsmc._core: Status, the choice enums, the diagnostics, and the controllers: NANFSMC, ANSMC
 // (one class AdaptiveNeuralSmc with two gain policies) and PID, and the MIMO controllers of the
 // quadruple tank (one SISO channel class per output), each a few lines over bind_concepts.hpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nanfsmc._core: error indices (Tables III-V), transients (Sec. IV.A-B), total variation.
 #include <nanfsmc/metrics/error_indices.hpp>
 #include <nanfsmc/metrics/transients.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nanfsmc._core: the MIMO quadruple tank. Johansson's two settings, the operating points and the
 // linearization, the QTS benchmark's scenario, rig and pairing (nanfsmc.qts_run runs it from
 // Python). The QTS table is in bind_study.cpp (the study layer). Conversion only.

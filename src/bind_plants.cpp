@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nanfsmc._core: the plants, each bound as its Params over bind_plant: the coupled tank of the
 // paper (Eq. (1), Table I), the DC-motor arm and Johansson's quadruple tank (its settings and
 // linearization are in bind_mimo.cpp); and the presets of the paper and of the arm.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nanfsmc._core: a plant written in Python (two callables), integrated by the same rig as the C++
 // plants (RK4 in C++, calling back into Python for every derivative), for prototyping. Its state
 // lives in a fixed vector of kMaxStates entries; only the first state_dim are the plant's, the

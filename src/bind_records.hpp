@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One binding template for read-only structs (results, diagnostics, operating points, published
 // values): bind_record<T>(m, "Name", "doc", field("x", &T::x, "doc"), ...) makes a class with one

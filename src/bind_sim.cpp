@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nanfsmc._core: the rig, the scenarios, the recorded trace and the closed-loop simulation.
 // `simulate` runs a whole experiment in C++ (GIL released) and returns a Trace whose columns are
 // read-only NumPy views. Conveniences over these (`key in trace`, to_dict, reprs, a scenario's

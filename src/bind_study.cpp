@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nanfsmc._core: the study layer (nanfsmc::studies). Runs as data (run_batch: RunSpec list -> RunRow
 // list), the paper reproduction and the QTS table, each computed and rendered in C++, and the
 // published values (submodule `paper`). A long call converts its arguments, then releases the GIL

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Helpers shared by the binding sources of nanfsmc._core. Conversion only: every number the
 // module computes comes from the C++ headers.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nanfsmc._core: the pybind11 module. Thin: conversion only; the numbers come from the headers.
 // Each area is bound in its own source file (bindings.hpp lists them).
 #include "bindings.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # nanfsmc::studies: the compiled study layer (desktop code: threads, files). Run specs -> result
 # rows on a thread pool; the paper reproduction and the QTS table, computed and rendered once.
 # The header-only nanfsmc::nanfsmc stays free of threads, printing and file I/O.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(NANFSMC_TEST_COMMON_DIR ${CMAKE_CURRENT_SOURCE_DIR}/common)  # shared test helpers (alloc_counter)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Lets Breathe's ``doxygenfile`` name a header by its path (``nanfsmc/plants/quadruple_tank.hpp``).
 
 Breathe 5 matches a doxygenfile argument against the file compound's *name*, which Doxygen gives

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes the docs' generated fragments into docs/_build/generated/ before the pages are read, from
 the installed module, so the pages that include them cannot drift from the code:
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // 03: NANFSMC, ANSMC and decentralized PID on Johansson's quadruple tank, settings P- and P+.
 // Prints the linearization of each setting (time constants, zeros, RGA) and the benchmark table:
 // per setting, controller and channel, mean +- std over noise seeds of IAE [cm s], MAE [cm],

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // 04: a plant outside the tank family, through the same core.
 //
 // A new plant is one header plus a preset:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // nanfsmc: adaptive neural fuzzy sliding-mode control. The umbrella header for firmware: the
 // controllers (core), the fuzzy gain table, the plant models and the controller presets. Nothing

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // nanfsmc desktop simulation: the virtual rig (RK4 with zero-order hold, transport delay, seeded
 // sensor noise, input limits, disturbances), the closed-loop runner and its trace, the metrics

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """nanfsmc: adaptive neural fuzzy sliding-mode control of a coupled tank (Python interface).
 
 Everything numerical runs in the C++ library (``nanfsmc._core``, pybind11); this package adds

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """``python -m nanfsmc paper --out DIR``: see nanfsmc.cli."""
 import sys
 

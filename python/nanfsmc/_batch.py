@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The long calls of the study layer: run_batch, calibrate, paper_study and qts_table.
 
 Each runs its C++ call (``nanfsmc._core``, which releases the GIL) on a worker thread; the calling

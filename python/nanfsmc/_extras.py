@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The optional dependencies: which extra brings which module, and a check that a command makes before
 its expensive part, so a missing package is one line naming the extra to install, never a traceback."""
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The conveniences of :class:`nanfsmc.Trace` and :class:`nanfsmc.Scenario` over what the C++
 classes bind: ``key in trace`` and ``to_dict`` over ``keys()`` and ``trace[key]``; a scenario's
 ``reference`` and ``channels`` over its ``references``; and the reprs of both."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Command line: ``python -m nanfsmc paper|qts|study`` (also the ``nanfsmc`` console script).
 
 ``paper --out DIR`` runs the paper reproduction -- the C++ study that ``examples/02_paper_reproduction``

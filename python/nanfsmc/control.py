@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """python-control adapters (the ``control`` extra: ``pip install nanfsmc[control]``).
 
 - :func:`controller_iosystem`: a controller (Nanfsmc, Ansmc, Pid or a Mimo* controller) as a

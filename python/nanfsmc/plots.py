@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The paper's figures (Figs. 10-16) drawn from our own runs, a chart of our metrics next to the
 paper's, and the figures of the quadruple-tank (QTS) benchmark (qts_responses, qts_commands,
 qts_delta_bar; 2-channel traces of ``nanfsmc.qts_run``). One function per figure; each returns a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """One run of the quadruple-tank (QTS) benchmark: the plant and controller presets of a setting on
 the QTS rig, simulated by ``simulate`` (wholly in C++). Convenience only: every number (presets,
 pairing, scenario, rig) comes from the C++ presets through ``nanfsmc._core``."""

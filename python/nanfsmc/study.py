@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Studies on the C++ engine: specs as data, run locally or on any executor, results as a table.
 
 A *spec* is a plain dict that names a plant, a controller and a scenario and changes any parameter by

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Figures of a study (the DataFrame of :func:`nanfsmc.study.run`), as a study file's ``[[figures]]`` ask:
 
 - ``{kind = "heatmap", x = "rig.delay_s", y = "rig.noise_std", metric = "iae"}``: the metric's mean

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Fair tuning and robustness: the comparison should not depend on who tuned harder.
 
 Every controller gets the same budget of a seeded optimizer (optuna's TPE or CMA-ES) over its free

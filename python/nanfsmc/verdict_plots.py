@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Figures of the verdict study (matplotlib), drawn from the CSVs the C++ study writes.
 
 The study itself is ``nanfsmc::studies::run_verdict_study`` (``studies/src/verdict.cpp``), run by

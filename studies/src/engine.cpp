@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The study engine: a spec -> presets + parameter changes -> one closed-loop run with streaming
 // metrics -> a row. See spec.hpp for the vocabulary and engine.hpp for the guarantees.
 #include "nanfsmc/studies/engine.hpp"

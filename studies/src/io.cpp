@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nanfsmc/studies/io.hpp"
 
 #include <cerrno>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The paper reproduction on the study engine, and its tables (see paper.hpp).
 #include "nanfsmc/studies/paper.hpp"
 

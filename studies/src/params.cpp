@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Field tables of the plants, the rig and the PID (the adaptive controllers' are a template in
 // params.hpp, one per network size).
 #include "nanfsmc/studies/params.hpp"

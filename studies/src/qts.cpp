@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The QTS benchmark table on the study engine (see qts.hpp).
 #include "nanfsmc/studies/qts.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The verdict study on the study engine (see verdict.hpp).
 #include "nanfsmc/studies/verdict.hpp"
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The command line of examples/02_paper_reproduction (CLI11): --help exits 0; a malformed number, a
 # negative thread count, an out-of-range seed count and an unwritable --out are errors that say
 # what is wrong, with a non-zero exit, before any work is done.

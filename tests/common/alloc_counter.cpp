@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Counting replacements of the global operator new/delete (see alloc_counter.hpp).
 // Every replaceable variant is replaced (plain, array, nothrow, aligned, sized, aligned + sized,
 // aligned + nothrow): a variant left to the standard library would pair its allocation with our

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Counting replacements of the global operator new/delete, plus Eigen's run-time malloc check
 // (EIGEN_RUNTIME_NO_MALLOC, set per test target in tests/CMakeLists.txt and tests/mimo/CMakeLists.txt). Link alloc_counter.cpp (the

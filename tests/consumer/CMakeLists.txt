@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A user's project: gets nanfsmc in one of the three ways a CMake user expects and builds a
 # controller with it. NANFSMC_CONSUME:
 #   find_package     the installed package (CMAKE_PREFIX_PATH = the install prefix)

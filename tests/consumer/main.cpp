@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Built against the installed package: configure NANFSMC, close the loop on the coupled tank.
 #include <nanfsmc/nanfsmc.hpp>
 #include <nanfsmc/sim/rk4.hpp>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds and runs the consumer project (tests/consumer) against nanfsmc from SOURCE_DIR, the way
 # MODE says: find_package (install into WORK_DIR/prefix first; the config must land in
 # share/cmake/nanfsmc, architecture-independent), add_subdirectory or fetchcontent; header_only_install

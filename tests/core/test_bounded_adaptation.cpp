@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Bounded adaptation options of the weight law (core/adaptive_law.hpp), in float and double.
 #include <gtest/gtest.h>
 

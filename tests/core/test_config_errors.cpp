@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad configuration gives a clear error naming the parameter and its value.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Controllers: start-up schedule, gain policies, status handling, PID, float/double.
 #include <gtest/gtest.h>
 

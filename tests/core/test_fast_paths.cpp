@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every fast path against its reference path, on random inputs, in float and double:
 //  - Eq. (8) with the lane exp (core/lane_exp.hpp) over padded lanes vs std::exp (the stated ulp bound);
 //  - the TS table by interpolation vs MAX-MIN + weighted average (Eq. 30), and the configure-time

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Plausibility guards, hold time-out and the not_configured status (core/step_guard.hpp), for
 // NANFSMC and PID in float and double, and their effect in closed loop on the calibrated rig.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // step() does not allocate: every global operator new is counted (tests/common/alloc_counter) and
 // Eigen's own allocator is switched off (EIGEN_RUNTIME_NO_MALLOC asserts on any Eigen heap use).
 #include <gtest/gtest.h>

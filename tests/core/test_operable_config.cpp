@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Validation refuses configurations that pass field by field but cannot work in Scalar, in
 // float and double; each error names the parameter and its value.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RBF network, Eqs. (6)-(8), against hand-computed values.
 #include <gtest/gtest.h>
 

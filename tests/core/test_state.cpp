@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // State as data: state() / set_state() round trip (warm start), validation, and the functional
 // step next() = step() on a copy, for NANFSMC, ANSMC, PID and the MIMO controller.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Sliding surface (16), adaptive law (26), SMC term (28), derivative filter: signs and forms.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // TS fuzzy gain table, Sec. III.B / Eq. (30): the MAX-MIN + weighted-average inference equals
 // piecewise-linear interpolation of the table in |e| (flat beyond the last breakpoint) everywhere,
 // and hits the table at the breakpoints.

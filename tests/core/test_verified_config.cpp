@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The compile-time-verified configuration (AdaptiveNeuralSmc::Verified, presets kNanfsmc / kAnsmc,
 // also with ConstexprSettings) builds the same controller as the run-time configure(): the same
 // commands and statuses, bit for bit, in float and double; and verify() refuses what validate()

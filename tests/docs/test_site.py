@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The built documentation site in a real browser: headless Chromium (Debian's `chromium`) opens
 docs/_build/html from a local HTTP server on 127.0.0.1 (started and stopped here) and, driven over
 the DevTools protocol, checks that the index, a C++ reference page and a Python reference page

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer harness over configuration bytes and step sequences (scripts/fuzz.sh builds it with
 // clang++ -fsanitize=fuzzer,address,undefined and runs it for a bounded time on tests/fuzz/corpus).
 // The bytes pick a controller (NANFSMC, ANSMC or PID; paper or robust preset; float or double),

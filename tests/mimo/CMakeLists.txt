@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The quadruple tank, the MIMO controller, plants beyond tanks.
 set(NANFSMC_MIMO_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../reference")
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A minimal JSON reader for the committed reference files (objects, arrays, numbers, strings,
 // true/false/null). Test-only; throws std::runtime_error on malformed input.

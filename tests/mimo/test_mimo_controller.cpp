@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MimoController: built from the SISO channel classes (equal outputs), pairing, cross inputs,
 // fault handling (NaN -> fault status, state untouched, finite held command), validation.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The MIMO step allocates nothing: counting operator new + Eigen's EIGEN_RUNTIME_NO_MALLOC check,
 // on normal, saturated and faulty samples, for NANFSMC (with and without cross inputs), ANSMC and
 // decentralized PID, double and float.

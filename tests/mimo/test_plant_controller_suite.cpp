@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One generic suite (gtest TYPED_TEST) over every plant and controller pairing:
 //   CoupledTank x {NANFSMC, ANSMC, PID}, QuadrupleTank P-/P+ x {MIMO NANFSMC, MIMO ANSMC,
 //   decentralized PID}, DcMotorArm x {NANFSMC, ANSMC, PID}, in double and (at least once per

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Quadruple tank: plant, operating points and linearization against the independent computation
 // committed in tests/reference (make_quadruple_tank_reference.py -> quadruple_tank_reference.json).
 #include <gtest/gtest.h>

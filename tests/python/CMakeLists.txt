@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # pytest suite of the Python package, registered with ctest (one ctest test per test file).
 # It imports the *installed* package: first `pip install .` into the interpreter's environment,
 # then `cmake -DNANFSMC_PYTHON=/path/to/venv/bin/python ...` and `ctest -R python`.

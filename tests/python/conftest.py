@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Shared fixtures. The suite imports the *installed* package (pip install .), renders headless
 (Agg) and keeps to the study's quick grid and one or two seeds so it runs in well under a minute."""
 import os

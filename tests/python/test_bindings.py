@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The module: classes, keywords with the paper defaults, per-step interface, simulate, metrics."""
 import math
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """``python -m nanfsmc paper`` writes its files; bad options fail clearly."""
 import csv
 import os

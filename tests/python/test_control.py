@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """python-control: a controller as a discrete NonlinearIOSystem gives the trace of nf.simulate on
 the same discretized plant; the quadruple-tank linearization as control.ss."""
 import numpy as np

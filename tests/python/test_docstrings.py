@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Every public name of `nanfsmc` and of its public submodules has a docstring: the functions, the
 classes, and the public methods and properties the classes define (the Python API reference is
 generated from them). A pybind11 docstring that holds only the signature does not count."""

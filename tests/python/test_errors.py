@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Bad arguments raise TypeError/ValueError naming the argument."""
 import numpy as np
 import pytest

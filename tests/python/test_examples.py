@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Python examples (pairs of the C++ ones) run and succeed."""
 import pathlib
 import subprocess

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Each optional extra, hidden: every command of ``python -m nanfsmc`` says in one line which extra to
 install (never a traceback), checks before its expensive part, and still writes what is useful."""
 import os

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The licence travels with the code: the installed package's metadata carries the SPDX expression and
 the licence file, and every source file of the tree names its licence."""
 import importlib.metadata

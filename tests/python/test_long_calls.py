@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Long calls from Python: Ctrl-C stops simulate() promptly, a controller that simulate() runs is
 locked against other threads, the trace's memory is checked before it is recorded, and the trace
 keeps all 16 Status bits."""

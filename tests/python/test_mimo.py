@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The MIMO quadruple tank through the module: the linearization against the committed
 reference, qts_run and the engine rows against the C++ table function, the built C++ example's text,
 the QTS figures headless, the ``qts`` CLI command, and bad arguments."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Each figure function renders headless (Agg) with the expected axes and lines."""
 import matplotlib
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """A plant written in Python, integrated by the rig in C++; Trace.to_pandas."""
 import numpy as np
 import pytest

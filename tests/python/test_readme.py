@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The README's code is the examples' code: each ```cpp / ```python block is the whole file that the
 line before it names (an example the suite builds and runs), so the README cannot drift from it;
 and the README stays a short entry page (the rest is the documentation site)."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Controllers as data: state() / set_state(), the functional step next(), copy, deepcopy, pickle,
 and a warm start (weights learned, saved, restored into a new controller give the same commands)."""
 import copy

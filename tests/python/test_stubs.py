@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The type stubs tell the truth: they are what scripts/gen_stubs.py makes from the module (so a
 new binding cannot go unstubbed), and mypy.stubtest finds no difference from the runtime beyond
 the justified allowlist next to them."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The study engine from Python: specs as data, the same rows on 1 and 2 threads, in one batch or many,
 locally and on a Dask LocalCluster with 2 worker processes; resumption after an interruption; error
 rows; the ``study`` command; both front-ends of the paper study reach the same C++ entry point."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The verdict figures and the fair tuning: optimizer logic on a synthetic objective (no C++), the
 06_run_specs subprocess evaluator and the 05_verdict figures on the C++ programs when built."""
 import importlib.util

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Reference trajectories and steady states for the coupled-tank plant (paper Eq. 1).
 
 What it computes

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Reference values for Johansson's quadruple-tank process (IEEE TCST 8(3), 2000).
 
 What it computes

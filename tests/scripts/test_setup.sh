@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The logic of scripts/setup.sh, tested without touching the machine: fake dpkg-query, apt-get, sudo
 # and python3 come first on PATH and record what they are asked; setup.sh runs on a copy of the
 # tree in a temporary folder.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Fixtures shared by the rig tests: a controller that isolates the rig from any control law, and a
 // flat reference.

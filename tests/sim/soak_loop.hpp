@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Long-run (soak) loop of one SISO controller on the coupled tank, written against the plant and
 // rig headers (CoupledTank, integrate_zoh, TransportDelay, GaussianNoise) rather than the trace

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Checked float -> integer conversions of the rig, and the scenario's initial state, in float and double.
 #include <gtest/gtest.h>
 

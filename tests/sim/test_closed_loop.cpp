@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Closed loop on the calibrated rig: every controller reaches and holds every reference level, and
 // a sensor drop-out on the rig never gives a NaN command.
 #include <gtest/gtest.h>

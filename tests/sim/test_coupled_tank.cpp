@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Coupled tank, Eq. (1): against an independent DOP853 integration (tests/reference/
 // make_coupled_tank_reference.py), mass balance, steady voltage, non-negative levels.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Public entry points refuse what they cannot compute honestly: non-finite or inconsistent inputs
 // give an error naming the parameter (or a NaN / a status), never a silently wrong number.
 #include <gtest/gtest.h>

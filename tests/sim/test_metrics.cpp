@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Error indices and transients on signals with known answers.
 #include <gtest/gtest.h>
 

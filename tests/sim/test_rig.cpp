@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Virtual rig: delay, seeded noise, pump limits, ZOH, disturbance events, reference profiles.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Rig effects beyond delay and white noise: sensor low-pass, coloured and scaled noise, ADC
 // quantization, pump dead zone and lag (sim/sensor.hpp, sim/actuator.hpp).
 #include <gtest/gtest.h>

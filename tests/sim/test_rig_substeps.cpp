@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // How many RK4 sub-steps per sample the rig needs: the level with 1, 2 and 4 sub-steps against a
 // reference of 64, on both benchmarks, open loop (the steady pump voltage of each reference level
 // held, the disturbances poured in) and closed loop (PID case 1, NANFSMC, ANSMC on the calibrated

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The 1 h soak (tests/sim/soak_loop.hpp, soak_schedule(1)) on the calibrated rig: the robust
 // preset's weights stay bounded and flat and it recovers within 60 s of the reference becoming
 // reachable and of the sensor coming back. Checks boundedness and recovery, not timing.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The trace CSV's numbers are printf's: the fast formatting (std::to_chars where the library has
 // it) gives the same text as "%.6g" and "%.4f" on random doubles of every magnitude and the
 // special values.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The study engine: runs as data, deterministic rows whatever the threads or the batch split,
 // error rows for bad specs, streaming metrics equal to the metrics of the recorded trace.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The verdict study on tiny grids: the readings' objectives, the regions, the rig-effect keys in
 // specs, determinism across threads.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Compiled (not run) by the static_assert_* tests, once per NANFSMC_CASE: each case must fail to
 // compile with the static_assert message its test expects (a readable message naming what is wrong).
 #include "nanfsmc/nanfsmc.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Compiled (not run) by the strict_warnings_* tests with -Wall -Wextra -Wpedantic -Wconversion
 // -Wsign-conversion -Werror (g++ and clang++): both umbrellas -- nanfsmc/nanfsmc.hpp (core, fuzzy
 // table, plants, controller presets, MIMO controller) and nanfsmc/simulation.hpp (rig, runner,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Adaptive law of the RBF output weights, paper Eq. (26):  w_dot = Q^-1 h S,  w(0) = 0.
 //

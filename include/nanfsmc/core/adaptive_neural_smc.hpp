@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The adaptive neural sliding-mode controller, one channel (paper Sec. III, Fig. 3, Fig. 6):
 //   e2 = y_d - y (17);  S = e_bar_dot + k1 e_bar (16);  h = RBF(e_bar, e_bar_dot, [extra]) (8)

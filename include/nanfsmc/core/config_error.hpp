@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Configuration-time validation: a value naming the offending parameter.
 // Validation itself never allocates or throws, and is constexpr: the same checks run at compile time

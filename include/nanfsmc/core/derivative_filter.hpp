@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Filtered ("dirty") derivative: tau * d' + d = dx/dt, backward Euler per sample:
 //   d_k = (tau d_{k-1} + (x_k - x_{k-1})) / (tau + dt)

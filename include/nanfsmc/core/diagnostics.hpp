@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What one control step computed, for traces and plots (read after `step`). Errors are in the
 // plant's output unit, commands in its input unit (plants/plant.hpp: output_unit, input_unit).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Gain policies for the SMC robustness gain delta_bar of Eq. (28), and the paper's start-up
 // schedule (Sec. IV): for the first 11 s, Q^-1 = 0.046 and delta_bar = 0.3 for both adaptive

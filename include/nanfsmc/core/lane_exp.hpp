@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // exp(x) for x <= 0 on a fixed number of lanes, written so that the compiler vectorizes it at -O2
 // and -O3 without -ffast-math (no libm call, no division, no branch): the Gaussian activations of

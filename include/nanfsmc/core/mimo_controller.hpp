@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // MIMO controller made of SISO channels (the paper's future work: NANFSMC on the quadruple tank).
 // Channel c measures output y_c, tracks y_d,c and drives plant input pairing[c]:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // PID baseline, paper Eq. (31):  u = kp e2 + ki int e2 dt + kd e2_dot,  clipped to [u_min, u_max].
 // e2_dot is the filtered derivative of DerivativeFilter (tau_s; 0 = raw difference).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Gaussian radial-basis-function network, paper Eqs. (6)-(9).
 //   h_i(x) = exp(-||x - c_i||^2 / (2 rho_i^2))      Eq. (8)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Normalized errors and the sliding surface, paper Sec. III.A and Eqs. (16)-(17):
 //   e2 = y_d - y                            Eq. (17)

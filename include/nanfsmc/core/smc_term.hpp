@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Sliding-mode term, paper Eq. (28):
 //   u_sd = (delta_bar + gamma / (2 b_lower^2) |S|) sgn(S)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Status of one control step: bit flags, never an exception.
 #include <cstdint>

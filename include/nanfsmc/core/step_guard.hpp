@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Run-time plausibility guards shared by the controllers (not in the paper; all off by default):
 //  - a measurement outside [measurement_min, measurement_max], or farther from the last accepted

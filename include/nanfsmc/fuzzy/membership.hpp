@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Membership functions of the Takagi-Sugeno gain table, Sec. III.B / Fig. 7.
 #include <limits>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Symmetric single-input Takagi-Sugeno table for the SMC robustness gain delta_bar,
 // paper Sec. III.B, Fig. 7 and Eq. (30).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Error-based performance indices (Tables III-V), standard definitions in seconds, computed by
 // the rectangle rule on the samples of e = y_d - y:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Transient figures per event (reference step or disturbance), as the paper reads them off
 // Figs. 11-12. For the segment from an event to the next event (target r = y_d after the event):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Coupled tank system (CTS), paper Eq. (1)/(3) and Table I:
 //   x1_dot = (Kp u - b1 C1 sqrt(2 g x1)) / A1

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // DC-motor position loop with an arm: a geared DC motor (armature inductance neglected) turning a
 // rigid arm against gravity and Coulomb friction. It has the form of paper Eq. (4), y'' = a(x) + b(x) u,

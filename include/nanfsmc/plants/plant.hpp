@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The plant interface. A plant declares its dimensions and types once, by deriving from
 // PlantTypes<Scalar, StateDim, InputDim, OutputDim>, and provides

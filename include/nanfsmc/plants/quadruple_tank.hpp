@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Quadruple-tank process, Johansson, IEEE TCST 8(3) 2000, Eq. (1) there (the paper's Fig. 2):
 //   h1_dot = -a1/A1 sqrt(2 g h1) + a3/A1 sqrt(2 g h3) + gamma1 k1/A1 v1

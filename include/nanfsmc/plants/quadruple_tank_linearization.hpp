@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Operating points and linearization of the quadruple-tank process (Johansson 2000, Sec. II-III).
 //  - equilibrium: tanks 3, 4 from their own balance, then 1, 2 (closed form):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // DC-motor arm presets: the plant, a short position benchmark, the rig, and NANFSMC / ANSMC / PID
 // from the same core as the tanks. Plain functions (bindable). Units: theta [deg], u [V].

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The paper preset: every number the paper fixes, and for each choice it leaves open the reading
 // documented in docs/explanation/open_choices.md. References are to the paper's equations,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The paper's experiments on the virtual rig: the two benchmarks (Sec. IV.A-B) and the rig
 // (sample time, sub-steps, pump limits; delay and noise as calibrated on Table III). Desktop code:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The paper's controller numbers as compile-time constants, and the NANFSMC/ANSMC parameter sets
 // built from them without std::vector, std::string or a heap: what firmware includes (presets/

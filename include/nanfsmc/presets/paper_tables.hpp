@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The published results (Tables III-V; transients quoted in Sec. IV.A-B from Figs. 11-12),
 // for setting ours side by side. Units as printed in the paper (see metrics/error_indices.hpp on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Quadruple-tank presets: Johansson's two settings, the QTS benchmark (scenario + rig) and the
 // controller presets for MIMO NANFSMC, MIMO ANSMC and decentralized PID. Plain functions returning

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The robust preset: the paper's NANFSMC (presets/paper.hpp, unchanged numbers) plus the options
 // this library adds for running it for days on a real rig. Recommended for real use; the paper

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The rig's pump between the command (after the rig's limits [u_min, u_max]) and the plant's input.
 // Per sample and input channel:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Closed-loop runner: plant + controller + rig + scenario, one sample at a time.
 // Per sample k (t = k Ts): y_d(t); y = h(x); measurement = the sensor model (sim/sensor.hpp) of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Seeded Gaussian sensor noise. The normal deviates are made here (Marsaglia polar method on a
 // 64-bit SplitMix/xoshiro256** stream) rather than with std::normal_distribution, whose output

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The virtual rig: what belongs to the experiment and not to any controller.
 // Sample time Ts, RK4 sub-steps inside it (zero-order hold), a transport delay on the

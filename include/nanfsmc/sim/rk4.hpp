@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Fixed-step classical Runge-Kutta (RK4) over one sample period with a zero-order-hold input:
 // `substeps` RK4 steps of h = dt_s / substeps, then plant.project(x) after each step.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A closed-loop experiment: piecewise-constant reference per output channel, disturbance events
 // (an instantaneous change of one state, e.g. water equal to 7 cm of level poured into a tank),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The rig's level sensor between the plant's true output and what the controller reads. Per sample
 // and output channel, from the delayed true output y_d (sim/transport_delay.hpp):

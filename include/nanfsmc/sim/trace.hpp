@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Recorded closed-loop run. Columns are flat, row-major: sample k, channel c at [k * channels + c].
 // Outputs are in the plant's output unit, commands in its input unit (output_unit, input_unit).

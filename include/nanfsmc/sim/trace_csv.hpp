@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Writes a Trace as CSV (one row per recorded sample). Desktop I/O, not for the control loop.
 // Column names are unit-neutral (reference, output_true, output_measured, command, ...); the units

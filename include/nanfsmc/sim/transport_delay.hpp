@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Transport delay of a sampled signal by a whole number of samples (ring buffer).
 // Capacity is set at configuration; `push` neither allocates nor throws.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The study engine: run specs -> result rows, on a pool of threads.
 //  - run(spec): one run; never throws for a bad spec (the row carries the error).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Named parameters: the vocabulary of a run spec. A FieldTable<P> lists the fields of one
 // parameter struct P by the name of its C++ member (nested members flattened with '_', e.g.

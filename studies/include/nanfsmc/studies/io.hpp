@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Files of a study, written so that an interrupted or failed run never leaves an incomplete file
 // under its final name: each is written to "<name>.tmp-<pid>" first, flushed, closed and renamed.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The paper reproduction, computed and rendered once (the C++ example 02 and `python -m nanfsmc
 // paper` both call run_paper_study and write_paper_study):

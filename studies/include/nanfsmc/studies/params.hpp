@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The field tables of every parameter struct a spec can change (see fields.hpp). A field's name
 // is its C++ member's; nested members are flattened (derivative.tau_s -> derivative_tau_s,

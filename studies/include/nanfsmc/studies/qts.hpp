@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The quadruple-tank (QTS) benchmark table on the study engine, computed and rendered once (the
 // C++ example 03 and Python's `nanfsmc qts` call it):

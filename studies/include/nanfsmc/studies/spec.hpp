@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Runs as data. A RunSpec names a plant, a controller and a scenario by kind and changes any of
 // their parameters, and the rig's, by key:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The verdict study: which of the paper's claims hold on every rig the paper's PID evidence allows,
 // and which depend on a rig property the paper does not give. Every run is a RunSpec on the study
