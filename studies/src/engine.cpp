@@ -138,6 +138,8 @@ bool apply_common(Common& c, const std::string& section, const std::string& key,
     const bool scale = section == "scenario" && key == "time_scale";
     const bool band = section == "metrics" && key == "settling_band";
     if (!scale && !band) throw SpecError("unknown parameter '" + section + "." + key + "' (scenario.time_scale, metrics.settling_band)");
+    if (v.is_bool)
+      throw SpecError("invalid parameter " + section + "." + key + " = " + v.text() + ": must be a number, got a bool");
     if (v.is_word || !std::isfinite(v.number) || !(v.number > 0))
       throw SpecError("invalid parameter " + section + "." + key + " = " + v.text() + ": must be finite and > 0");
     (scale ? c.time_scale : c.band) = v.number;

@@ -8,6 +8,8 @@ namespace nanfsmc::studies {
 
 std::string Value::text() const {
   if (is_word) return word;
+  if (is_bool) return number != 0 ? "true" : "false";
+  if (is_integer) return (negative ? "-" : "") + std::to_string(magnitude);
   return detail::format_number(number);
 }
 

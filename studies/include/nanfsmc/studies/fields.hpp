@@ -18,17 +18,32 @@
 
 namespace nanfsmc::studies {
 
-/// A parameter value in a spec: a number (bools are 0/1) or a word (a choice, e.g. "clamping").
+/// A parameter value in a spec: a number, a bool (number 0/1; only a flag takes it), an exact
+/// integer (number holds it rounded; an integer field takes it exactly: seeds up to 2^64 - 1) or a
+/// word (a choice, e.g. "clamping").
 struct Value {
   double number = 0;
   std::string word;
   bool is_word = false;
+  bool is_bool = false;
+  bool is_integer = false;      ///< exact: -magnitude when negative, else magnitude
+  bool negative = false;
+  std::uint64_t magnitude = 0;
   Value() = default;
   Value(double x) : number(x) {}  // NOLINT: implicit on purpose, {"rig.delay_s", 1.75}
-  Value(int x) : number(x) {}     // NOLINT
+  Value(int x) : Value(exact(x < 0 ? 0 - std::uint64_t(x) : std::uint64_t(x), x < 0)) {}  // NOLINT
+  Value(bool b) : number(b ? 1.0 : 0.0), is_bool(true) {}  // NOLINT
   Value(const char* w) : word(w), is_word(true) {}         // NOLINT
   Value(std::string w) : word(std::move(w)), is_word(true) {}  // NOLINT
-  std::string text() const;  ///< the word, or the number printed with %.17g
+  /// The integer -magnitude (negative) or magnitude, exactly.
+  static Value exact(std::uint64_t magnitude, bool negative = false) {
+    Value v(negative ? -double(magnitude) : double(magnitude));
+    v.is_integer = true;
+    v.negative = negative && magnitude != 0;
+    v.magnitude = magnitude;
+    return v;
+  }
+  std::string text() const;  ///< the word, true / false, the exact integer, or the number (%.17g)
 };
 
 /// What a field holds (front-ends convert and type-check by it: Python keywords, stubs).
@@ -47,6 +62,7 @@ struct Field {
   int rows = 1;                         ///< array fields: a rows x (size / rows) matrix, row-major
   std::vector<std::string> words{};     ///< choice fields: the allowed words
   std::string writes{};                 ///< derived fields: the field it sets (rho2 -> "rho")
+  std::string range{};                  ///< integer fields: the values of the member's type, "lo..hi"
 };
 
 namespace detail {
@@ -83,21 +99,43 @@ class FieldTable {
                        [acc](const P& p, int) { return Value(double(acc(const_cast<P&>(p)))); }, FieldKind::real});
     return *this;
   }
-  /// An integer member (int, std::uint64_t, ...): whole numbers within the type's range only.
+  /// An integer member (int, std::uint64_t, ...): whole numbers within the type's range only, an
+  /// exact integer Value exactly (a double only up to 2^53 is).
   template <typename Acc>
   FieldTable& integer(const char* name, const char* doc, Acc acc) {
+    using T = std::decay_t<decltype(acc(std::declval<P&>()))>;
+    using L = std::numeric_limits<T>;
+    static_assert(L::is_integer && L::digits <= 64, "an integer field holds an integer of at most 64 bits");
+    const std::string range = std::to_string(L::lowest()) + ".." + std::to_string(L::max());
     fields_.push_back({name, doc, 1,
-                       [acc](P& p, int, const Value& v) -> std::string {
+                       [acc, range](P& p, int, const Value& v) -> std::string {
                          if (v.is_word) return "must be an integer, got '" + v.word + "'";
-                         using T = std::decay_t<decltype(acc(p))>;
+                         if (v.is_bool) return "must be an integer, got a bool (" + v.text() + ")";
+                         const std::string out_of_range = "is out of range: " + v.text() + " (" + range + ")";
+                         if (v.is_integer) {
+                           // T's values: -(max + 1) .. max (signed), 0 .. max (unsigned)
+                           const std::uint64_t max = std::uint64_t(L::max());
+                           if (v.negative ? !(L::is_signed && v.magnitude - 1 <= max) : v.magnitude > max) return out_of_range;
+                           if constexpr (L::is_signed)
+                             acc(p) = v.negative ? T(-std::int64_t(v.magnitude - 1) - 1) : T(v.magnitude);
+                           else
+                             acc(p) = T(v.magnitude);
+                           return {};
+                         }
                          const double x = v.number;
                          if (!(std::floor(x) == x)) return "must be an integer, got " + detail::format_number(x);
-                         if (x < double(std::numeric_limits<T>::lowest()) || x > double(std::numeric_limits<T>::max()))
-                           return "is out of range of its type: " + detail::format_number(x);
+                         // 2^digits is exact in double (max rounds up to it for 64-bit types)
+                         if (x < double(L::lowest()) || x >= std::ldexp(1.0, L::digits)) return out_of_range;
                          acc(p) = static_cast<T>(x);
                          return {};
                        },
-                       [acc](const P& p, int) { return Value(double(acc(const_cast<P&>(p)))); }, FieldKind::integer});
+                       [acc](const P& p, int) {
+                         const T x = acc(const_cast<P&>(p));
+                         if constexpr (L::is_signed)
+                           if (x < 0) return Value::exact(std::uint64_t(-(x + 1)) + 1, true);
+                         return Value::exact(std::uint64_t(x));
+                       },
+                       FieldKind::integer, 1, {}, {}, range});
     return *this;
   }
   /// A bool member (0 or 1).
@@ -173,7 +211,7 @@ class FieldTable {
       auto get = f.get;
       fields_.push_back({f.name, f.doc, f.size, [set, acc](P& p, int i, const Value& v) { return set(acc(p), i, v); },
                          [get, acc](const P& p, int i) { return get(acc(const_cast<P&>(p)), i); }, f.kind, f.rows, f.words,
-                         f.writes});
+                         f.writes, f.range});
     }
     return *this;
   }
@@ -192,6 +230,8 @@ class FieldTable {
     if (index >= 0 && index >= f->size)
       return "parameter '" + key + "' of " + owner_ + ": index out of range 0.." + std::to_string(f->size - 1);
     if (index >= 0 && f->size == 1) return "parameter '" + name + "' of " + owner_ + " is not an array";
+    if (v.is_bool && f->kind != FieldKind::flag)  // a bool is no number: rig.delay_s = true is refused
+      return "invalid parameter " + key + " = " + v.text() + ": must be a number, got a bool";
     const std::string e = f->set(p, index, v);
     return e.empty() ? e : "invalid parameter " + key + " = " + v.text() + ": " + e;
   }
