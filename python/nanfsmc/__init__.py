@@ -95,6 +95,9 @@ from ._core import (
 from .qts import qts_run  # the QTS benchmark run over simulate
 
 from . import _sim  # noqa: F401, E402  (Trace and Scenario conveniences)
+from . import _errors  # noqa: E402
+
+_errors.install(globals(), _core)  # a call that fits no signature says what fits, not pybind11's dump
 
 
 
