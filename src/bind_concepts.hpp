@@ -14,6 +14,8 @@
 #include <nanfsmc/presets/paper_benchmarks.hpp>
 #include <nanfsmc/sim/closed_loop.hpp>
 
+#include <climits>
+#include <cmath>
 #include <optional>
 #include <unordered_set>
 
@@ -113,6 +115,26 @@ auto to_signal(py::handle h, const std::string& where, const char* arg) {
     return to_double(h, where, arg);
 }
 
+/// A sequence of n integers (indices: a pairing, cross inputs); no float is truncated to one.
+inline std::vector<int> to_ints(py::handle h, const std::string& where, const std::string& arg, int n,
+                                const char* what) {
+  const std::string expected = "a sequence of " + std::to_string(n) + " integers";
+  if (PyUnicode_Check(h.ptr()) || PyBytes_Check(h.ptr()) || !py::isinstance<py::sequence>(h))
+    type_error(where, arg, expected, h);
+  const auto seq = py::reinterpret_borrow<py::sequence>(h);
+  if (seq.size() != std::size_t(n))
+    value_error(where, arg,
+                "must hold " + std::to_string(n) + " " + what + ", got " + std::to_string(seq.size()));
+  std::vector<int> out;
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    const std::string name = arg + "[" + std::to_string(i) + "]";
+    const long long x = to_int(seq[i], where, name);
+    if (x < INT_MIN || x > INT_MAX) value_error(where, name, "is out of range: " + std::to_string(x));
+    out.push_back(int(x));
+  }
+  return out;
+}
+
 /// The Params of a MimoController C from keywords over p: `channel` (a dict of channel keywords for
 /// every channel, or a list of one per channel), `pairing` and, with cross inputs, `cross`.
 template <typename C>
@@ -134,18 +156,24 @@ typename C::Params mimo_params(const st::FieldTable<typename C::ChannelParams>& 
         p.channel[c] = parse_kwargs(t, p.channel[c], d.cast<py::dict>(), owner + "." + ch);
       }
     } else if (kw == "pairing") {
-      const auto a = to_vector(v, w, "pairing", N);
-      for (std::size_t c = 0; c < std::size_t(N); ++c) p.pairing[c] = int(a[c]);
+      const auto a = to_ints(v, w, "pairing", N, "plant inputs");
+      for (std::size_t c = 0; c < std::size_t(N); ++c) p.pairing[c] = a[c];
     } else if (kw == "cross" && C::ExtraInputs > 0) {
-      const Eigen::MatrixXd a = to_matrix(v, w, "cross", N, C::ExtraInputs);
-      for (int c = 0; c < N; ++c)
-        for (int j = 0; j < C::ExtraInputs; ++j) p.cross[std::size_t(c)][std::size_t(j)] = int(a(c, j));
+      if (PyUnicode_Check(v.ptr()) || !py::isinstance<py::sequence>(v))
+        type_error(w, "cross", "a sequence of " + std::to_string(N) + " rows of channel indices", v);
+      const auto rows = py::reinterpret_borrow<py::sequence>(v);
+      if (rows.size() != std::size_t(N))
+        value_error(w, "cross", "must hold " + std::to_string(N) + " rows, got " + std::to_string(rows.size()));
+      for (std::size_t c = 0; c < std::size_t(N); ++c) {
+        const auto row = to_ints(rows[c], w, "cross[" + std::to_string(c) + "]", C::ExtraInputs, "channel indices");
+        for (std::size_t j = 0; j < std::size_t(C::ExtraInputs); ++j) p.cross[c][j] = row[j];
+      }
     } else {
       throw py::type_error(w + " got an unexpected keyword argument '" + kw + "' (valid: channel, pairing" +
                            (C::ExtraInputs > 0 ? ", cross" : "") + ", setting)");
     }
   }
-  check(C::validate(p), owner);
+  check(C::validate(p), owner, "()", ": invalid argument '", keywords_of(t));
   return p;
 }
 
@@ -359,11 +387,17 @@ py::class_<typename Plant::Params> bind_plant(py::module_& m, const char* name, 
       py::arg("x"), "y = h(x) [output unit].");
   cls.def(
       "step_zoh",
-      [n](const P& p, py::handle x, py::handle u, double dt_s, int substeps) {
+      [n](const P& p, py::handle x, py::handle u, py::handle dt, py::handle sub) {
         const std::string w = n + ".step_zoh()";
-        if (!(dt_s > 0) || substeps < 1) value_error(w, "dt_s", "must be > 0 with substeps >= 1");
+        const double dt_s = to_double(dt, w, "dt_s");
+        const long long substeps = to_int(sub, w, "substeps");
+        if (!(std::isfinite(dt_s) && dt_s > 0))
+          value_error(w, "dt_s", "must be finite and > 0, got " + fmt_number(dt_s));
+        if (substeps < 1 || substeps > INT_MAX)
+          value_error(w, "substeps",
+                      "must be in 1.." + std::to_string(INT_MAX) + ", got " + std::to_string(substeps));
         return integrate_zoh(Plant(p), X(to_fixed_vec<Plant::state_dim>(x, w, "x")),
-                             U(to_fixed_vec<Plant::input_dim>(u, w, "u", true)), dt_s, substeps);
+                             U(to_fixed_vec<Plant::input_dim>(u, w, "u", true)), dt_s, int(substeps));
       },
       py::arg("x"), py::arg("u"), py::arg("dt_s"), py::arg("substeps") = 4,
       "The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's "
@@ -396,7 +430,8 @@ Trace<double> run_simulate(const Plant& plant, C& controller, const Scenario<dou
         std::string(w) + ": the trace would take " + mib(double(bytes)) + " (" +
         std::to_string(recorder.rows(scenario)) + " samples), more than max_trace_bytes = " +
         mib(double(limit)) + "; pass a larger max_trace_bytes=, record fewer samples " +
-        "(Rig(record_every=...)), or use run_batch() with keep_trace=False for metrics alone");
+        "(Rig(record_every=...)), or, for the metrics alone, use run_batch(specs) with specs " +
+        "without 'keep_trace' (they keep no trace)");
   recorder.reserve(scenario);
   bool interrupted = false;
   auto observe = [&](const LoopSample<Plant>& s, const C& c) {

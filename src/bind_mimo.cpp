@@ -155,8 +155,10 @@ void bind_mimo(py::module_& m) {
       "time_scale < 1 shortens every time (the levels stay).");
   m.def(
       "qts_rig",
-      [](std::uint64_t seed, double delay_s, double noise_std) {
-        const auto r = qts::rig<double>(seed, delay_s, noise_std);
+      [](py::handle seed, py::handle delay_s, py::handle noise_std) {
+        const char* w = "qts_rig()";
+        const auto r = qts::rig<double>(to_uint64(seed, w, "seed"), to_double(delay_s, w, "delay_s"),
+                                        to_double(noise_std, w, "noise_std"));
         check(RigConfig<double>::validate(r), "qts_rig");
         return r;
       },

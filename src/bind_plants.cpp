@@ -5,6 +5,8 @@
 #include <nanfsmc/presets/dc_motor_arm.hpp>
 #include <nanfsmc/presets/quadruple_tank.hpp>
 
+#include <cmath>
+
 #include "bind_concepts.hpp"
 
 namespace nanfsmc::bindings {
@@ -70,8 +72,10 @@ void bind_plant_presets(py::module_& m) {
       "(10 -> 17 -> 20 -> 13 cm, +7 cm of water into tank 2 at 300 s and 500 s).");
   m.def(
       "paper_rig",
-      [](double delay_s, double noise_std, std::uint64_t seed) {
-        const auto r = paper::rig<double>(delay_s, noise_std, seed);
+      [](py::handle delay_s, py::handle noise_std, py::handle seed) {
+        const char* w = "paper_rig()";
+        const auto r = paper::rig<double>(to_double(delay_s, w, "delay_s"), to_double(noise_std, w, "noise_std"),
+                                          to_uint64(seed, w, "seed"));
         check(Rig::validate(r), "paper_rig");
         return r;
       },
@@ -79,13 +83,21 @@ void bind_plant_presets(py::module_& m) {
       "The paper rig (Ts = 0.01 s, 1 RK4 step per sample, pump 0..12 V) with the given delay [s], noise\n"
       "[cm] and seed.");
   m.def(
-      "dc_motor_arm_benchmark", [](double k) { return dc_motor_arm::benchmark<double>(k); },
+      "dc_motor_arm_benchmark",
+      [](py::handle k) {
+        const double ks = to_double(k, "dc_motor_arm_benchmark()", "time_scale");
+        if (!(std::isfinite(ks) && ks > 0))
+          value_error("dc_motor_arm_benchmark()", "time_scale", "must be finite and > 0, got " + fmt_number(ks));
+        return dc_motor_arm::benchmark<double>(ks);
+      },
       py::arg("time_scale") = 1.0,
       "theta_d 30 -> 90 (5 s) -> 60 (10 s) -> -45 deg (15 s), 20 s, a knock at 17.5 s (omega += 200 deg/s).");
   m.def(
       "dc_motor_arm_rig",
-      [](std::uint64_t seed, double delay_s, double noise_std) {
-        const auto r = dc_motor_arm::rig<double>(seed, delay_s, noise_std);
+      [](py::handle seed, py::handle delay_s, py::handle noise_std) {
+        const char* w = "dc_motor_arm_rig()";
+        const auto r = dc_motor_arm::rig<double>(to_uint64(seed, w, "seed"), to_double(delay_s, w, "delay_s"),
+                                                 to_double(noise_std, w, "noise_std"));
         check(Rig::validate(r), "dc_motor_arm_rig");
         return r;
       },

@@ -7,6 +7,7 @@
 #include <nanfsmc/sim/trace_csv.hpp>
 #include <nanfsmc/studies/engine.hpp>
 
+#include <algorithm>
 #include <climits>
 #include <tuple>
 
@@ -20,11 +21,12 @@ using Tr = Trace<double>;
 
 // ---- scenarios -----------------------------------------------------------------------------------
 
-static ReferenceProfile<double> to_reference(py::handle h, const std::string& where) {
-  const auto a = to_real_array(h, where, "reference");
+static ReferenceProfile<double> to_reference(py::handle h, const std::string& where,
+                                             const std::string& arg = "reference") {
+  const auto a = to_real_array(h, where, arg);
   if (a.ndim() != 2 || a.shape(1) != 2 || a.shape(0) < 1)
     value_error(
-        where, "reference",
+        where, arg,
         "must be a sequence of (t_s, value) pairs, shape (n, 2) with n >= 1, got shape " + shape_str(a));
   ReferenceProfile<double> r;
   for (py::ssize_t i = 0; i < a.shape(0); ++i) r.steps.push_back({a.at(i, 0), a.at(i, 1)});
@@ -73,21 +75,51 @@ static void bind_scenario(py::module_& m) {
       m, "Scenario",
       "A closed-loop experiment: a piecewise-constant reference, disturbances, initial state, duration.");
   sc.def(
-      py::init([](py::handle reference, py::handle disturbances, py::handle duration_s,
+      py::init([](py::handle reference, py::handle references, py::handle disturbances, py::handle duration_s,
                   py::handle initial_state, py::handle name) {
         const std::string w = "Scenario()";
-        Sc s{to_str(name, w, "name"),
-             to_double(duration_s, w, "duration_s"),
-             {to_reference(reference, w)},
+        if (!reference.is_none() && !references.is_none())
+          throw py::type_error(w + ": give 'reference' or 'references', not both ('reference' is 'references' "
+                                   "of one output channel)");
+        if (reference.is_none() && references.is_none())
+          throw py::type_error(w + ": argument 'reference' is required: [(t_s, value), ...] (or 'references': "
+                                   "one such list per output channel)");
+        std::vector<ReferenceProfile<double>> refs;
+        if (!reference.is_none()) {
+          refs.push_back(to_reference(reference, w));
+        } else {
+          if (PyUnicode_Check(references.ptr()) || PyBytes_Check(references.ptr()) ||
+              !py::isinstance<py::sequence>(references))
+            type_error(w, "references", "a sequence of references, one [(t_s, value), ...] per output channel",
+                       references);
+          const auto seq = py::reinterpret_borrow<py::sequence>(references);
+          if (seq.size() == 0)
+            value_error(w, "references", "must hold one reference per output channel, got none");
+          for (std::size_t c = 0; c < seq.size(); ++c) {
+            const std::string arg = "references[" + std::to_string(c) + "]";
+            refs.push_back(to_reference(seq[c], w, arg));
+            if (const ConfigError e = ReferenceProfile<double>::validate(refs.back())) {
+              std::string name = e.parameter;  // reference.t_s -> references[c].t_s
+              name = arg + name.substr(std::min(name.size(), std::string("reference").size()));
+              if (e.index >= 0) name += "[" + std::to_string(e.index) + "]";
+              throw py::value_error(w + ": invalid argument '" + name + "' = " + fmt_number(e.value) + ": " +
+                                    e.requirement);
+            }
+          }
+        }
+        Sc s{to_str(name, w, "name"), to_double(duration_s, w, "duration_s"), std::move(refs),
              to_disturbances(disturbances, w),
              initial_state.is_none() ? std::vector<double>() : to_vector(initial_state, w, "initial_state")};
         check_scenario(s);
         return s;
       }),
-      py::kw_only(), py::arg("reference"), py::arg("disturbances") = py::list(),
-      py::arg("duration_s") = 800.0, py::arg("initial_state") = py::none(), py::arg("name") = "",
+      py::kw_only(), py::arg("reference") = py::none(), py::arg("references") = py::none(),
+      py::arg("disturbances") = py::list(), py::arg("duration_s") = 800.0, py::arg("initial_state") = py::none(),
+      py::arg("name") = "",
       "reference: [(t_s, value), ...] in increasing t_s; y_d(t) is the level of the last step with t_s <= "
       "t.\n"
+      "references: instead of reference, one such list per output channel (a MIMO plant: the quadruple\n"
+      "  tank's y1, y2); the scenario's channels are its length.\n"
       "disturbances: [(t_s, tank_index, delta_cm), ...]: at the first sample >= t_s, delta_cm [cm] is "
       "added at once\n"
       "  to the level of tank tank_index (0-based; the coupled tank's measured tank is 1).\n"
@@ -169,7 +201,13 @@ static void bind_trace(py::module_& m) {
                    "the plant's input unit: command, u_hat, u_sd, delta_bar (e.g. 'V')");
   cls.def(
       "to_csv",
-      [](const Tr& tr, const std::string& path) {
+      [](const Tr& tr, py::handle p) {
+        const char* w = "Trace.to_csv()";
+        if (!PyUnicode_Check(p.ptr()) && !py::isinstance(p, py::module_::import("os").attr("PathLike")))
+          type_error(w, "path", "a path (str or os.PathLike)", p);
+        const py::object fs = py::module_::import("os").attr("fspath")(p);
+        if (!PyUnicode_Check(fs.ptr())) type_error(w, "path", "a path (str or os.PathLike of str)", fs);
+        const std::string path = fs.cast<std::string>();
         if (!write_trace_csv(tr, path))
           throw py::value_error("Trace.to_csv(): argument 'path': cannot write " + path);
       },

@@ -58,10 +58,24 @@ void bind_study(py::module_& m) {
       .def_readwrite("keep_trace", &st::RunSpec::keep_trace)
       .def(
           "set",
-          [](st::RunSpec& s, const std::string& key, std::variant<double, std::string> v) {
-            std::visit([&](auto& x) { s.set(key, st::Value(x)); }, v);
+          [](st::RunSpec& s, py::handle key, py::handle v) {
+            const char* w = "RunSpec.set()";
+            const std::string k = to_str(key, w, "key");
+            st::Value x;
+            if (PyUnicode_Check(v.ptr())) {
+              x = st::Value(v.cast<std::string>());
+            } else if (is_bool(v)) {
+              x = st::Value(v.cast<bool>());  // a flag's value; a number's is refused by name
+            } else if (PyLong_Check(v.ptr()) || (!PyFloat_Check(v.ptr()) && !numpy_not_of(v, "iu") &&
+                                                 py::hasattr(v, "__index__"))) {
+              if (!to_exact(to_pyint(v, w, "value"), x))
+                value_error(w, "value", "is out of range: " + repr_str(v) + " (an integer of at most 64 bits)");
+            } else {
+              x = st::Value(to_double(v, w, "value"));
+            }
+            s.set(k, x);
           },
-          "key"_a, "value"_a, "appends a parameter: a number or a word");
+          "key"_a, "value"_a, "appends a parameter: a number (an int exactly), a bool or a word");
   bind_record(m, "ChannelResult", "The results of one run on one output channel.",
               field("truth", &st::ChannelResult::truth, "ErrorIndices on the true output"),
               field("measured", &st::ChannelResult::measured, "ErrorIndices on the sensor signal"),
@@ -87,8 +101,9 @@ void bind_study(py::module_& m) {
             return py::cast(&r.trace, py::return_value_policy::reference_internal, self);
           },
           "the Trace (None unless kept)");
+  // the long calls take the BatchControl of nanfsmc.run_batch etc. (nanfsmc/_batch.py): private here
   m.def(
-      "run_batch",
+      "_run_batch",
       [](const std::vector<st::RunSpec>& specs, py::handle threads, BatchControl& c) {
         const auto o = c.options(to_threads(threads, "run_batch()"), specs.size());
         py::gil_scoped_release release;
@@ -148,7 +163,7 @@ void bind_study(py::module_& m) {
               field("points", &st::CalibrationResult::points))
       .def("best_points", &st::CalibrationResult::best_points, "n"_a, "the n best points, best first");
   m.def(
-      "calibrate",
+      "_calibrate",
       [](const st::CalibrationGrid& grid, py::handle threads, BatchControl& c) {
         const auto o = c.options(to_threads(threads, "calibrate()"), grid.runs());
         py::gil_scoped_release release;
@@ -183,20 +198,25 @@ void bind_study(py::module_& m) {
       .def("write", &st::write_paper_study, "out_dir"_a, py::call_guard<py::gil_scoped_release>(),
            "Writes tables.md, tables.csv, calibration.csv and traces/*.csv (each complete or not at all); "
            "returns the paths.");
+  /// seeds 1..n of the paper study: 1 <= n <= 1000
+  const auto study_seeds = [](py::handle h, const char* w) {
+    const long long seeds = to_int(h, w, "seeds");
+    if (seeds < 1 || seeds > 1000) value_error(w, "seeds", "must be in 1..1000, got " + std::to_string(seeds));
+    return int(seeds);
+  };
   m.def(
       "paper_study_runs",
-      [](bool quick, int seeds) {
-        return st::paper_study_runs({quick, seeds});
+      [study_seeds](py::handle quick, py::handle seeds) {
+        const char* w = "paper_study_runs()";
+        if (!is_bool(quick)) type_error(w, "quick", "a bool", quick);
+        return st::paper_study_runs({quick.cast<bool>(), study_seeds(seeds, w)});
       },
       py::kw_only(), "quick"_a = false, "seeds"_a = 5, "The number of runs paper_study() makes.");
   m.def(
-      "paper_study",
-      [](bool quick, py::handle seeds_h, py::handle threads, BatchControl& c) {
+      "_paper_study",
+      [study_seeds](bool quick, py::handle seeds_h, py::handle threads, BatchControl& c) {
         const char* w = "paper_study()";
-        const long long seeds = to_int(seeds_h, w, "seeds");
-        if (seeds < 1 || seeds > 1000)
-          value_error(w, "seeds", "must be in 1..1000, got " + std::to_string(seeds));
-        st::PaperStudyOptions o{quick, int(seeds)};
+        st::PaperStudyOptions o{quick, study_seeds(seeds_h, w)};
         o.batch = c.options(to_threads(threads, w), st::paper_study_runs(o));
         o.batch.on_done = nullptr;  // the study counts its runs through o.progress
         o.progress = [&c](std::size_t d, std::size_t) { c.done = d; };
@@ -225,7 +245,7 @@ void bind_study(py::module_& m) {
       .def("markdown", &q::table_markdown)
       .def("csv", &q::table_csv);
   m.def(
-      "qts_table",
+      "_qts_table",
       [](py::handle seeds_h, py::handle threads, BatchControl& c) {
         const auto seeds = to_seeds(seeds_h, "qts_table()");
         const auto runs = q::table_cases().size() * q::table_controllers().size() * seeds.size();

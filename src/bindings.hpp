@@ -12,6 +12,7 @@
 #include <pybind11/stl.h>
 
 #include <Eigen/Core>
+#include <cctype>
 #include <cstdint>
 #include <string>
 #include <type_traits>
@@ -57,10 +58,17 @@ inline py::object numpy(const char* name) { return py::module_::import("numpy").
 
 inline bool is_bool(py::handle h) { return PyBool_Check(h.ptr()) || py::isinstance(h, numpy("bool_")); }
 
-/// A real number: int, float or a NumPy real scalar (not bool, str, complex).
+/// A NumPy array or scalar whose dtype is not one of `kinds` (e.g. "iuf": a 0-d str array has __float__).
+inline bool numpy_not_of(py::handle h, const char* kinds) {
+  if (!py::isinstance<py::array>(h) && !py::isinstance(h, numpy("generic"))) return false;
+  const char kind = py::dtype::from_args(h.attr("dtype")).kind();
+  return std::string(kinds).find(kind) == std::string::npos;
+}
+
+/// A real number: int, float or a NumPy real scalar or 0-d array (not bool, str, bytes, complex).
 inline double to_double(py::handle h, const std::string& where, const std::string& arg) {
-  const bool real = !is_bool(h) && !PyComplex_Check(h.ptr()) &&
-                    !py::isinstance(h, numpy("complexfloating")) &&
+  const bool real = !is_bool(h) && !PyComplex_Check(h.ptr()) && !numpy_not_of(h, "iuf") &&
+                    !PyUnicode_Check(h.ptr()) && !PyBytes_Check(h.ptr()) &&
                     (PyFloat_Check(h.ptr()) || PyLong_Check(h.ptr()) || py::hasattr(h, "__float__"));
   const double v = real ? PyFloat_AsDouble(h.ptr()) : 0.0;
   if (!real || PyErr_Occurred()) {
@@ -70,16 +78,60 @@ inline double to_double(py::handle h, const std::string& where, const std::strin
   return v;
 }
 
+/// h as a Python int: an int or a NumPy integer (not bool, not float, not a non-integer array).
+inline py::int_ to_pyint(py::handle h, const std::string& where, const std::string& arg) {
+  if (is_bool(h) || PyFloat_Check(h.ptr()) || numpy_not_of(h, "iu") || !py::hasattr(h, "__index__"))
+    type_error(where, arg, "an integer", h);
+  PyObject* i = PyNumber_Index(h.ptr());
+  if (!i) {
+    PyErr_Clear();
+    type_error(where, arg, "an integer", h);
+  }
+  return py::reinterpret_steal<py::int_>(i);
+}
+
 /// An integer: int or a NumPy integer (not bool, not float).
 inline long long to_int(py::handle h, const std::string& where, const std::string& arg) {
-  if (is_bool(h) || PyFloat_Check(h.ptr()) || !py::hasattr(h, "__index__"))
-    type_error(where, arg, "an integer", h);
-  const long long v = PyLong_AsLongLong(py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr())).ptr());
+  const py::int_ i = to_pyint(h, where, arg);
+  const long long v = PyLong_AsLongLong(i.ptr());
   if (PyErr_Occurred()) {
     PyErr_Clear();
-    value_error(where, arg, "is out of range: " + repr_str(h));
+    value_error(where, arg, "is out of range: " + repr_str(i));
   }
   return v;
+}
+
+/// An integer as an exact field Value (-2^64 < v < 2^64); false when it needs more bits.
+inline bool to_exact(const py::int_& i, studies::Value& out) {
+  int overflow = 0;
+  const long long s = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+  if (overflow == 0 && !PyErr_Occurred()) {
+    out = studies::Value::exact(s < 0 ? 0 - static_cast<unsigned long long>(s) : static_cast<unsigned long long>(s), s < 0);
+    return true;
+  }
+  PyErr_Clear();
+  const bool negative = overflow < 0;
+  const py::object m = negative ? py::reinterpret_steal<py::object>(PyNumber_Negative(i.ptr())) : py::object(i);
+  const unsigned long long u = PyLong_AsUnsignedLongLong(m.ptr());
+  if (PyErr_Occurred()) {
+    PyErr_Clear();
+    return false;
+  }
+  out = studies::Value::exact(u, negative);
+  return true;
+}
+
+constexpr const char* kUint64Range = "0..18446744073709551615";
+
+/// An unsigned 64-bit integer (a noise seed): 0 .. 2^64 - 1, exactly.
+inline std::uint64_t to_uint64(py::handle h, const std::string& where, const std::string& arg) {
+  const py::int_ i = to_pyint(h, where, arg);
+  const unsigned long long v = PyLong_AsUnsignedLongLong(i.ptr());
+  if (PyErr_Occurred()) {
+    PyErr_Clear();
+    value_error(where, arg, "is out of range: " + repr_str(i) + " (" + kUint64Range + ")");
+  }
+  return std::uint64_t(v);
 }
 
 inline std::string to_str(py::handle h, const std::string& where, const std::string& arg) {
@@ -109,11 +161,7 @@ inline std::vector<std::uint64_t> to_seeds(py::handle h, const char* where) {
   if (!py::isinstance<py::sequence>(h) || PyUnicode_Check(h.ptr()))
     type_error(where, "seeds", "a sequence of integers", h);
   std::vector<std::uint64_t> out;
-  for (py::handle x : py::reinterpret_borrow<py::sequence>(h)) {
-    const long long v = to_int(x, where, "seeds");
-    if (v < 0) value_error(where, "seeds", "must hold integers >= 0, got " + std::to_string(v));
-    out.push_back(std::uint64_t(v));
-  }
+  for (py::handle x : py::reinterpret_borrow<py::sequence>(h)) out.push_back(to_uint64(x, where, "seeds"));
   if (out.empty()) value_error(where, "seeds", "must not be empty");
   return out;
 }
@@ -245,20 +293,62 @@ void bind_choice(py::module_& m, const char* cls_name, const st::FieldTable<P>& 
   choice_enums()[field] = e;
 }
 
-inline std::string config_name(const ConfigError& e) {
-  std::string name = e.parameter ? e.parameter : "";
+/// A C++ parameter name as the keyword (a flattened field name) the user wrote: itself, or the one
+/// keyword ending in "_" + name (a member of a nested struct validated on its own: the guard's
+/// measurement_max is the keyword guard_measurement_max). Names without '_' or '.' stay.
+using Keywords = std::vector<std::string>;
+inline std::string keyword_of(std::string name, const Keywords& keywords) {
   for (auto& ch : name)
     if (ch == '.') ch = '_';  // startup.Q_inv -> startup_Q_inv: the field tables' flattening
+  if (keywords.empty() || name.find('_') == std::string::npos) return name;
+  const std::string* hit = nullptr;
+  for (const auto& k : keywords) {
+    if (k == name) return name;
+    if (k.size() > name.size() && k.compare(k.size() - name.size() - 1, std::string::npos, "_" + name) == 0) {
+      if (hit) return name;  // ambiguous
+      hit = &k;
+    }
+  }
+  return hit ? *hit : name;
+}
+/// text with every parameter name in it written as its keyword ("must be > measurement_min").
+inline std::string keywords_in(const std::string& text, const Keywords& keywords) {
+  std::string out, word;
+  const auto flush = [&] {
+    out += word.find('_') != std::string::npos ? keyword_of(word, keywords) : word;
+    word.clear();
+  };
+  for (const char ch : text) {
+    if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_') {
+      word += ch;
+    } else {
+      flush();
+      out += ch;
+    }
+  }
+  flush();
+  return out;
+}
+template <typename P>
+Keywords keywords_of(const st::FieldTable<P>& t) {
+  Keywords k;
+  for (const auto& f : t.fields()) k.push_back(f.name);
+  return k;
+}
+
+inline std::string config_name(const ConfigError& e, const Keywords& keywords = {}) {
+  std::string name = keyword_of(e.parameter ? e.parameter : "", keywords);
   if (e.index >= 0) name += "[" + std::to_string(e.index) + "]";
   if (e.channel >= 0) name = "channel[" + std::to_string(e.channel) + "]." + name;
   return name;
 }
-/// Raises ValueError naming the keyword when e holds an error ("invalid <what> 'k1' = -1: ...").
+/// Raises ValueError naming the keyword when e holds an error ("invalid <what> 'k1' = -1: ...");
+/// keywords: the field names, for the C++ names of nested members.
 inline void check(const ConfigError& e, const std::string& owner, const std::string& what = "()",
-                  const std::string& word = ": invalid argument '") {
+                  const std::string& word = ": invalid argument '", const Keywords& keywords = {}) {
   if (e.ok()) return;
-  throw py::value_error(owner + what + word + config_name(e) + "' = " + fmt_number(e.value) + ": " +
-                        e.requirement);
+  throw py::value_error(owner + what + word + config_name(e, keywords) + "' = " + fmt_number(e.value) + ": " +
+                        keywords_in(e.requirement, keywords));
 }
 
 /// The NumPy shape of an array field: (size,) or (rows, size / rows).
@@ -277,10 +367,10 @@ void set_field(const st::Field<P>& f, P& p, py::handle h, const std::string& whe
     if (!e.empty()) value_error(where, n, e);
   };
   if (f.kind == FieldKind::integer) {
-    if (is_bool(h) || PyFloat_Check(h.ptr()) || !py::hasattr(h, "__index__"))
-      type_error(where, n, "an integer", h);
-    const auto idx = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
-    apply(-1, PyLong_AsDouble(idx.ptr()));  // the table checks the range of the member's type
+    const py::int_ i = to_pyint(h, where, n);
+    st::Value v;
+    if (!to_exact(i, v)) value_error(where, n, "is out of range: " + repr_str(i) + " (" + f.range + ")");
+    apply(-1, v);  // exactly: the table checks the range of the member's type
   } else if (f.kind == FieldKind::flag) {
     if (!is_bool(h)) type_error(where, n, "a bool", h);
     apply(-1, h.cast<bool>() ? 1.0 : 0.0);
@@ -297,9 +387,14 @@ void set_field(const st::Field<P>& f, P& p, py::handle h, const std::string& whe
 
 template <typename P>
 py::object get_field(const st::Field<P>& f, const P& p) {
-  const double x = f.get(p, 0).number;
+  const st::Value v = f.get(p, 0);
+  const double x = v.number;
   switch (f.kind) {
-    case FieldKind::integer: return py::int_((long long)x);
+    case FieldKind::integer: {  // exactly (a seed may be any uint64)
+      if (!v.is_integer) return py::int_((long long)x);
+      py::int_ m = py::reinterpret_steal<py::int_>(PyLong_FromUnsignedLongLong(v.magnitude));
+      return v.negative ? py::reinterpret_steal<py::object>(PyNumber_Negative(m.ptr())) : py::object(m);
+    }
     case FieldKind::flag: return py::bool_(x != 0);
     case FieldKind::choice: {
       py::str w(f.get(p, 0).word);
@@ -337,7 +432,7 @@ template <typename P, typename Validate>
 P make_params(const st::FieldTable<P>& t, P base, const py::dict& kw, const std::string& owner,
               Validate validate) {
   P p = parse_kwargs(t, std::move(base), kw, owner);
-  check(validate(p), owner);
+  check(validate(p), owner, "()", ": invalid argument '", keywords_of(t));
   return p;
 }
 
@@ -371,6 +466,34 @@ std::string params_repr(const st::FieldTable<P>& t, const P& p, const std::strin
     s += (s.empty() ? "" : ", ") + f.name + "=" + v;
   }
   return owner + "(" + s + ")";
+}
+
+/// The values of every field of p as a tuple of numbers and words (arrays element by element).
+template <typename P>
+py::tuple params_key(const st::FieldTable<P>& t, const P& p) {
+  py::list out;
+  for (const auto& f : t.fields()) {
+    if (f.kind == FieldKind::derived) continue;
+    if (f.kind == FieldKind::integer || f.kind == FieldKind::choice) {
+      out.append(get_field(f, p));
+      continue;
+    }
+    for (int i = 0; i < f.size; ++i) out.append(py::float_(f.get(p, i).number));
+  }
+  return py::tuple(out);
+}
+/// a == b when their params are equal (type(x)(**x.params) == x); a hash consistent with it (the
+/// objects are immutable: replace() makes a new one).
+template <typename P, typename Cls>
+void def_equality(Cls& cls, const st::FieldTable<P>& t) {
+  cls.def(
+      "__eq__",
+      [&t](const P& a, py::object b) -> py::object {
+        if (!py::isinstance<P>(b)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+        return py::bool_(params_key(t, a).equal(params_key(t, b.cast<const P&>())));
+      },
+      py::arg("other"), py::is_operator());
+  cls.def("__hash__", [&t](const P& a) { return py::hash(params_key(t, a)); });
 }
 
 /// cls.__signature__: keyword-only parameters with the preset's defaults (inspect.signature(cls)).
@@ -411,6 +534,7 @@ py::class_<P> bind_params(py::module_& m, const char* name, const char* what, co
       "A copy with the given keyword arguments changed (validated).");
   cls.def("__repr__", [&t, owner](const P& p) { return params_repr(t, p, owner); });
   cls.def(py::pickle([&t](const P& p) { return to_dict(t, p); }, make));
+  def_equality(cls, t);
   set_signature(cls, t, preset());
   return cls;
 }

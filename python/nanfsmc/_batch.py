@@ -93,11 +93,11 @@ def _run_spec(spec: Any, index: int) -> Union[_core.RunSpec, str]:
         elif isinstance(v, str):
             s.set(key, v)
         elif _is_bool(v):
-            s.set(key, 1.0 if v else 0.0)
+            s.set(key, bool(v))  # a flag takes it; any other key refuses it by name
         elif isinstance(v, (int, np.integer)):
-            if abs(int(v)) > 2**53:  # integers exactly: a seed >= 2^53 is refused, not rounded
-                return f"spec key '{key}': integer out of range: {v!r}"
-            s.set(key, float(v))
+            if not -2**64 < int(v) < 2**64:  # integers exactly (a seed is any uint64); none is rounded
+                return f"spec key '{key}': integer out of range: {v!r} (at most 64 bits)"
+            s.set(key, int(v))
         elif isinstance(v, (float, np.floating)):
             s.set(key, float(v))
         else:
@@ -125,28 +125,28 @@ def run_batch(specs: Any, *, threads: Any = 0, progress: Progress = None) -> Lis
         raise TypeError(f"run_batch(): argument 'specs' must be a sequence of spec dicts, got {type(specs).__name__}")
     made = [_run_spec(s, i) for i, s in enumerate(specs)]
     good = [s for s in made if not isinstance(s, str)]
-    rows = iter(_watched("run_batch()", progress, lambda c: _core.run_batch(good, threads, c)))
+    rows = iter(_watched("run_batch()", progress, lambda c: _core._run_batch(good, threads, c)))
     return [{"error": s, "wall_s": 0.0} if isinstance(s, str) else _row_dict(next(rows)) for s in made]
 
 
 def calibrate(grid: _core.CalibrationGrid = _core.CalibrationGrid.standard(), *, threads: Any = 0,
               progress: Progress = None) -> _core.CalibrationResult:
     """Calibrates the rig's delay and sensor noise on Table III (PID cases 1..7, benchmark 1) by a grid search."""
-    return _watched("calibrate()", progress, lambda c: _core.calibrate(grid, threads, c))
+    return _watched("calibrate()", progress, lambda c: _core._calibrate(grid, threads, c))
 
 
 def paper_study(*, quick: bool = False, seeds: Any = 5, threads: Any = 0,
                 progress: Progress = None) -> _core.PaperStudy:
     """The paper reproduction, computed in C++ (the function examples/02_paper_reproduction calls): calibration on
     Table III, Tables IV and V over seeds 1..seeds, PID cases, sensitivity, options. Returns a PaperStudy."""
-    return _watched("paper_study()", progress, lambda c: _core.paper_study(quick, seeds, threads, c))
+    return _watched("paper_study()", progress, lambda c: _core._paper_study(quick, seeds, threads, c))
 
 
 def qts_table(seeds: Sequence[int] = (1, 2, 3, 4, 5), *, threads: Any = 0,
               progress: Progress = None) -> _core.QtsTable:
     """The QTS table: P- and P+ with the RGA pairing and P+ with the diagonal one, for NANFSMC, ANSMC, PID and
     NANFSMC+x over the noise seeds; per channel mean +- std."""
-    return _watched("qts_table()", progress, lambda c: _core.qts_table(seeds, threads, c))
+    return _watched("qts_table()", progress, lambda c: _core._qts_table(seeds, threads, c))
 
 
 __all__ = ["run_batch", "calibrate", "paper_study", "qts_table"]
