@@ -321,8 +321,14 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     else:
         if not os.path.isfile(args.spec):
             build_parser().error(f"study file {args.spec!r} does not exist")
-        run_study(args.spec, args.out, executor=args.executor, scheduler=args.scheduler, workers=args.workers,
-                  batch_size=args.batch_size, **kw)
+        from .study import StudyFileError
+
+        try:
+            run_study(args.spec, args.out, executor=args.executor, scheduler=args.scheduler, workers=args.workers,
+                      batch_size=args.batch_size, **kw)
+        except StudyFileError as e:  # one line: the file, the line, the problem
+            print(f"nanfsmc study: error: {e}", file=sys.stderr)
+            return 2
     return 0
 
 

@@ -28,6 +28,7 @@ import json
 import math
 import numbers
 import os
+import re
 import sys
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 
@@ -87,6 +88,49 @@ def grid(base: Optional[Mapping[str, Any]] = None, axes: Optional[Mapping[str, S
     return [_check_spec({**base, **dict(zip(keys, combo))}, "grid()") for combo in itertools.product(*values)]
 
 
+#: The distributions of random_draws and the arguments each takes after its kind.
+DISTRIBUTIONS = {"uniform": ("lo", "hi"), "loguniform": ("lo", "hi"), "normal": ("mean", "std"),
+                 "relative": ("nominal", "spread"), "integers": ("lo", "hi"), "choice": ("values",)}
+
+
+def _distribution(key: str, d: Any) -> Tuple[str, List[Any]]:
+    """(kind, arguments) of one distribution, checked: the right number of real (integer) arguments
+    in order, or for 'choice' a non-empty sequence of values (not a bare str)."""
+    where = f"random_draws(): distribution of {key!r}"
+    if isinstance(d, (str, bytes)) or not isinstance(d, Sequence) or len(d) < 1:
+        raise ValueError(f"{where} must be a sequence (kind, ...), e.g. ('uniform', 0.5, 0.6), got {d!r}")
+    kind, args = d[0], list(d[1:])
+    if kind not in DISTRIBUTIONS:
+        raise ValueError(f"{where}: unknown distribution {kind!r} ({', '.join(DISTRIBUTIONS)})")
+    names = DISTRIBUTIONS[kind]
+    form = f"({kind!r}, {', '.join(names)})"
+    if len(args) != len(names):
+        raise ValueError(f"{where}: {form} takes {len(names)} argument{'s' if len(names) > 1 else ''} after "
+                         f"the kind, got {len(args)}: {tuple(d)!r}")
+    if kind == "choice":
+        vals = args[0]
+        if isinstance(vals, (str, bytes)) or not isinstance(vals, Sequence):
+            raise ValueError(f"{where}: {form} takes a sequence of values, e.g. ('choice', ['pid', 'nanfsmc']), "
+                             f"got {vals!r}")
+        if len(vals) == 0:
+            raise ValueError(f"{where}: {form} needs at least one value")
+        return kind, [list(vals)]
+    for n, v in zip(names, args):
+        integral = kind == "integers"
+        ok = isinstance(v, numbers.Integral) if integral else isinstance(v, numbers.Real)
+        if isinstance(v, bool) or not ok or not math.isfinite(v):
+            what = "an integer" if integral else "a finite number"
+            raise ValueError(f"{where}: {form}: argument {n!r} must be {what}, got {v!r}")
+    a, b = args
+    if kind in ("uniform", "loguniform", "integers") and not a <= b:
+        raise ValueError(f"{where}: {form}: lo must be <= hi, got {a!r} > {b!r}")
+    if kind == "loguniform" and not a > 0:
+        raise ValueError(f"{where}: {form}: lo and hi must be > 0, got {a!r}, {b!r}")
+    if kind in ("normal", "relative") and b < 0:
+        raise ValueError(f"{where}: {form}: argument {names[1]!r} must be >= 0, got {b!r}")
+    return kind, args
+
+
 def random_draws(base: Optional[Mapping[str, Any]], distributions: Mapping[str, Sequence[Any]], n: int,
                  seed: int) -> List[Spec]:
     """*n* specs over *base*, each key of *distributions* drawn from a seeded NumPy generator:
@@ -100,31 +144,27 @@ def random_draws(base: Optional[Mapping[str, Any]], distributions: Mapping[str, 
         raise ValueError(f"random_draws(): argument 'n' must be an integer >= 0, got {n!r}")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise ValueError(f"random_draws(): argument 'seed' must be an integer >= 0, got {seed!r}")
+    if not isinstance(distributions, Mapping):
+        raise TypeError(f"random_draws(): argument 'distributions' must be a dict of key -> (kind, ...), got "
+                        f"{type(distributions).__name__}")
     rng = np.random.Generator(np.random.PCG64(seed))
     base = _check_spec(base or {}, "random_draws()")
     draws: Dict[str, List[Any]] = {}
     for key, d in distributions.items():
-        if isinstance(d, str) or not isinstance(d, Sequence) or len(d) < 2:
-            raise ValueError(f"random_draws(): distribution of {key!r} must be (kind, ...), got {d!r}")
-        kind = d[0]
+        kind, a = _distribution(key, d)
         if kind == "uniform":
-            draws[key] = [float(x) for x in rng.uniform(d[1], d[2], n)]
+            draws[key] = [float(x) for x in rng.uniform(a[0], a[1], n)]
         elif kind == "loguniform":
-            if not (d[1] > 0 and d[2] > 0):
-                raise ValueError(f"random_draws(): loguniform bounds of {key!r} must be > 0, got {d[1]!r}, {d[2]!r}")
-            draws[key] = [float(x) for x in np.exp(rng.uniform(math.log(d[1]), math.log(d[2]), n))]
+            draws[key] = [float(x) for x in np.exp(rng.uniform(math.log(a[0]), math.log(a[1]), n))]
         elif kind == "normal":
-            draws[key] = [float(x) for x in rng.normal(d[1], d[2], n)]
+            draws[key] = [float(x) for x in rng.normal(a[0], a[1], n)]
         elif kind == "relative":
-            draws[key] = [float(d[1] * (1 + x)) for x in rng.uniform(-d[2], d[2], n)]
+            draws[key] = [float(a[0] * (1 + x)) for x in rng.uniform(-a[1], a[1], n)]
         elif kind == "integers":
-            draws[key] = [int(x) for x in rng.integers(d[1], d[2] + 1, n)]
-        elif kind == "choice":
-            vals = list(d[1])
+            draws[key] = [int(x) for x in rng.integers(a[0], a[1] + 1, n)]
+        else:  # choice
+            vals = a[0]
             draws[key] = [vals[int(i)] for i in rng.integers(0, len(vals), n)]
-        else:
-            raise ValueError(f"random_draws(): unknown distribution {kind!r} for {key!r} (uniform, loguniform, normal, "
-                             "relative, integers, choice)")
     return [_check_spec({**base, **{k: v[i] for k, v in draws.items()}}, "random_draws()") for i in range(n)]
 
 
@@ -199,6 +239,13 @@ def run(specs: Sequence[Mapping[str, Any]], *, executor: Optional[_futures.Execu
     """
     import pandas as pd
 
+    if out is not None:
+        if not isinstance(out, (str, os.PathLike)):
+            raise TypeError(f"run(): argument 'out' must be a directory path (str or os.PathLike) or None, got "
+                            f"{type(out).__name__}")
+        out = os.fspath(out)
+        if not isinstance(out, str) or out == "":
+            raise ValueError(f"run(): argument 'out' must be a directory path, got {out!r} (None: write nothing)")
     specs = [_check_spec(s, "run()") for s in specs]
     hashes = [spec_hash(s) for s in specs]
     if isinstance(threads, bool) or not isinstance(threads, int) or threads < 0:
@@ -278,13 +325,44 @@ def run(specs: Sequence[Mapping[str, Any]], *, executor: Optional[_futures.Execu
 
 # ---- spec files ----------------------------------------------------------------------------------------
 
-def _toml_load(path: str) -> Dict[str, Any]:
+class StudyFileError(ValueError):
+    """A study file that cannot be read or describes no valid study: ``str(e)`` is one line naming the
+    file, the line where it is known, and the problem (``FILE:LINE: problem``)."""
+
+
+def _line_of(text: str, key: str) -> Optional[int]:
+    """The 1-based line where `key` is assigned or a table named `key` opens (None: not found)."""
+    pattern = re.compile(r"^\s*(?:\[\[?\s*{0}\s*\]\]?|(?:{0}|\"{0}\"|'{0}')\s*=)".format(re.escape(key)))
+    for i, line in enumerate(text.splitlines(), 1):
+        if pattern.match(line):
+            return i
+    return None
+
+
+def _toml_load(path: str) -> Tuple[Dict[str, Any], str]:
     try:
         import tomllib  # type: ignore[import-not-found]
     except ModuleNotFoundError:  # Python < 3.11
         import tomli as tomllib  # type: ignore[no-redef]
-    with open(path, "rb") as f:
-        return tomllib.load(f)
+    try:
+        with open(path, "rb") as f:
+            raw = f.read()
+    except OSError as e:
+        raise StudyFileError(f"{path}: cannot read: {e.strerror or e}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise StudyFileError(f"{path}: not UTF-8 text (byte {e.start})") from None
+    try:
+        return tomllib.loads(text), text
+    except tomllib.TOMLDecodeError as e:
+        msg = str(e)
+        m = re.search(r"\s*\(at line (\d+), column (\d+)\)$", msg) or re.search(r"\s*\(at end of document\)$", msg)
+        line = getattr(e, "lineno", None) or (int(m.group(1)) if m and m.groups() else None)
+        col = getattr(e, "colno", None) or (int(m.group(2)) if m and m.groups() else None)
+        problem = (getattr(e, "msg", None) or (msg[:m.start()] if m else msg)).strip()
+        where = f"{path}:{line}:{col}" if line else f"{path}: end of file" if m else path
+        raise StudyFileError(f"{where}: invalid TOML: {problem}") from None
 
 
 def from_file(path: str) -> Tuple[List[Spec], Dict[str, Any]]:
@@ -293,22 +371,57 @@ def from_file(path: str) -> Tuple[List[Spec], Dict[str, Any]]:
     ``[base]`` holds the keys every spec shares; ``[grid]`` maps keys to lists of values (every
     combination); ``[random]`` has ``n``, ``seed`` and per key a distribution, e.g.
     ``"plant.C1" = ["relative", 0.55, 0.3]`` (see :func:`random_draws`); with both, every grid point
-    gets the same n draws. ``[[figures]]`` entries describe the figures (see nanfsmc.study_plots)."""
-    doc = _toml_load(path)
+    gets the same n draws. ``[[figures]]`` entries describe the figures (see nanfsmc.study_plots).
+    A file that is not valid TOML or describes no valid study raises :class:`StudyFileError` (a
+    ValueError) whose message is one line: the file, the line where known, and the problem."""
+    doc, text = _toml_load(path)
+
+    def fail(problem: str, key: Optional[str] = None) -> StudyFileError:
+        line = _line_of(text, key) if key else None
+        return StudyFileError(f"{path}:{line}: {problem}" if line else f"{path}: {problem}")
+
     unknown = set(doc) - {"name", "description", "base", "grid", "random", "figures"}
     if unknown:
-        raise ValueError(f"{path}: unknown table(s) {sorted(unknown)} (name, description, base, grid, random, figures)")
+        first = sorted(unknown)[0]
+        raise fail(f"unknown table(s) {sorted(unknown)} (name, description, base, grid, random, figures)", first)
+    for table in ("base", "grid", "random"):
+        if not isinstance(doc.get(table, {}), dict):
+            raise fail(f"[{table}] must be a table, got {type(doc[table]).__name__}", table)
     base = doc.get("base", {})
-    specs = grid(base, doc.get("grid", {}))
+    try:
+        _check_spec(base, "[base]")
+    except (TypeError, ValueError) as e:
+        raise fail(str(e), "base") from None
+    axes = doc.get("grid", {})
+    for k, vals in axes.items():
+        if not isinstance(vals, list):
+            raise fail(f"[grid] {k!r} must be a list of values, got {vals!r}", k)
+        if not vals:
+            raise fail(f"[grid] {k!r} has no values", k)
+    try:
+        specs = grid(base, axes)
+    except (TypeError, ValueError) as e:
+        raise fail(str(e), "grid") from None
     rnd = dict(doc.get("random", {}))
     if rnd:
         n, seed = rnd.pop("n", None), rnd.pop("seed", None)
         if n is None or seed is None:
-            raise ValueError(f"{path}: [random] needs n and seed")
-        draws = random_draws({}, rnd, int(n), int(seed))
+            raise fail("[random] needs n and seed", "random")
+        for name, v in (("n", n), ("seed", seed)):
+            if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+                raise fail(f"[random] {name} must be an integer >= 0, got {v!r}", name)
+        for key, d in rnd.items():
+            try:
+                _distribution(key, d)
+            except ValueError as e:
+                raise fail(str(e).replace("random_draws(): ", "[random] "), key) from None
+        draws = random_draws({}, rnd, n, seed)
         specs = [{**s, **d} for s in specs for d in draws]
+    figures = doc.get("figures", [])
+    if not isinstance(figures, list) or not all(isinstance(f, dict) for f in figures):
+        raise fail("[[figures]] must be an array of tables", "figures")
     meta = {k: v for k, v in doc.items() if k not in ("base", "grid", "random")}
     return specs, meta
 
 
-__all__ = ["Spec", "grid", "random_draws", "spec_hash", "run", "run_specs", "load", "from_file"]
+__all__ = ["Spec", "StudyFileError", "grid", "random_draws", "spec_hash", "run", "run_specs", "load", "from_file"]
