@@ -33,7 +33,11 @@ class Rig:
         pump_dead_zone: actuator dead zone [command unit] (0: none). Default: 0.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
     def __getstate__(self) -> dict:
+        ...
+    def __hash__(self) -> int:
         ...
     def __init__(self, *, Ts_s: float = ..., substeps: int = ..., delay_s: float = ..., noise_std: float = ..., seed: int = ..., u_min: float = ..., u_max: float = ..., record_every: int = ..., sensor_tau_s: float = ..., noise_tau_s: float = ..., noise_per_output: float = ..., noise_per_command: float = ..., quantization: float = ..., pump_tau_s: float = ..., pump_dead_zone: float = ...) -> None:
         ...
@@ -134,9 +138,11 @@ class Scenario:
     """
     A closed-loop experiment: a piecewise-constant reference, disturbances, initial state, duration.
     """
-    def __init__(self, *, reference: typing.Any, disturbances: typing.Any = [], duration_s: typing.Any = 800.0, initial_state: typing.Any = None, name: typing.Any = '') -> None:
+    def __init__(self, *, reference: typing.Any = None, references: typing.Any = None, disturbances: typing.Any = [], duration_s: typing.Any = 800.0, initial_state: typing.Any = None, name: typing.Any = '') -> None:
         """
         reference: [(t_s, value), ...] in increasing t_s; y_d(t) is the level of the last step with t_s <= t.
+        references: instead of reference, one such list per output channel (a MIMO plant: the quadruple
+          tank's y1, y2); the scenario's channels are its length.
         disturbances: [(t_s, tank_index, delta_cm), ...]: at the first sample >= t_s, delta_cm [cm] is added at once
           to the level of tank tank_index (0-based; the coupled tank's measured tank is 1).
         duration_s: length [s]. initial_state: initial levels [cm] (None: empty tanks).
@@ -207,7 +213,7 @@ class Trace:
         """
         The column names.
         """
-    def to_csv(self, path: str) -> None:
+    def to_csv(self, path: typing.Any) -> None:
         """
         Writes the trace as CSV (the format of the C++ example's traces/*.csv).
         """
@@ -304,7 +310,11 @@ class CoupledTank:
     output_dim: typing.ClassVar[int] = 1
     output_unit: typing.ClassVar[str] = 'cm'
     state_dim: typing.ClassVar[int] = 2
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
     def __getstate__(self) -> dict:
+        ...
+    def __hash__(self) -> int:
         ...
     def __init__(self, *, A1_cm2: float = ..., A2_cm2: float = ..., b1_cm2: float = ..., b2_cm2: float = ..., C1: float = ..., C2: float = ..., g_cm_s2: float = ..., Kp_cm3_s_V: float = ..., height_cm: float = ...) -> None:
         ...
@@ -332,7 +342,7 @@ class CoupledTank:
         """
         Pump voltage [V] that holds tank 2 at level2_cm [cm].
         """
-    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.Any, substeps: typing.Any = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's integrator.
         """
@@ -417,7 +427,11 @@ class DcMotorArm:
     output_dim: typing.ClassVar[int] = 1
     output_unit: typing.ClassVar[str] = 'deg'
     state_dim: typing.ClassVar[int] = 2
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
     def __getstate__(self) -> dict:
+        ...
+    def __hash__(self) -> int:
         ...
     def __init__(self, *, R_ohm: float = ..., kt_Nm_A: float = ..., km_Vs_rad: float = ..., Kg: float = ..., eta_g: float = ..., eta_m: float = ..., J_kgm2: float = ..., B_Nms_rad: float = ..., m_kg: float = ..., l_m: float = ..., g_m_s2: float = ..., tau_c_Nm: float = ..., omega_s_rad_s: float = ..., theta_stop_deg: float = ...) -> None:
         ...
@@ -437,7 +451,7 @@ class DcMotorArm:
         """
         A copy with the given keyword arguments changed (validated).
         """
-    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.Any, substeps: typing.Any = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's integrator.
         """
@@ -546,7 +560,11 @@ class QuadrupleTank:
     output_dim: typing.ClassVar[int] = 2
     output_unit: typing.ClassVar[str] = 'cm'
     state_dim: typing.ClassVar[int] = 4
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
     def __getstate__(self) -> dict:
+        ...
+    def __hash__(self) -> int:
         ...
     def __init__(self, *, A1_cm2: float = ..., A2_cm2: float = ..., A3_cm2: float = ..., A4_cm2: float = ..., outlet1_cm2: float = ..., outlet2_cm2: float = ..., outlet3_cm2: float = ..., outlet4_cm2: float = ..., k1_cm3_Vs: float = ..., k2_cm3_Vs: float = ..., gamma1: float = ..., gamma2: float = ..., kc_V_cm: float = ..., g_cm_s2: float = ..., height_cm: float = ...) -> None:
         ...
@@ -566,7 +584,7 @@ class QuadrupleTank:
         """
         A copy with the given keyword arguments changed (validated).
         """
-    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.Any, substeps: typing.Any = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         """
         The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's integrator.
         """
@@ -1567,9 +1585,9 @@ class RunSpec:
     scenario: str
     def __init__(self) -> None:
         ...
-    def set(self, key: str, value: typing.SupportsFloat | typing.SupportsIndex | str) -> None:
+    def set(self, key: typing.Any, value: typing.Any) -> None:
         """
-        appends a parameter: a number or a word
+        appends a parameter: a number (an int exactly), a bool or a word
         """
 class ChannelResult:
     """
@@ -2010,14 +2028,26 @@ class QuadrupleTankLinearization:
         """
         operating voltages (2,) [V]
         """
+def _calibrate(grid: CalibrationGrid, threads: typing.Any, control: BatchControl) -> CalibrationResult:
+    """
+    The calibration on `grid` (nanfsmc.calibrate waits for it).
+    """
+def _paper_study(quick: bool, seeds: typing.Any, threads: typing.Any, control: BatchControl) -> PaperStudy:
+    """
+    The paper reproduction (nanfsmc.paper_study waits for it).
+    """
+def _qts_table(seeds: typing.Any, threads: typing.Any, control: BatchControl) -> QtsTable:
+    """
+    The QTS table over `seeds` (nanfsmc.qts_table waits for it).
+    """
+def _run_batch(specs: collections.abc.Sequence[RunSpec], threads: typing.Any, control: BatchControl) -> list[RunRow]:
+    """
+    The rows of the specs, in order (nanfsmc.run_batch makes the specs).
+    """
 def benchmark(which: typing.Any) -> Scenario:
     """
     The paper's benchmark 1 (reference 10 -> 17 -> 22 -> 13 cm at 0/200/400/600 s, 800 s) or 2
     (10 -> 17 -> 20 -> 13 cm, +7 cm of water into tank 2 at 300 s and 500 s).
-    """
-def calibrate(grid: CalibrationGrid, threads: typing.Any, control: BatchControl) -> CalibrationResult:
-    """
-    The calibration on `grid` (nanfsmc.calibrate waits for it).
     """
 def controller_kinds(plant: str) -> list[str]:
     """
@@ -2027,7 +2057,7 @@ def dc_motor_arm_ansmc() -> Ansmc:
     """
     ANSMC with the arm's preset.
     """
-def dc_motor_arm_benchmark(time_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> Scenario:
+def dc_motor_arm_benchmark(time_scale: typing.Any = 1.0) -> Scenario:
     """
     theta_d 30 -> 90 (5 s) -> 60 (10 s) -> -45 deg (15 s), 20 s, a knock at 17.5 s (omega += 200 deg/s).
     """
@@ -2039,7 +2069,7 @@ def dc_motor_arm_pid() -> Pid:
     """
     PID with the arm's preset.
     """
-def dc_motor_arm_rig(seed: typing.SupportsInt | typing.SupportsIndex = 1, delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.002, noise_std: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> Rig:
+def dc_motor_arm_rig(seed: typing.Any = 1, delay_s: typing.Any = 0.002, noise_std: typing.Any = 0.05) -> Rig:
     """
     The arm's rig: Ts = 1 ms, 2 RK4 sub-steps, voltage [-12, 12] V, delay [s], encoder-like noise [deg].
     """
@@ -2055,16 +2085,12 @@ def is_fault(status: typing.Annotated[numpy.typing.ArrayLike, numpy.uint16]) -> 
     """
     True where the status bits mark a rejected sample (state untouched, command held).
     """
-def paper_rig(delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, noise_std: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 1) -> Rig:
+def paper_rig(delay_s: typing.Any = 0.0, noise_std: typing.Any = 0.0, seed: typing.Any = 1) -> Rig:
     """
     The paper rig (Ts = 0.01 s, 1 RK4 step per sample, pump 0..12 V) with the given delay [s], noise
     [cm] and seed.
     """
-def paper_study(quick: bool, seeds: typing.Any, threads: typing.Any, control: BatchControl) -> PaperStudy:
-    """
-    The paper reproduction (nanfsmc.paper_study waits for it).
-    """
-def paper_study_runs(*, quick: bool = False, seeds: typing.SupportsInt | typing.SupportsIndex = 5) -> int:
+def paper_study_runs(*, quick: typing.Any = False, seeds: typing.Any = 5) -> int:
     """
     The number of runs paper_study() makes.
     """
@@ -2086,14 +2112,10 @@ def qts_pairing(setting: typing.Any = 'P-', pairing: typing.Any = 'rga') -> tupl
     """
     The pump (0-based) each channel drives: (pump of y1, pump of y2). 'rga': diagonal in P-, swapped in P+.
     """
-def qts_rig(seed: typing.SupportsInt | typing.SupportsIndex = 1, delay_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, noise_std: typing.SupportsFloat | typing.SupportsIndex = 0.1) -> Rig:
+def qts_rig(seed: typing.Any = 1, delay_s: typing.Any = 1.0, noise_std: typing.Any = 0.1) -> Rig:
     """
     The QTS rig: Ts = 0.01 s, 1 RK4 step per sample, pumps [0, 10] V, measurement delay [s], sensor
     noise [cm], noise seed; every 10th sample traced (0.1 s).
-    """
-def qts_table(seeds: typing.Any, threads: typing.Any, control: BatchControl) -> QtsTable:
-    """
-    The QTS table over `seeds` (nanfsmc.qts_table waits for it).
     """
 def quadruple_tank_equilibrium(params: typing.Any, v_V: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
     """
@@ -2124,10 +2146,6 @@ def quadruple_tank_params(setting: typing.Any) -> QuadrupleTank:
 def quadruple_tank_v0(setting: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
     """
     Johansson's operating voltages (v1, v2) [V] of setting 'P-' (3.00 V) or 'P+' (3.15 V).
-    """
-def run_batch(specs: collections.abc.Sequence[RunSpec], threads: typing.Any, control: BatchControl) -> list[RunRow]:
-    """
-    The rows of the specs, in order (nanfsmc.run_batch makes the specs).
     """
 def scenario_kinds(plant: str) -> list[str]:
     """
