@@ -106,6 +106,21 @@ typename C::State state_from(const C& c, py::handle h, const std::string& where)
 
 // ---- what every controller has ---------------------------------------------------------------------
 
+/// A params or state dict as nested tuples of plain values (arrays as their elements), comparable by ==.
+inline py::object plain(py::handle h) {
+  py::list out;
+  if (py::isinstance<py::dict>(h)) {
+    for (const auto& kv : py::reinterpret_borrow<py::dict>(h)) out.append(py::make_tuple(kv.first, plain(kv.second)));
+  } else if (py::isinstance<py::array>(h)) {
+    return py::tuple(h.attr("ravel")().attr("tolist")());
+  } else if (py::isinstance<py::list>(h) || py::isinstance<py::tuple>(h)) {
+    for (const auto x : h) out.append(plain(x));
+  } else {
+    return py::reinterpret_borrow<py::object>(h);
+  }
+  return py::tuple(out);
+}
+
 /// A reference or measurement as C takes it: a number (SISO) or one per channel (MIMO).
 template <typename C>
 auto to_signal(py::handle h, const std::string& where, const char* arg) {
@@ -287,6 +302,18 @@ py::class_<C> bind_controller(py::module_& m, const char* name, const std::strin
         (void)c.set_state(state_from(c, s[1], owner + ".__setstate__()"));
         return c;
       }));
+  cls.def(
+      "__eq__",
+      [to_d, owner](const C& a, py::object other) -> py::object {
+        if (!py::isinstance<C>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+        const C& b = other.cast<const C&>();
+        const std::string w = owner + ".__eq__()";
+        return py::bool_(plain(to_d(a.params())).equal(plain(to_d(b.params()))) &&
+                         plain(state_dict<C>(idle(a, w).state())).equal(plain(state_dict<C>(idle(b, w).state()))));
+      },
+      py::arg("other"), py::is_operator(),
+      "Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.");
+  cls.attr("__hash__") = py::none();  // a controller changes as it steps
   cls.def("__repr__", [&t, owner](const C& c) {
     if constexpr (mimo) {
       std::string s = owner + "(pairing=" + repr_str(py::tuple(py::cast(c.params().pairing))) + ", channel=[";

@@ -67,6 +67,7 @@ inline bool numpy_not_of(py::handle h, const char* kinds) {
 
 /// A real number: int, float or a NumPy real scalar or 0-d array (not bool, str, bytes, complex).
 inline double to_double(py::handle h, const std::string& where, const std::string& arg) {
+  if (PyFloat_CheckExact(h.ptr())) return PyFloat_AS_DOUBLE(h.ptr());  // the common case, at once
   const bool real = !is_bool(h) && !PyComplex_Check(h.ptr()) && !numpy_not_of(h, "iuf") &&
                     !PyUnicode_Check(h.ptr()) && !PyBytes_Check(h.ptr()) &&
                     (PyFloat_Check(h.ptr()) || PyLong_Check(h.ptr()) || py::hasattr(h, "__float__"));

@@ -357,7 +357,8 @@ def install(namespace: Dict[str, Any], core: Any) -> None:
     (``__init__`` and the public ones, static ones too) of every class of `core`."""
     for name, obj in list(namespace.items()):
         if _is_binding(obj) and getattr(obj, "__module__", None) == core.__name__:
-            namespace[name] = wrap(obj, f"{name}()")
+            namespace[name] = w = wrap(obj, f"{name}()")
+            w.__module__, w.__qualname__ = namespace["__name__"], name  # pickle finds it where it is
     for cls_name, cls in vars(core).items():
         if not isinstance(cls, type) or type(cls).__name__ != "pybind11_type":
             continue
@@ -366,10 +367,15 @@ def install(namespace: Dict[str, Any], core: Any) -> None:
                 continue
             where = f"{cls_name}()" if name == "__init__" else f"{cls_name}.{name}()"
             if isinstance(member, staticmethod) and _is_binding(member.__func__):
-                setattr(cls, name, staticmethod(wrap(member.__func__, where)))
+                w = wrap(member.__func__, where)
+                setattr(cls, name, staticmethod(w))
             elif _is_binding(member):
                 keywords = functools.partial(_keywords, cls) if name == "__init__" else (lambda: ())
-                setattr(cls, name, wrap(getattr(cls, name), where, method=True, keywords=keywords))
+                w = wrap(getattr(cls, name), where, method=True, keywords=keywords)
+                setattr(cls, name, w)
+            else:
+                continue
+            w.__module__, w.__qualname__ = core.__name__, f"{cls_name}.{name}"
 
 
 def unwrapped(obj: Any) -> Any:

@@ -109,6 +109,8 @@ def test_results_and_other_errors_pass_through_unchanged():
     with pytest.raises(TypeError, match="'measurement' must be a real number"):
         c.step(1.0, "0", 0.01)  # the binding's own message
     assert nf.simulate.__doc__ == nf._core.simulate.__doc__
+    assert pickle.loads(pickle.dumps(nf.simulate)) is nf.simulate  # e.g. submitted to a process pool
+    assert pickle.loads(pickle.dumps(nf.Pid.step)) is nf.Pid.step
 
 
 # ---- the names in messages -------------------------------------------------------------------------
@@ -229,6 +231,24 @@ def test_parameter_objects_are_equal_by_their_params(cls):
     c = a.replace(**{key: a.params[key] * 1.5})
     assert c != a and a != c
     assert (a == "x") is False and a != 3
+
+
+@pytest.mark.parametrize("cls", [nf.Nanfsmc, nf.Ansmc, nf.Pid, nf.MimoNanfsmc, nf.DecentralizedPid, nf.MimoNanfsmcCross])
+def test_controllers_are_equal_by_params_and_state(cls):
+    import copy
+
+    a = cls()
+    assert a == cls() and cls(**a.params) == a and copy.copy(a) == a and pickle.loads(pickle.dumps(a)) == a
+    b = copy.copy(a)
+    y = 8.0 if a.params.get("channel") is None else [8.0, 9.0]
+    r = 10.0 if a.params.get("channel") is None else [10.0, 11.0]
+    b.step(r, y, 0.01)
+    assert b != a  # the state differs
+    a.step(r, y, 0.01)
+    assert a == b  # the same steps, the same state
+    with pytest.raises(TypeError, match="unhashable"):
+        hash(a)
+    assert (a == "x") is False
 
 
 # ---- MIMO scenarios from Python ---------------------------------------------------------------------

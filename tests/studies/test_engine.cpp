@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "nanfsmc/simulation.hpp"
@@ -201,4 +202,41 @@ TEST(PaperStudy, TraceCarriesThePlantUnitsAndPidLeavesTheSmcColumnsZero) {
   EXPECT_GT(du, 0.0);
   EXPECT_TRUE(std::isnan(pid.max_abs_w));
   EXPECT_GT(nanf.max_abs_w, 0.0);
+}
+
+// An integer field takes any value of its type exactly (a seed is any uint64: 2^60 and 2^60 + 1 are
+// one double), refuses one outside it naming the range, and reads back exactly; a bool is refused
+// by every field but a flag.
+TEST(FieldValues, IntegersExactlyAndBoolsOnlyForFlags) {
+  const auto& t = rig_fields();
+  RigConfig<double> r;
+  for (const std::uint64_t seed : {std::uint64_t(1) << 60, (std::uint64_t(1) << 60) + 1, ~std::uint64_t(0)}) {
+    ASSERT_EQ(t.set(r, "seed", Value::exact(seed)), "");
+    EXPECT_EQ(r.seed, seed);
+    const Value back = t.find("seed")->get(r, 0);
+    EXPECT_TRUE(back.is_integer && !back.negative);
+    EXPECT_EQ(back.magnitude, seed);
+  }
+  const std::string neg = t.set(r, "seed", Value::exact(1, true));
+  EXPECT_NE(neg.find("out of range: -1 (0..18446744073709551615)"), std::string::npos) << neg;
+  EXPECT_NE(t.set(r, "seed", 18446744073709551616.0).find("out of range"), std::string::npos);  // 2^64 wrapped to 0
+  EXPECT_EQ(r.seed, ~std::uint64_t(0));                                                         // untouched
+  EXPECT_NE(t.set(r, "substeps", Value::exact(std::uint64_t(1) << 31)).find("out of range"), std::string::npos);
+  const std::string b = t.set(r, "delay_s", Value(true));
+  EXPECT_NE(b.find("delay_s = true: must be a number, got a bool"), std::string::npos) << b;
+  EXPECT_NE(t.set(r, "seed", Value(true)).find("got a bool"), std::string::npos);
+  auto p = paper::nanfsmc<double>();
+  EXPECT_EQ(adaptive_fields<paper::NanfsmcController<double>>().set(p, "clip_normalized", Value(true)), "");
+  EXPECT_TRUE(p.surface.clip_normalized);
+
+  RunSpec a, c;  // the engine runs each exactly: distinct seeds, distinct noise
+  for (RunSpec* s : {&a, &c}) {
+    s->controller = "pid";
+    s->set("rig.noise_std", 0.1).set("scenario.time_scale", 0.01);
+  }
+  a.set("rig.seed", Value::exact(std::uint64_t(1) << 60));
+  c.set("rig.seed", Value::exact((std::uint64_t(1) << 60) + 1));
+  const auto rows = run_batch({a, c});
+  ASSERT_TRUE(rows[0].ok() && rows[1].ok()) << rows[0].error << rows[1].error;
+  EXPECT_NE(rows[0].get("iae_measured"), rows[1].get("iae_measured"));
 }

@@ -817,11 +817,16 @@ class Nanfsmc:
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     """
+    __hash__: typing.ClassVar[None] = None
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Nanfsmc:
         ...
     def __deepcopy__(self, memo: dict) -> Nanfsmc:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
     def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., e: float | numpy.typing.ArrayLike = ..., delta_bar: float | numpy.typing.ArrayLike = ..., delta_bar_scale: float | None = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
@@ -930,11 +935,16 @@ class Ansmc:
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     """
+    __hash__: typing.ClassVar[None] = None
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Ansmc:
         ...
     def __deepcopy__(self, memo: dict) -> Ansmc:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
     def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., delta_bar: float = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
@@ -1027,11 +1037,16 @@ class Pid:
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     """
+    __hash__: typing.ClassVar[None] = None
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Pid:
         ...
     def __deepcopy__(self, memo: dict) -> Pid:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
     def __init__(self, *, case: int = ..., kp: float = ..., ki: float = ..., kd: float = ..., derivative_tau_s: float = ..., u_min: float = ..., u_max: float = ..., anti_windup: AntiWindup | str = ..., kt: float = ..., derivative_on: DerivativeOn | str = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
@@ -1125,11 +1140,16 @@ class MimoNanfsmc:
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     ), pairing (plant input per channel).
     """
+    __hash__: typing.ClassVar[None] = None
     channels: typing.ClassVar[int] = 2
     def __copy__(self) -> MimoNanfsmc:
         ...
     def __deepcopy__(self, memo: dict) -> MimoNanfsmc:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
     def __init__(self, **kwargs) -> None:
@@ -1218,11 +1238,16 @@ class MimoAnsmc:
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     ), pairing (plant input per channel).
     """
+    __hash__: typing.ClassVar[None] = None
     channels: typing.ClassVar[int] = 2
     def __copy__(self) -> MimoAnsmc:
         ...
     def __deepcopy__(self, memo: dict) -> MimoAnsmc:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
     def __init__(self, **kwargs) -> None:
@@ -1295,11 +1320,16 @@ class DecentralizedPid:
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     ), pairing (plant input per channel).
     """
+    __hash__: typing.ClassVar[None] = None
     channels: typing.ClassVar[int] = 2
     def __copy__(self) -> DecentralizedPid:
         ...
     def __deepcopy__(self, memo: dict) -> DecentralizedPid:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
     def __init__(self, **kwargs) -> None:
@@ -1386,11 +1416,16 @@ class MimoNanfsmcCross:
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     ), pairing (plant input per channel), cross (the channels whose e_bar feed each RBF).
     """
+    __hash__: typing.ClassVar[None] = None
     channels: typing.ClassVar[int] = 2
     def __copy__(self) -> MimoNanfsmcCross:
         ...
     def __deepcopy__(self, memo: dict) -> MimoNanfsmcCross:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
     def __init__(self, **kwargs) -> None:
