@@ -94,6 +94,9 @@ def generate(dest: pathlib.Path) -> None:
                     '        """No constructor: made by the module\'s functions only (raises TypeError)."""\n' + body[k:])
             text = text[:i] + body + text[j if j != -1 else len(text):]
     text = "".join(l for l in text.splitlines(keepends=True) if not l.startswith("__all__"))
+    # unhashable classes (controllers compare by state): typeshed's spelling of __hash__ = None
+    text = text.replace("    __hash__: typing.ClassVar[None] = None\n",
+                        "    __hash__: typing.ClassVar[None]  # type: ignore[assignment]\n")
     if "import numpy.typing" not in text:
         text = text.replace("import numpy\n", "import numpy\nimport numpy.typing\n", 1)
     init.write_text(text)

@@ -817,7 +817,7 @@ class Nanfsmc:
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     """
-    __hash__: typing.ClassVar[None] = None
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Nanfsmc:
         ...
@@ -935,7 +935,7 @@ class Ansmc:
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     """
-    __hash__: typing.ClassVar[None] = None
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Ansmc:
         ...
@@ -1037,7 +1037,7 @@ class Pid:
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     """
-    __hash__: typing.ClassVar[None] = None
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Pid:
         ...
@@ -1140,7 +1140,7 @@ class MimoNanfsmc:
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     ), pairing (plant input per channel).
     """
-    __hash__: typing.ClassVar[None] = None
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     channels: typing.ClassVar[int] = 2
     def __copy__(self) -> MimoNanfsmc:
         ...
@@ -1238,7 +1238,7 @@ class MimoAnsmc:
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     ), pairing (plant input per channel).
     """
-    __hash__: typing.ClassVar[None] = None
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     channels: typing.ClassVar[int] = 2
     def __copy__(self) -> MimoAnsmc:
         ...
@@ -1320,7 +1320,7 @@ class DecentralizedPid:
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     ), pairing (plant input per channel).
     """
-    __hash__: typing.ClassVar[None] = None
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     channels: typing.ClassVar[int] = 2
     def __copy__(self) -> DecentralizedPid:
         ...
@@ -1416,7 +1416,7 @@ class MimoNanfsmcCross:
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
     ), pairing (plant input per channel), cross (the channels whose e_bar feed each RBF).
     """
-    __hash__: typing.ClassVar[None] = None
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     channels: typing.ClassVar[int] = 2
     def __copy__(self) -> MimoNanfsmcCross:
         ...
