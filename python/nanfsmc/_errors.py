@@ -333,10 +333,13 @@ def wrap(func: Callable[..., Any], where: str, method: bool = False,
         try:
             return func(*args, **kwargs)
         except TypeError as e:
-            text = explain(where, str(e), args, kwargs, method, keywords())
+            # pybind11's own mismatch of this call only (not one raised inside it, e.g. by a callback)
+            text = explain(where, str(e), args, kwargs, method, keywords()) if str(e).startswith(own) else None
             if text is None:
                 raise
         raise TypeError(text)
+
+    own = f"{getattr(func, '__name__', '')}(): "
 
     call.__nanfsmc_wrapped__ = func  # type: ignore[attr-defined]
     return call

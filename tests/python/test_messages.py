@@ -102,6 +102,15 @@ def test_the_long_calls_show_no_internal_argument():
         assert not hasattr(nf._core, name) and hasattr(nf._core, "_" + name)
 
 
+def test_a_mismatch_inside_a_call_is_not_taken_for_the_call_s_own():
+    def rhs(x, u):
+        nf._core.improvement_pct("a", 1.0)  # a compiled call's mismatch inside a callback: reported as it is
+
+    plant = nf.PythonPlant(rhs, lambda x: float(x[0]), state_dim=1)
+    with pytest.raises(TypeError, match="improvement_pct\\(\\): incompatible function arguments"):
+        nf.simulate(plant, nf.Pid(), SHORT)
+
+
 def test_results_and_other_errors_pass_through_unchanged():
     c = nf.Pid()
     u, s = c.step(10.0, 8.0, 0.01)
