@@ -9,6 +9,7 @@
 #include "nanfsmc/simulation.hpp"
 #include "nanfsmc/studies/engine.hpp"
 #include "nanfsmc/studies/paper.hpp"
+#include "nanfsmc/studies/params.hpp"
 
 using namespace nanfsmc;
 using namespace nanfsmc::studies;
