@@ -353,6 +353,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     it ran but skipped a part that needs a missing package."""
     args = build_parser().parse_args(argv)
     name = args.command if args.command != "study" else f"study {args.spec}"
+    from .study import StudyFileError
+
     try:
         _extras.require(f"nanfsmc {name}", _needs(args))
         skipped = None
@@ -374,6 +376,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             df = run_study(args.spec, args.out, executor=args.executor, scheduler=args.scheduler, workers=args.workers,
                            batch_size=args.batch_size, **kw)
             skipped = df.attrs.get("skipped")
+    except StudyFileError as e:  # one line: the file, the line, the problem
+        print(f"nanfsmc study: error: {e}", file=sys.stderr)
+        return 2
     except _extras.MissingExtra as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
