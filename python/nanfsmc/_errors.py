@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Readable argument errors for the compiled module.
 
 When no overload of a ``nanfsmc._core`` function accepts a call, pybind11 raises a TypeError that

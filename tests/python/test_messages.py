@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Errors that help: a call that fits no signature says what fits (never pybind11's overload dump),
 names the argument as the user wrote it, and what it expects; values that would be silently
 truncated, wrapped or misread are refused with a named error."""
