@@ -287,7 +287,7 @@ void bind_study(py::module_& m) {
   p.attr("__doc__") =
       "The paper's published values. PID_CASES: Table II gains (kp [V/cm], ki [V/(cm s)], kd [V s/cm]);\n"
       "TABLE3: PID cases 1..7 on benchmark 1; TABLE4 / TABLE5: benchmark 1 / 2 in the order of CONTROLLERS;\n"
-      "each a dict of IAE, MAE, ITAE in the paper's units (see the README on their scale). TRANSIENTS: "
+      "each a dict of IAE, MAE, ITAE in the paper's units (their scale: the docs' reproduction guide). TRANSIENTS: "
       "peak,\n"
       "trough [cm] and settling [s] quoted in Sec. IV.A-B (at_least: 'more than').";
 }

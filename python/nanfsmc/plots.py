@@ -546,7 +546,7 @@ def metrics_vs_paper(rep) -> Figure:
     """Our indices next to the paper's: (a) Table III MAE of the PID cases (the calibration target),
     (b), (c) MAE of Tables IV and V (ours: mean, whiskers min..max over seeds), (d) IAE of the PID
     cases relative to case 1, (e), (f) IAE, MAE, ITAE of NANFSMC and ANSMC relative to PID (ratios do
-    not depend on the paper's time scale of IAE and ITAE, see the README)."""
+    not depend on the paper's time scale of IAE and ITAE, see the docs' reproduction guide)."""
     fig = _new_figure(7.2, 6.0)
     axes = fig.subplots(2, 3)
     t3 = _core.paper.TABLE3
