@@ -14,7 +14,9 @@
 #include <nanfsmc/presets/paper_benchmarks.hpp>
 #include <nanfsmc/sim/closed_loop.hpp>
 
+#include <chrono>
 #include <optional>
+#include <stdexcept>
 #include <unordered_set>
 
 #include "bindings.hpp"
@@ -374,12 +376,47 @@ py::class_<typename Plant::Params> bind_plant(py::module_& m, const char* name, 
 // ---- simulate ---------------------------------------------------------------------------------------------
 
 constexpr long long kDefaultMaxTraceBytes = 1LL << 30;  ///< simulate()'s default max_trace_bytes (1 GiB)
-constexpr long kSignalEvery = 2048;  ///< samples between two checks for Ctrl-C (a few ms of run)
-
 inline std::string mib(double bytes) { return fmt_number(bytes / double(1 << 20)) + " MiB"; }
 
+/// The stop() of a simulate() (closed_loop.hpp): asked before each sample and each RK4 sub-step,
+/// it reads the clock every `every`-th time and, every kPoll of run, takes the GIL (when released)
+/// for PyErr_CheckSignals: Ctrl-C stops the run within milliseconds whatever a sample costs.
+class SignalPoll {
+ public:
+  static constexpr std::chrono::milliseconds kPoll{20};
+  /// every: asks between two clock reads (1 when each ask is already costly, e.g. a Python plant).
+  SignalPoll(bool release_gil, unsigned every) : release_gil_(release_gil), every_(every) {}
+  bool operator()() {
+    if (++asks_ < every_) return false;
+    asks_ = 0;
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_) return false;
+    next_ = now + kPoll;
+    std::optional<py::gil_scoped_acquire> gil;
+    if (release_gil_) gil.emplace();
+    interrupted_ = PyErr_CheckSignals() != 0;
+    return interrupted_;
+  }
+  /// True when a signal handler raised (its exception is set: throw py::error_already_set()).
+  bool interrupted() const { return interrupted_; }
+
+ private:
+  bool release_gil_;
+  unsigned every_, asks_ = 0;
+  bool interrupted_ = false;
+  std::chrono::steady_clock::time_point next_ = std::chrono::steady_clock::now() + kPoll;
+};
+
+/// A plant's fault found during a run (e.g. a PythonPlant's non-finite state); run_simulate names
+/// the sample time: "simulate(): <what> at t = <t> s: <detail>".
+struct PlantFault : std::runtime_error {
+  PlantFault(const std::string& what, const std::string& detail)
+      : std::runtime_error(what), detail(detail) {}
+  std::string detail;
+};
+
 /// One simulate(): the controller held (InUse), the trace's memory checked against max_trace_bytes
-/// before it is allocated, and every kSignalEvery samples a check for signals, which stops the run
+/// before it is allocated, and signals polled by elapsed time (SignalPoll), which stops the run
 /// and raises (KeyboardInterrupt on Ctrl-C). release_gil: the plant is C++ (not Python callables).
 template <typename Plant, typename C>
 Trace<double> run_simulate(const Plant& plant, C& controller, const Scenario<double>& scenario,
@@ -398,22 +435,20 @@ Trace<double> run_simulate(const Plant& plant, C& controller, const Scenario<dou
         mib(double(limit)) + "; pass a larger max_trace_bytes=, record fewer samples " +
         "(Rig(record_every=...)), or use run_batch() with keep_trace=False for metrics alone");
   recorder.reserve(scenario);
-  bool interrupted = false;
+  double t_s = 0;  // the end of the sample being integrated: where a PlantFault is found
   auto observe = [&](const LoopSample<Plant>& s, const C& c) {
+    t_s = double(s.t_s + rig.Ts_s);
     recorder(s, c);
-    if (s.k % kSignalEvery == kSignalEvery - 1) {
-      std::optional<py::gil_scoped_acquire> gil;
-      if (release_gil) gil.emplace();
-      interrupted = PyErr_CheckSignals() != 0;
-    }
-    return !interrupted;
   };
-  {
+  SignalPoll poll(release_gil, release_gil ? 16 : 1);  // a C++ sub-step takes nanoseconds
+  try {
     std::optional<py::gil_scoped_release> released;
     if (release_gil) released.emplace();
-    run_closed_loop(plant, controller, scenario, rig, observe);
+    run_closed_loop(plant, controller, scenario, rig, observe, poll);
+  } catch (const PlantFault& e) {
+    throw py::value_error(std::string(w) + ": " + e.what() + " at t = " + fmt_number(t_s) + " s: " + e.detail);
   }
-  if (interrupted) throw py::error_already_set();  // the signal handler's exception
+  if (poll.interrupted()) throw py::error_already_set();  // the signal handler's exception
   return recorder.take();
 }
 
@@ -432,7 +467,8 @@ void def_simulate(py::module_& m) {
       "The controller runs from its current state (a new controller is fresh; call reset() to restart)\n"
       "and keeps its final state; while it runs, using it from another thread raises RuntimeError.\n"
       "max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.\n"
-      "Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.");
+      "Ctrl-C stops the run within a few milliseconds (also inside a long sample) and raises\n"
+      "KeyboardInterrupt.");
 }
 /// simulate(plant, controller, ...) for Plant with each of the controllers Cs.
 template <typename Plant, typename... Cs>

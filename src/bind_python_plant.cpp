@@ -1,7 +1,10 @@
 // nanfsmc._core: a plant written in Python (two callables), integrated by the same rig as the C++
 // plants (RK4 in C++, calling back into Python for every derivative), for prototyping. Its state
 // lives in a fixed vector of kMaxStates entries; only the first state_dim are the plant's, the
-// others stay 0 (their derivative is 0), so one C++ instantiation serves every size.
+// others stay 0 (their derivative is 0), so one C++ instantiation serves every size: an initial
+// state of state_dim entries is padded with those zeros. A non-finite state, dx/dt or output stops
+// the run with a ValueError naming the sample time, the state and the callable (a plant that
+// diverges would otherwise hand the controller NaN measurements for the rest of the run).
 #include <nanfsmc/presets/quadruple_tank.hpp>
 
 #include "bind_concepts.hpp"
@@ -32,21 +35,37 @@ class PythonPlant : public PlantTypes<double, kMaxStates, NU, NY> {
   static ConfigError validate(const Params&) { return {}; }
 
   State derivative(const State& x, const Input& u) const {
+    if (!head(x).allFinite()) throw PlantFault("the PythonPlant's state is not finite", "x = " + list(head(x)));
     const auto d = to_vector(p_.rhs(head(x), u), "PythonPlant.rhs", "return value", p_.state_dim);
     State out = State::Zero();
     for (int i = 0; i < p_.state_dim; ++i) out(i) = d[std::size_t(i)];
+    if (!out.allFinite())
+      throw PlantFault("PythonPlant.rhs returned a non-finite dx/dt = " + list(out.head(p_.state_dim)),
+                       "x = " + list(head(x)) + ", u = " + list(u));
     return out;
   }
   Output output(const State& x) const {
+    if (!head(x).allFinite()) throw PlantFault("the PythonPlant's state is not finite", "x = " + list(head(x)));
     const py::object y = p_.output(head(x));
+    Output out;
     if (NY == 1 && !py::isinstance<py::sequence>(y) && !py::isinstance<py::array>(y))
-      return Output::Constant(to_double(y, "PythonPlant.output", "return value"));
-    return to_fixed_vec<NY>(y, "PythonPlant.output", "return value");
+      out = Output::Constant(to_double(y, "PythonPlant.output", "return value"));
+    else
+      out = to_fixed_vec<NY>(y, "PythonPlant.output", "return value");
+    if (!out.allFinite())
+      throw PlantFault("PythonPlant.output returned a non-finite y = " + list(out), "x = " + list(head(x)));
+    return out;
   }
   void project(State&) const {}
 
  private:
   Eigen::VectorXd head(const State& x) const { return x.head(p_.state_dim); }
+  template <typename V>
+  static std::string list(const V& v) {
+    std::string s;
+    for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + fmt_number(double(v(i)));
+    return "[" + s + "]";
+  }
   Params p_;
 };
 
@@ -58,13 +77,18 @@ void def_simulate_python_one(py::module_& m) {
          const RigConfig<double>& rig, py::handle max_trace_bytes) {
         if (plant.input_dim != Plant::input_dim || plant.output_dim != Plant::output_dim)
           throw py::type_error("simulate(): the PythonPlant's inputs/outputs do not fit this controller");
-        if (int(scenario.initial_state.size()) > plant.state_dim)
-          value_error("simulate()", "scenario.initial_state", "has more entries than the plant's state_dim");
+        const std::size_t n = scenario.initial_state.size();
+        if (n != 0 && n != std::size_t(plant.state_dim))
+          value_error("simulate()", "scenario.initial_state",
+                      "must be empty or have the plant's state_dim = " + std::to_string(plant.state_dim) +
+                          " entries, got " + std::to_string(n));
         for (const auto& d : scenario.disturbances)
           if (d.state_index >= plant.state_dim)
             value_error("simulate()", "scenario.disturbances", "names a state beyond state_dim");
+        Scenario<double> padded = scenario;  // the plant's states, then the unused ones at 0
+        if (n != 0) padded.initial_state.resize(kMaxStates, 0.0);
         Trace<double> tr =
-            run_simulate(Plant(plant), controller, scenario, rig, max_trace_bytes, false);  // calls Python
+            run_simulate(Plant(plant), controller, padded, rig, max_trace_bytes, false);  // calls Python
         tr.output_unit = plant.output_unit;
         tr.input_unit = plant.input_unit;
         return tr;

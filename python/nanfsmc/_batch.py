@@ -2,13 +2,18 @@
 
 Each runs its C++ call (``nanfsmc._core``, which releases the GIL) on a worker thread; the calling
 thread reports ``progress(done, total)`` every 0.1 s from the call's :class:`_core.BatchControl` and,
-on Ctrl-C (or an exception from ``progress``), cancels the call -- its workers stop at the next run
--- waits for it and re-raises.
+on Ctrl-C (or an exception from ``progress``), cancels the call -- the runs in progress stop inside
+their closed loop, between two RK4 sub-steps -- waits a moment for it and re-raises. A further
+Ctrl-C during that wait is raised at once.
+
+A call made inside :func:`cancel_scope` (``nanfsmc.study.run`` does so on an executor's threads)
+is also cancelled by :func:`cancel_group` of that scope's name, from any thread.
 """
 from __future__ import annotations
 
+import contextlib
 import threading
-from typing import Any, Callable, Dict, List, Optional, Sequence, TypeVar, Union
+from typing import Any, Callable, Dict, Iterator, List, Optional, Sequence, Set, TypeVar, Union
 
 import numpy as np
 
@@ -21,12 +26,59 @@ Progress = Optional[Callable[[int, int], Any]]
 KIND_KEYS = ("plant", "controller", "scenario")
 
 
+#: Seconds a cancelled call is waited for before its exception is raised anyway (it stops within
+#: a sub-step, milliseconds; the wait lets its thread finish before the interpreter may exit).
+CANCEL_WAIT_S = 0.3
+
+_scope = threading.local()  # .group: the cancel group of the calls made on this thread
+_groups_lock = threading.Lock()
+_group_calls: Dict[str, Set[_core.BatchControl]] = {}
+_cancelled_groups: Set[str] = set()
+
+
+@contextlib.contextmanager
+def cancel_scope(group: Optional[str]) -> Iterator[None]:
+    """The long calls made on this thread inside the block belong to `group` (None: to none)."""
+    before = getattr(_scope, "group", None)
+    _scope.group = group
+    try:
+        yield
+    finally:
+        _scope.group = before
+
+
+def cancel_group(group: str) -> None:
+    """Cancels every call of `group` that runs, and any that starts later."""
+    with _groups_lock:
+        _cancelled_groups.add(group)
+        for control in _group_calls.pop(group, ()):
+            control.cancel()
+
+
+def _join_group(control: _core.BatchControl) -> Optional[str]:
+    group = getattr(_scope, "group", None)
+    if group is not None:
+        with _groups_lock:
+            if group in _cancelled_groups:
+                control.cancel()
+            else:
+                _group_calls.setdefault(group, set()).add(control)
+    return group
+
+
+def _leave_group(group: Optional[str], control: _core.BatchControl) -> None:
+    if group is not None:
+        with _groups_lock:
+            _group_calls.get(group, set()).discard(control)
+
+
 def _watched(where: str, progress: Progress, call: Callable[[_core.BatchControl], R]) -> R:
     """call(control) on a worker thread; progress and Ctrl-C handled on this one."""
     if progress is not None and not callable(progress):
         raise TypeError(f"{where}: argument 'progress' must be a callable progress(done, total) or None, "
                         f"got {type(progress).__name__}")
     control = _core.BatchControl()
+    group = _join_group(control)
     out: List[Any] = []
     finished = threading.Event()  # not Thread.join: a join interrupted by Ctrl-C forgets the thread
 
@@ -55,13 +107,10 @@ def _watched(where: str, progress: Progress, call: Callable[[_core.BatchControl]
                 break
     except BaseException:
         control.cancel()
-        while not finished.is_set():  # the workers stop at the next run: wait for them
-            try:
-                finished.wait()
-            except KeyboardInterrupt:
-                pass
+        finished.wait(CANCEL_WAIT_S)  # the runs stop within a sub-step; a further Ctrl-C is raised
         raise
     finally:
+        _leave_group(group, control)
         if finished.is_set():
             worker.join()
     ok, value = out[0]
@@ -120,7 +169,8 @@ def run_batch(specs: Any, *, threads: Any = 0, progress: Progress = None) -> Lis
     iae_measured, ..., ev<j>_peak, ..., tv, max_abs_w, faults, wall_s; see spec_metrics_doc()), plus
     'trace' when keep_trace. A bad spec gives a row with its error; the others complete. Each row
     depends on its spec alone (the same whatever the threads). progress(done, total) is called on
-    this thread; Ctrl-C stops the batch within one run and raises KeyboardInterrupt."""
+    this thread; Ctrl-C stops the batch at once (inside the runs in progress) and raises
+    KeyboardInterrupt."""
     if isinstance(specs, (str, dict)) or not hasattr(type(specs), "__getitem__"):
         raise TypeError(f"run_batch(): argument 'specs' must be a sequence of spec dicts, got {type(specs).__name__}")
     made = [_run_spec(s, i) for i, s in enumerate(specs)]
@@ -149,4 +199,4 @@ def qts_table(seeds: Sequence[int] = (1, 2, 3, 4, 5), *, threads: Any = 0,
     return _watched("qts_table()", progress, lambda c: _core.qts_table(seeds, threads, c))
 
 
-__all__ = ["run_batch", "calibrate", "paper_study", "qts_table"]
+__all__ = ["run_batch", "calibrate", "paper_study", "qts_table", "cancel_scope", "cancel_group"]

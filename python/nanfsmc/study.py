@@ -29,9 +29,10 @@ import math
 import numbers
 import os
 import sys
+import uuid
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 
-from ._batch import run_batch
+from ._batch import cancel_group, cancel_scope, run_batch
 
 Spec = Dict[str, Any]
 
@@ -136,10 +137,12 @@ def spec_hash(spec: Mapping[str, Any]) -> str:
 
 # ---- running them ------------------------------------------------------------------------------------
 
-def run_specs(specs: Sequence[Spec], threads: int = 1) -> List[Dict[str, Any]]:
+def run_specs(specs: Sequence[Spec], threads: int = 1, group: Optional[str] = None) -> List[Dict[str, Any]]:
     """Runs a batch on the C++ engine in this process (what an executor's worker calls): one row dict
-    per spec. Module-level, so executors can pickle it."""
-    return run_batch(list(specs), threads=threads)
+    per spec. Module-level, so executors can pickle it. group: the cancel group of the call (run()
+    cancels its group on Ctrl-C: an executor thread of this process stops its batch at once)."""
+    with cancel_scope(group):
+        return run_batch(list(specs), threads=threads)
 
 
 def _batches(items: List[Any], size: int) -> List[List[Any]]:
@@ -253,13 +256,15 @@ def run(specs: Sequence[Mapping[str, Any]], *, executor: Optional[_futures.Execu
                 inner = (lambda d, t, base=base: report(base + d, total)) if report else None
                 store(b, run_batch([specs[i] for i in b], threads=threads, progress=inner))
         else:
-            futs = {executor.submit(run_specs, [specs[i] for i in b], threads or 1): b for b in batches}
+            group = f"study-{uuid.uuid4().hex}"
+            futs = {executor.submit(run_specs, [specs[i] for i in b], threads or 1, group): b for b in batches}
             try:
                 for f in _futures.as_completed(futs):
                     store(futs[f], f.result())
             except BaseException:
                 for f in futs:
                     f.cancel()
+                cancel_group(group)  # the batches running on threads of this process stop now
                 raise
     finally:
         if bar is not None:

@@ -31,6 +31,9 @@ struct SpecError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The cancel flag of the batch a run belongs to (nullptr: never cancelled).
+using Cancel = const std::atomic<bool>*;
+
 template <typename P>
 void apply(const FieldTable<P>& table, P& p, const std::string& key, const Value& v, const std::string& section) {
   const std::string e = table.set(p, key, v);
@@ -75,7 +78,7 @@ double max_abs_weight(const Controller& c) {
 /// One run with streaming metrics (and the trace when asked).
 template <typename Plant, typename Controller>
 void simulate(RunRow& row, const Plant& plant, Controller& controller, const Scenario<double>& sc,
-              const RigConfig<double>& rig, double band, bool keep_trace) {
+              const RigConfig<double>& rig, double band, bool keep_trace, Cancel cancel) {
   constexpr int ny = Plant::output_dim, nu = Plant::input_dim;
   validate_run(plant, sc, rig);
   std::array<int, ny> input_of{};  // the plant input channel c drives (for its transients' TV)
@@ -91,7 +94,9 @@ void simulate(RunRow& row, const Plant& plant, Controller& controller, const Sce
   TraceRecorder<Plant, Controller> recorder(plant, rig);
   if (keep_trace) recorder.reserve(sc);
 
-  run_closed_loop(plant, controller, sc, rig, [&](const LoopSample<Plant>& s, const Controller& c) {
+  // the cancel flag, read between two RK4 sub-steps: a batch stops within one of them
+  const auto stop = [cancel] { return cancel != nullptr && cancel->load(std::memory_order_relaxed); };
+  const bool completed = run_closed_loop(plant, controller, sc, rig, [&](const LoopSample<Plant>& s, const Controller& c) {
     const double t = double(s.t_s);
     for (int ch = 0; ch < ny; ++ch) {
       const double r = double(s.reference(ch)), y = double(s.output_true(ch));
@@ -105,7 +110,8 @@ void simulate(RunRow& row, const Plant& plant, Controller& controller, const Sce
     faults += is_fault(s.status);
     saturated += has(s.status, Status::saturated_high) || has(s.status, Status::saturated_low);
     if (keep_trace) recorder(s, c);
-  });
+  }, stop);
+  if (!completed) throw SpecError("cancelled");
 
   row.channels.resize(ny);
   for (int ch = 0; ch < ny; ++ch) {
@@ -180,21 +186,21 @@ void validate_or_throw(const typename C::Params& p, const std::string& what) {
 /// parameter), then runs the scenario, its times scaled, into row.
 template <typename Plant, typename Controller>
 void run_validated(RunRow& row, const typename Plant::Params& pp, const typename Controller::Params& cp, const Common& common,
-                   const Scenario<double>& sc, bool keep_trace) {
+                   const Scenario<double>& sc, bool keep_trace, Cancel cancel) {
   if (const ConfigError e = Plant::validate(pp); !e.ok()) throw SpecError("plant: " + e.message());
   if (const ConfigError e = RigConfig<double>::validate(common.rig); !e.ok()) throw SpecError("rig: " + e.message());
   validate_or_throw<Controller>(cp, "controller");
   const Plant plant(pp);
   Controller controller(cp);
   const auto scaled = common.time_scale == 1 ? sc : scale_time(sc, common.time_scale);
-  simulate(row, plant, controller, scaled, common.rig, common.band, keep_trace);
+  simulate(row, plant, controller, scaled, common.rig, common.band, keep_trace, cancel);
 }
 
 // ---- plant families ------------------------------------------------------------------------------
 
 /// A SISO plant family: the plant's params, its controllers' presets, its scenarios and rig.
 template <typename Plant, typename Family>
-RunRow run_siso(const RunSpec& spec, Family family) {
+RunRow run_siso(const RunSpec& spec, Family family, Cancel cancel) {
   using PlantParams = typename Plant::Params;
   PlantParams pp = family.plant_params();
   Common common{family.rig(), 0.5, 1};
@@ -210,7 +216,7 @@ RunRow run_siso(const RunSpec& spec, Family family) {
       else if (section == "controller") apply_channel(table, &cp, 1, k, v);
       else if (!apply_common(common, section, k, v)) throw SpecError("unknown section '" + section + "' in '" + key + "'");
     }
-    run_validated<Plant, C>(row, pp, cp, common, sc, spec.keep_trace);
+    run_validated<Plant, C>(row, pp, cp, common, sc, spec.keep_trace, cancel);
   };
   family.dispatch(spec.controller, with_controller);
   return row;
@@ -259,7 +265,7 @@ struct DcMotorArmFamily {
 };
 
 /// The quadruple tank in one of Johansson's settings, with a MIMO controller.
-RunRow run_quadruple_tank(const RunSpec& spec, QtsSetting setting) {
+RunRow run_quadruple_tank(const RunSpec& spec, QtsSetting setting, Cancel cancel) {
   using Plant = QuadrupleTank<double>;
   auto pp = quadruple_tank_params<double>(setting);
   Common common{qts::rig<double>(1), 0.5, 1};
@@ -288,7 +294,7 @@ RunRow run_quadruple_tank(const RunSpec& spec, QtsSetting setting) {
         throw SpecError("unknown section '" + section + "' in '" + key + "'");
       }
     }
-    run_validated<Plant, C>(row, pp, cp, common, sc, spec.keep_trace);
+    run_validated<Plant, C>(row, pp, cp, common, sc, spec.keep_trace, cancel);
   };
   if (spec.controller == "nanfsmc") go(qts::nanfsmc<double>(setting), Tag<qts::NanfsmcController<double>>{});
   else if (spec.controller == "ansmc") go(qts::ansmc<double>(setting), Tag<qts::AnsmcController<double>>{});
@@ -354,14 +360,16 @@ std::vector<std::pair<std::string, std::string>> spec_parameters(const std::stri
   return out;
 }
 
-RunRow run(const RunSpec& spec) {
+RunRow run(const RunSpec& spec) { return run(spec, nullptr); }
+
+RunRow run(const RunSpec& spec, const std::atomic<bool>* cancel) {
   const auto t0 = std::chrono::steady_clock::now();
   RunRow row;
   try {
-    if (spec.plant == "coupled_tank") row = run_siso<CoupledTank<double>>(spec, CoupledTankFamily{});
-    else if (spec.plant == "dc_motor_arm") row = run_siso<DcMotorArm<double>>(spec, DcMotorArmFamily{});
-    else if (spec.plant == "quadruple_tank_minimum_phase") row = run_quadruple_tank(spec, QtsSetting::minimum_phase);
-    else if (spec.plant == "quadruple_tank_nonminimum_phase") row = run_quadruple_tank(spec, QtsSetting::nonminimum_phase);
+    if (spec.plant == "coupled_tank") row = run_siso<CoupledTank<double>>(spec, CoupledTankFamily{}, cancel);
+    else if (spec.plant == "dc_motor_arm") row = run_siso<DcMotorArm<double>>(spec, DcMotorArmFamily{}, cancel);
+    else if (spec.plant == "quadruple_tank_minimum_phase") row = run_quadruple_tank(spec, QtsSetting::minimum_phase, cancel);
+    else if (spec.plant == "quadruple_tank_nonminimum_phase") row = run_quadruple_tank(spec, QtsSetting::nonminimum_phase, cancel);
     else throw SpecError("plant '" + spec.plant + "' is not one of: coupled_tank, quadruple_tank_minimum_phase, "
                          "quadruple_tank_nonminimum_phase, dc_motor_arm");
   } catch (const std::exception& e) {
@@ -396,7 +404,7 @@ std::vector<RunRow> run_batch(const std::vector<RunSpec>& specs, const BatchOpti
   std::vector<char> ran(specs.size(), 0);
   std::atomic<std::size_t> done{0};
   parallel_for(specs.size(), [&](std::size_t i) {
-    rows[i] = run(specs[i]);
+    rows[i] = run(specs[i], options.cancel);
     ran[i] = 1;
     const std::size_t d = done.fetch_add(1) + 1;
     if (options.on_done) options.on_done(d);

@@ -3,6 +3,7 @@ locked against other threads, the trace's memory is checked before it is recorde
 keeps all 16 Status bits."""
 import copy
 import csv
+import select
 import signal
 import subprocess
 import sys
@@ -16,39 +17,106 @@ import pytest
 import nanfsmc as nf
 
 LONG = "nf.Scenario(reference=[(0.0, 10.0)], duration_s=1e6)"  # 1e8 samples: minutes of work
+KILO = "nf.Scenario(reference=[(0.0, 10.0)], duration_s=1000.0)"
+TINY_TS = "{'plant': 'coupled_tank', 'controller': 'pid', 'scenario': 'benchmark1', 'rig.Ts_s': 1e-6}"
+SLOW_RHS = """
+import numpy as np
+def rhs(x, u):
+    np.linalg.svd(np.ones((120, 120)))  # a few ms in C, no bytecode
+    return [0.01 * (float(u[0]) - x[0])]
+"""
+
+#: Every long call, each with a sample (or a run) made expensive: many RK4 sub-steps, a tiny Ts, a slow
+#: Python plant. (setup, call): the call must raise KeyboardInterrupt within 0.5 s of SIGINT.
+LONG_CALLS = {
+    "simulate SISO, 1e8 samples": ("", f"nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), {LONG}, nf.Rig(record_every=100000))"),
+    "simulate MIMO, 1e8 samples": ("", "nf.simulate(nf.QuadrupleTank(), nf.MimoNanfsmc(), nf.qts_benchmark(1000.0), "
+                                       "nf.Rig(record_every=100000))"),
+    "simulate SISO, substeps 1e5": ("", f"nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), {KILO}, nf.Rig(substeps=10**5))"),
+    "simulate SISO, substeps 1e9": ("", f"nf.simulate(nf.CoupledTank(), nf.Pid(), {KILO}, nf.Rig(substeps=10**9))"),
+    "simulate MIMO, substeps 1e9": ("", "nf.simulate(nf.QuadrupleTank(), nf.MimoNanfsmc(), nf.qts_benchmark(), "
+                                        "nf.Rig(substeps=10**9))"),
+    "simulate PythonPlant, slow rhs": (SLOW_RHS, f"nf.simulate(nf.PythonPlant(rhs, lambda x: x[0], state_dim=1), "
+                                                 f"nf.Pid(), {KILO})"),
+    "simulate PythonPlant, substeps 1e9": ("", "nf.simulate(nf.PythonPlant(lambda x, u: -x, lambda x: x[0], "
+                                               f"state_dim=1), nf.Pid(), {KILO}, nf.Rig(substeps=10**9))"),
+    "run_batch, Ts 1e-6": ("", f"nf.run_batch([{TINY_TS}])"),
+    "run_batch, 2 threads": ("", f"nf.run_batch([{TINY_TS}] * 4, threads=2)"),
+    "study.run, local": ("import nanfsmc.study as study", f"study.run([{TINY_TS}, {{**{TINY_TS}, 'rig.seed': 2}}], "
+                                                           "threads=1, progress=False)"),
+    "qts_run, substeps 1e9": ("", "nf.qts_run('P-', rig=nf.qts_rig().replace(substeps=10**9))"),
+    "paper_study": ("", "nf.paper_study(quick=True, seeds=1, threads=1)"),
+    "calibrate": ("", "nf.calibrate(threads=1)"),
+    "qts_table": ("", "nf.qts_table(threads=1)"),
+    "tune_controller, Ts 1e-5": ("import nanfsmc.tuning as tuning",
+                                 "tuning.tune_controller('nanfsmc', tuning.core_evaluator(1), trials=50, "
+                                 "rig={'rig.Ts_s': 1e-5})"),
+}
 
 
-@pytest.mark.parametrize("case", [
-    "nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), {long}, nf.Rig(record_every=100000))",
-    "nf.simulate(nf.QuadrupleTank(), nf.MimoNanfsmc(), nf.qts_benchmark(1000.0), "
-    "nf.Rig(record_every=100000))",
-])
-def test_ctrl_c_interrupts_a_long_simulate_within_half_a_second(tmp_path, case):
+def _interrupt(tmp_path, setup: str, call: str, *, wait_s: float = 1.0, prologue: str = "", epilogue: str = ""):
+    """Runs call in a child, sends SIGINT wait_s into it; returns (latency to KeyboardInterrupt, time
+    from SIGINT to the child's exit)."""
     script = tmp_path / "long.py"
-    script.write_text(textwrap.dedent(f"""
-        import sys, nanfsmc as nf
-        print("start", flush=True)
-        try:
-            {case.format(long=LONG)}
-        except KeyboardInterrupt:
-            print("interrupted", flush=True)
-            sys.exit(3)
-        print("finished", flush=True)
-    """))
-    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
+    body = textwrap.indent(f"{prologue}\ntry:\n    {call}\nexcept KeyboardInterrupt:\n"
+                           f"    print('interrupted', flush=True)\n    code = 3\n{epilogue}", "    ")
+    script.write_text(f"import sys, time, nanfsmc as nf\n{textwrap.dedent(setup)}\n"
+                      f"def main():\n    code = 0\n{body}\n    return code\n"
+                      f"print('start', flush=True)\nsys.exit(main())\n")
+    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        assert p.stdout.readline().strip() == "start"
-        time.sleep(1.0)  # well inside the run
+        line = p.stdout.readline().strip()
+        assert line == "start", p.stderr.read()
+        time.sleep(wait_s)  # well inside the call
+        assert p.poll() is None, f"the call ended before SIGINT: {p.stdout.read()} {p.stderr.read()}"
         sent = time.monotonic()
         p.send_signal(signal.SIGINT)
+        ready, _, _ = select.select([p.stdout], [], [], 10.0)
+        assert ready, "no KeyboardInterrupt 10 s after SIGINT"
         line = p.stdout.readline().strip()
         latency = time.monotonic() - sent
-        assert line == "interrupted"
-        assert p.wait(timeout=30) == 3
+        assert line == "interrupted", f"{line!r}: {p.stderr.read()[-2000:]}"
+        try:
+            assert p.wait(timeout=10) == 3
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"KeyboardInterrupt after {latency:.3f} s, but the process still runs 10 s after SIGINT")
+        exited = time.monotonic() - sent
     finally:
         p.kill()
         p.wait()
+    return latency, exited
+
+
+@pytest.mark.parametrize("name", sorted(LONG_CALLS))
+def test_ctrl_c_interrupts_every_long_call_within_half_a_second(tmp_path, name):
+    setup, call = LONG_CALLS[name]
+    latency, exited = _interrupt(tmp_path, setup, call)
+    assert latency < 0.5, f"{name}: KeyboardInterrupt {latency:.3f} s after SIGINT"
+    assert exited < 1.5, f"{name}: the process exited {exited:.3f} s after SIGINT"
+
+
+def test_ctrl_c_cancels_the_running_batches_of_a_thread_pool_study(tmp_path):
+    """The interrupt stops the batches the pool's threads are running: the process exits at once."""
+    latency, exited = _interrupt(
+        tmp_path, "import concurrent.futures as cf, nanfsmc.study as study",
+        f"study.run([{{**{TINY_TS}, 'rig.seed': s}} for s in range(1, 9)], executor=ex, batch_size=1, progress=False)",
+        prologue="ex = cf.ThreadPoolExecutor(2)", epilogue="ex.shutdown(wait=True)")
     assert latency < 0.5, f"KeyboardInterrupt {latency:.3f} s after SIGINT"
+    assert exited < 1.5, f"the process exited {exited:.3f} s after SIGINT"
+
+
+def test_a_cancelled_run_of_a_batch_is_marked_cancelled():
+    """A run stopped inside (by the cancel flag) gives the row error 'cancelled', not half a metric."""
+    import threading as th
+    c = nf._core.BatchControl()
+    s = nf._core.RunSpec()
+    s.plant, s.controller, s.scenario = "coupled_tank", "pid", "benchmark1"
+    s.set("rig.Ts_s", 1e-6)
+    th.Timer(0.3, c.cancel).start()
+    t0 = time.monotonic()
+    rows = nf._core.run_batch([s], 1, c)
+    assert time.monotonic() - t0 < 1.0
+    assert rows[0].error == "cancelled"
 
 
 def test_a_controller_in_use_by_simulate_is_locked_against_other_threads():

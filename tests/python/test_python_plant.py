@@ -58,3 +58,46 @@ def test_trace_to_pandas():
     np.testing.assert_array_equal(df["command"], tr.command)
     m = nf.simulate(nf.QuadrupleTank(), nf.MimoNanfsmc(), nf.qts_benchmark(0.01), nf.qts_rig()).to_pandas()
     assert {"reference_0", "reference_1", "command_1", "w1_14"} <= set(m.columns)
+
+
+@pytest.mark.parametrize("state_dim", range(1, 9))
+def test_a_python_plant_takes_an_initial_state_of_its_own_size(state_dim):
+    seen = []
+
+    def rhs(x, u):
+        seen.append(len(x))
+        return -0.1 * x
+
+    plant = nf.PythonPlant(rhs, lambda x: x[-1], state_dim=state_dim)
+    x0 = [1.0 + i for i in range(state_dim)]
+    tr = nf.simulate(plant, nf.Pid(), nf.Scenario(reference=[(0.0, 0.0)], duration_s=1.0, initial_state=x0))
+    assert tr.output_true[0] == x0[-1]
+    assert set(seen) == {state_dim}
+    for n in (state_dim + 1,):
+        with pytest.raises(ValueError, match=r"initial_state.*state_dim"):
+            nf.simulate(plant, nf.Pid(), nf.Scenario(reference=[(0.0, 0.0)], duration_s=1.0, initial_state=[0.5] * n))
+
+
+def test_a_python_plant_whose_state_goes_non_finite_stops_with_an_error_naming_the_time_and_state():
+    """x' = x^2 from x(0) = 1 blows up at t = 1 s: the run stops there, it does not return NaN outputs."""
+    plant = nf.PythonPlant(lambda x, u: x * x, lambda x: x[0], state_dim=1)
+    sc = nf.Scenario(reference=[(0.0, 1.0)], duration_s=200.0, initial_state=[1.0])
+    with pytest.raises(ValueError) as e:
+        nf.simulate(plant, nf.Pid(), sc)
+    msg = str(e.value)
+    assert msg.startswith(("simulate(): the PythonPlant's state is not finite at t = ",
+                           "simulate(): PythonPlant.rhs returned a non-finite dx/dt = [inf] at t = ")), msg
+    t = float(msg.split("at t = ")[1].split(" s")[0])
+    assert 0.9 <= t <= 1.1, msg
+    assert "x = [" in msg and ("inf" in msg or "nan" in msg), msg
+
+
+def test_a_python_plant_whose_rhs_or_output_returns_nan_is_named():
+    nan_rhs = nf.PythonPlant(lambda x, u: [np.nan] if x[0] > 0.5 else [1.0], lambda x: x[0], state_dim=1)
+    with pytest.raises(ValueError, match=r"simulate\(\): PythonPlant.rhs returned a non-finite dx/dt = \[nan\] at "
+                                         r"t = 0\.[45]\d* s: x = \[0\.[45]"):
+        nf.simulate(nan_rhs, nf.Pid(), nf.Scenario(reference=[(0.0, 1.0)], duration_s=10.0))
+    nan_out = nf.PythonPlant(lambda x, u: [1.0], lambda x: np.nan if x[0] > 0.25 else x[0], state_dim=1)
+    with pytest.raises(ValueError, match=r"simulate\(\): PythonPlant.output returned a non-finite y = \[nan\] at "
+                                         r"t = 0\.2\d* s: x = \[0\.2"):
+        nf.simulate(nan_out, nf.Pid(), nf.Scenario(reference=[(0.0, 1.0)], duration_s=10.0))

@@ -2,8 +2,11 @@
 // error rows for bad specs, streaming metrics equal to the metrics of the recorded trace.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
+#include <utility>
 
 #include "nanfsmc/simulation.hpp"
 #include "nanfsmc/studies/engine.hpp"
@@ -153,6 +156,33 @@ TEST(Engine, CancelledBatchesMarkTheRowsNotRun) {
   o.cancel = &cancel;
   const auto rows = run_batch(mixed_specs(), o);
   for (const auto& r : rows) EXPECT_EQ(r.error, "cancelled");
+}
+
+TEST(Engine, CancelStopsARunInsideItsClosedLoop) {
+  // one run of 8e8 samples (Ts 1 us; minutes of work) and one of 1e9 RK4 sub-steps in its first
+  // sample: the flag, set 0.2 s in, reaches inside each within a sub-step
+  for (const auto& [key, value] : {std::pair<const char*, double>{"rig.Ts_s", 1e-6}, {"rig.substeps", 1e9}}) {
+    RunSpec s;
+    s.plant = "coupled_tank";
+    s.controller = "pid";
+    s.scenario = "benchmark1";
+    s.set(key, Value(value));
+    std::atomic<bool> cancel{false};
+    BatchOptions o;
+    o.threads = 1;
+    o.cancel = &cancel;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::thread flag([&cancel] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      cancel = true;
+    });
+    const auto rows = run_batch({s}, o);
+    flag.join();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0].error, "cancelled") << key;
+    EXPECT_LT(wall, 1.0) << key;
+  }
 }
 
 TEST(PaperStudy, NanfsmcIaeBelowAnsmcOnBothBenchmarks) {

@@ -10,8 +10,11 @@
 // true and measured output, applied command, status) and the controller, so metrics can be
 // computed while the run goes on and nothing is stored that is not asked for. An observer that
 // returns bool stops the run after the sample for which it returns false (a cancel request; the
-// runner itself stays allocation- and exception-free). TraceRecorder is the observer that records
-// a Trace; run_closed_loop(plant, controller, scenario, rig) returns one.
+// runner itself stays allocation- and exception-free). A sixth argument stop() -> bool is asked
+// before each sample and between the RK4 sub-steps of a sample, so that a cancel request reaches
+// inside a long sample (many sub-steps, a slow plant); true ends the run there. The runner reads
+// no clock: how often stop() looks at one is the caller's affair. TraceRecorder is the observer
+// that records a Trace; run_closed_loop(plant, controller, scenario, rig) returns one.
 //
 // The controller is SISO (`step(reference, measurement, dt) -> StepResult`) or MIMO
 // (`step(reference_vec, measurement_vec, dt) -> {command, status}` with `channels`); optional
@@ -105,11 +108,18 @@ long validate_run(const Plant& plant, const Scenario<typename Plant::Scalar>& sc
   return n;
 }
 
+namespace detail {
+struct NeverStop {
+  constexpr bool operator()() const { return false; }
+};
+}  // namespace detail
+
 /// Runs the scenario; observe(const LoopSample<Plant>&, const Controller&) after each step (when it
-/// returns bool: false stops the run there).
-template <typename Plant, typename Controller, typename Observer>
-void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<typename Plant::Scalar>& scenario,
-                     const RigConfig<typename Plant::Scalar>& rig, Observer&& observe) {
+/// returns bool: false stops the run there); stop() before each sample and RK4 sub-step (true: the
+/// run ends at once, the sample unfinished). Returns false when observe or stop ended the run.
+template <typename Plant, typename Controller, typename Observer, typename Stop>
+bool run_closed_loop(const Plant& plant, Controller& controller, const Scenario<typename Plant::Scalar>& scenario,
+                     const RigConfig<typename Plant::Scalar>& rig, Observer&& observe, Stop&& stop) {
   static_assert(is_plant_v<Plant>, "run_closed_loop: Plant does not satisfy plants/plant.hpp");
   using Scalar = typename Plant::Scalar;
   using State = typename Plant::State;
@@ -133,6 +143,7 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
   std::size_t next_dist = 0;
 
   for (long k = 0; k < n; ++k) {
+    if (stop()) return false;
     const Scalar t = Scalar(k) * rig.Ts_s;
     Output yd, y_meas;
     for (int c = 0; c < ny; ++c) yd(c) = scenario.reference[std::size_t(c)].at(t);
@@ -153,14 +164,14 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
     u = u.cwiseMax(rig.u_min).cwiseMin(rig.u_max);  // the rig's input limits
     const LoopSample<Plant> sample{k, t, yd, y_true, y_meas, u, st};
     if constexpr (std::is_same_v<decltype(observe(sample, std::as_const(controller))), bool>) {
-      if (!observe(sample, std::as_const(controller))) return;
+      if (!observe(sample, std::as_const(controller))) return false;
     } else {
       observe(sample, std::as_const(controller));
     }
 
     const Input u_applied = actuator.apply(u);
     u_applied_prev = u_applied(0);
-    x = integrate_zoh(plant, x, u_applied, rig.Ts_s, rig.substeps);
+    if (!integrate_zoh_until(plant, x, u_applied, rig.Ts_s, rig.substeps, stop)) return false;
     const Scalar t_next = Scalar(k + 1) * rig.Ts_s;
     while (next_dist < disturbances.size() && disturbances[next_dist].t_s <= t_next + Scalar(1e-9)) {
       x(disturbances[next_dist].state_index) += disturbances[next_dist].delta;
@@ -168,6 +179,14 @@ void run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
       ++next_dist;
     }
   }
+  return true;
+}
+
+/// Runs the scenario; observe after each step (see above), never stopped from outside.
+template <typename Plant, typename Controller, typename Observer>
+bool run_closed_loop(const Plant& plant, Controller& controller, const Scenario<typename Plant::Scalar>& scenario,
+                     const RigConfig<typename Plant::Scalar>& rig, Observer&& observe) {
+  return run_closed_loop(plant, controller, scenario, rig, std::forward<Observer>(observe), detail::NeverStop{});
 }
 
 /// The observer that records a Trace (every rig.record_every-th sample).

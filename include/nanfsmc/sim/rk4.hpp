@@ -28,4 +28,18 @@ typename Plant::State integrate_zoh(const Plant& plant, typename Plant::State x,
   return x;
 }
 
+/// integrate_zoh that asks stop() -> bool before each sub-step: false, x partly integrated, when it
+/// said true (a cancel request that reaches inside a long sample). The same arithmetic otherwise.
+template <typename Plant, typename Stop>
+bool integrate_zoh_until(const Plant& plant, typename Plant::State& x, const typename Plant::Input& u,
+                         typename Plant::Scalar dt_s, int substeps, Stop&& stop) {
+  static_assert(is_plant_v<Plant>, "integrate_zoh_until: type does not satisfy the plant interface (plants/plant.hpp)");
+  const typename Plant::Scalar h = dt_s / typename Plant::Scalar(substeps);
+  for (int i = 0; i < substeps; ++i) {
+    if (stop()) return false;
+    x = rk4_step(plant, x, u, h);
+  }
+  return true;
+}
+
 }  // namespace nanfsmc

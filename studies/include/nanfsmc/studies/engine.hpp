@@ -3,8 +3,9 @@
 //  - run(spec): one run; never throws for a bad spec (the row carries the error).
 //  - run_batch(specs, options): every spec, rows in spec order. Workers take the next spec from a
 //    shared counter, so the split between threads changes nothing but the wall time: each row
-//    depends on its spec alone. A cancel flag stops the batch at the next spec (rows not run carry
-//    the error "cancelled").
+//    depends on its spec alone. A cancel flag stops the batch at once: the runs in progress stop
+//    inside their closed loop (between two RK4 sub-steps), the others do not start; their rows
+//    carry the error "cancelled".
 #include <atomic>
 #include <cstddef>
 #include <functional>
@@ -16,6 +17,8 @@
 namespace nanfsmc::studies {
 
 RunRow run(const RunSpec& spec);
+/// run(spec), stopped inside its closed loop when *cancel turns true (the row's error: "cancelled").
+RunRow run(const RunSpec& spec, const std::atomic<bool>* cancel);
 
 struct BatchOptions {
   unsigned threads = 0;  ///< 0: every core
