@@ -69,13 +69,12 @@ void harden_class(py::handle cls, std::size_t& next_slot) {
     return py::make_tuple(py::module_::import("copyreg").attr("__newobj__"), py::make_tuple(type),
                           self.attr("__getstate__")());
   };
+  const char* doc = picklable ? "(copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5)."
+                              : "Raises TypeError: no pickled form.";
   py::setattr(cls, "__reduce_ex__",
               py::cpp_function([reduce](py::handle self, py::handle) { return reduce(self); },
-                               py::name("__reduce_ex__"), py::is_method(cls), py::arg("protocol"),
-                               "Pickling with every protocol (0..5): (copyreg.__newobj__, (cls,), state)."));
-  py::setattr(cls, "__reduce__",
-              py::cpp_function(reduce, py::name("__reduce__"), py::is_method(cls),
-                               "(copyreg.__newobj__, (cls,), state), as __reduce_ex__."));
+                               py::name("__reduce_ex__"), py::is_method(cls), py::arg("protocol"), doc));
+  py::setattr(cls, "__reduce__", py::cpp_function(reduce, py::name("__reduce__"), py::is_method(cls), doc));
 }
 
 }  // namespace

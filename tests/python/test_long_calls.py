@@ -27,7 +27,8 @@ def rhs(x, u):
 """
 
 #: Every long call, each with a sample (or a run) made expensive: many RK4 sub-steps, a tiny Ts, a slow
-#: Python plant. (setup, call): the call must raise KeyboardInterrupt within 0.5 s of SIGINT.
+#: Python plant. (setup, call): the call must raise KeyboardInterrupt within 0.5 s of SIGINT. The
+#: setup imports what the call would import (pandas, optuna), so that SIGINT falls inside the call.
 LONG_CALLS = {
     "simulate SISO, 1e8 samples": ("", f"nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), {LONG}, nf.Rig(record_every=100000))"),
     "simulate MIMO, 1e8 samples": ("", "nf.simulate(nf.QuadrupleTank(), nf.MimoNanfsmc(), nf.qts_benchmark(1000.0), "
@@ -42,13 +43,13 @@ LONG_CALLS = {
                                                f"state_dim=1), nf.Pid(), {KILO}, nf.Rig(substeps=10**9))"),
     "run_batch, Ts 1e-6": ("", f"nf.run_batch([{TINY_TS}])"),
     "run_batch, 2 threads": ("", f"nf.run_batch([{TINY_TS}] * 4, threads=2)"),
-    "study.run, local": ("import nanfsmc.study as study", f"study.run([{TINY_TS}, {{**{TINY_TS}, 'rig.seed': 2}}], "
+    "study.run, local": ("import pandas, nanfsmc.study as study", f"study.run([{TINY_TS}, {{**{TINY_TS}, 'rig.seed': 2}}], "
                                                            "threads=1, progress=False)"),
     "qts_run, substeps 1e9": ("", "nf.qts_run('P-', rig=nf.qts_rig().replace(substeps=10**9))"),
     "paper_study": ("", "nf.paper_study(quick=True, seeds=1, threads=1)"),
     "calibrate": ("", "nf.calibrate(threads=1)"),
     "qts_table": ("", "nf.qts_table(threads=1)"),
-    "tune_controller, Ts 1e-5": ("import nanfsmc.tuning as tuning",
+    "tune_controller, Ts 1e-5": ("import optuna, nanfsmc.tuning as tuning",
                                  "tuning.tune_controller('nanfsmc', tuning.core_evaluator(1), trials=50, "
                                  "rig={'rig.Ts_s': 1e-5})"),
 }
@@ -98,7 +99,7 @@ def test_ctrl_c_interrupts_every_long_call_within_half_a_second(tmp_path, name):
 def test_ctrl_c_cancels_the_running_batches_of_a_thread_pool_study(tmp_path):
     """The interrupt stops the batches the pool's threads are running: the process exits at once."""
     latency, exited = _interrupt(
-        tmp_path, "import concurrent.futures as cf, nanfsmc.study as study",
+        tmp_path, "import concurrent.futures as cf, pandas, nanfsmc.study as study",
         f"study.run([{{**{TINY_TS}, 'rig.seed': s}} for s in range(1, 9)], executor=ex, batch_size=1, progress=False)",
         prologue="ex = cf.ThreadPoolExecutor(2)", epilogue="ex.shutdown(wait=True)")
     assert latency < 0.5, f"KeyboardInterrupt {latency:.3f} s after SIGINT"
