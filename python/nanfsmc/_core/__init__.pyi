@@ -37,6 +37,14 @@ class Rig:
         ...
     def __init__(self, *, Ts_s: float = ..., substeps: int = ..., delay_s: float = ..., noise_std: float = ..., seed: int = ..., u_min: float = ..., u_max: float = ..., record_every: int = ..., sensor_tau_s: float = ..., noise_tau_s: float = ..., noise_per_output: float = ..., noise_per_command: float = ..., quantization: float = ..., pump_tau_s: float = ..., pump_dead_zone: float = ...) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -141,6 +149,14 @@ class Scenario:
           to the level of tank tank_index (0-based; the coupled tank's measured tank is 1).
         duration_s: length [s]. initial_state: initial levels [cm] (None: empty tanks).
         """
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     def reference_at(self, t_s: typing.Any, channel: typing.Any = 0) -> typing.Any:
@@ -201,6 +217,14 @@ class Trace:
         ...
     def __len__(self) -> int:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     def keys(self) -> list[str]:
@@ -308,6 +332,14 @@ class CoupledTank:
         ...
     def __init__(self, *, A1_cm2: float = ..., A2_cm2: float = ..., b1_cm2: float = ..., b2_cm2: float = ..., C1: float = ..., C2: float = ..., g_cm_s2: float = ..., Kp_cm3_s_V: float = ..., height_cm: float = ...) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -421,6 +453,14 @@ class DcMotorArm:
         ...
     def __init__(self, *, R_ohm: float = ..., kt_Nm_A: float = ..., km_Vs_rad: float = ..., Kg: float = ..., eta_g: float = ..., eta_m: float = ..., J_kgm2: float = ..., B_Nms_rad: float = ..., m_kg: float = ..., l_m: float = ..., g_m_s2: float = ..., tau_c_Nm: float = ..., omega_s_rad_s: float = ..., theta_stop_deg: float = ...) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -550,6 +590,14 @@ class QuadrupleTank:
         ...
     def __init__(self, *, A1_cm2: float = ..., A2_cm2: float = ..., A3_cm2: float = ..., A4_cm2: float = ..., outlet1_cm2: float = ..., outlet2_cm2: float = ..., outlet3_cm2: float = ..., outlet4_cm2: float = ..., k1_cm3_Vs: float = ..., k2_cm3_Vs: float = ..., gamma1: float = ..., gamma2: float = ..., kc_V_cm: float = ..., g_cm_s2: float = ..., height_cm: float = ...) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -693,6 +741,14 @@ class Diagnostics:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -730,6 +786,14 @@ class PidDiagnostics:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -808,6 +872,14 @@ class Nanfsmc:
         ...
     def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., e: float | numpy.typing.ArrayLike = ..., delta_bar: float | numpy.typing.ArrayLike = ..., delta_bar_scale: float | None = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
@@ -921,6 +993,14 @@ class Ansmc:
         ...
     def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., delta_bar: float = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
@@ -1018,6 +1098,14 @@ class Pid:
         ...
     def __init__(self, *, case: int = ..., kp: float = ..., ki: float = ..., kd: float = ..., derivative_tau_s: float = ..., u_min: float = ..., u_max: float = ..., anti_windup: AntiWindup | str = ..., kt: float = ..., derivative_on: DerivativeOn | str = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
@@ -1116,6 +1204,14 @@ class MimoNanfsmc:
         ...
     def __init__(self, **kwargs) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
@@ -1209,6 +1305,14 @@ class MimoAnsmc:
         ...
     def __init__(self, **kwargs) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
@@ -1286,6 +1390,14 @@ class DecentralizedPid:
         ...
     def __init__(self, **kwargs) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
@@ -1377,6 +1489,14 @@ class MimoNanfsmcCross:
         ...
     def __init__(self, **kwargs) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        (copyreg.__newobj__, (cls,), state): pickling with every protocol (0..5).
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
@@ -1430,6 +1550,14 @@ class PythonPlant:
     """
     def __init__(self, rhs: typing.Any, output: typing.Any, *, state_dim: typing.SupportsInt | typing.SupportsIndex, input_dim: typing.SupportsInt | typing.SupportsIndex = 1, output_dim: typing.SupportsInt | typing.SupportsIndex = 1, output_unit: str = '', input_unit: str = '') -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -1453,6 +1581,14 @@ class ErrorIndices:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     def as_dict(self) -> dict:
@@ -1490,6 +1626,14 @@ class Transient:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -1543,6 +1687,14 @@ class BatchControl:
     """
     def __init__(self) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def cancel(self) -> None:
         """
         stop at the next run
@@ -1567,6 +1719,14 @@ class RunSpec:
     scenario: str
     def __init__(self) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def set(self, key: str, value: typing.SupportsFloat | typing.SupportsIndex | str) -> None:
         """
         appends a parameter: a number or a word
@@ -1577,6 +1737,14 @@ class ChannelResult:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -1600,6 +1768,14 @@ class RunRow:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -1638,6 +1814,14 @@ class Spread:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -1658,6 +1842,14 @@ class BenchmarkRuns:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -1704,6 +1896,14 @@ class CalibrationGrid:
         """
     def __init__(self, *, delay_s: typing.Any, noise_std: typing.Any, seeds: typing.Any = [1]) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -1726,6 +1926,14 @@ class CalibrationPoint:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -1753,6 +1961,14 @@ class CalibrationResult:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     def best_points(self, n: typing.SupportsInt | typing.SupportsIndex) -> list[CalibrationPoint]:
@@ -1774,6 +1990,14 @@ class VariantResult:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -1795,6 +2019,14 @@ class PaperStudy:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     def benchmark_runs(self, benchmark: int) -> list[BenchmarkRuns]:
@@ -1850,6 +2082,14 @@ class QtsTableRow:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -1897,6 +2137,14 @@ class QtsTable:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     def csv(self) -> str:
@@ -1919,6 +2167,14 @@ class QuadrupleTankOperatingPoint:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -1943,6 +2199,14 @@ class QuadrupleTankLinearization:
     """
     def __init__(self, *args: typing.Any, **kwargs: typing.Any) -> None:
         """No constructor: made by the module's functions only (raises TypeError)."""
+    def __reduce__(self) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        """
+        Raises TypeError: no pickled form.
+        """
     def __repr__(self) -> str:
         ...
     def transfer_matrix(self, s: typing.Any) -> typing.Any:
@@ -2141,7 +2405,8 @@ def simulate(plant: CoupledTank, controller: Nanfsmc, scenario: Scenario, rig: R
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
     and keeps its final state; while it runs, using it from another thread raises RuntimeError.
     max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
-    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
+    Ctrl-C stops the run within a few milliseconds (also inside a long sample) and raises
+    KeyboardInterrupt.
     """
 @typing.overload
 def simulate(plant: CoupledTank, controller: Ansmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
@@ -2151,7 +2416,8 @@ def simulate(plant: CoupledTank, controller: Ansmc, scenario: Scenario, rig: Rig
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
     and keeps its final state; while it runs, using it from another thread raises RuntimeError.
     max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
-    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
+    Ctrl-C stops the run within a few milliseconds (also inside a long sample) and raises
+    KeyboardInterrupt.
     """
 @typing.overload
 def simulate(plant: CoupledTank, controller: Pid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
@@ -2161,7 +2427,8 @@ def simulate(plant: CoupledTank, controller: Pid, scenario: Scenario, rig: Rig =
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
     and keeps its final state; while it runs, using it from another thread raises RuntimeError.
     max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
-    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
+    Ctrl-C stops the run within a few milliseconds (also inside a long sample) and raises
+    KeyboardInterrupt.
     """
 @typing.overload
 def simulate(plant: DcMotorArm, controller: Nanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
@@ -2171,7 +2438,8 @@ def simulate(plant: DcMotorArm, controller: Nanfsmc, scenario: Scenario, rig: Ri
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
     and keeps its final state; while it runs, using it from another thread raises RuntimeError.
     max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
-    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
+    Ctrl-C stops the run within a few milliseconds (also inside a long sample) and raises
+    KeyboardInterrupt.
     """
 @typing.overload
 def simulate(plant: DcMotorArm, controller: Ansmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
@@ -2181,7 +2449,8 @@ def simulate(plant: DcMotorArm, controller: Ansmc, scenario: Scenario, rig: Rig 
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
     and keeps its final state; while it runs, using it from another thread raises RuntimeError.
     max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
-    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
+    Ctrl-C stops the run within a few milliseconds (also inside a long sample) and raises
+    KeyboardInterrupt.
     """
 @typing.overload
 def simulate(plant: DcMotorArm, controller: Pid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
@@ -2191,7 +2460,8 @@ def simulate(plant: DcMotorArm, controller: Pid, scenario: Scenario, rig: Rig = 
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
     and keeps its final state; while it runs, using it from another thread raises RuntimeError.
     max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
-    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
+    Ctrl-C stops the run within a few milliseconds (also inside a long sample) and raises
+    KeyboardInterrupt.
     """
 @typing.overload
 def simulate(plant: QuadrupleTank, controller: MimoNanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
@@ -2201,7 +2471,8 @@ def simulate(plant: QuadrupleTank, controller: MimoNanfsmc, scenario: Scenario, 
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
     and keeps its final state; while it runs, using it from another thread raises RuntimeError.
     max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
-    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
+    Ctrl-C stops the run within a few milliseconds (also inside a long sample) and raises
+    KeyboardInterrupt.
     """
 @typing.overload
 def simulate(plant: QuadrupleTank, controller: MimoAnsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
@@ -2211,7 +2482,8 @@ def simulate(plant: QuadrupleTank, controller: MimoAnsmc, scenario: Scenario, ri
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
     and keeps its final state; while it runs, using it from another thread raises RuntimeError.
     max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
-    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
+    Ctrl-C stops the run within a few milliseconds (also inside a long sample) and raises
+    KeyboardInterrupt.
     """
 @typing.overload
 def simulate(plant: QuadrupleTank, controller: DecentralizedPid, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
@@ -2221,7 +2493,8 @@ def simulate(plant: QuadrupleTank, controller: DecentralizedPid, scenario: Scena
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
     and keeps its final state; while it runs, using it from another thread raises RuntimeError.
     max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
-    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
+    Ctrl-C stops the run within a few milliseconds (also inside a long sample) and raises
+    KeyboardInterrupt.
     """
 @typing.overload
 def simulate(plant: QuadrupleTank, controller: MimoNanfsmcCross, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
@@ -2231,7 +2504,8 @@ def simulate(plant: QuadrupleTank, controller: MimoNanfsmcCross, scenario: Scena
     The controller runs from its current state (a new controller is fresh; call reset() to restart)
     and keeps its final state; while it runs, using it from another thread raises RuntimeError.
     max_trace_bytes: the largest trace [bytes] (default 1 GiB), checked before anything is recorded.
-    Ctrl-C stops the run within a few milliseconds and raises KeyboardInterrupt.
+    Ctrl-C stops the run within a few milliseconds (also inside a long sample) and raises
+    KeyboardInterrupt.
     """
 @typing.overload
 def simulate(plant: PythonPlant, controller: Nanfsmc, scenario: Scenario, rig: Rig = ..., *, max_trace_bytes: typing.Any = 1073741824) -> Trace:
