@@ -241,4 +241,6 @@ KNOWN = {
         "7 calls; e.g. nf.total_variation(): pybind11's generic message: total_variation(): incompatible function arguments. 1. (command: object) -> float Invoked with: ",
     'nf.transients':
         "8 calls; e.g. nf.transients(no_such_argument=0.0): pybind11's generic message: transients(): incompatible function arguments. 1. (t_s: object, reference: object, output: object, event_",
+    'nf.QuadrupleTankLinearization.transfer_matrix':
+        "9 calls; e.g. <QuadrupleTankLinearization>.transfer_matrix(): pybind11's generic message: transfer_matrix(): incompatible function arguments. 1. (self: nanfsmc._core.QuadrupleTankLinearization, s: object) -> object",
 }
