@@ -1,6 +1,7 @@
-"""Long calls from Python: Ctrl-C stops simulate() promptly, a controller that simulate() runs is
-locked against other threads, the trace's memory is checked before it is recorded, and the trace
-keeps all 16 Status bits."""
+"""Long calls from Python: Ctrl-C stops every long call within 0.5 s, also when one sample is long
+(many RK4 sub-steps, a tiny Ts, a slow Python plant), and the process then exits at once; a
+controller that simulate() runs is locked against other threads, the trace's memory is checked
+before it is recorded, and the trace keeps all 16 Status bits."""
 import copy
 import csv
 import select
