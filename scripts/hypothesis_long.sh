@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The property-based tests of the Python surface (tests/python/test_properties.py) with many more
 # generated calls than CI's: NANFSMC_HYPOTHESIS_EXAMPLES per public callable (default 500; CI: 12).
 # Still derandomized (a fixed seed): a failure found here is found again by the same command.

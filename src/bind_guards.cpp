@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // nanfsmc._core: what every bound class gets, whatever binds it (module.cpp calls harden_classes
 // once every class is bound, so a new class is covered without a line of its own):
 //  - An object made by Cls.__new__(Cls) without its constructor raises TypeError on every use.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The error messages Hypothesis found (tests/python/test_properties.py, the CI example count) that
 name no argument: pybind11's dump of overloads or a message without the argument's name. They
 belong to the work on error messages and validation; each is an xfail(strict=True) of

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """No public use of the module's classes crashes the interpreter: pickling with every protocol
 (0..5) and the reduce methods round-trip the picklable classes and raise TypeError for the others;
 an object made by ``Cls.__new__(Cls)`` without its constructor raises TypeError on every use

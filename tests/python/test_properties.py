@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Property-based tests of the whole public Python surface (Hypothesis).
 
 Every public constructor, function, method and property of ``nanfsmc`` -- enumerated from the module,
