@@ -183,6 +183,9 @@ def run_batch(specs: Any, *, threads: Any = 0, progress: Progress = None) -> Lis
 def calibrate(grid: _core.CalibrationGrid = _core.CalibrationGrid.standard(), *, threads: Any = 0,
               progress: Progress = None) -> _core.CalibrationResult:
     """Calibrates the rig's delay and sensor noise on Table III (PID cases 1..7, benchmark 1) by a grid search."""
+    if not isinstance(grid, _core.CalibrationGrid):
+        raise TypeError(f"calibrate(): argument 'grid' must be a CalibrationGrid (e.g. CalibrationGrid.standard()), "
+                        f"got {type(grid).__name__} {grid!r:.60}")
     return _watched("calibrate()", progress, lambda c: _core._calibrate(grid, threads, c))
 
 

@@ -33,7 +33,11 @@ class Rig:
         pump_dead_zone: actuator dead zone [command unit] (0: none). Default: 0.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
     def __getstate__(self) -> dict:
+        ...
+    def __hash__(self) -> int:
         ...
     def __init__(self, *, Ts_s: float = ..., substeps: int = ..., delay_s: float = ..., noise_std: float = ..., seed: int = ..., u_min: float = ..., u_max: float = ..., record_every: int = ..., sensor_tau_s: float = ..., noise_tau_s: float = ..., noise_per_output: float = ..., noise_per_command: float = ..., quantization: float = ..., pump_tau_s: float = ..., pump_dead_zone: float = ...) -> None:
         ...
@@ -142,9 +146,11 @@ class Scenario:
     """
     A closed-loop experiment: a piecewise-constant reference, disturbances, initial state, duration.
     """
-    def __init__(self, *, reference: typing.Any, disturbances: typing.Any = [], duration_s: typing.Any = 800.0, initial_state: typing.Any = None, name: typing.Any = '') -> None:
+    def __init__(self, *, reference: typing.Any = None, references: typing.Any = None, disturbances: typing.Any = [], duration_s: typing.Any = 800.0, initial_state: typing.Any = None, name: typing.Any = '') -> None:
         """
         reference: [(t_s, value), ...] in increasing t_s; y_d(t) is the level of the last step with t_s <= t.
+        references: instead of reference, one such list per output channel (a MIMO plant: the quadruple
+          tank's y1, y2); the scenario's channels are its length.
         disturbances: [(t_s, tank_index, delta_cm), ...]: at the first sample >= t_s, delta_cm [cm] is added at once
           to the level of tank tank_index (0-based; the coupled tank's measured tank is 1).
         duration_s: length [s]. initial_state: initial levels [cm] (None: empty tanks).
@@ -190,7 +196,9 @@ class Scenario:
         """
     @property
     def name(self) -> str:
-        ...
+        """
+        the name tables and files use
+        """
     @property
     def reference(self) -> list[tuple[float, float]]:
         """
@@ -231,7 +239,7 @@ class Trace:
         """
         The column names.
         """
-    def to_csv(self, path: str) -> None:
+    def to_csv(self, path: typing.Any) -> None:
         """
         Writes the trace as CSV (the format of the C++ example's traces/*.csv).
         """
@@ -250,7 +258,9 @@ class Trace:
         """
     @property
     def S(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        sliding surface S, Eq. (16) (0 for PID)
+        """
     @property
     def channels(self) -> int:
         """
@@ -258,10 +268,14 @@ class Trace:
         """
     @property
     def command(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        the command applied to the plant, per plant input [input_unit]
+        """
     @property
     def delta_bar(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        robustness gain in use [input_unit] (0 for PID)
+        """
     @property
     def input_unit(self) -> str:
         """
@@ -279,10 +293,14 @@ class Trace:
         """
     @property
     def output_measured(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        what the sensor showed the controller [output_unit]
+        """
     @property
     def output_true(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        the plant's true output y [output_unit]
+        """
     @property
     def output_unit(self) -> str:
         """
@@ -290,22 +308,34 @@ class Trace:
         """
     @property
     def reference(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        reference y_d [output_unit]
+        """
     @property
     def status(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        Status bits of each sample, OR-ed over channels (uint16)
+        """
     @property
     def t_s(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        sample times [s], shape (N,)
+        """
     @property
     def u_hat(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        RBF output u_hat, Eq. (6) [input_unit] (0 for PID)
+        """
     @property
     def u_sd(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        sliding-mode term u_sd, Eq. (28) [input_unit] (0 for PID)
+        """
     @property
     def w(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
-        ...
+        """
+        RBF weights, shape (N, n_weights) or (N, channels, n_weights) [input_unit]
+        """
 class CoupledTank:
     """
     Coupled tank system of the paper, Eq. (1) and Table I; levels x1, x2 [cm], pump voltage u [V],
@@ -328,7 +358,11 @@ class CoupledTank:
     output_dim: typing.ClassVar[int] = 1
     output_unit: typing.ClassVar[str] = 'cm'
     state_dim: typing.ClassVar[int] = 2
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
     def __getstate__(self) -> dict:
+        ...
+    def __hash__(self) -> int:
         ...
     def __init__(self, *, A1_cm2: float = ..., A2_cm2: float = ..., b1_cm2: float = ..., b2_cm2: float = ..., C1: float = ..., C2: float = ..., g_cm_s2: float = ..., Kp_cm3_s_V: float = ..., height_cm: float = ...) -> None:
         ...
@@ -364,7 +398,7 @@ class CoupledTank:
         """
         Pump voltage [V] that holds tank 2 at level2_cm [cm].
         """
-    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.Any, substeps: typing.Any = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's integrator.
         """
@@ -449,7 +483,11 @@ class DcMotorArm:
     output_dim: typing.ClassVar[int] = 1
     output_unit: typing.ClassVar[str] = 'deg'
     state_dim: typing.ClassVar[int] = 2
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
     def __getstate__(self) -> dict:
+        ...
+    def __hash__(self) -> int:
         ...
     def __init__(self, *, R_ohm: float = ..., kt_Nm_A: float = ..., km_Vs_rad: float = ..., Kg: float = ..., eta_g: float = ..., eta_m: float = ..., J_kgm2: float = ..., B_Nms_rad: float = ..., m_kg: float = ..., l_m: float = ..., g_m_s2: float = ..., tau_c_Nm: float = ..., omega_s_rad_s: float = ..., theta_stop_deg: float = ...) -> None:
         ...
@@ -477,7 +515,7 @@ class DcMotorArm:
         """
         A copy with the given keyword arguments changed (validated).
         """
-    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.Any, substeps: typing.Any = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's integrator.
         """
@@ -586,7 +624,11 @@ class QuadrupleTank:
     output_dim: typing.ClassVar[int] = 2
     output_unit: typing.ClassVar[str] = 'cm'
     state_dim: typing.ClassVar[int] = 4
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
     def __getstate__(self) -> dict:
+        ...
+    def __hash__(self) -> int:
         ...
     def __init__(self, *, A1_cm2: float = ..., A2_cm2: float = ..., A3_cm2: float = ..., A4_cm2: float = ..., outlet1_cm2: float = ..., outlet2_cm2: float = ..., outlet3_cm2: float = ..., outlet4_cm2: float = ..., k1_cm3_Vs: float = ..., k2_cm3_Vs: float = ..., gamma1: float = ..., gamma2: float = ..., kc_V_cm: float = ..., g_cm_s2: float = ..., height_cm: float = ...) -> None:
         ...
@@ -614,7 +656,7 @@ class QuadrupleTank:
         """
         A copy with the given keyword arguments changed (validated).
         """
-    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+    def step_zoh(self, x: typing.Any, u: typing.Any, dt_s: typing.Any, substeps: typing.Any = 4) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         """
         The state after dt_s with the input held (zero-order hold), substeps RK4 steps: the rig's integrator.
         """
@@ -717,6 +759,7 @@ the command was clipped."""
     not_configured = 128
     reference_clamped = 256
     hold_timeout = 512
+    actuator_clipped = 1024
 class AdaptationForm(str, enum.Enum):
     """Discrete form of the adaptive law, Eq. (26)."""
     per_sample = 'per_sample'
@@ -753,22 +796,34 @@ class Diagnostics:
         ...
     @property
     def Q_inv(self) -> float:
-        ...
+        """
+        adaptation gain in use
+        """
     @property
     def S(self) -> float:
-        ...
+        """
+        sliding surface S, Eq. (16)
+        """
     @property
     def command(self) -> float:
-        ...
+        """
+        u = u_hat + u_sd after the limits, Eq. (13) [input unit]
+        """
     @property
     def delta_bar(self) -> float:
-        ...
+        """
+        robustness gain in use [input unit]
+        """
     @property
     def e2(self) -> float:
-        ...
+        """
+        e2 = y_d - y, Eq. (17) [output unit]
+        """
     @property
     def e2_dot(self) -> float:
-        ...
+        """
+        filtered e2_dot [output unit/s]
+        """
     @property
     def status(self) -> typing.Any:
         """
@@ -776,10 +831,14 @@ class Diagnostics:
         """
     @property
     def u_hat(self) -> float:
-        ...
+        """
+        RBF output u_hat, Eq. (6) [input unit]
+        """
     @property
     def u_sd(self) -> float:
-        ...
+        """
+        sliding-mode term u_sd, Eq. (28) [input unit]
+        """
 class PidDiagnostics:
     """
     What one step of the PID of Eq. (31) computed: e2, e2_dot, the terms p, i, d, the raw and the clipped command.
@@ -798,25 +857,39 @@ class PidDiagnostics:
         ...
     @property
     def command(self) -> float:
-        ...
+        """
+        the command after the limits [input unit]
+        """
     @property
     def d(self) -> float:
-        ...
+        """
+        kd e2_dot [input unit]
+        """
     @property
     def e2(self) -> float:
-        ...
+        """
+        e2 = y_d - y, Eq. (17) [output unit]
+        """
     @property
     def e2_dot(self) -> float:
-        ...
+        """
+        filtered e2_dot [output unit/s]
+        """
     @property
     def i(self) -> float:
-        ...
+        """
+        ki int e2 dt [input unit]
+        """
     @property
     def p(self) -> float:
-        ...
+        """
+        kp e2 [input unit]
+        """
     @property
     def raw_command(self) -> float:
-        ...
+        """
+        p + i + d before the limits [input unit]
+        """
     @property
     def status(self) -> typing.Any:
         """
@@ -862,15 +935,21 @@ class Nanfsmc:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     """
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Nanfsmc:
         ...
     def __deepcopy__(self, memo: dict) -> Nanfsmc:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
-    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., e: float | numpy.typing.ArrayLike = ..., delta_bar: float | numpy.typing.ArrayLike = ..., delta_bar_scale: float | None = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
+    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., e: float | numpy.typing.ArrayLike = ..., delta_bar: float | numpy.typing.ArrayLike = ..., delta_bar_scale: float | None = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ..., guard_dt_max_s: float = ...) -> None:
         ...
     def __reduce__(self) -> tuple:
         """
@@ -983,15 +1062,21 @@ class Ansmc:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     """
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Ansmc:
         ...
     def __deepcopy__(self, memo: dict) -> Ansmc:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
-    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., delta_bar: float = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
+    def __init__(self, *, k1: float = ..., k_e2: float = ..., k_e2dot: float = ..., clip_normalized: bool = ..., centres: float | numpy.typing.ArrayLike = ..., rho: float | numpy.typing.ArrayLike = ..., rho2: float | None = ..., derivative_tau_s: float = ..., Q_inv: float = ..., form: AdaptationForm | str = ..., w_max: float = ..., sigma: float = ..., nu: float = ..., dead_zone: float = ..., gamma: float = ..., b_lower: float = ..., boundary_layer: float = ..., startup_duration_s: float = ..., startup_Q_inv: float = ..., startup_delta_bar: float = ..., u_min: float = ..., u_max: float = ..., order: UpdateOrder | str = ..., freeze_adaptation_when_saturated: bool = ..., delta_bar: float = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ..., guard_dt_max_s: float = ...) -> None:
         ...
     def __reduce__(self) -> tuple:
         """
@@ -1088,15 +1173,21 @@ class Pid:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     """
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     __signature__: typing.ClassVar[inspect.Signature]
     def __copy__(self) -> Pid:
         ...
     def __deepcopy__(self, memo: dict) -> Pid:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
-    def __init__(self, *, case: int = ..., kp: float = ..., ki: float = ..., kd: float = ..., derivative_tau_s: float = ..., u_min: float = ..., u_max: float = ..., anti_windup: AntiWindup | str = ..., kt: float = ..., derivative_on: DerivativeOn | str = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ...) -> None:
+    def __init__(self, *, case: int = ..., kp: float = ..., ki: float = ..., kd: float = ..., derivative_tau_s: float = ..., u_min: float = ..., u_max: float = ..., anti_windup: AntiWindup | str = ..., kt: float = ..., derivative_on: DerivativeOn | str = ..., guard_measurement_min: float = ..., guard_measurement_max: float = ..., guard_measurement_rate_max: float = ..., guard_reference_min: float = ..., guard_reference_max: float = ..., guard_hold_timeout_s: float = ..., guard_safe_command: float = ..., guard_dt_max_s: float = ...) -> None:
         ...
     def __reduce__(self) -> tuple:
         """
@@ -1193,13 +1284,19 @@ class MimoNanfsmc:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     ), pairing (plant input per channel).
     """
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     channels: typing.ClassVar[int] = 2
     def __copy__(self) -> MimoNanfsmc:
         ...
     def __deepcopy__(self, memo: dict) -> MimoNanfsmc:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
     def __init__(self, **kwargs) -> None:
@@ -1294,13 +1391,19 @@ class MimoAnsmc:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     ), pairing (plant input per channel).
     """
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     channels: typing.ClassVar[int] = 2
     def __copy__(self) -> MimoAnsmc:
         ...
     def __deepcopy__(self, memo: dict) -> MimoAnsmc:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
     def __init__(self, **kwargs) -> None:
@@ -1379,13 +1482,19 @@ class DecentralizedPid:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     ), pairing (plant input per channel).
     """
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     channels: typing.ClassVar[int] = 2
     def __copy__(self) -> DecentralizedPid:
         ...
     def __deepcopy__(self, memo: dict) -> DecentralizedPid:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
     def __init__(self, **kwargs) -> None:
@@ -1478,13 +1587,19 @@ class MimoNanfsmcCross:
         guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
         guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
         guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
     ), pairing (plant input per channel), cross (the channels whose e_bar feed each RBF).
     """
+    __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     channels: typing.ClassVar[int] = 2
     def __copy__(self) -> MimoNanfsmcCross:
         ...
     def __deepcopy__(self, memo: dict) -> MimoNanfsmcCross:
         ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        """
+        Equal params and equal state: type(c)(**c.params) equals a fresh c, a copy equals c until one steps.
+        """
     def __getstate__(self) -> tuple[dict, dict]:
         ...
     def __init__(self, **kwargs) -> None:
@@ -1562,19 +1677,29 @@ class PythonPlant:
         ...
     @property
     def input_dim(self) -> int:
-        ...
+        """
+        number of inputs
+        """
     @property
     def input_unit(self) -> str:
-        ...
+        """
+        unit of u
+        """
     @property
     def output_dim(self) -> int:
-        ...
+        """
+        number of outputs
+        """
     @property
     def output_unit(self) -> str:
-        ...
+        """
+        unit of y
+        """
     @property
     def state_dim(self) -> int:
-        ...
+        """
+        number of states
+        """
 class ErrorIndices:
     """
     Error-based indices, standard definitions in seconds on e = y_d - y (rectangle rule).
@@ -1727,9 +1852,9 @@ class RunSpec:
         """
         Raises TypeError: no pickled form.
         """
-    def set(self, key: str, value: typing.SupportsFloat | typing.SupportsIndex | str) -> None:
+    def set(self, key: typing.Any, value: typing.Any) -> None:
         """
-        appends a parameter: a number or a word
+        appends a parameter: a number (an int exactly), a bool or a word
         """
 class ChannelResult:
     """
@@ -1780,16 +1905,24 @@ class RunRow:
         ...
     @property
     def channels(self) -> list[ChannelResult]:
-        ...
+        """
+        ChannelResult per output channel
+        """
     @property
     def error(self) -> str:
-        ...
+        """
+        '' or the error that stopped the run (names the parameter and value)
+        """
     @property
     def faults(self) -> int:
-        ...
+        """
+        samples with a fault status
+        """
     @property
     def max_abs_w(self) -> float:
-        ...
+        """
+        largest |w_i| over the run
+        """
     @property
     def metrics(self) -> dict:
         """
@@ -1807,7 +1940,9 @@ class RunRow:
         """
     @property
     def wall_s(self) -> float:
-        ...
+        """
+        wall time of the run [s]
+        """
 class Spread:
     """
     mean, standard deviation (n - 1), min and max over seeds
@@ -1826,16 +1961,24 @@ class Spread:
         ...
     @property
     def max(self) -> float:
-        ...
+        """
+        largest value
+        """
     @property
     def mean(self) -> float:
-        ...
+        """
+        mean over seeds
+        """
     @property
     def min(self) -> float:
-        ...
+        """
+        smallest value
+        """
     @property
     def std(self) -> float:
-        ...
+        """
+        standard deviation over seeds (n - 1)
+        """
 class BenchmarkRuns:
     """
     One controller on one benchmark over seeds (indices on the measured level).
@@ -1854,22 +1997,34 @@ class BenchmarkRuns:
         ...
     @property
     def IAE(self) -> Spread:
-        ...
+        """
+        Spread of IAE [cm s]
+        """
     @property
     def ISE(self) -> Spread:
-        ...
+        """
+        Spread of ISE [cm^2 s]
+        """
     @property
     def ITAE(self) -> Spread:
-        ...
+        """
+        Spread of ITAE [cm s^2]
+        """
     @property
     def MAE(self) -> Spread:
-        ...
+        """
+        Spread of MAE [cm]
+        """
     @property
     def TV(self) -> Spread:
-        ...
+        """
+        Spread of the total variation of the command [V]
+        """
     @property
     def benchmark(self) -> int:
-        ...
+        """
+        1 or 2
+        """
     @property
     def controller(self) -> str:
         """
@@ -1908,10 +2063,14 @@ class CalibrationGrid:
         ...
     @property
     def delay_s(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        rig delays [s]
+        """
     @property
     def noise_std(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        sensor noise levels [cm]
+        """
     @property
     def runs(self) -> int:
         """
@@ -1919,7 +2078,9 @@ class CalibrationGrid:
         """
     @property
     def seeds(self) -> list[int]:
-        ...
+        """
+        noise seeds
+        """
 class CalibrationPoint:
     """
     One grid point of the calibration.
@@ -1938,7 +2099,9 @@ class CalibrationPoint:
         ...
     @property
     def delay_s(self) -> float:
-        ...
+        """
+        rig delay [s]
+        """
     @property
     def iae(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1951,10 +2114,14 @@ class CalibrationPoint:
         """
     @property
     def noise_std(self) -> float:
-        ...
+        """
+        sensor noise [cm]
+        """
     @property
     def objective(self) -> float:
-        ...
+        """
+        mean over the PID cases of ln(MAE_ours / MAE_paper)^2
+        """
 class CalibrationResult:
     """
     The best grid point and every point (delay major).
@@ -1977,13 +2144,19 @@ class CalibrationResult:
         """
     @property
     def best(self) -> CalibrationPoint:
-        ...
+        """
+        the CalibrationPoint of the lowest objective
+        """
     @property
     def grid(self) -> CalibrationGrid:
-        ...
+        """
+        the CalibrationGrid searched
+        """
     @property
     def points(self) -> list[CalibrationPoint]:
-        ...
+        """
+        every CalibrationPoint, delay major
+        """
 class VariantResult:
     """
     One NANFSMC option on both benchmarks (means over seeds).
@@ -2012,7 +2185,9 @@ class VariantResult:
         """
     @property
     def name(self) -> str:
-        ...
+        """
+        the option, as the table names it
+        """
 class PaperStudy:
     """
     The paper reproduction (run_paper_study): calibration, Tables IV/V, PID cases, sensitivity, options.
@@ -2034,9 +2209,13 @@ class PaperStudy:
         The three BenchmarkRuns (NANFSMC, ANSMC, PID) of benchmark 1 or 2.
         """
     def calibration_csv(self) -> str:
-        ...
+        """
+        calibration.csv: every grid point of the calibration
+        """
     def tables_csv(self) -> str:
-        ...
+        """
+        tables.csv: the tables as CSV
+        """
     def tables_markdown(self) -> str:
         """
         tables.md: what the C++ example prints
@@ -2056,7 +2235,9 @@ class PaperStudy:
         """
     @property
     def calibration(self) -> CalibrationResult:
-        ...
+        """
+        the CalibrationResult on Table III
+        """
     @property
     def pid_cases(self) -> list:
         """
@@ -2069,13 +2250,19 @@ class PaperStudy:
         """
     @property
     def seeds(self) -> list[int]:
-        ...
+        """
+        noise seeds of Tables IV and V
+        """
     @property
     def settling_band(self) -> float:
-        ...
+        """
+        settling band of the transients [cm]
+        """
     @property
     def variants(self) -> list[VariantResult]:
-        ...
+        """
+        VariantResult per NANFSMC option beyond the paper
+        """
 class QtsTableRow:
     """
     One row of the QTS table: one setting, pairing, controller and channel.
@@ -2094,16 +2281,24 @@ class QtsTableRow:
         ...
     @property
     def IAE(self) -> Spread:
-        ...
+        """
+        Spread of IAE [cm s]
+        """
     @property
     def ISE(self) -> Spread:
-        ...
+        """
+        Spread of ISE [cm^2 s]
+        """
     @property
     def ITAE(self) -> Spread:
-        ...
+        """
+        Spread of ITAE [cm s^2]
+        """
     @property
     def MAE(self) -> Spread:
-        ...
+        """
+        Spread of MAE [cm]
+        """
     @property
     def TV(self) -> Spread:
         """
@@ -2116,16 +2311,24 @@ class QtsTableRow:
         """
     @property
     def controller(self) -> str:
-        ...
+        """
+        'NANFSMC', 'ANSMC', 'PID' or 'NANFSMC+x'
+        """
     @property
     def pairing(self) -> str:
-        ...
+        """
+        'rga', 'diagonal' or 'swapped'
+        """
     @property
     def pairing_label(self) -> str:
-        ...
+        """
+        the pairing as the table prints it, e.g. 'y1-v2, y2-v1'
+        """
     @property
     def pumps(self) -> tuple[int, int]:
-        ...
+        """
+        (pump of y1, pump of y2), 0-based
+        """
     @property
     def setting(self) -> str:
         """
@@ -2148,19 +2351,27 @@ class QtsTable:
     def __repr__(self) -> str:
         ...
     def csv(self) -> str:
-        ...
+        """
+        the table as CSV
+        """
     def markdown(self) -> str:
-        ...
+        """
+        the table as Markdown
+        """
     def report(self) -> str:
         """
         what the C++ example prints: linearizations, benchmark, Markdown table
         """
     @property
     def rows(self) -> list[QtsTableRow]:
-        ...
+        """
+        QtsTableRow per setting, pairing, controller and channel
+        """
     @property
     def seeds(self) -> list[int]:
-        ...
+        """
+        noise seeds
+        """
 class QuadrupleTankOperatingPoint:
     """
     Pump voltages and the equilibrium levels they give.
@@ -2274,14 +2485,26 @@ class QuadrupleTankLinearization:
         """
         operating voltages (2,) [V]
         """
+def _calibrate(grid: CalibrationGrid, threads: typing.Any, control: BatchControl) -> CalibrationResult:
+    """
+    The calibration on `grid` (nanfsmc.calibrate waits for it).
+    """
+def _paper_study(quick: bool, seeds: typing.Any, threads: typing.Any, control: BatchControl) -> PaperStudy:
+    """
+    The paper reproduction (nanfsmc.paper_study waits for it).
+    """
+def _qts_table(seeds: typing.Any, threads: typing.Any, control: BatchControl) -> QtsTable:
+    """
+    The QTS table over `seeds` (nanfsmc.qts_table waits for it).
+    """
+def _run_batch(specs: collections.abc.Sequence[RunSpec], threads: typing.Any, control: BatchControl) -> list[RunRow]:
+    """
+    The rows of the specs, in order (nanfsmc.run_batch makes the specs).
+    """
 def benchmark(which: typing.Any) -> Scenario:
     """
     The paper's benchmark 1 (reference 10 -> 17 -> 22 -> 13 cm at 0/200/400/600 s, 800 s) or 2
     (10 -> 17 -> 20 -> 13 cm, +7 cm of water into tank 2 at 300 s and 500 s).
-    """
-def calibrate(grid: CalibrationGrid, threads: typing.Any, control: BatchControl) -> CalibrationResult:
-    """
-    The calibration on `grid` (nanfsmc.calibrate waits for it).
     """
 def controller_kinds(plant: str) -> list[str]:
     """
@@ -2291,7 +2514,7 @@ def dc_motor_arm_ansmc() -> Ansmc:
     """
     ANSMC with the arm's preset.
     """
-def dc_motor_arm_benchmark(time_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> Scenario:
+def dc_motor_arm_benchmark(time_scale: typing.Any = 1.0) -> Scenario:
     """
     theta_d 30 -> 90 (5 s) -> 60 (10 s) -> -45 deg (15 s), 20 s, a knock at 17.5 s (omega += 200 deg/s).
     """
@@ -2303,7 +2526,7 @@ def dc_motor_arm_pid() -> Pid:
     """
     PID with the arm's preset.
     """
-def dc_motor_arm_rig(seed: typing.SupportsInt | typing.SupportsIndex = 1, delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.002, noise_std: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> Rig:
+def dc_motor_arm_rig(seed: typing.Any = 1, delay_s: typing.Any = 0.002, noise_std: typing.Any = 0.05) -> Rig:
     """
     The arm's rig: Ts = 1 ms, 2 RK4 sub-steps, voltage [-12, 12] V, delay [s], encoder-like noise [deg].
     """
@@ -2319,16 +2542,12 @@ def is_fault(status: typing.Annotated[numpy.typing.ArrayLike, numpy.uint16]) -> 
     """
     True where the status bits mark a rejected sample (state untouched, command held).
     """
-def paper_rig(delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, noise_std: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 1) -> Rig:
+def paper_rig(delay_s: typing.Any = 0.0, noise_std: typing.Any = 0.0, seed: typing.Any = 1) -> Rig:
     """
     The paper rig (Ts = 0.01 s, 1 RK4 step per sample, pump 0..12 V) with the given delay [s], noise
     [cm] and seed.
     """
-def paper_study(quick: bool, seeds: typing.Any, threads: typing.Any, control: BatchControl) -> PaperStudy:
-    """
-    The paper reproduction (nanfsmc.paper_study waits for it).
-    """
-def paper_study_runs(*, quick: bool = False, seeds: typing.SupportsInt | typing.SupportsIndex = 5) -> int:
+def paper_study_runs(*, quick: typing.Any = False, seeds: typing.Any = 5) -> int:
     """
     The number of runs paper_study() makes.
     """
@@ -2350,14 +2569,10 @@ def qts_pairing(setting: typing.Any = 'P-', pairing: typing.Any = 'rga') -> tupl
     """
     The pump (0-based) each channel drives: (pump of y1, pump of y2). 'rga': diagonal in P-, swapped in P+.
     """
-def qts_rig(seed: typing.SupportsInt | typing.SupportsIndex = 1, delay_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, noise_std: typing.SupportsFloat | typing.SupportsIndex = 0.1) -> Rig:
+def qts_rig(seed: typing.Any = 1, delay_s: typing.Any = 1.0, noise_std: typing.Any = 0.1) -> Rig:
     """
     The QTS rig: Ts = 0.01 s, 1 RK4 step per sample, pumps [0, 10] V, measurement delay [s], sensor
     noise [cm], noise seed; every 10th sample traced (0.1 s).
-    """
-def qts_table(seeds: typing.Any, threads: typing.Any, control: BatchControl) -> QtsTable:
-    """
-    The QTS table over `seeds` (nanfsmc.qts_table waits for it).
     """
 def quadruple_tank_equilibrium(params: typing.Any, v_V: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
     """
@@ -2388,10 +2603,6 @@ def quadruple_tank_params(setting: typing.Any) -> QuadrupleTank:
 def quadruple_tank_v0(setting: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
     """
     Johansson's operating voltages (v1, v2) [V] of setting 'P-' (3.00 V) or 'P+' (3.15 V).
-    """
-def run_batch(specs: collections.abc.Sequence[RunSpec], threads: typing.Any, control: BatchControl) -> list[RunRow]:
-    """
-    The rows of the specs, in order (nanfsmc.run_batch makes the specs).
     """
 def scenario_kinds(plant: str) -> list[str]:
     """
@@ -2544,5 +2755,5 @@ def transients(t_s: typing.Any, reference: typing.Any, output: typing.Any, event
 QTS_CONTROLLERS: dict = {'nanfsmc': 'NANFSMC', 'ansmc': 'ANSMC', 'pid': 'PID', 'nanfsmc_cross': 'NANFSMC+x'}
 QTS_PAIRINGS: tuple = ('rga', 'diagonal', 'swapped')
 QTS_SETTINGS: tuple = ('P-', 'P+')
-STATUS_FLAGS: dict = {'ok': 0, 'measurement_invalid': 1, 'reference_invalid': 2, 'dt_invalid': 4, 'saturated_low': 8, 'saturated_high': 16, 'internal_fault': 32, 'measurement_implausible': 64, 'not_configured': 128, 'reference_clamped': 256, 'hold_timeout': 512}
+STATUS_FLAGS: dict = {'ok': 0, 'measurement_invalid': 1, 'reference_invalid': 2, 'dt_invalid': 4, 'saturated_low': 8, 'saturated_high': 16, 'internal_fault': 32, 'measurement_implausible': 64, 'not_configured': 128, 'reference_clamped': 256, 'hold_timeout': 512, 'actuator_clipped': 1024}
 __version__: str = '0.2.0'
