@@ -81,7 +81,8 @@ nitpicky = False
 
 def _from_core(obj) -> bool:
     """Whether obj's docstring comes from the compiled module (pybind11: plain text, not reST)."""
-    for cand in (obj, getattr(obj, "fget", None), getattr(obj, "__func__", None)):
+    # a compiled function behind nanfsmc's argument-error wrapper is reached through __wrapped__
+    for cand in (obj, getattr(obj, "fget", None), getattr(obj, "__func__", None), getattr(obj, "__wrapped__", None)):
         if cand is None:
             continue
         module = getattr(cand, "__module__", None)

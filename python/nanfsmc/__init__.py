@@ -13,6 +13,10 @@ Quick start::
 """
 from __future__ import annotations
 
+import functools as _functools
+import warnings as _warnings
+import typing as _typing
+
 from . import _core
 from ._core import (
     AdaptationForm,
@@ -99,6 +103,46 @@ from . import _sim  # noqa: F401, E402  (Trace and Scenario conveniences)
 from . import _errors  # noqa: E402
 
 _errors.install(globals(), _core)  # a call that fits no signature says what fits, not pybind11's dump
+
+
+class RigLimitsWarning(UserWarning):
+    """The rig's command range is narrower than the controller's: the rig clips what the controller
+    commands beyond it, and each such sample carries ``Status.actuator_clipped`` in ``Trace.status``."""
+
+
+def _limits_mismatch(controller: object, rig: object) -> _typing.Optional[str]:
+    """Which of the controller's command limits the rig's range cuts, or None (also when unknown)."""
+    try:
+        p = controller.params  # type: ignore[attr-defined]
+        r = rig.params  # type: ignore[attr-defined]
+        r_min, r_max = float(r["u_min"]), float(r["u_max"])
+        channels = p["channel"] if "channel" in p else [p]
+        limits = [(float(c["u_min"]), float(c["u_max"])) for c in channels]
+    except (AttributeError, KeyError, TypeError, ValueError):
+        return None
+    notes = []
+    for i, (lo, hi) in enumerate(limits):
+        where = f" (channel {i})" if len(limits) > 1 else ""
+        if r_max < hi:
+            notes.append(f"the rig's u_max = {r_max:g} is below the controller's u_max = {hi:g}{where}")
+        if r_min > lo:
+            notes.append(f"the rig's u_min = {r_min:g} is above the controller's u_min = {lo:g}{where}")
+    return "; ".join(notes) or None
+
+
+_simulate_in_cpp = simulate
+
+
+@_functools.wraps(_simulate_in_cpp)
+def simulate(*args: _typing.Any, **kwargs: _typing.Any) -> _typing.Any:
+    controller = args[1] if len(args) > 1 else kwargs.get("controller")
+    rig = args[3] if len(args) > 3 else kwargs.get("rig")
+    if controller is not None and rig is not None:
+        note = _limits_mismatch(controller, rig)
+        if note:
+            _warnings.warn(f"simulate(): {note}; the rig clips those commands (Trace.status: actuator_clipped)",
+                           RigLimitsWarning, stacklevel=2)
+    return _simulate_in_cpp(*args, **kwargs)
 
 
 

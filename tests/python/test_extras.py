@@ -25,13 +25,17 @@ _HIDER = textwrap.dedent('''
 ''')
 
 
-def run_cli(tmp_path, hide, *args, timeout=300):
+def hidden_env(tmp_path, hide):
+    """The environment of a Python in which the packages `hide` cannot be imported."""
     site = tmp_path / "hide"
     site.mkdir(exist_ok=True)
     (site / "sitecustomize.py").write_text(_HIDER)
-    env = dict(os.environ, NANFSMC_TEST_HIDE=",".join(hide), PYTHONPATH=str(site))
-    return subprocess.run([sys.executable, "-m", "nanfsmc", *args], capture_output=True, text=True, env=env,
-                          timeout=timeout, cwd=str(tmp_path))
+    return dict(os.environ, NANFSMC_TEST_HIDE=",".join(hide), PYTHONPATH=str(site))
+
+
+def run_cli(tmp_path, hide, *args, timeout=300):
+    return subprocess.run([sys.executable, "-m", "nanfsmc", *args], capture_output=True, text=True,
+                          env=hidden_env(tmp_path, hide), timeout=timeout, cwd=str(tmp_path))
 
 
 def assert_one_line_hint(r, extra):
@@ -41,11 +45,8 @@ def assert_one_line_hint(r, extra):
 
 
 def test_the_hider_hides(tmp_path):
-    site = tmp_path / "hide"
-    site.mkdir()
-    (site / "sitecustomize.py").write_text(_HIDER)
-    env = dict(os.environ, NANFSMC_TEST_HIDE="matplotlib", PYTHONPATH=str(site))
-    r = subprocess.run([sys.executable, "-c", "import matplotlib"], capture_output=True, text=True, env=env)
+    r = subprocess.run([sys.executable, "-c", "import matplotlib"], capture_output=True, text=True,
+                       env=hidden_env(tmp_path, ["matplotlib"]))
     assert r.returncode != 0 and "ModuleNotFoundError" in r.stderr
 
 
@@ -104,10 +105,7 @@ def test_claims_studies_check_first(tmp_path, spec, hide, extra):
 
 
 def test_control_adapter_without_control_names_the_extra(tmp_path):
-    site = tmp_path / "hide"
-    site.mkdir()
-    (site / "sitecustomize.py").write_text(_HIDER)
-    env = dict(os.environ, NANFSMC_TEST_HIDE="control", PYTHONPATH=str(site))
-    r = subprocess.run([sys.executable, "-c", "import nanfsmc.control"], capture_output=True, text=True, env=env)
+    r = subprocess.run([sys.executable, "-c", "import nanfsmc.control"], capture_output=True, text=True,
+                       env=hidden_env(tmp_path, ["control"]))
     assert r.returncode != 0
     assert "nanfsmc[control]" in r.stderr, r.stderr

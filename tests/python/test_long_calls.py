@@ -117,7 +117,7 @@ def test_a_cancelled_run_of_a_batch_is_marked_cancelled():
     s.set("rig.Ts_s", 1e-6)
     th.Timer(0.3, c.cancel).start()
     t0 = time.monotonic()
-    rows = nf._core.run_batch([s], 1, c)
+    rows = nf._core._run_batch([s], 1, c)
     assert time.monotonic() - t0 < 1.0
     assert rows[0].error == "cancelled"
 

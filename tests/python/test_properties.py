@@ -60,7 +60,7 @@ SAMPLES = {
     "Transient": "nf.transients([0.0, 1.0, 2.0, 3.0], [1.0, 2.0, 2.0, 2.0], [1.0, 1.5, 2.1, 2.0], [1.0])[0]",
     "Diagnostics": "nf.Nanfsmc().diagnostics", "PidDiagnostics": "nf.Pid().diagnostics",
     "PythonPlant": "nf.PythonPlant(lambda x, u: -x, lambda x: x[0], state_dim=1)",
-    "CalibrationGrid": "nf.CalibrationGrid.quick()",
+    "CalibrationGrid": "nf.CalibrationGrid.quick()", "RigLimitsWarning": "nf.RigLimitsWarning('narrow rig')",
     "CalibrationResult": "cached:CAL", "CalibrationPoint": "cached:CAL.best",
     "PaperStudy": "cached:PAPER", "BenchmarkRuns": "cached:PAPER.runs[0]", "RunRow": "cached:PAPER.runs[0].runs[0]",
     "ChannelResult": "cached:PAPER.runs[0].runs[0].channels[0]", "Spread": "cached:PAPER.runs[0].IAE",
@@ -131,6 +131,8 @@ def public_targets():
                 for attr in sorted(dir(obj)):
                     if attr.startswith("_") or attr in EXEMPT:
                         continue
+                    if issubclass(obj, BaseException) and hasattr(BaseException, attr):
+                        continue  # Python's own exception methods (add_note, with_traceback), not nanfsmc's
                     out.append((f"{prefix}.{name}.{attr}", f"{prefix}.{name}", attr))
     return out
 
