@@ -8,6 +8,7 @@ the Python API from the installed module's docstrings (sphinx.ext.autodoc); the 
 """
 from __future__ import annotations
 
+import inspect
 import os
 import re
 import sys
@@ -81,8 +82,9 @@ nitpicky = False
 
 def _from_core(obj) -> bool:
     """Whether obj's docstring comes from the compiled module (pybind11: plain text, not reST)."""
-    # a compiled function behind nanfsmc's argument-error wrapper is reached through __wrapped__
-    for cand in (obj, getattr(obj, "fget", None), getattr(obj, "__func__", None), getattr(obj, "__wrapped__", None)):
+    # a compiled function behind nanfsmc's Python wrappers is reached through their __wrapped__ chain
+    unwrapped = inspect.unwrap(obj) if callable(obj) else None
+    for cand in (obj, getattr(obj, "fget", None), getattr(obj, "__func__", None), unwrapped):
         if cand is None:
             continue
         module = getattr(cand, "__module__", None)
