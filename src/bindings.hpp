@@ -58,6 +58,14 @@ void harden_classes(py::module_& m);
 inline std::string repr_str(py::handle h) { return py::repr(h).cast<std::string>(); }
 inline py::object numpy(const char* name) { return py::module_::import("numpy").attr(name); }
 
+/// Clears the error a failed conversion left pending. A pending KeyboardInterrupt or SystemExit (not
+/// an Exception: Ctrl-C landed while the argument's own __float__/__index__ ran) is raised as it is,
+/// never reported as a bad argument.
+inline void clear_conversion_error() {
+  if (!PyErr_ExceptionMatches(PyExc_Exception)) throw py::error_already_set();
+  PyErr_Clear();
+}
+
 // ---- scalar conversions ----------------------------------------------------------------------------
 
 inline bool is_bool(py::handle h) { return PyBool_Check(h.ptr()) || py::isinstance(h, numpy("bool_")); }
@@ -77,7 +85,7 @@ inline double to_double(py::handle h, const std::string& where, const std::strin
                     (PyFloat_Check(h.ptr()) || PyLong_Check(h.ptr()) || py::hasattr(h, "__float__"));
   const double v = real ? PyFloat_AsDouble(h.ptr()) : 0.0;
   if (!real || PyErr_Occurred()) {
-    PyErr_Clear();
+    if (PyErr_Occurred()) clear_conversion_error();
     type_error(where, arg, "a real number", h);
   }
   return v;
@@ -89,7 +97,7 @@ inline py::int_ to_pyint(py::handle h, const std::string& where, const std::stri
     type_error(where, arg, "an integer", h);
   PyObject* i = PyNumber_Index(h.ptr());
   if (!i) {
-    PyErr_Clear();
+    clear_conversion_error();
     type_error(where, arg, "an integer", h);
   }
   return py::reinterpret_steal<py::int_>(i);
@@ -197,7 +205,8 @@ py::array_t<T, py::array::c_style> to_array(py::handle h, const std::string& whe
   py::array a;
   try {
     a = numpy("asarray")(h);
-  } catch (py::error_already_set&) {
+  } catch (py::error_already_set& e) {
+    if (!e.matches(PyExc_Exception)) throw;  // KeyboardInterrupt inside asarray stays one
     type_error(where, arg, what, h);
   }
   const char kind = a.dtype().kind();

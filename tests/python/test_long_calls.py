@@ -108,6 +108,31 @@ def test_ctrl_c_cancels_the_running_batches_of_a_thread_pool_study(tmp_path):
     assert exited < 1.5, f"the process exited {exited:.3f} s after SIGINT"
 
 
+class _CtrlCInside:
+    """An argument whose own conversion is where Ctrl-C lands."""
+
+    def __float__(self):
+        raise KeyboardInterrupt
+
+    def __index__(self):
+        raise KeyboardInterrupt
+
+    def __array__(self, dtype=None, copy=None):
+        raise KeyboardInterrupt
+
+
+@pytest.mark.parametrize("call", [
+    lambda: nf.Scenario(reference=[(0.0, 10.0)], duration_s=_CtrlCInside()),     # a number: __float__
+    lambda: nf.Rig(seed=_CtrlCInside()),                                          # an integer: __index__
+    lambda: nf.simulate(nf.PythonPlant(lambda x, u: _CtrlCInside(), lambda x: x[0], state_dim=1),
+                        nf.Pid(), nf.Scenario(reference=[(0.0, 10.0)], duration_s=10.0)),  # an array
+], ids=["real number", "integer", "array"])
+def test_ctrl_c_during_an_arguments_conversion_stays_a_keyboard_interrupt(call):
+    """Not a TypeError saying the argument is of the wrong kind."""
+    with pytest.raises(KeyboardInterrupt):
+        call()
+
+
 def test_a_cancelled_run_of_a_batch_is_marked_cancelled():
     """A run stopped inside (by the cancel flag) gives the row error 'cancelled', not half a metric."""
     import threading as th
