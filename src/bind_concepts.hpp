@@ -419,10 +419,8 @@ py::class_<typename Plant::Params> bind_plant(py::module_& m, const char* name, 
       "step_zoh",
       [n](const P& p, py::handle x, py::handle u, py::handle dt, py::handle sub) {
         const std::string w = n + ".step_zoh()";
-        const double dt_s = to_double(dt, w, "dt_s");
+        const double dt_s = to_positive_double(dt, w, "dt_s");
         const long long substeps = to_int(sub, w, "substeps");
-        if (!(std::isfinite(dt_s) && dt_s > 0))
-          value_error(w, "dt_s", "must be finite and > 0, got " + fmt_number(dt_s));
         if (substeps < 1 || substeps > INT_MAX)
           value_error(w, "substeps",
                       "must be in 1.." + std::to_string(INT_MAX) + ", got " + std::to_string(substeps));

@@ -145,9 +145,7 @@ void bind_mimo(py::module_& m) {
   m.def(
       "qts_benchmark",
       [](py::handle k) {
-        const double ks = to_double(k, "qts_benchmark()", "time_scale");
-        if (!(std::isfinite(ks) && ks > 0))
-          value_error("qts_benchmark()", "time_scale", "must be finite and > 0, got " + fmt_number(ks));
+        const double ks = to_positive_double(k, "qts_benchmark()", "time_scale");
         return qts::benchmark<double>(ks);
       },
       py::arg("time_scale") = 1.0,

@@ -86,9 +86,7 @@ void bind_plant_presets(py::module_& m) {
   m.def(
       "dc_motor_arm_benchmark",
       [](py::handle k) {
-        const double ks = to_double(k, "dc_motor_arm_benchmark()", "time_scale");
-        if (!(std::isfinite(ks) && ks > 0))
-          value_error("dc_motor_arm_benchmark()", "time_scale", "must be finite and > 0, got " + fmt_number(ks));
+        const double ks = to_positive_double(k, "dc_motor_arm_benchmark()", "time_scale");
         return dc_motor_arm::benchmark<double>(ks);
       },
       py::arg("time_scale") = 1.0,

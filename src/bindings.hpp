@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <type_traits>
@@ -278,6 +279,13 @@ inline std::string fmt_number(double v) {
   char b[64];
   std::snprintf(b, sizeof b, "%.9g", v);
   return b;
+}
+
+/// A real number that is finite and > 0 (a duration, a time scale).
+inline double to_positive_double(py::handle h, const std::string& where, const std::string& arg) {
+  const double v = to_double(h, where, arg);
+  if (!(std::isfinite(v) && v > 0)) value_error(where, arg, "must be finite and > 0, got " + fmt_number(v));
+  return v;
 }
 
 // ---- parameters: one declaration, the field tables of nanfsmc::studies ------------------------------
