@@ -42,6 +42,39 @@ add_test(NAME firmware_size
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/firmware_size.sh --check --out ${CMAKE_BINARY_DIR}/firmware)
 set_tests_properties(firmware_size PROPERTIES TIMEOUT 900 LABELS firmware)
 
+# Processor-in-the-loop: the application firmware/app/ (robust NANFSMC, float) runs under
+# qemu-system-arm (mps2-an386) and controls the virtual rig of the host firmware/pil/host.cpp over
+# its UART; the commands are compared bit for bit with the desktop run of the same controller, and
+# each link fault is a test (label pil). The host is built without fused multiply-add and without
+# SIMD lanes, as the Cortex-M4F build (docs/howto/pil.md). Without the ARM toolchain or QEMU, one
+# test says so and is skipped.
+add_executable(pil_host ${PROJECT_SOURCE_DIR}/firmware/pil/host.cpp)
+target_link_libraries(pil_host PRIVATE nanfsmc::nanfsmc)
+target_compile_options(pil_host PRIVATE ${NANFSMC_WARNINGS} -ffp-contract=off)
+target_compile_definitions(pil_host PRIVATE EIGEN_DONT_VECTORIZE)
+find_program(NANFSMC_ARM_GXX arm-none-eabi-g++)
+find_program(NANFSMC_QEMU_ARM qemu-system-arm)
+if(NANFSMC_ARM_GXX AND NANFSMC_QEMU_ARM)
+  file(GLOB_RECURSE _nanfsmc_pil_deps CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/nanfsmc/*.hpp
+       ${PROJECT_SOURCE_DIR}/firmware/app/* ${PROJECT_SOURCE_DIR}/firmware/pil/frame.hpp)
+  set(_nanfsmc_pil_elf ${CMAKE_BINARY_DIR}/pil/pil_app.elf)
+  add_custom_command(OUTPUT ${_nanfsmc_pil_elf}
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/pil_firmware.sh ${CMAKE_BINARY_DIR}/pil
+    DEPENDS ${_nanfsmc_pil_deps} ${PROJECT_SOURCE_DIR}/scripts/pil_firmware.sh ${PROJECT_SOURCE_DIR}/firmware/startup.cpp
+            ${PROJECT_SOURCE_DIR}/firmware/f2d.cpp ${PROJECT_SOURCE_DIR}/firmware/link.ld
+    COMMENT "Cortex-M4F PIL application (scripts/pil_firmware.sh)")
+  add_custom_target(pil_firmware ALL DEPENDS ${_nanfsmc_pil_elf})
+  foreach(_t loop crc lost duplicate out_of_order silent)
+    add_test(NAME pil_${_t}
+      COMMAND pil_host --qemu ${NANFSMC_QEMU_ARM} --elf ${_nanfsmc_pil_elf} --test ${_t})
+    set_tests_properties(pil_${_t} PROPERTIES LABELS pil TIMEOUT 600)
+  endforeach()
+else()
+  add_test(NAME pil_skipped COMMAND ${CMAKE_COMMAND} -E echo
+    "pil: arm-none-eabi-g++ or qemu-system-arm not found (Debian: gcc-arm-none-eabi qemu-system-arm; scripts/setup.sh test installs them); skipped")
+  set_tests_properties(pil_skipped PROPERTIES LABELS pil SKIP_REGULAR_EXPRESSION "skipped")
+endif()
+
 # The logic of scripts/setup.sh (fake dpkg-query, apt-get, sudo and python3 on PATH; touches nothing).
 add_test(NAME setup_logic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_setup.sh)
 set_tests_properties(setup_logic PROPERTIES TIMEOUT 120 LABELS setup)

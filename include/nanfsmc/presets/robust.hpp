@@ -13,42 +13,13 @@
 // seeds (delays 1.5, 1.75, 2.0 s; noise 0.4, 0.55 cm; seeds 101-105) and are reported on held-out
 // seeds in docs/howto/robust.md.
 #include "nanfsmc/presets/paper.hpp"
+#include "nanfsmc/presets/robust_constexpr.hpp"
 
 /// The robust presets: the paper's parameters plus bounded adaptation, anti-windup and guards.
 namespace nanfsmc::robust {
 
-/// Adaptation settings chosen by scripts/choose_robust.cpp (see docs/howto/robust.md).
-constexpr double kNu = 0.05;           ///< e-modification leakage nu
-constexpr double kSigma = 0.0;         ///< sigma-modification leakage
-constexpr double kDeadZone = 0.005;    ///< dead zone on |S|
-constexpr double kWMax = 10.0;         ///< ||w||_2 <= w_max [V]
-
-/// Plausibility guards of the coupled tank (30 cm tanks, level in cm, pump in V).
-template <typename Scalar>
-typename StepGuard<Scalar>::Params coupled_tank_guard() {
-  typename StepGuard<Scalar>::Params g;
-  g.measurement_min = Scalar(-5);
-  g.measurement_max = Scalar(35);
-  g.measurement_rate_max = Scalar(500);
-  g.reference_min = Scalar(0);
-  g.reference_max = Scalar(28);
-  g.hold_timeout_s = Scalar(5);
-  g.safe_command = Scalar(0);
-  return g;
-}
-
-/// Bounded-adaptation options on top of any adaptive controller's parameters.
-template <typename Params>
-void make_robust(Params& p) {
-  using Scalar = decltype(p.u_max);
-  p.law.nu = Scalar(kNu);
-  p.law.sigma = Scalar(kSigma);
-  p.law.dead_zone = Scalar(kDeadZone);
-  p.law.w_max = Scalar(kWMax);
-  p.law.projection = WeightProjection::ball;
-  p.freeze_adaptation_when_saturated = true;
-  p.guard = coupled_tank_guard<Scalar>();
-}
+// kNu, kSigma, kDeadZone, kWMax, coupled_tank_guard() and make_robust() are in
+// presets/robust_constexpr.hpp, shared with firmware.
 
 /// NANFSMC with the paper's numbers and the robust options.
 template <typename Scalar>
