@@ -6,6 +6,8 @@
 # -ffp-contract=off (no fused multiply-add: the host's desktop run compiles the same step with
 # it off too, so both evaluate every float operation alike; see docs/howto/pil.md).
 # Usage: scripts/pil_firmware.sh OUT_DIR    -> OUT_DIR/pil_app.elf, prints flash and RAM.
+# NANFSMC_PIL_OPT replaces -O2; NANFSMC_PIL_EXTRA_FLAGS are added last (e.g. -ffp-contract=fast, to
+# see what fused multiply-add does to the comparison).
 # Exits 77 when the toolchain is not installed.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,8 +21,9 @@ fw="$root/firmware"
 eigen="$(pkg-config --cflags-only-I eigen3 2>/dev/null || echo -I/usr/include/eigen3)"
 cpu=(-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16)
 opt="${NANFSMC_PIL_OPT:--O2}"
+read -r -a extra <<< "${NANFSMC_PIL_EXTRA_FLAGS-}"
 common=("${cpu[@]}" -std=c++17 -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections
-        -flto -ffp-contract=off -DNDEBUG -DEIGEN_NO_DEBUG -Wall -Wextra -I"$root/include" $eigen "$opt")
+        -flto -ffp-contract=off -DNDEBUG -DEIGEN_NO_DEBUG -Wall -Wextra -I"$root/include" $eigen "$opt" "${extra[@]}")
 objs=()
 for src in app/main startup f2d; do
   lto=()

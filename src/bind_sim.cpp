@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <tuple>
 
 #include "bind_concepts.hpp"
@@ -229,7 +230,47 @@ static void bind_trace(py::module_& m) {
       py::arg("path"), "Writes the trace as CSV (the format of the C++ example's traces/*.csv).");
 }
 
+/// A one-channel Trace from columns recorded elsewhere (nanfsmc.pil.run: the firmware's run):
+/// t_s, reference, output_true, output_measured, command and status, equal lengths; the
+/// controller's inner signals (u_hat, u_sd, S, delta_bar) are not sent by the firmware: zeros.
+static Tr trace_from_columns(const py::dict& cols) {
+  const char* w = "_trace_from_columns()";
+  Tr tr;
+  tr.output_unit = "cm";
+  tr.input_unit = "V";
+  std::size_t n = 0;
+  bool first = true;
+  const auto column = [&](const char* key) {
+    if (!cols.contains(key)) value_error(w, "cols", std::string("lacks the column '") + key + "'");
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(cols[key]);
+    if (!a || a.ndim() != 1) value_error(w, "cols", std::string("column '") + key + "' must be a 1-D array of reals");
+    const std::size_t len = std::size_t(a.shape(0));
+    if (first) n = len;
+    else if (len != n) value_error(w, "cols", std::string("column '") + key + "' has " + std::to_string(len) + " rows, not " + std::to_string(n));
+    first = false;
+    return std::vector<double>(a.data(), a.data() + len);
+  };
+  tr.t_s = column("t_s");
+  tr.reference = column("reference");
+  tr.output_true = column("output_true");
+  tr.output_measured = column("output_measured");
+  tr.command = column("command");
+  const auto status = column("status");
+  for (double b : status) {
+    if (!(b >= 0 && b <= 65535 && b == std::floor(b))) value_error(w, "cols", "column 'status' must hold 16-bit Status bits");
+    tr.status.push_back(StatusBits(b));
+  }
+  tr.u_hat.assign(n, 0.0);
+  tr.u_sd.assign(n, 0.0);
+  tr.S.assign(n, 0.0);
+  tr.delta_bar.assign(n, 0.0);
+  return tr;
+}
+
 void bind_sim(py::module_& m) {
+  m.def("_trace_from_columns", &trace_from_columns, py::arg("cols"),
+        "A one-channel Trace (cm, V) from a dict of equal-length columns t_s, reference, output_true,\n"
+        "output_measured, command, status (nanfsmc.pil.run); u_hat, u_sd, S, delta_bar are zeros.");
   auto rig = bind_params<RigP>(
       m, "Rig",
       "The virtual rig: sample time, RK4 sub-steps, measurement delay, sensor noise, actuator limits\n"

@@ -461,6 +461,11 @@ int main(int argc, char** argv) {
         if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
         return argv[++i];
       };
+      if (a == "--help" || a == "-h") {
+        std::printf("usage: pil_host --qemu QEMU --elf ELF [--icount-shift N] [--test loop|crc|lost|duplicate|out_of_order|silent]\n"
+                    "                [--scenario short|benchmark2] [--samples N] [--csv FILE] [--tolerance V]\n");
+        return 0;
+      }
       if (a == "--qemu") o.qemu = value();
       else if (a == "--elf") o.elf = value();
       else if (a == "--test") o.test = value();

@@ -40,6 +40,7 @@ from hypothesis import strategies as st  # noqa: E402
 
 import nanfsmc as nf  # noqa: E402
 import nanfsmc.study as study  # noqa: E402
+import nanfsmc.pil as pil  # noqa: E402
 
 EXAMPLES = int(os.environ.get("NANFSMC_HYPOTHESIS_EXAMPLES", "12"))
 ALARM_S = 1.0  # wall time of one call before SIGALRM interrupts it
@@ -120,7 +121,8 @@ def _is_enum(obj):
 def public_targets():
     """Every public callable and property: (id, owner, attribute or None)."""
     out = []
-    spaces = [("nf", nf, [n for n in nf.__all__]), ("study", study, list(study.__all__))]
+    spaces = [("nf", nf, [n for n in nf.__all__]), ("study", study, list(study.__all__)),
+              ("pil", pil, list(pil.__all__))]
     for prefix, mod, names in spaces:
         for name in sorted(names):
             obj = getattr(mod, name)
@@ -142,7 +144,7 @@ TARGETS = public_targets()
 
 def param_names(target: str, attr):
     """The parameter names of a callable (its signature, or the first line of a pybind11 docstring)."""
-    obj = eval(target, {"nf": nf, "study": study})
+    obj = eval(target, {"nf": nf, "study": study, "pil": pil})
     if attr is not None:
         obj = getattr(obj, attr)
         if isinstance(obj, property) or not callable(obj):
@@ -222,6 +224,7 @@ WORKER = textwrap.dedent(r'''
     import numpy as np
     import nanfsmc as nf
     import nanfsmc.study as study
+    import nanfsmc.pil as pil
     for lazy in ("pandas", "pyarrow", "tqdm.auto", "optuna"):  # imported on first use: not under the alarm
         try:
             __import__(lazy)
@@ -238,7 +241,7 @@ WORKER = textwrap.dedent(r'''
         raise Alarm()
 
     signal.signal(signal.SIGALRM, on_alarm)
-    G = {"nf": nf, "np": np, "study": study}
+    G = {"nf": nf, "np": np, "study": study, "pil": pil}
 
     def sample(expr):
         if expr.startswith("cached:"):
@@ -399,7 +402,7 @@ def test_every_public_callable_keeps_the_contract(worker, tid):
     _, owner_name, attr = _params(tid)
     params = param_names(owner_name, attr)
     cls_name = owner_name.split(".")[-1]
-    owner_obj = eval(owner_name, {"nf": nf, "study": study})
+    owner_obj = eval(owner_name, {"nf": nf, "study": study, "pil": pil})
     if attr is None:
         owner, call, invoke = "", owner_name, True
     else:
