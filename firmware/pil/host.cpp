@@ -273,11 +273,12 @@ int run_loop(const Options& o) {
     if (p[k].t >= 11.0) instr_late.push_back(remote.cycles[k] * per_count);  // after the 11 s start-up
   }
   const double imax = instr.empty() ? 0 : *std::max_element(instr.begin(), instr.end());
+  if (instr_late.empty()) instr_late = instr;  // a run shorter than the start-up: all of it
   std::printf("pil loop: scenario %s, %zu samples, calibrated rig (delay 1.75 s, noise 0.55 cm, seed 1); QEMU exit %d\n",
               scenario.name.c_str(), p.size(), rc);
   std::printf("  commands PIL vs desktop: %ld of %zu differ in their bits, max |diff| %.3g V (tolerance %.3g V); statuses differ: %ld\n",
               mismatches, p.size(), max_diff, o.tolerance, status_mismatches);
-  std::printf("  step: median %.1f instructions (after the start-up: %.1f), max %.1f (QEMU -icount shift=%d, SysTick counts * %.4g)\n",
+  std::printf("  step: median %.1f instructions (after the 11 s start-up, or all if shorter: %.1f), max %.1f (QEMU -icount shift=%d, SysTick counts * %.4g)\n",
               median(instr), median(instr_late), imax, o.shift, per_count);
   std::printf("  step at 1 instruction per cycle and 200 MHz: median %.2f us = %.3f %% of the 10 ms period (max %.3f %%)\n",
               median(instr_late) / 200.0, median(instr_late) / 200.0 / 100.0, imax / 200.0 / 100.0);
