@@ -48,6 +48,7 @@ set_tests_properties(firmware_size PROPERTIES TIMEOUT 900 LABELS firmware)
 # each link fault is a test (label pil). The host is built without fused multiply-add and without
 # SIMD lanes, as the Cortex-M4F build (docs/howto/pil.md). Without the ARM toolchain or QEMU, one
 # test says so and is skipped.
+nanfsmc_add_gtest(test_pil_link pil/test_frame_link.cpp)  # the frame and the link's rules, no QEMU
 add_executable(pil_host ${PROJECT_SOURCE_DIR}/firmware/pil/host.cpp)
 target_link_libraries(pil_host PRIVATE nanfsmc::nanfsmc)
 target_compile_options(pil_host PRIVATE ${NANFSMC_WARNINGS} -ffp-contract=off)
