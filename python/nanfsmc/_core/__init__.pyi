@@ -2501,6 +2501,11 @@ def _run_batch(specs: collections.abc.Sequence[RunSpec], threads: typing.Any, co
     """
     The rows of the specs, in order (nanfsmc.run_batch makes the specs).
     """
+def _trace_from_columns(cols: dict) -> ...:
+    """
+    A one-channel Trace (cm, V) from a dict of equal-length columns t_s, reference, output_true,
+    output_measured, command, status (nanfsmc.pil.run); u_hat, u_sd, S, delta_bar are zeros.
+    """
 def benchmark(which: typing.Any) -> Scenario:
     """
     The paper's benchmark 1 (reference 10 -> 17 -> 22 -> 13 cm at 0/200/400/600 s, 800 s) or 2
