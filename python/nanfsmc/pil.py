@@ -44,26 +44,19 @@ def _path(value: Any, name: str, env: str) -> str:
 
 def run(host: Any = None, elf: Any = None, *, scenario: str = "short", samples: Optional[int] = None,
         icount_shift: int = 4, qemu: str = "qemu-system-arm", timeout_s: float = 900.0) -> Any:
-    """Runs the firmware in the loop and returns its trace.
+    """Runs the firmware in the loop and returns its trace: host is the path of the ``pil_host``
+    program (None: ``$NANFSMC_PIL_HOST``), elf that of the image ``pil_app.elf`` (None:
+    ``$NANFSMC_PIL_ELF``); scenario ``"short"`` (benchmark 2's events in 50 s, 5000 samples) or
+    ``"benchmark2"`` (Sec. IV.B, 800 s, 80 000 samples), on the calibrated rig (delay 1.75 s, noise
+    0.55 cm, seed 1); samples: only the first ``samples`` samples (None: all); icount_shift: QEMU's
+    ``-icount shift`` (2**shift ns of virtual time per instruction, 0..10); qemu: the
+    ``qemu-system-arm`` executable (a name on PATH or a path); timeout_s: wall-time limit [s].
 
-    Args:
-        host: path of the ``pil_host`` program (None: ``$NANFSMC_PIL_HOST``).
-        elf: path of the firmware image ``pil_app.elf`` (None: ``$NANFSMC_PIL_ELF``).
-        scenario: ``"short"`` (benchmark 2's events in 50 s, 5000 samples) or ``"benchmark2"``
-            (Sec. IV.B, 800 s, 80 000 samples), on the calibrated rig (delay 1.75 s, noise 0.55 cm, seed 1).
-        samples: run only the first ``samples`` samples (None: the whole scenario).
-        icount_shift: QEMU ``-icount shift`` (virtual time 2**shift ns per instruction), 0..10.
-        qemu: the ``qemu-system-arm`` executable (a name on PATH or a path).
-        timeout_s: wall-time limit of the run [s].
-
-    Returns:
-        A :class:`nanfsmc.Trace` of the PIL run (cm, V): t_s, reference, output_true,
-        output_measured, command (the firmware's), status (its Status bits); u_hat, u_sd, S and
-        delta_bar are zeros (the firmware does not send them). The desktop run of the same
-        controller is compared by the host; a difference is a :class:`PilMismatchWarning`.
-
-    Raises:
-        TypeError, ValueError: a bad argument (named). RuntimeError: QEMU or the link failed.
+    Returns a Trace of the PIL run (cm, V): t_s, reference, output_true, output_measured, command
+    (the firmware's), status (its Status bits); u_hat, u_sd, S and delta_bar are zeros (the firmware
+    does not send them). The host compares the run with the desktop run of the same controller; a
+    difference is a PilMismatchWarning. A bad argument raises TypeError or ValueError naming it; a
+    failure of QEMU or of the link, RuntimeError.
     """
     host_p = _path(host, "host", "NANFSMC_PIL_HOST")
     elf_p = _path(elf, "elf", "NANFSMC_PIL_ELF")
