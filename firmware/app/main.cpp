@@ -60,7 +60,7 @@ nanfsmc::pil::FrameReader<nanfsmc::pil::kRequestBytes> reader;
 }  // namespace
 
 extern "C" {
-extern std::uint32_t _estack;
+extern std::uint32_t _estack, _ebss;
 void Reset_Handler();
 void Default_Handler();
 }
@@ -70,7 +70,33 @@ alignas(256) void (*const g_app_vectors[48])() = {
     Default_Handler, Default_Handler, nullptr, nullptr, nullptr, nullptr, Default_Handler, Default_Handler,
     nullptr, Default_Handler, pil_systick_handler, pil_uart0_rx_handler};
 
+// Stack high-water mark: the free RAM between .bss and the stack is painted at start; at the
+// stop frame the untouched words are counted and the used stack goes back in the last reply.
+constexpr std::uint32_t kPaint = 0x5AA55AA5u;
+__attribute__((noinline)) void paint_stack() {
+  std::uint32_t* sp;
+  asm volatile("mov %0, sp" : "=r"(sp));
+  for (std::uint32_t* p = &_ebss; p < sp - 32; ++p) *p = kPaint;  // 128 B below this frame stay as they are
+}
+std::uint32_t stack_used_bytes() {
+  const std::uint32_t* p = &_ebss;
+  while (p < &_estack && *p == kPaint) ++p;
+  return std::uint32_t(&_estack - p) * 4u;
+}
+[[noreturn]] void stop() {
+  nanfsmc::pil::Reply r;
+  r.seq = nanfsmc::app::kStopSeq;
+  r.cycles = stack_used_bytes();
+  std::uint8_t bytes[nanfsmc::pil::kReplyBytes];
+  nanfsmc::pil::encode(r, bytes);
+  Transmit{}(bytes, sizeof bytes);
+  while (uart0().state & kTxFull) {
+  }
+  fw::exit(0);
+}
+
 int main() {
+  paint_stack();
   *reinterpret_cast<volatile std::uint32_t*>(0xE000ED08u) = reinterpret_cast<std::uint32_t>(g_app_vectors);  // VTOR
   uart0().bauddiv = 16;
   uart0().ctrl = 0x3 | (1u << 3);  // TX, RX, RX interrupt
@@ -82,7 +108,7 @@ int main() {
     bool work = false;
     while (uart0().state & kRxFull) {
       work = true;
-      if (reader.push(std::uint8_t(uart0().data)) && !link.on_frame(reader.bytes(), task)) fw::exit(0);
+      if (reader.push(std::uint8_t(uart0().data)) && !link.on_frame(reader.bytes(), task)) stop();
     }
     while (g_ticks != 0) {
       asm volatile("cpsid i" ::: "memory");

@@ -12,7 +12,8 @@
 // seq is the sample index k of the request (the reply repeats the last accepted one); status the
 // controller's Status bits (core/status.hpp); link the LinkBits below; holds the hold steps the
 // firmware ran for this frame (missed ticks and rejected frames); cycles the step's time counter
-// (see firmware/app/main.cpp: SysTick counts of QEMU's instruction-counted virtual clock).
+// (see firmware/app/main.cpp: SysTick counts of QEMU's instruction-counted virtual clock). The
+// reply to the stop request (seq 0xFFFFFFFF) carries the stack's high-water mark [B] in cycles.
 //
 // CRC-16/CCITT-FALSE (polynomial 0x1021, initial 0xFFFF, no reflection, check value 0x29B1 for
 // "123456789"), computed bit by bit: written here because the frame needs one definition that

@@ -107,6 +107,7 @@ class Qemu {
   }
   Qemu(const Qemu&) = delete;
   Qemu& operator=(const Qemu&) = delete;
+  long stack_bytes = -1;  ///< the firmware's stack high-water mark [B] (after stop())
 
   void send(const std::uint8_t* p, std::size_t n) {
     while (n > 0) {
@@ -135,11 +136,18 @@ class Qemu {
       len_ = std::size_t(n);
     }
   }
-  /// Sends the stop frame and waits for QEMU's exit; its exit code (-1 on a time-out).
+  /// Sends the stop frame and waits for QEMU's exit; its exit code (-1 on a time-out). The
+  /// firmware's last reply gives its stack high-water mark (stack_bytes).
   int stop() {
     std::uint8_t f[pil::kRequestBytes];
     pil::encode(pil::Request{nanfsmc::app::kStopSeq, 0, 0}, f);
     send(f, sizeof f);
+    pil::Reply r;
+    while (receive(r, 5000))
+      if (r.seq == nanfsmc::app::kStopSeq) {
+        stack_bytes = long(r.cycles);
+        break;
+      }
     for (int i = 0; i < 500; ++i) {
       int st = 0;
       if (waitpid(pid_, &st, WNOHANG) == pid_) {
@@ -282,6 +290,7 @@ int run_loop(const Options& o) {
               median(instr), median(instr_late), imax, o.shift, per_count);
   std::printf("  step at 1 instruction per cycle and 200 MHz: median %.2f us = %.3f %% of the 10 ms period (max %.3f %%)\n",
               median(instr_late) / 200.0, median(instr_late) / 200.0 / 100.0, imax / 200.0 / 100.0);
+  std::printf("  firmware stack high-water mark: %ld B\n", q.stack_bytes);
   std::printf("  wall time %.2f s (%.1f us per PIL sample)\n", wall, 1e6 * wall / double(p.size()));
   if (!o.csv.empty()) {
     std::ofstream f(o.csv);
