@@ -59,7 +59,7 @@ if(NANFSMC_ARM_GXX AND NANFSMC_QEMU_ARM)
   file(GLOB_RECURSE _nanfsmc_pil_deps CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/nanfsmc/*.hpp
        ${PROJECT_SOURCE_DIR}/firmware/app/* ${PROJECT_SOURCE_DIR}/firmware/pil/frame.hpp)
   set(_nanfsmc_pil_elf ${CMAKE_BINARY_DIR}/pil/pil_app.elf)
-  add_custom_command(OUTPUT ${_nanfsmc_pil_elf}
+  add_custom_command(OUTPUT ${_nanfsmc_pil_elf} ${CMAKE_BINARY_DIR}/pil/board_app.elf
     COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/pil_firmware.sh ${CMAKE_BINARY_DIR}/pil
     DEPENDS ${_nanfsmc_pil_deps} ${PROJECT_SOURCE_DIR}/scripts/pil_firmware.sh ${PROJECT_SOURCE_DIR}/firmware/startup.cpp
             ${PROJECT_SOURCE_DIR}/firmware/f2d.cpp ${PROJECT_SOURCE_DIR}/firmware/link.ld
@@ -70,6 +70,12 @@ if(NANFSMC_ARM_GXX AND NANFSMC_QEMU_ARM)
       COMMAND pil_host --qemu ${NANFSMC_QEMU_ARM} --elf ${_nanfsmc_pil_elf} --test ${_t})
     set_tests_properties(pil_${_t} PROPERTIES LABELS pil TIMEOUT 600)
   endforeach()
+  # The same control task driven by the SysTick interrupt (firmware/app/board_main.cpp): 3000 ticks,
+  # exit 0 when every command stayed in [0, 12] V and the level reached the reference.
+  add_test(NAME pil_board
+    COMMAND ${NANFSMC_QEMU_ARM} -M mps2-an386 -cpu cortex-m4 -display none -monitor none -serial null
+            -semihosting -icount shift=4,sleep=off -kernel ${CMAKE_BINARY_DIR}/pil/board_app.elf)
+  set_tests_properties(pil_board PROPERTIES LABELS pil TIMEOUT 120)
 else()
   add_test(NAME pil_skipped COMMAND ${CMAKE_COMMAND} -E echo
     "pil: arm-none-eabi-g++ or qemu-system-arm not found (Debian: gcc-arm-none-eabi qemu-system-arm; scripts/setup.sh test installs them); skipped")

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The 100 Hz control task: read the sample, step(), write the command. tick() is what a 10 ms
-// timer interrupt calls on a board; without a sample (MeasurementSource::read false) the step is
+// timer interrupt calls on a board (board_main.cpp: the SysTick handler); without a sample (MeasurementSource::read false) the step is
 // taken with a NaN measurement, which the controller rejects: it holds its last command, and after
 // the guard's hold time-out it gives the safe command (core/step_guard.hpp). So a missing sample
 // is handled by the same code, with the same numbers, as on the desktop.
