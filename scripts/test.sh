@@ -21,7 +21,7 @@ stage configure "CMake configure of $build" \
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DNANFSMC_BUILD_TESTS=ON -DNANFSMC_BUILD_EXAMPLES=ON -DNANFSMC_BUILD_BENCHMARKS=ON \
   -DNANFSMC_BUILD_PYTHON=OFF -DNANFSMC_PYTHON="$py"
-stage build "C++ tests, examples and benchmarks (first build: about 6 min on 2 cores)" \
+stage build "C++ tests, examples, benchmarks and FMUs (first build: about 6 min on 2 cores)" \
   cmake --build "$build" -j 2
 stage module "pip install . (builds the pybind11 module, about 3 min the first time; skipped when unchanged)" \
   bash scripts/install_package.sh
@@ -40,6 +40,7 @@ fi
 stage_soft docs "the documentation site: Doxygen, Sphinx (-W), doctests, internal links, headless Chromium" \
   bash scripts/docs.sh || status=1
 export NANFSMC_CPP_REPRODUCTION="$build/examples/02_paper_reproduction"
+export NANFSMC_FMU_DIR="$build/fmu"  # the controller FMUs of the C++ build (tests/python/test_fmu.py)
 stage_soft pytest "the Python suite (pytest)" \
   "$py" -m pytest -q tests/python || status=1
 stage_summary

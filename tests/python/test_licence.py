@@ -11,6 +11,8 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 SPDX = "SPDX-License-Identifier: BSD-3-Clause"
 SOURCE_SUFFIXES = {".hpp", ".cpp", ".h", ".c", ".py", ".sh", ".cmake", ".in", ".ld", ".toml"}
 GENERATED = ("python/nanfsmc/_core/",)  # the stubs, written by scripts/gen_stubs.py
+# the FMI 2.0 standard headers, vendored with their own (2-clause BSD) licence file
+VENDORED = ("fmu/third_party/",)
 
 
 def test_metadata_carries_the_licence():
@@ -33,7 +35,7 @@ def test_every_source_file_names_its_licence():
     for rel in _tracked():
         path = ROOT / rel
         is_source = path.suffix in SOURCE_SUFFIXES or path.name == "CMakeLists.txt"
-        if not is_source or rel.startswith(GENERATED) or "/corpus/" in rel or not path.is_file():
+        if not is_source or rel.startswith(GENERATED) or rel.startswith(VENDORED) or "/corpus/" in rel or not path.is_file():
             continue
         head = path.read_text(encoding="utf-8", errors="replace").splitlines()[:3]
         if not any(SPDX in line for line in head):

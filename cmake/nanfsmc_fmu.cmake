@@ -1,0 +1,110 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# nanfsmc_add_fmu(<name> CONTROLLER <nanfsmc|ansmc|pid|C++ type> [PRESET <C++ expression>]
+#                 [INCLUDE <header>] [DESCRIPTION <text>] [OUTPUT_UNIT <unit>] [COMMAND_UNIT <unit>]
+#                 [STEP_SIZE <s>] [STOP_TIME <s>] [OUTPUT_DIRECTORY <dir>])
+# Builds <dir>/<name>.fmu (default dir: ${CMAKE_BINARY_DIR}/fmu), an FMI 2.0 co-simulation FMU of
+# one SISO controller with binaries for this platform. CONTROLLER nanfsmc / ansmc / pid take the
+# paper's controller type and preset (presets/paper.hpp); any other CONTROLLER is a C++ controller
+# type (nanfsmc::Nanfsmc<double, N, B>, nanfsmc::Ansmc<double, N>, nanfsmc::Pid<double>) and then
+# PRESET (an expression of its Params type) and INCLUDE (the header declaring it) are required.
+# modelDescription.xml is written at build time by <name>_describe from the controller's field
+# table: every parameter is declared once, in studies/params.hpp. Targets: <name> (the shared
+# library), <name>_describe, <name>_fmu (the archive, part of ALL). Needs nanfsmc::studies.
+set(_NANFSMC_FMU_SOURCE_DIR "${CMAKE_CURRENT_LIST_DIR}/../fmu" CACHE INTERNAL "")
+set(_NANFSMC_FMU_VERSION "${PROJECT_VERSION}" CACHE INTERNAL "")
+
+function(nanfsmc_add_fmu name)
+  cmake_parse_arguments(F "" "CONTROLLER;PRESET;INCLUDE;DESCRIPTION;OUTPUT_UNIT;COMMAND_UNIT;STEP_SIZE;STOP_TIME;OUTPUT_DIRECTORY" "" ${ARGN})
+  if(NOT F_CONTROLLER)
+    message(FATAL_ERROR "nanfsmc_add_fmu(${name}): CONTROLLER is required")
+  endif()
+  set(_include "nanfsmc/presets/paper.hpp")
+  if(F_CONTROLLER STREQUAL "nanfsmc")
+    set(_controller "nanfsmc::paper::NanfsmcController<double>")
+    set(_preset "nanfsmc::paper::nanfsmc<double>()")
+  elseif(F_CONTROLLER STREQUAL "ansmc")
+    set(_controller "nanfsmc::paper::AnsmcController<double>")
+    set(_preset "nanfsmc::paper::ansmc<double>()")
+  elseif(F_CONTROLLER STREQUAL "pid")
+    set(_controller "nanfsmc::Pid<double>")
+    set(_preset "nanfsmc::paper::pid<double>(1)")
+  else()
+    if(NOT F_PRESET OR NOT F_INCLUDE)
+      message(FATAL_ERROR "nanfsmc_add_fmu(${name}): CONTROLLER ${F_CONTROLLER} (a C++ type) needs PRESET and INCLUDE")
+    endif()
+    set(_controller "${F_CONTROLLER}")
+  endif()
+  if(F_PRESET)
+    set(_preset "${F_PRESET}")
+  endif()
+  if(F_INCLUDE)
+    set(_include "${F_INCLUDE}")
+  endif()
+  set(_description "${F_DESCRIPTION}")
+  if(NOT _description)
+    set(_description "nanfsmc ${F_CONTROLLER} controller (${_preset})")
+  endif()
+  foreach(_v OUTPUT_UNIT:cm COMMAND_UNIT:V STEP_SIZE:0.01 STOP_TIME:800)
+    string(REPLACE ":" ";" _kv "${_v}")
+    list(GET _kv 0 _k)
+    list(GET _kv 1 _default)
+    string(TOLOWER "${_k}" _lk)
+    set(_${_lk} "${F_${_k}}")
+    if("${_${_lk}}" STREQUAL "")
+      set(_${_lk} "${_default}")
+    endif()
+  endforeach()
+  set(_out "${F_OUTPUT_DIRECTORY}")
+  if(NOT _out)
+    set(_out "${CMAKE_BINARY_DIR}/fmu")
+  endif()
+  # The FMI platform folder (FMI 2.0, Sec. 2.4.1).
+  if(CMAKE_SYSTEM_NAME STREQUAL "Windows")
+    set(_platform win)
+  elseif(CMAKE_SYSTEM_NAME STREQUAL "Darwin")
+    set(_platform darwin)
+  else()
+    set(_platform linux)
+  endif()
+  if(CMAKE_SIZEOF_VOID_P EQUAL 8)
+    string(APPEND _platform 64)
+  else()
+    string(APPEND _platform 32)
+  endif()
+  # A name-based UUID: the same FMU definition gets the same GUID in every build.
+  string(UUID _guid NAMESPACE 6ba7b811-9dad-11d1-80b4-00c04fd430c8
+         NAME "nanfsmc;${_NANFSMC_FMU_VERSION};${name};${_controller};${_preset}" TYPE SHA1)
+  set(PROJECT_VERSION "${_NANFSMC_FMU_VERSION}")
+  set(_gen "${CMAKE_CURRENT_BINARY_DIR}/${name}_fmu")
+  set(_stage "${_gen}/stage")
+  configure_file("${_NANFSMC_FMU_SOURCE_DIR}/src/config.hpp.in" "${_gen}/fmu_config.hpp" @ONLY)
+
+  set(_src "${_NANFSMC_FMU_SOURCE_DIR}/src")
+  add_library(${name} SHARED "${_src}/fmu.cpp")
+  add_executable(${name}_describe "${_src}/describe.cpp")
+  foreach(_t ${name} ${name}_describe)
+    target_include_directories(${_t} PRIVATE "${_gen}" "${_src}")
+    target_include_directories(${_t} SYSTEM PRIVATE "${_NANFSMC_FMU_SOURCE_DIR}/third_party/fmi2")
+    target_link_libraries(${_t} PRIVATE nanfsmc::studies)
+    target_compile_options(${_t} PRIVATE ${NANFSMC_WARNINGS})
+  endforeach()
+  # <modelIdentifier>.so with only the fmi2* functions exported.
+  set_target_properties(${name} PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                        LIBRARY_OUTPUT_DIRECTORY "${_stage}/binaries/${_platform}"
+                        RUNTIME_OUTPUT_DIRECTORY "${_stage}/binaries/${_platform}")
+  set_target_properties(${name} PROPERTIES NANFSMC_FMU_GUID "${_guid}" NANFSMC_FMU_FILE "${_out}/${name}.fmu")
+  # the study layer is a static library built with default visibility: keep its symbols inside
+  if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    target_link_options(${name} PRIVATE "LINKER:--exclude-libs,ALL")
+  endif()
+  add_custom_command(OUTPUT "${_out}/${name}.fmu"
+    COMMAND "$<TARGET_FILE:${name}_describe>" "${_stage}/modelDescription.xml"
+    COMMAND "${CMAKE_COMMAND}" -E make_directory "${_out}" "${_stage}/documentation"
+    COMMAND "${CMAKE_COMMAND}" -E copy "${_NANFSMC_FMU_SOURCE_DIR}/third_party/fmi2/LICENSE.txt"
+            "${_stage}/documentation/fmi2_headers_LICENSE.txt"
+    COMMAND "${CMAKE_COMMAND}" -E chdir "${_stage}" "${CMAKE_COMMAND}" -E tar cf "${_out}/${name}.fmu" --format=zip
+            modelDescription.xml binaries documentation
+    DEPENDS ${name} ${name}_describe
+    COMMENT "FMU ${_out}/${name}.fmu" VERBATIM)
+  add_custom_target(${name}_fmu ALL DEPENDS "${_out}/${name}.fmu")
+endfunction()

@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# The FMI 2.0 co-simulation FMUs of the paper's controllers, in ${CMAKE_BINARY_DIR}/fmu/:
+# nanfsmc_paper.fmu, ansmc_paper.fmu, pid_paper.fmu (tests/python/test_fmu.py runs them in FMPy).
+# cmake/nanfsmc_fmu.cmake's nanfsmc_add_fmu() builds one for any other preset.
+include("${PROJECT_SOURCE_DIR}/cmake/nanfsmc_fmu.cmake")
+nanfsmc_add_fmu(nanfsmc_paper CONTROLLER nanfsmc
+                DESCRIPTION "NANFSMC of the coupled tank, the paper's preset (Sec. III-IV): level [cm] -> pump [V]")
+nanfsmc_add_fmu(ansmc_paper CONTROLLER ansmc
+                DESCRIPTION "ANSMC of the coupled tank, the paper's preset (fixed delta_bar): level [cm] -> pump [V]")
+nanfsmc_add_fmu(pid_paper CONTROLLER pid
+                DESCRIPTION "PID of Eq. (31), Table II case 1: level [cm] -> pump [V]")

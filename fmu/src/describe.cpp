@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Writes the FMU's modelDescription.xml (FMI 2.0, co-simulation) from the variable list of
+// model.hpp, i.e. from the controller's field table: no parameter is written down twice.
+//   <name>_describe modelDescription.xml
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "fmu_config.hpp"
+#include "model.hpp"
+
+namespace {
+using namespace nanfsmc::fmu;
+
+std::string xml(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+std::string number(double x) {
+  if (std::isinf(x)) return x > 0 ? "INF" : "-INF";
+  if (std::isnan(x)) return "NaN";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+const char* causality(Causality c) {
+  return c == Causality::parameter ? "parameter" : c == Causality::input ? "input" : "output";
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s modelDescription.xml\n", argv[0]);
+    return 2;
+  }
+  using C = config::Controller;
+  const auto preset = config::preset();
+  const auto vars = variables<C>(preset, config::kOutputUnit, config::kCommandUnit);
+  const auto& fields = Traits<C>::table().fields();
+  std::ostringstream o;
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"" << config::kModelIdentifier << "\" guid=\"" << config::kGuid
+    << "\"\n  description=\"" << xml(config::kDescription) << "\" generationTool=\"nanfsmc " << config::kVersion
+    << "\" version=\"" << config::kVersion << "\"\n  variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">\n"
+    << "  <CoSimulation modelIdentifier=\"" << config::kModelIdentifier
+    << "\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\"/>\n";
+  std::set<std::string> units;
+  for (const auto& v : vars)
+    if (!v.unit.empty()) units.insert(v.unit);
+  o << "  <UnitDefinitions>\n";
+  for (const auto& u : units) o << "    <Unit name=\"" << xml(u) << "\"/>\n";
+  o << "  </UnitDefinitions>\n  <TypeDefinitions>\n";
+  std::set<int> enums;
+  for (const auto& v : vars)
+    if (v.type == Type::enumeration && enums.insert(v.field).second) {
+      const auto& f = fields[std::size_t(v.field)];
+      o << "    <SimpleType name=\"" << f.name << "\">\n      <Enumeration>\n";
+      for (std::size_t w = 0; w < f.words.size(); ++w)
+        o << "        <Item name=\"" << xml(f.words[w]) << "\" value=\"" << w + 1 << "\"/>\n";
+      o << "      </Enumeration>\n    </SimpleType>\n";
+    }
+  o << "  </TypeDefinitions>\n"
+    << "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"invalid parameters, calls in the wrong state\"/>\n"
+    << "  </LogCategories>\n"
+    << "  <DefaultExperiment startTime=\"0\" stopTime=\"" << number(config::kStopTime) << "\" stepSize=\""
+    << number(config::kStepSize) << "\"/>\n  <ModelVariables>\n";
+  std::vector<int> outputs;
+  for (std::size_t k = 0; k < vars.size(); ++k) {
+    const auto& v = vars[k];
+    const bool param = v.causality == Causality::parameter;
+    const char* variability = param ? "fixed" : (v.causality == Causality::input && v.type == Type::real) ? "continuous" : "discrete";
+    if (v.causality == Causality::output) outputs.push_back(int(k) + 1);
+    o << "    <ScalarVariable name=\"" << xml(v.name) << "\" valueReference=\"" << k << "\" causality=\"" << causality(v.causality)
+      << "\" variability=\"" << variability << "\"";
+    if (param) o << " initial=\"exact\"";
+    o << "\n      description=\"" << xml(v.description) << "\">\n      ";
+    const bool start = v.causality != Causality::output;
+    switch (v.type) {
+      case Type::real:
+        o << "<Real";
+        if (!v.unit.empty()) o << " unit=\"" << xml(v.unit) << "\"";
+        if (start) o << " start=\"" << number(v.start) << "\"";
+        break;
+      case Type::integer:
+        o << "<Integer";
+        if (start) o << " start=\"" << number(v.start) << "\"";
+        break;
+      case Type::boolean:
+        o << "<Boolean";
+        if (start) o << " start=\"" << (v.start != 0 ? "true" : "false") << "\"";
+        break;
+      case Type::enumeration:
+        o << "<Enumeration declaredType=\"" << fields[std::size_t(v.field)].name << "\" start=\"" << number(v.start) << "\"";
+        break;
+    }
+    o << "/>\n    </ScalarVariable>\n";
+  }
+  o << "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n";
+  for (int i : outputs) o << "      <Unknown index=\"" << i << "\"/>\n";
+  o << "    </Outputs>\n    <InitialUnknowns>\n";
+  for (int i : outputs) o << "      <Unknown index=\"" << i << "\"/>\n";
+  o << "    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n";
+  std::ofstream out(argv[1], std::ios::binary);
+  out << o.str();
+  return out.good() ? 0 : 1;
+}

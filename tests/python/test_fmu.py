@@ -1,0 +1,310 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The controller FMUs (fmu/, built by the C++ build into build/fmu/) in FMPy: fmpy's validator
+finds no problem, every parameter of the field table is an FMI parameter with the Python keyword's
+default as its start value, the FMU stepped on nf.simulate's measurements gives nf.simulate's
+commands on both paper benchmarks, and the FMI boundary refuses bad input cleanly.
+
+The FMUs are looked up in $NANFSMC_FMU_DIR (scripts/test.sh sets it to its build dir's fmu/), else
+in build/fmu/ of this tree; the tests skip when they were not built (no C++ build yet)."""
+import ctypes
+import math
+import os
+import pathlib
+
+import numpy as np
+import pytest
+
+import nanfsmc as nf
+
+fmpy = pytest.importorskip("fmpy")
+from fmpy.fmi1 import FMICallException  # noqa: E402
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE  # noqa: E402
+from fmpy.fmi2 import defaultCallbacks  # noqa: E402
+from fmpy.validation import validate_fmu  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+FMU_DIR = pathlib.Path(os.environ.get("NANFSMC_FMU_DIR") or ROOT / "build" / "fmu")
+NAMES = {"nanfsmc_paper": nf.Nanfsmc, "ansmc_paper": nf.Ansmc, "pid_paper": lambda **kw: nf.Pid(**kw)}
+FAULT = int(nf.Status.measurement_invalid)
+
+
+def fmu_path(name):
+    path = FMU_DIR / f"{name}.fmu"
+    if not path.is_file():
+        pytest.skip(f"{path} not built (the C++ build makes it: cmake --build build --target {name}_fmu)")
+    return path
+
+
+class Controller:
+    """One instance of a controller FMU through FMPy, its log messages in `messages`."""
+
+    _extracted = {}
+
+    def __init__(self, name, instance="c", start=True):
+        path = fmu_path(name)
+        if name not in Controller._extracted:
+            Controller._extracted[name] = (fmpy.read_model_description(str(path)), fmpy.extract(str(path)))
+        self.md, unzipdir = Controller._extracted[name]
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+
+        def logger(env, instance_name, status, category, message):
+            self.messages.append(message.decode())
+
+        # FMPy's proxy formats the printf message before it calls the Python logger
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+        self.callbacks.allocateMemory = defaultCallbacks.allocateMemory
+        self.callbacks.freeMemory = defaultCallbacks.freeMemory
+        from fmpy.logging import addLoggerProxy
+
+        addLoggerProxy(ctypes.byref(self.callbacks))
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=unzipdir,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance)
+        self.fmu.instantiate(callbacks=self.callbacks)
+        self._in = (ctypes.c_uint * 2)(self.vr["reference"], self.vr["measurement"])
+        self._out = (ctypes.c_uint * 1)(self.vr["command"])
+        self._values = (ctypes.c_double * 2)()
+        self._command = (ctypes.c_double * 1)()
+        self.t = 0.0
+        if start:
+            self.start()
+
+    def start(self, **params):
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        self.set(**params)
+        self.fmu.exitInitializationMode()
+
+    def set(self, **params):
+        for key, value in params.items():
+            var = next(v for v in self.md.modelVariables if v.name == key)
+            if var.type == "Real":
+                self.fmu.setReal([var.valueReference], [value])
+            elif var.type == "Boolean":
+                self.fmu.setBoolean([var.valueReference], [value])
+            else:
+                self.fmu.setInteger([var.valueReference], [value])
+
+    def step(self, reference, measurement, h=0.01):
+        """Sets the inputs, steps h, returns the command (raw ctypes calls: fast enough for 80,000 steps)."""
+        self._values[0], self._values[1] = reference, measurement
+        f = self.fmu
+        f.fmi2SetReal(f.component, self._in, 2, self._values)
+        f.fmi2DoStep(f.component, self.t, h, 1)
+        self.t += h
+        f.fmi2GetReal(f.component, self._out, 1, self._command)
+        return self._command[0]
+
+    def real(self, name):
+        return self.fmu.getReal([self.vr[name]])[0]
+
+    def status(self):
+        return self.fmu.getInteger([self.vr["status"]])[0]
+
+    def free(self):
+        self.fmu.freeInstance()
+
+
+@pytest.mark.parametrize("name", sorted(NAMES))
+def test_fmpy_validates_the_fmu(name):
+    assert validate_fmu(str(fmu_path(name))) == []
+
+
+@pytest.mark.parametrize("name", sorted(NAMES))
+def test_every_keyword_is_a_parameter_with_the_preset_as_start(name):
+    md = fmpy.read_model_description(str(fmu_path(name)))
+    params = {v.name: v for v in md.modelVariables if v.causality == "parameter"}
+    preset = NAMES[name]().params
+    for key, value in preset.items():
+        values = np.ravel(np.asarray(value.value if hasattr(value, "value") else value, dtype=object))
+        names = [key] if values.size == 1 else [f"{key}[{i}]" for i in range(values.size)]
+        for n, x in zip(names, values):
+            assert n in params, f"{name}: keyword {n} is no FMI parameter"
+            var = params[n]
+            assert var.description, n
+            if var.type == "Enumeration":
+                items = [item.name for item in var.declaredType.items]
+                assert items[int(var.start) - 1] == str(x), n
+            elif var.type == "Boolean":
+                assert (var.start in (True, "true")) == bool(x), n
+            else:
+                assert float(var.start) == float(x) or (math.isnan(float(x)) and math.isnan(float(var.start))), n
+    assert len(params) == sum(np.size(np.asarray(v, dtype=object)) for v in preset.values())
+
+
+def _replay(name, trace, **params):
+    """Steps the FMU on the trace's references and measurements (what the controller saw)."""
+    c = Controller(name, start=False)
+    c.start(**params)
+    ref = np.ravel(trace.reference)
+    meas = np.ravel(trace.output_measured)
+    out = np.array([c.step(r, y) for r, y in zip(ref, meas)])
+    c.free()
+    return out
+
+
+@pytest.mark.parametrize("benchmark", [1, 2])
+@pytest.mark.parametrize("name", sorted(NAMES))
+def test_fmu_commands_equal_simulate_on_the_paper_benchmarks(name, benchmark):
+    rig = nf.paper_rig(1.75, 0.55, seed=1)  # the calibrated rig: delay and sensor noise
+    trace = nf.simulate(nf.CoupledTank(), NAMES[name](), nf.benchmark(benchmark), rig)
+    out = _replay(name, trace)
+    expected = np.ravel(trace.command)
+    assert out.shape == expected.shape == (80000,)
+    np.testing.assert_allclose(out, expected, rtol=0, atol=1e-12)
+    assert np.ptp(expected) > 1  # the loop did move
+
+
+def test_fmu_parameters_set_through_fmi_equal_the_python_keywords():
+    kw = dict(k1=0.2, Q_inv=0.02, clip_normalized=True)
+    trace = nf.simulate(nf.CoupledTank(), nf.Nanfsmc(form="continuous", **kw), nf.benchmark(2), nf.paper_rig(1.75, 0.55, seed=2))
+    out = _replay("nanfsmc_paper", trace, form=2, **kw)
+    np.testing.assert_allclose(out, np.ravel(trace.command), rtol=0, atol=1e-12)
+
+
+def test_diagnostics_outputs_equal_the_trace():
+    trace = nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), nf.benchmark(1), nf.paper_rig())
+    c = Controller("nanfsmc_paper")
+    for k in range(0, 3000):
+        c.step(trace.reference[k], trace.output_measured[k])
+    for key in ("u_hat", "u_sd", "delta_bar"):
+        assert c.real(f"diagnostics.{key}") == pytest.approx(np.ravel(getattr(trace, key))[2999], abs=1e-12)
+    c.free()
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+@pytest.mark.parametrize("which", ["measurement", "reference"])
+def test_non_finite_input_holds_the_command_and_sets_the_status(which, bad):
+    a, b = Controller("nanfsmc_paper", "a"), Controller("nanfsmc_paper", "b")
+    for k in range(500):
+        a.step(10.0, 0.01 * k)
+        b.step(10.0, 0.01 * k)
+    held = a.real("command")
+    u = a.step(bad, 5.0) if which == "reference" else a.step(10.0, bad)
+    assert u == held and math.isfinite(u)
+    bit = nf.Status.reference_invalid if which == "reference" else nf.Status.measurement_invalid
+    assert a.status() & int(bit)
+    # the rejected sample left the state untouched: a and b go on alike
+    for k in range(500, 700):
+        assert a.step(10.0, 0.01 * k) == b.step(10.0, 0.01 * k)
+    assert a.status() & FAULT == 0
+    a.free()
+    b.free()
+
+
+def test_invalid_parameter_is_refused_by_set_real_naming_it():
+    c = Controller("nanfsmc_paper", start=False)
+    c.fmu.setupExperiment(startTime=0.0)
+    c.fmu.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        c.set(k1=-1.0)
+    assert any("k1" in m and "-1" in m for m in c.messages), c.messages
+    assert c.real("k1") == 0.1  # unchanged
+    with pytest.raises(FMICallException):
+        c.set(**{"rho[3]": 0.0})
+    assert any("rho[3] = 0" in m for m in c.messages), c.messages
+    with pytest.raises(FMICallException):
+        c.set(form=7)
+    assert any("form" in m and "7" in m for m in c.messages), c.messages
+    c.fmu.exitInitializationMode()  # the preset is still valid
+    assert math.isfinite(c.step(10.0, 0.0))
+    c.free()
+
+
+def test_invalid_combination_is_refused_at_initialization():
+    c = Controller("nanfsmc_paper", start=False)
+    c.fmu.setupExperiment(startTime=0.0)
+    c.fmu.enterInitializationMode()
+    c.set(gamma=1.0, b_lower=1e-160)  # each valid; gamma / (2 b_lower^2) overflows
+    with pytest.raises(FMICallException):
+        c.fmu.exitInitializationMode()
+    assert any("invalid parameter gamma = 1" in m and "overflows" in m for m in c.messages), c.messages
+    c.set(b_lower=1.0)
+    c.fmu.exitInitializationMode()
+    assert math.isfinite(c.step(10.0, 0.0))
+    c.free()
+
+
+def test_calls_in_the_wrong_state_return_an_error():
+    c = Controller("pid_paper", start=False)
+    with pytest.raises(FMICallException):
+        c.fmu.doStep(0.0, 0.01)  # before initialization
+    with pytest.raises(FMICallException):
+        c.fmu.getReal([c.vr["command"]])
+    with pytest.raises(FMICallException):
+        c.fmu.exitInitializationMode()
+    c.start()
+    with pytest.raises(FMICallException):
+        c.fmu.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        c.set(kp=2.0)  # a fixed parameter after initialization
+    with pytest.raises(FMICallException):
+        c.fmu.setReal([c.vr["command"]], [1.0])  # an output
+    with pytest.raises(FMICallException):
+        c.fmu.setReal([123456], [1.0])  # no such variable
+    assert math.isfinite(c.step(10.0, 0.0))
+    c.fmu.terminate()
+    with pytest.raises(FMICallException):
+        c.fmu.doStep(0.01, 0.01)
+    assert any("not allowed in state" in m for m in c.messages), c.messages
+    c.fmu.reset()  # back to instantiated, the preset
+    c.start()
+    assert math.isfinite(c.step(10.0, 0.0))
+    c.free()
+
+
+def test_two_instances_are_independent():
+    a, b, alone = Controller("nanfsmc_paper", "a", start=False), Controller("nanfsmc_paper", "b"), Controller("nanfsmc_paper", "alone")
+    a.start(k1=0.3)
+    ua, ub, ualone = [], [], []
+    for k in range(2000):
+        y = 10 * (1 - math.exp(-k / 800))
+        ua.append(a.step(15.0, y))
+        ub.append(b.step(15.0, y))
+    for k in range(2000):
+        y = 10 * (1 - math.exp(-k / 800))
+        ualone.append(alone.step(15.0, y))
+    assert ub == ualone
+    assert ua != ub
+    for c in (a, b, alone):
+        c.free()
+
+
+def test_fmu_state_get_set_and_serialize():
+    c = Controller("nanfsmc_paper")
+    ys = [10 * (1 - math.exp(-k / 900)) for k in range(3000)]
+    for y in ys[:1500]:
+        c.step(12.0, y)
+    state = c.fmu.getFMUstate()
+    first = [c.step(12.0, y) for y in ys[1500:]]
+    c.fmu.setFMUstate(state)
+    c.t = 15.0
+    assert [c.step(12.0, y) for y in ys[1500:]] == first
+    data = c.fmu.serializeFMUstate(state)
+    other = Controller("nanfsmc_paper", "other")
+    restored = other.fmu.deSerializeFMUstate(data)
+    other.fmu.setFMUstate(restored)
+    other.t = 15.0
+    assert [other.step(12.0, y) for y in ys[1500:]] == first
+    bad = bytes(data[:-8])
+    with pytest.raises(FMICallException):
+        other.fmu.deSerializeFMUstate(bad)
+    c.fmu.freeFMUstate(state)
+    other.fmu.freeFMUstate(restored)
+    c.free()
+    other.free()
+
+
+@pytest.mark.parametrize("benchmark", ["1", "2"])
+def test_closed_loop_example_equals_simulate(benchmark):
+    """examples/fmu/fmpy_closed_loop.py (docs/howto/fmu.md): the FMU and nanfsmc's tank in a loop
+    run by FMPy give nf.simulate's commands to 1e-12 V (it exits 1 otherwise)."""
+    import subprocess
+    import sys
+
+    path = fmu_path("nanfsmc_paper")
+    r = subprocess.run([sys.executable, str(ROOT / "examples" / "fmu" / "fmpy_closed_loop.py"), str(path), benchmark],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "max |u_FMU - u_simulate|" in r.stdout
