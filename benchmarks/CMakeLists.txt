@@ -17,3 +17,14 @@ if(FUZZYLITE_FOUND)
 else()
   message(STATUS "nanfsmc: fuzzylite not found (libfuzzylite-dev), bench_step runs without the fuzzylite peer")
 endif()
+
+# The NANFSMC FMU's sample (fmi2SetReal, fmi2DoStep, fmi2GetReal through dlopen) against step().
+if(TARGET nanfsmc_paper)
+  add_executable(bench_fmu bench_fmu.cpp)
+  target_link_libraries(bench_fmu PRIVATE nanfsmc::nanfsmc benchmark::benchmark ${CMAKE_DL_LIBS})
+  target_include_directories(bench_fmu SYSTEM PRIVATE "${PROJECT_SOURCE_DIR}/fmu/third_party/fmi2")
+  get_target_property(_nanfsmc_fmu_guid nanfsmc_paper NANFSMC_FMU_GUID)
+  target_compile_definitions(bench_fmu PRIVATE "NANFSMC_FMU_LIBRARY=\"$<TARGET_FILE:nanfsmc_paper>\""
+                                               "NANFSMC_FMU_GUID=\"{${_nanfsmc_fmu_guid}}\"")
+  add_dependencies(bench_fmu nanfsmc_paper)
+endif()

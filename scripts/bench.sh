@@ -247,6 +247,14 @@ if any(os.path.exists(p) for p, _ in pyloops):
 if fw and os.path.exists(fw):
     firmware_section(P, json.load(open(fw)))
 
+# the FMU section is written by benchmarks/fmu_overhead.py: kept as it is
+fmu_title = "## FMU: one sample through FMI 2.0"
+old_md = open(os.path.join("docs", "benchmarks.md")).read() if os.path.exists(os.path.join("docs", "benchmarks.md")) else ""
+if fmu_title in old_md:
+    fmu_rest = old_md[old_md.index(fmu_title):]
+    fmu_end = fmu_rest.find("\n## ", 1)
+    lines += [""] + (fmu_rest if fmu_end < 0 else fmu_rest[:fmu_end]).rstrip("\n").split("\n")
+
 with open(os.path.join("docs", "benchmarks.md"), "w") as f:
     f.write("\n".join(lines) + "\n")
 allj = {"medians_ns": {t: runs[t][0] for t in runs}, "context": {t: runs[t][1] for t in runs}}
