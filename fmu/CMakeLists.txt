@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The FMI 2.0 co-simulation FMUs of the paper's controllers, in ${CMAKE_BINARY_DIR}/fmu/:
-# nanfsmc_paper.fmu, ansmc_paper.fmu, pid_paper.fmu (tests/python/test_fmu.py runs them in FMPy).
+# nanfsmc_paper.fmu, ansmc_paper.fmu, pid_paper.fmu and the quadruple tank's mimo_nanfsmc_qts.fmu
+# (tests/python/test_fmu.py runs them in FMPy).
 # cmake/nanfsmc_fmu.cmake's nanfsmc_add_fmu() builds one for any other preset.
 include("${PROJECT_SOURCE_DIR}/cmake/nanfsmc_fmu.cmake")
 nanfsmc_add_fmu(nanfsmc_paper CONTROLLER nanfsmc
@@ -9,3 +10,9 @@ nanfsmc_add_fmu(ansmc_paper CONTROLLER ansmc
                 DESCRIPTION "ANSMC of the coupled tank, the paper's preset (fixed delta_bar): level [cm] -> pump [V]")
 nanfsmc_add_fmu(pid_paper CONTROLLER pid
                 DESCRIPTION "PID of Eq. (31), Table II case 1: level [cm] -> pump [V]")
+nanfsmc_add_fmu(mimo_nanfsmc_qts
+                CONTROLLER "nanfsmc::qts::NanfsmcController<double>"
+                INCLUDE "nanfsmc/presets/quadruple_tank.hpp"
+                PRESET "nanfsmc::qts::nanfsmc<double>(nanfsmc::QtsSetting::minimum_phase)"
+                STOP_TIME 1800
+                DESCRIPTION "MIMO NANFSMC of the quadruple tank, setting P- (two channels): levels h1, h2 [cm] -> pumps [V]")

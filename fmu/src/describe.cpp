@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   using C = config::Controller;
   const auto preset = config::preset();
   const auto vars = variables<C>(preset, config::kOutputUnit, config::kCommandUnit);
-  const auto& fields = Traits<C>::table().fields();
+  const auto& fields = table<Traits<C>::Channel>().fields();
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"" << config::kModelIdentifier << "\" guid=\"" << config::kGuid

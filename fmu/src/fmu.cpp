@@ -27,6 +27,8 @@ using namespace nanfsmc::fmu;
 using C = config::Controller;
 using T = Traits<C>;
 using Params = typename C::Params;
+using Channel = typename T::Channel;
+const studies::FieldTable<typename Channel::Params>& fields() { return table<Channel>(); }
 
 enum class Mode { instantiated, initialization, step_complete, terminated };
 const char* mode_name(Mode m) {
@@ -84,16 +86,57 @@ constexpr unsigned kBeforeRun = bit(Mode::instantiated) | bit(Mode::initializati
 
 Instance* as_instance(fmi2Component c) { return static_cast<Instance*>(c); }
 
-/// Refreshes the outputs from the controller after configure() or a step.
-void refresh(Data& d) {
-  d.command[0] = double(d.controller.diagnostics().command);
-  d.status = StatusBits(d.controller.diagnostics().status);
+// (Templates on the controller type, so that the branch of the other kind is discarded.)
+/// The outputs after configure(): the held commands, no status bit.
+template <typename Ctl>
+void refresh(const Ctl& ctl, double* command, StatusBits& status) {
+  if constexpr (Traits<Ctl>::mimo)
+    for (int i = 0; i < T::channels; ++i) command[i] = double(ctl.last_command()(i));
+  else
+    command[0] = double(ctl.diagnostics().command);
+  status = 0;
+}
+void refresh(Data& d) { refresh(d.controller, d.command, d.status); }
+
+/// The pairing of a MIMO controller's parameters (0 for a SISO one).
+template <typename P>
+double pairing_of(const P& p, int c) {
+  if constexpr (T::mimo)
+    return double(p.pairing[std::size_t(c)]);
+  else
+    return (void)p, (void)c, 0.0;
+}
+template <typename P>
+void set_pairing(P& p, int c, int x) {
+  if constexpr (T::mimo)
+    p.pairing[std::size_t(c)] = x;
+  else
+    (void)p, (void)c, (void)x;
+}
+
+/// One step on the inputs: the controller's step() with the communication step h as dt.
+template <typename Ctl>
+void step(Ctl& ctl, Data& d, double h) {
+  if constexpr (Traits<Ctl>::mimo) {
+    typename Ctl::Vector r, y;
+    for (int c = 0; c < T::channels; ++c) {
+      r(c) = d.reference[c];
+      y(c) = d.measurement[c];
+    }
+    const auto res = ctl.step(r, y, h);
+    for (int i = 0; i < T::channels; ++i) d.command[i] = double(res.command(i));
+    d.status = StatusBits(res.status);
+  } else {
+    const auto res = ctl.step(d.reference[0], d.measurement[0], h);
+    d.command[0] = double(res.command);
+    d.status = StatusBits(res.status);
+  }
 }
 
 /// u_hat, u_sd, delta_bar of the last accepted step (adaptive controllers only).
 template <typename G>
 double diagnostic(const G& g, Signal s) {
-  if constexpr (std::is_same_v<G, ChannelDiagnostics<typename C::Scalar>>) {
+  if constexpr (std::is_same_v<G, ChannelDiagnostics<typename Channel::Scalar>>) {
     if (s == Signal::u_hat) return double(g.u_hat);
     if (s == Signal::u_sd) return double(g.u_sd);
     if (s == Signal::delta_bar) return double(g.delta_bar);
@@ -111,13 +154,15 @@ double output_value(const Data& d, const Variable& v) {
     case Signal::status: return double(d.status);
     default: break;
   }
-  return diagnostic(d.controller.diagnostics(), v.signal);
+  return diagnostic(T::diagnostics(d.controller, v.channel), v.signal);
 }
 
 /// A parameter's value as a number (an Enumeration: its item number).
 double parameter_value(const Params& p, const Variable& v) {
-  const auto& f = T::table().fields()[std::size_t(v.field)];
-  const studies::Value x = f.get(p, v.index < 0 ? 0 : v.index);
+  if constexpr (T::mimo)
+    if (v.signal == Signal::pairing) return pairing_of(p, v.channel);
+  const auto& f = fields().fields()[std::size_t(v.field)];
+  const studies::Value x = f.get(T::channel_params(p, v.channel), v.index < 0 ? 0 : v.index);
   if (f.kind == studies::FieldKind::choice) {
     for (std::size_t w = 0; w < f.words.size(); ++w)
       if (f.words[w] == x.word) return double(w + 1);
@@ -127,8 +172,8 @@ double parameter_value(const Params& p, const Variable& v) {
 }
 
 /// ConfigError's parameter as a field name ("startup.Q_inv" -> "startup_Q_inv").
-bool names_field(const ConfigError& e, const std::string& field) {
-  if (e.ok()) return false;
+bool names_field(const ConfigError& e, const std::string& field, int channel) {
+  if (e.ok() || (e.channel >= 0 && e.channel != channel)) return false;
   std::string p = e.parameter;
   for (auto& c : p)
     if (c == '.') c = '_';
@@ -138,8 +183,16 @@ bool names_field(const ConfigError& e, const std::string& field) {
 /// Sets parameter v to x (a number; an Enumeration's item number). Refused (fmi2Error, nothing
 /// changed) when the field's setter refuses it or configure()'s checks then name this parameter;
 /// a combination of parameters is checked as a whole at fmi2ExitInitializationMode.
-fmi2Status set_parameter(Instance& in, const Variable& v, double x) {
-  const auto& f = T::table().fields()[std::size_t(v.field)];
+fmi2Status set_parameter(Instance& in, const Variable& v, double x, bool check = true) {
+  if constexpr (T::mimo)
+    if (v.signal == Signal::pairing) {  // a permutation: checked as a whole at initialization (a swap sets two)
+      if (!(x == std::floor(x) && x >= 0 && x < T::channels))
+        return in.error("nanfsmc: invalid parameter " + v.name + " = " + studies::Value(x).text() + ": must be a plant input 0.." +
+                        std::to_string(T::channels - 1));
+      set_pairing(in.d.params, v.channel, int(x));
+      return fmi2OK;
+    }
+  const auto& f = fields().fields()[std::size_t(v.field)];
   studies::Value value(x);
   if (f.kind == studies::FieldKind::choice) {
     const double item = std::floor(x);
@@ -149,9 +202,10 @@ fmi2Status set_parameter(Instance& in, const Variable& v, double x) {
   }
   Params p = in.d.params;
   const std::string key = v.index < 0 ? f.name : f.name + "[" + std::to_string(v.index) + "]";
-  if (const std::string e = T::table().set(p, key, value); !e.empty()) return in.error("nanfsmc: " + e);
+  if (const std::string e = fields().set(T::channel_params(p, v.channel), key, value); !e.empty())
+    return in.error(std::string("nanfsmc: ") + (T::mimo ? "channel[" + std::to_string(v.channel) + "]: " : "") + e);
   C probe;
-  if (const ConfigError e = probe.configure(p); names_field(e, f.name)) return in.error(e.message());
+  if (const ConfigError e = check ? probe.configure(p) : ConfigError{}; names_field(e, f.name, v.channel)) return in.error(e.message());
   in.d.params = p;
   return fmi2OK;
 }
@@ -225,9 +279,10 @@ std::vector<double> serialize(const Data& d) {
   for (const auto& v : vars())
     if (v.causality == Causality::parameter) out.push_back(parameter_value(d.params, v));
   if (d.mode != Mode::instantiated && d.mode != Mode::initialization) {
-    const auto s = d.controller.state();
-    for (const auto& f : studies::state_fields<C>().fields())
-      for (int i = 0; i < f.size; ++i) out.push_back(f.get(s, i).number);
+    auto s = d.controller.state();
+    for (int c = 0; c < T::channels; ++c)
+      for (const auto& f : studies::state_fields<Channel>().fields())
+        for (int i = 0; i < f.size; ++i) out.push_back(f.get(T::channel_state(s, c), i).number);
   }
   return out;
 }
@@ -372,8 +427,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean) {
   return guarded(c, [&](Instance& in) {
     if (!in.allowed("fmi2DoStep", bit(Mode::step_complete))) return fmi2Error;
     // A NaN / inf input or a bad h is the controller's to reject: held command, fault bit in status.
-    in.d.controller.step(in.d.reference[0], in.d.measurement[0], h);
-    refresh(in.d);
+    step(in.d.controller, in.d, h);
     in.d.time = t + h;
     return fmi2OK;
   });
@@ -449,19 +503,20 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size
       d->measurement[ch] = next();
       d->command[ch] = next();
     }
-    Instance scratch;  // parameters through the same checks as fmi2SetReal, errors logged by `in`
+    Instance scratch;  // parameters through the field table, then configure() checks them as a whole
     scratch.cb = in.cb;
     scratch.name = in.name;
     for (const auto& v : vars())
-      if (v.causality == Causality::parameter && set_parameter(scratch, v, next()) != fmi2OK) return fmi2Error;
+      if (v.causality == Causality::parameter && set_parameter(scratch, v, next(), false) != fmi2OK) return fmi2Error;
     d->params = scratch.d.params;
     if (d->mode != Mode::instantiated && d->mode != Mode::initialization) {
       if (const ConfigError e = d->controller.configure(d->params)) return in.error(e.message());
       typename C::State s = d->controller.state();
-      for (const auto& f : studies::state_fields<C>().fields())
-        for (int i = 0; i < f.size; ++i)
-          if (const std::string e = f.set(s, i, studies::Value(next())); !e.empty())
-            return in.error("fmi2DeSerializeFMUstate: state " + f.name + ": " + e);
+      for (int c = 0; c < T::channels; ++c)
+        for (const auto& f : studies::state_fields<Channel>().fields())
+          for (int i = 0; i < f.size; ++i)
+            if (const std::string e = f.set(T::channel_state(s, c), i, studies::Value(next())); !e.empty())
+              return in.error("fmi2DeSerializeFMUstate: state " + f.name + ": " + e);
       if (const ConfigError e = d->controller.set_state(s)) return in.error("fmi2DeSerializeFMUstate: " + e.message());
     }
     if (at != x.size()) return in.error("fmi2DeSerializeFMUstate: not a state of this FMU (size)");

@@ -62,8 +62,9 @@ class Controller:
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=unzipdir,
                              modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance)
         self.fmu.instantiate(callbacks=self.callbacks)
-        self._in = (ctypes.c_uint * 2)(self.vr["reference"], self.vr["measurement"])
-        self._out = (ctypes.c_uint * 1)(self.vr["command"])
+        siso = "reference" in self.vr
+        self._in = (ctypes.c_uint * 2)(self.vr["reference"], self.vr["measurement"]) if siso else None
+        self._out = (ctypes.c_uint * 1)(self.vr["command"]) if siso else None
         self._values = (ctypes.c_double * 2)()
         self._command = (ctypes.c_double * 1)()
         self.t = 0.0
@@ -308,3 +309,62 @@ def test_closed_loop_example_equals_simulate(benchmark):
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "max |u_FMU - u_simulate|" in r.stdout
+
+
+def test_mimo_fmu_validates_and_names_every_channel_keyword():
+    path = fmu_path("mimo_nanfsmc_qts")
+    assert validate_fmu(str(path)) == []
+    md = fmpy.read_model_description(str(path))
+    params = {v.name: v for v in md.modelVariables if v.causality == "parameter"}
+    preset = nf.MimoNanfsmc().params
+    assert int(params["pairing[0]"].start) == preset["pairing"][0] and int(params["pairing[1]"].start) == preset["pairing"][1]
+    for c in range(2):
+        channel = preset["channel"][c] if isinstance(preset["channel"], (list, tuple)) else preset["channel"]
+        for key, value in channel.items():
+            x = np.ravel(np.asarray(value.value if hasattr(value, "value") else value, dtype=object))
+            name = f"channel[{c}].{key}" if x.size == 1 else f"channel[{c}].{key}[{x.size - 1}]"
+            assert name in params, name
+
+
+def test_mimo_fmu_commands_equal_simulate_on_the_quadruple_tank():
+    """The MIMO NANFSMC FMU stepped on nf.simulate's measurements of the QTS benchmark (P-, delay
+    and noise, every sample traced) gives its two pump commands to 1e-12 V."""
+    rig = nf.Rig(Ts_s=0.01, substeps=1, delay_s=1.0, noise_std=0.1, seed=1, u_min=0.0, u_max=10.0, record_every=1)
+    trace = nf.simulate(nf.QuadrupleTank(), nf.MimoNanfsmc(), nf.qts_benchmark(), rig)
+    c = Controller("mimo_nanfsmc_qts", start=False)
+    c.start()
+    vr_in = (ctypes.c_uint * 4)(c.vr["reference[0]"], c.vr["reference[1]"], c.vr["measurement[0]"], c.vr["measurement[1]"])
+    vr_out = (ctypes.c_uint * 2)(c.vr["command[0]"], c.vr["command[1]"])
+    values, u = (ctypes.c_double * 4)(), (ctypes.c_double * 2)()
+    f = c.fmu
+    out = np.empty((len(trace.t_s), 2))
+    for k, (r, y) in enumerate(zip(trace.reference, trace.output_measured)):
+        values[0], values[1], values[2], values[3] = r[0], r[1], y[0], y[1]
+        f.fmi2SetReal(f.component, vr_in, 4, values)
+        f.fmi2DoStep(f.component, k * 0.01, 0.01, 1)
+        f.fmi2GetReal(f.component, vr_out, 2, u)
+        out[k] = u[0], u[1]
+    assert out.shape == (180000, 2)
+    np.testing.assert_allclose(out, trace.command, rtol=0, atol=1e-12)
+    assert np.ptp(trace.command[:, 0]) > 1 and np.ptp(trace.command[:, 1]) > 1
+    for ch in range(2):
+        assert c.real(f"diagnostics[{ch}].u_hat") == pytest.approx(trace.u_hat[-1, ch], abs=1e-12)
+    c.free()
+
+
+def test_mimo_pairing_is_checked_at_initialization():
+    c = Controller("mimo_nanfsmc_qts", start=False)
+    c.fmu.setupExperiment(startTime=0.0)
+    c.fmu.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        c.set(**{"pairing[0]": 5})
+    assert any("pairing[0] = 5" in m for m in c.messages), c.messages
+    c.set(**{"pairing[0]": 1})  # (1, 1) for now: not a permutation
+    with pytest.raises(FMICallException):
+        c.fmu.exitInitializationMode()
+    assert any("pairing" in m for m in c.messages[-1:]), c.messages
+    c.set(**{"pairing[1]": 0})  # the swap
+    c.fmu.exitInitializationMode()
+    with pytest.raises(FMICallException):
+        c.set(**{"channel[1].k1": -1.0})  # fixed after initialization
+    c.free()
