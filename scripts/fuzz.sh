@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# Builds the libFuzzer harness tests/fuzz/fuzz_step.cpp with clang++ (ASan + UBSan) and runs it
-# for a bounded time on a copy of the committed seed corpus tests/fuzz/corpus.
+# Builds the libFuzzer harnesses with clang++ (ASan + UBSan) and runs each for a bounded time:
+# tests/fuzz/fuzz_step.cpp (the controllers' configure and step) on a copy of the committed seed
+# corpus tests/fuzz/corpus, then tests/fuzz/fuzz_fmu.cpp (the FMU's C API, fmu/src/fmu.cpp) for a
+# third of that time (at least 10 s) from an empty corpus.
 #   bash scripts/fuzz.sh [seconds=60]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -20,3 +22,15 @@ mkdir -p "$work"
 "$out/fuzz_step" -max_total_time="$secs" -print_final_stats=1 -artifact_prefix="$out/" "$work" tests/fuzz/corpus 2>&1 |
   tee "$out/fuzz.log" | grep -E "^(stat::|==|SUMMARY|Done)" || true
 grep -q "^Done" "$out/fuzz.log"
+
+# The FMU's C API: fmu/src/fmu.cpp compiled into the harness with the field tables (studies).
+secs_fmu=$(( secs / 3 > 10 ? secs / 3 : 10 ))
+"$cxx" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+  -Iinclude -Istudies/include -Itests/fuzz/fmu -Ifmu/src -isystem fmu/third_party/fmi2 -isystem "$eigen" \
+  tests/fuzz/fuzz_fmu.cpp studies/src/params.cpp -o "$out/fuzz_fmu"
+work_fmu="$out/corpus_fmu"
+rm -rf "$work_fmu"
+mkdir -p "$work_fmu"
+"$out/fuzz_fmu" -max_total_time="$secs_fmu" -print_final_stats=1 -artifact_prefix="$out/fmu-" "$work_fmu" 2>&1 |
+  tee "$out/fuzz_fmu.log" | grep -E "^(stat::|==|SUMMARY|Done)" || true
+grep -q "^Done" "$out/fuzz_fmu.log"

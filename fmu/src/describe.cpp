@@ -5,11 +5,16 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "fmu_config.hpp"
+#ifdef NANFSMC_FMU_PLANT
+#include "plant_model.hpp"
+#else
 #include "model.hpp"
+#endif
 
 namespace {
 using namespace nanfsmc::fmu;
@@ -44,34 +49,46 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s modelDescription.xml\n", argv[0]);
     return 2;
   }
+  // The Enumeration types: field -> (name, items).
+  std::map<int, std::pair<std::string, std::vector<std::string>>> enum_types;
+#ifdef NANFSMC_FMU_PLANT
+  const auto vars = plant_variables<config::Plant>(config::preset());
+  const bool serialize = false;
+#else
   using C = config::Controller;
-  const auto preset = config::preset();
-  const auto vars = variables<C>(preset, config::kOutputUnit, config::kCommandUnit);
+  const auto vars = variables<C>(config::preset(), config::kOutputUnit, config::kCommandUnit);
   const auto& fields = table<Traits<C>::Channel>().fields();
+  for (const auto& v : vars)
+    if (v.type == Type::enumeration) enum_types[v.field] = {fields[std::size_t(v.field)].name, fields[std::size_t(v.field)].words};
+  const bool serialize = true;
+#endif
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"" << config::kModelIdentifier << "\" guid=\"" << config::kGuid
     << "\"\n  description=\"" << xml(config::kDescription) << "\" generationTool=\"nanfsmc " << config::kVersion
     << "\" version=\"" << config::kVersion << "\"\n  variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">\n"
     << "  <CoSimulation modelIdentifier=\"" << config::kModelIdentifier
-    << "\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\"/>\n";
+    << "\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\""
+    << (serialize ? "true" : "false") << "\"/>\n";
   std::set<std::string> units;
   for (const auto& v : vars)
     if (!v.unit.empty()) units.insert(v.unit);
-  o << "  <UnitDefinitions>\n";
-  for (const auto& u : units) o << "    <Unit name=\"" << xml(u) << "\"/>\n";
-  o << "  </UnitDefinitions>\n  <TypeDefinitions>\n";
-  std::set<int> enums;
-  for (const auto& v : vars)
-    if (v.type == Type::enumeration && enums.insert(v.field).second) {
-      const auto& f = fields[std::size_t(v.field)];
-      o << "    <SimpleType name=\"" << f.name << "\">\n      <Enumeration>\n";
-      for (std::size_t w = 0; w < f.words.size(); ++w)
-        o << "        <Item name=\"" << xml(f.words[w]) << "\" value=\"" << w + 1 << "\"/>\n";
+  if (!units.empty()) {
+    o << "  <UnitDefinitions>\n";
+    for (const auto& u : units) o << "    <Unit name=\"" << xml(u) << "\"/>\n";
+    o << "  </UnitDefinitions>\n";
+  }
+  if (!enum_types.empty()) {
+    o << "  <TypeDefinitions>\n";
+    for (const auto& [field, type] : enum_types) {
+      o << "    <SimpleType name=\"" << type.first << "\">\n      <Enumeration>\n";
+      for (std::size_t w = 0; w < type.second.size(); ++w)
+        o << "        <Item name=\"" << xml(type.second[w]) << "\" value=\"" << w + 1 << "\"/>\n";
       o << "      </Enumeration>\n    </SimpleType>\n";
     }
-  o << "  </TypeDefinitions>\n"
-    << "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"invalid parameters, calls in the wrong state\"/>\n"
+    o << "  </TypeDefinitions>\n";
+  }
+  o << "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"invalid parameters, calls in the wrong state\"/>\n"
     << "  </LogCategories>\n"
     << "  <DefaultExperiment startTime=\"0\" stopTime=\"" << number(config::kStopTime) << "\" stepSize=\""
     << number(config::kStepSize) << "\"/>\n  <ModelVariables>\n";
@@ -101,7 +118,7 @@ int main(int argc, char** argv) {
         if (start) o << " start=\"" << (v.start != 0 ? "true" : "false") << "\"";
         break;
       case Type::enumeration:
-        o << "<Enumeration declaredType=\"" << fields[std::size_t(v.field)].name << "\" start=\"" << number(v.start) << "\"";
+        o << "<Enumeration declaredType=\"" << enum_types[v.field].first << "\" start=\"" << number(v.start) << "\"";
         break;
     }
     o << "/>\n    </ScalarVariable>\n";

@@ -5,9 +5,8 @@
 // its configure() checks; the FMU state is the controller's State (state_fields). Nothing here
 // throws across the C boundary: every entry point catches and answers fmi2Error.
 //
-// States (FMI 2.0, Sec. 4.2.4): instantiated -> (EnterInitializationMode) initialization ->
-// (ExitInitializationMode: configure) step_complete -> (Terminate) terminated; Reset returns to
-// instantiated with the preset. A call in the wrong state answers fmi2Error and logs why.
+// States: fmi_common.hpp (configure() at ExitInitializationMode; Reset restores the preset). A
+// call in the wrong state answers fmi2Error and logs why.
 #include <cmath>
 #include <cstdarg>
 #include <cstring>
@@ -15,9 +14,10 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "fmi2Functions.h"
+#include "fmi_common.hpp"
 #include "fmu_config.hpp"
 #include "model.hpp"
 
@@ -29,16 +29,6 @@ using T = Traits<C>;
 using Params = typename C::Params;
 using Channel = typename T::Channel;
 const studies::FieldTable<typename Channel::Params>& fields() { return table<Channel>(); }
-
-enum class Mode { instantiated, initialization, step_complete, terminated };
-const char* mode_name(Mode m) {
-  switch (m) {
-    case Mode::instantiated: return "instantiated";
-    case Mode::initialization: return "initialization mode";
-    case Mode::step_complete: return "step complete";
-    default: return "terminated";
-  }
-}
 
 const std::vector<Variable>& vars() {
   static const std::vector<Variable> v = variables<C>(config::preset(), config::kOutputUnit, config::kCommandUnit);
@@ -58,31 +48,10 @@ struct Data {
   double time = 0;
 };
 
-struct Instance {
-  std::string name;
-  fmi2CallbackFunctions cb{};
-  bool logging = false;
+struct Instance : Logger {
   Data d;
-
-  void log(fmi2Status s, const char* category, const std::string& message) const {
-    if (!cb.logger) return;
-    if (s == fmi2OK && !logging) return;
-    cb.logger(cb.componentEnvironment, name.c_str(), s, category, "%s", message.c_str());  // a printf format
-  }
-  fmi2Status error(const std::string& message) const {
-    log(fmi2Error, "logStatusError", message);
-    return fmi2Error;
-  }
-  /// fmi2Error unless the instance is in one of the modes (bits of 1 << Mode).
-  bool allowed(const char* fn, unsigned modes) const {
-    if (modes & (1u << unsigned(d.mode))) return true;
-    (void)error(std::string(fn) + " is not allowed in state '" + mode_name(d.mode) + "'");
-    return false;
-  }
+  bool allowed(const char* fn, unsigned modes) const { return Logger::allowed(fn, modes, d.mode); }
 };
-constexpr unsigned bit(Mode m) { return 1u << unsigned(m); }
-constexpr unsigned kAfterInit = bit(Mode::initialization) | bit(Mode::step_complete) | bit(Mode::terminated);
-constexpr unsigned kBeforeRun = bit(Mode::instantiated) | bit(Mode::initialization);
 
 Instance* as_instance(fmi2Component c) { return static_cast<Instance*>(c); }
 
@@ -212,14 +181,7 @@ fmi2Status set_parameter(Instance& in, const Variable& v, double x, bool check =
 
 template <typename F>
 fmi2Status guarded(fmi2Component c, F&& f) {
-  if (!c) return fmi2Error;
-  try {
-    return f(*as_instance(c));
-  } catch (const std::exception& e) {
-    return as_instance(c)->error(std::string("nanfsmc: ") + e.what());
-  } catch (...) {
-    return as_instance(c)->error("nanfsmc: unknown exception");
-  }
+  return fmu::guarded<Instance>(c, std::forward<F>(f));
 }
 
 /// Looks vr up; fmi2Error (logged) when it is not a variable of `type`.
@@ -497,11 +459,13 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size
     if (!(mode >= 0 && mode <= 3 && std::floor(mode) == mode)) return in.error("fmi2DeSerializeFMUstate: not a state of this FMU");
     d->mode = Mode(int(mode));
     d->time = next();
-    d->status = StatusBits(next());
+    const double status = next();
+    if (!(status >= 0 && status <= 0xFFFF && std::floor(status) == status))
+      return in.error("fmi2DeSerializeFMUstate: not a state of this FMU (status)");
     for (int ch = 0; ch < T::channels; ++ch) {
       d->reference[ch] = next();
       d->measurement[ch] = next();
-      d->command[ch] = next();
+      (void)next();  // the command: recomputed from the controller's state below
     }
     Instance scratch;  // parameters through the field table, then configure() checks them as a whole
     scratch.cb = in.cb;
@@ -518,6 +482,8 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size
             if (const std::string e = f.set(T::channel_state(s, c), i, studies::Value(next())); !e.empty())
               return in.error("fmi2DeSerializeFMUstate: state " + f.name + ": " + e);
       if (const ConfigError e = d->controller.set_state(s)) return in.error("fmi2DeSerializeFMUstate: " + e.message());
+      refresh(*d);  // the held commands, from the restored state
+      d->status = StatusBits(status);
     }
     if (at != x.size()) return in.error("fmi2DeSerializeFMUstate: not a state of this FMU (size)");
     if (*state) delete static_cast<Data*>(*state);

@@ -368,3 +368,94 @@ def test_mimo_pairing_is_checked_at_initialization():
     with pytest.raises(FMICallException):
         c.set(**{"channel[1].k1": -1.0})  # fixed after initialization
     c.free()
+
+
+class Plant:
+    """One instance of a plant FMU through FMPy."""
+
+    def __init__(self, name, instance="plant", **params):
+        path = fmu_path(name)
+        self.md = fmpy.read_model_description(str(path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=fmpy.extract(str(path)),
+                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance)
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        for key, value in params.items():
+            self.fmu.setReal([self.vr[key]], [value])
+        self.fmu.exitInitializationMode()
+
+
+@pytest.mark.parametrize("name", ["coupled_tank", "quadruple_tank", "dc_motor_arm"])
+def test_fmpy_validates_the_plant_fmu(name):
+    assert validate_fmu(str(fmu_path(name))) == []
+    md = fmpy.read_model_description(str(fmu_path(name)))
+    params = {v.name for v in md.modelVariables if v.causality == "parameter"}
+    plant = {"coupled_tank": nf.CoupledTank, "quadruple_tank": nf.QuadrupleTank, "dc_motor_arm": nf.DcMotorArm}[name]()
+    assert set(plant.params) <= params
+
+
+def test_controller_fmu_and_plant_fmu_close_the_loop_of_simulate():
+    """The NANFSMC FMU and the coupled-tank FMU connected in FMPy (y -> measurement, command -> u)
+    over benchmark 1 on the paper rig (no delay, no noise, 1 RK4 step) give nf.simulate's commands
+    and levels to 1e-12."""
+    trace = nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), nf.benchmark(1), nf.paper_rig())
+    c, p = Controller("nanfsmc_paper"), Plant("coupled_tank")
+    y_vr, u_vr = [p.vr["y"]], [p.vr["u"]]
+    u, y = np.empty(len(trace.t_s)), np.empty(len(trace.t_s))
+    for k, r in enumerate(trace.reference):
+        y[k] = p.fmu.getReal(y_vr)[0]
+        u[k] = c.step(r, y[k])
+        p.fmu.setReal(u_vr, [u[k]])
+        p.fmu.doStep(k * 0.01, 0.01)
+    np.testing.assert_allclose(u, trace.command, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(y, trace.output_true, rtol=0, atol=1e-12)
+
+
+def test_mimo_fmu_and_quadruple_tank_fmu_close_the_loop_of_simulate():
+    """The MIMO NANFSMC FMU and the quadruple-tank FMU in FMPy over the QTS benchmark (time scale
+    0.25, no delay or noise) give nf.simulate's pump commands to 1e-12."""
+    rig = nf.Rig(Ts_s=0.01, substeps=1, delay_s=0.0, noise_std=0.0, seed=1, u_min=0.0, u_max=10.0, record_every=1)
+    scenario = nf.qts_benchmark(time_scale=0.25)
+    trace = nf.simulate(nf.QuadrupleTank(), nf.MimoNanfsmc(), scenario, rig)
+    c, p = Controller("mimo_nanfsmc_qts"), Plant("quadruple_tank")
+    cin = [c.vr[n] for n in ("reference[0]", "reference[1]", "measurement[0]", "measurement[1]")]
+    cout = [c.vr["command[0]"], c.vr["command[1]"]]
+    pin, pout = [p.vr["u[0]"], p.vr["u[1]"]], [p.vr["y[0]"], p.vr["y[1]"]]
+    u = np.empty((len(trace.t_s), 2))
+    for k, r in enumerate(trace.reference):
+        y = p.fmu.getReal(pout)
+        c.fmu.setReal(cin, [r[0], r[1], y[0], y[1]])
+        c.fmu.doStep(k * 0.01, 0.01)
+        u[k] = c.fmu.getReal(cout)
+        p.fmu.setReal(pin, list(u[k]))
+        p.fmu.doStep(k * 0.01, 0.01)
+    # up to the benchmark's disturbance (water poured into tank 3), which the plant FMU has no input for
+    (t_d, _, _), = scenario.disturbances
+    before = np.asarray(trace.t_s) < t_d
+    assert before.sum() == 37500
+    np.testing.assert_allclose(u[before], trace.command[before], rtol=0, atol=1e-12)
+    assert np.ptp(u[before, 0]) > 1
+
+
+def test_plant_fmu_refuses_bad_input():
+    p = Plant("coupled_tank")
+    x = p.fmu.getReal([p.vr["x[0]"], p.vr["x[1]"]])
+    p.fmu.setReal([p.vr["u"]], [math.nan])
+    with pytest.raises(FMICallException):
+        p.fmu.doStep(0.0, 0.01)
+    assert p.fmu.getReal([p.vr["x[0]"], p.vr["x[1]"]]) == x  # untouched
+    with pytest.raises(FMICallException):
+        p.fmu.setReal([p.vr["A1_cm2"]], [1.0])  # fixed after initialization
+    p.fmu.setReal([p.vr["u"]], [5.0])
+    p.fmu.doStep(0.0, 0.01)
+    assert p.fmu.getReal([p.vr["x[0]"]])[0] > 0
+    bad = FMU2Slave(guid=p.md.guid, unzipDirectory=fmpy.extract(str(fmu_path("coupled_tank"))),
+                    modelIdentifier="coupled_tank", instanceName="bad")
+    bad.instantiate()
+    bad.setupExperiment(startTime=0.0)
+    bad.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        bad.setReal([p.vr["A1_cm2"]], [-1.0])
+    bad.freeInstance()
