@@ -78,6 +78,9 @@ target_link_libraries(nanfsmc INTERFACE Eigen3::Eigen)
 
 if(NANFSMC_BUILD_STUDIES)
   add_subdirectory(studies)
+  # nanfsmc_add_fmu() / nanfsmc_add_plant_fmu(): CMake functions are global, so a project that adds
+  # nanfsmc (with NANFSMC_BUILD_STUDIES=ON) can call them for its own presets.
+  include(cmake/nanfsmc_fmu.cmake)
 endif()
 
 if(NANFSMC_INSTALL)

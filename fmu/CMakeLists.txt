@@ -4,7 +4,6 @@
 # and the plants coupled_tank.fmu, quadruple_tank.fmu, dc_motor_arm.fmu (tests/python/test_fmu.py
 # runs them in FMPy).
 # cmake/nanfsmc_fmu.cmake's nanfsmc_add_fmu() builds one for any other preset.
-include("${PROJECT_SOURCE_DIR}/cmake/nanfsmc_fmu.cmake")
 nanfsmc_add_fmu(nanfsmc_paper CONTROLLER nanfsmc
                 DESCRIPTION "NANFSMC of the coupled tank, the paper's preset (Sec. III-IV): level [cm] -> pump [V]")
 nanfsmc_add_fmu(ansmc_paper CONTROLLER ansmc
@@ -24,3 +23,7 @@ nanfsmc_add_plant_fmu(quadruple_tank PLANT quadruple_tank STOP_TIME 1800
                       DESCRIPTION "The quadruple tank (Johansson): pump voltages u[0], u[1] [V] -> levels y[0], y[1] (h1, h2) [cm]")
 nanfsmc_add_plant_fmu(dc_motor_arm PLANT dc_motor_arm STEP_SIZE 0.001 STOP_TIME 10
                       DESCRIPTION "The DC motor with an arm: voltage u [V] -> arm angle y")
+# All of them: cmake --build build --target nanfsmc_fmus
+add_custom_target(nanfsmc_fmus)
+add_dependencies(nanfsmc_fmus nanfsmc_paper_fmu ansmc_paper_fmu pid_paper_fmu mimo_nanfsmc_qts_fmu coupled_tank_fmu
+                 quadruple_tank_fmu dc_motor_arm_fmu)

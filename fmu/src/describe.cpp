@@ -123,10 +123,12 @@ int main(int argc, char** argv) {
     }
     o << "/>\n    </ScalarVariable>\n";
   }
+  // No output depends on an input at the same communication point (the inputs act in the next
+  // fmi2DoStep): dependencies="" tells an importer there is no algebraic loop through the FMU.
   o << "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n";
-  for (int i : outputs) o << "      <Unknown index=\"" << i << "\"/>\n";
+  for (int i : outputs) o << "      <Unknown index=\"" << i << "\" dependencies=\"\"/>\n";
   o << "    </Outputs>\n    <InitialUnknowns>\n";
-  for (int i : outputs) o << "      <Unknown index=\"" << i << "\"/>\n";
+  for (int i : outputs) o << "      <Unknown index=\"" << i << "\" dependencies=\"\"/>\n";
   o << "    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n";
   std::ofstream out(argv[1], std::ios::binary);
   out << o.str();

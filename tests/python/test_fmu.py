@@ -31,7 +31,7 @@ FAULT = int(nf.Status.measurement_invalid)
 def fmu_path(name):
     path = FMU_DIR / f"{name}.fmu"
     if not path.is_file():
-        pytest.skip(f"{path} not built (the C++ build makes it: cmake --build build --target {name}_fmu)")
+        pytest.skip(f"{path} not built (the C++ build makes it: cmake --build build --target nanfsmc_fmus)")
     return path
 
 
@@ -459,3 +459,16 @@ def test_plant_fmu_refuses_bad_input():
     with pytest.raises(FMICallException):
         bad.setReal([p.vr["A1_cm2"]], [-1.0])
     bad.freeInstance()
+
+
+def test_outputs_have_no_direct_feedthrough():
+    """modelDescription.xml declares dependencies="" for every output: an input acts in the next
+    fmi2DoStep, not at the same communication point (no algebraic loop with the plant FMU)."""
+    for name in ("nanfsmc_paper", "coupled_tank"):
+        md = fmpy.read_model_description(str(fmu_path(name)))
+        assert md.outputs and all(u.dependencies == [] for u in md.outputs), name
+    c = Controller("nanfsmc_paper")
+    u = c.step(10.0, 2.0)
+    c.fmu.setReal([c.vr["reference"], c.vr["measurement"]], [20.0, 0.0])
+    assert c.real("command") == u
+    c.free()
