@@ -194,6 +194,18 @@ def test_non_finite_input_holds_the_command_and_sets_the_status(which, bad):
     b.free()
 
 
+@pytest.mark.parametrize("h", [0.0, -0.01, math.nan, math.inf, 7200.0])
+def test_bad_communication_step_holds_the_command_and_sets_dt_invalid(h):
+    c = Controller("pid_paper")
+    for k in range(100):
+        c.step(10.0, 0.05 * k)
+    held = c.real("command")
+    assert c.step(10.0, 6.0, h=h) == held
+    assert c.status() & int(nf.Status.dt_invalid)
+    assert math.isfinite(c.step(10.0, 6.0)) and not c.status() & int(nf.Status.dt_invalid)
+    c.free()
+
+
 def test_invalid_parameter_is_refused_by_set_real_naming_it():
     c = Controller("nanfsmc_paper", start=False)
     c.fmu.setupExperiment(startTime=0.0)
@@ -350,6 +362,30 @@ def test_mimo_fmu_commands_equal_simulate_on_the_quadruple_tank():
     for ch in range(2):
         assert c.real(f"diagnostics[{ch}].u_hat") == pytest.approx(trace.u_hat[-1, ch], abs=1e-12)
     c.free()
+
+
+def test_mimo_fmu_state_serializes_every_channel():
+    c = Controller("mimo_nanfsmc_qts")
+    vr_in = [c.vr[n] for n in ("reference[0]", "reference[1]", "measurement[0]", "measurement[1]")]
+    vr_out = [c.vr["command[0]"], c.vr["command[1]"]]
+
+    def run(ctrl, ks):
+        out = []
+        for k in ks:
+            ctrl.fmu.setReal(vr_in, [12.0, 9.0, 12 * (1 - math.exp(-k / 700)), 9 * (1 - math.exp(-k / 500))])
+            ctrl.fmu.doStep(k * 0.01, 0.01)
+            out.append(tuple(ctrl.fmu.getReal(vr_out)))
+        return out
+
+    run(c, range(2000))
+    data = c.fmu.serializeFMUstate(c.fmu.getFMUstate())
+    first = run(c, range(2000, 3000))
+    other = Controller("mimo_nanfsmc_qts", "other")
+    other.fmu.setFMUstate(other.fmu.deSerializeFMUstate(data))
+    assert run(other, range(2000, 3000)) == first
+    assert len(set(first)) > 1
+    c.free()
+    other.free()
 
 
 def test_mimo_pairing_is_checked_at_initialization():
