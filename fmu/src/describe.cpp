@@ -103,14 +103,17 @@ int main(int argc, char** argv) {
     if (param) o << " initial=\"exact\"";
     o << "\n      description=\"" << xml(v.description) << "\">\n      ";
     const bool start = v.causality != Causality::output;
+    std::string range;  // the declared range, where the model declares one
+    if (std::isfinite(v.min)) range += " min=\"" + number(v.min) + "\"";
+    if (std::isfinite(v.max)) range += " max=\"" + number(v.max) + "\"";
     switch (v.type) {
       case Type::real:
-        o << "<Real";
+        o << "<Real" << range;
         if (!v.unit.empty()) o << " unit=\"" << xml(v.unit) << "\"";
         if (start) o << " start=\"" << number(v.start) << "\"";
         break;
       case Type::integer:
-        o << "<Integer";
+        o << "<Integer" << range;
         if (start) o << " start=\"" << number(v.start) << "\"";
         break;
       case Type::boolean:

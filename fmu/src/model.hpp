@@ -7,6 +7,7 @@
 // `command`, `status` and, for the adaptive controllers, the diagnostics u_hat (Eq. 6), u_sd
 // (Eq. 28) and delta_bar. The same list serves modelDescription.xml (describe.cpp) and the FMI
 // calls (fmu.cpp): the value reference of a variable is its index in the list.
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -35,6 +36,8 @@ struct Variable {
   int index = -1;    ///< parameters: the element of an array field (-1: a scalar)
   Signal signal = Signal::none;
   int channel = 0;   ///< the channel (a command: the plant input)
+  double min = std::numeric_limits<double>::quiet_NaN();  ///< declared range (NaN: none declared)
+  double max = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The field table and the channel count of a controller type C: a SISO controller (its own
@@ -159,7 +162,8 @@ std::vector<Variable> variables(const typename C::Params& preset, const std::str
   if constexpr (T::mimo)
     for (int c = 0; c < T::channels; ++c)
       v.push_back({"pairing[" + std::to_string(c) + "]", "the plant input (0-based) channel " + std::to_string(c) + " drives", "",
-                   Type::integer, Causality::parameter, double(preset.pairing[std::size_t(c)]), -1, -1, Signal::pairing, c});
+                   Type::integer, Causality::parameter, double(preset.pairing[std::size_t(c)]), -1, -1, Signal::pairing, c, 0,
+                   double(T::channels - 1)});
   return v;
 }
 

@@ -51,7 +51,7 @@ std::vector<Variable> plant_variables(const typename P::Params& preset) {
     v.push_back({"x0[" + std::to_string(k) + "]", "initial state x(0) (projected to the physical range)", "", Type::real,
                  Causality::parameter, 0, -1, k, sig(PlantSignal::x0), 0});
   v.push_back({"substeps", "RK4 steps per communication step (>= 1), the rig's integrator", "", Type::integer, Causality::parameter, 1,
-               -1, -1, sig(PlantSignal::substeps), 0});
+               -1, -1, sig(PlantSignal::substeps), 0, 1, 1e6});
   return v;
 }
 
