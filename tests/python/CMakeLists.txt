@@ -3,7 +3,8 @@
 # It imports the *installed* package: first `pip install .` into the interpreter's environment,
 # then `cmake -DNANFSMC_PYTHON=/path/to/venv/bin/python ...` and `ctest -R python`.
 # The parity test runs the built C++ example 02_paper_reproduction (passed as NANFSMC_CPP_EXAMPLE)
-# and is skipped only when the example is not built (NANFSMC_BUILD_EXAMPLES=OFF).
+# and is skipped only when the example is not built (NANFSMC_BUILD_EXAMPLES=OFF); test_fmu.py gets
+# this build's FMUs (NANFSMC_FMU_DIR) and is skipped when they are not built.
 if(NOT NANFSMC_PYTHON)
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_FOUND)
@@ -27,6 +28,9 @@ endif()
 set(_env "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1")
 if(TARGET 02_paper_reproduction)
   list(APPEND _env "NANFSMC_CPP_EXAMPLE=$<TARGET_FILE:02_paper_reproduction>")
+endif()
+if(TARGET nanfsmc_fmus)  # the FMUs of this build (test_fmu.py)
+  list(APPEND _env "NANFSMC_FMU_DIR=${CMAKE_BINARY_DIR}/fmu")
 endif()
 
 file(GLOB _nanfsmc_py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
