@@ -111,6 +111,8 @@ EXEMPT = {
 
 #: Error messages that name no argument, found by this file: target -> the shortest call found
 #: (xfail strict: an entry goes as soon as its messages are fixed).
+# (its own folder first: under --import-mode=importlib, as the sdist check runs, it is not on sys.path)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from properties_known import KNOWN  # noqa: E402
 
 
