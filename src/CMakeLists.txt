@@ -17,7 +17,7 @@ endif()
 find_package(pybind11 2.12 CONFIG REQUIRED)  # 2.12: py::typing (typed lists in the stubs)
 
 pybind11_add_module(_core MODULE module.cpp bind_plants.cpp bind_controllers.cpp bind_sim.cpp bind_python_plant.cpp
-                    bind_metrics.cpp bind_study.cpp bind_mimo.cpp bind_guards.cpp)
+                    bind_metrics.cpp bind_study.cpp bind_mimo.cpp bind_guards.cpp bind_recording.cpp)
 target_link_libraries(_core PRIVATE nanfsmc::nanfsmc nanfsmc::studies)
 target_compile_options(_core PRIVATE ${NANFSMC_WARNINGS})
 target_compile_definitions(_core PRIVATE NANFSMC_VERSION="${PROJECT_VERSION}")

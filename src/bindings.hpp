@@ -39,6 +39,7 @@ void bind_python_plant(py::module_& m);
 void bind_metrics(py::module_& m);
 void bind_study(py::module_& m);
 void bind_mimo(py::module_& m);
+void bind_recording(py::module_& m);
 /// Every bound class of m: an object made by __new__ alone raises TypeError on use, and pickling
 /// works with every protocol or raises TypeError (bind_guards.cpp). Called once all are bound.
 void harden_classes(py::module_& m);

@@ -18,5 +18,6 @@ PYBIND11_MODULE(_core, m) {
   b::bind_metrics(m);
   b::bind_study(m);
   b::bind_mimo(m);
+  b::bind_recording(m);
   b::harden_classes(m);  // last: it covers every class bound above
 }

@@ -9,6 +9,7 @@ add_library(nanfsmc_studies STATIC
   src/paper.cpp
   src/params.cpp
   src/qts.cpp
+  src/recording.cpp
   src/verdict.cpp)
 add_library(nanfsmc::studies ALIAS nanfsmc_studies)
 set_target_properties(nanfsmc_studies PROPERTIES EXPORT_NAME studies POSITION_INDEPENDENT_CODE ON)

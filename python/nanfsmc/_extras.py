@@ -18,6 +18,7 @@ EXTRA_OF = {
     "optuna": "studies",
     "tomli": "studies",
     "control": "control",
+    "scipy": "identify",
 }
 
 

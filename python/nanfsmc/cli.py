@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Command line: ``python -m nanfsmc paper|qts|study`` (also the ``nanfsmc`` console script).
+"""Command line: ``python -m nanfsmc paper|qts|study|identify|export`` (also the ``nanfsmc`` console script).
 
 ``paper --out DIR`` runs the paper reproduction -- the C++ study that ``examples/02_paper_reproduction``
 runs (calibration of the rig on Table III, benchmarks 1 and 2 for NANFSMC, ANSMC and PID over seeds,
@@ -20,6 +20,14 @@ the rig under each reading of the paper's indices and the verdict maps (``verdic
 ``05_verdict``), the controllers over random plant draws on each reading's best rig (``robustness``),
 and the seeded fair tuning of every controller (``tune``, optuna); the last two run on the engine,
 locally or through the Dask executor.
+
+``identify REC.csv --time t --command u --output y --plant coupled_tank --out DIR`` identifies the plant
+and the rig from a recording (:func:`nanfsmc.identify.identify`) and writes ``DIR/rig.toml`` (a study file
+of the identified plant and rig), ``DIR/report.md`` (estimates with standard errors, correlations, the
+held-out validation against a linear ARX baseline) and ``DIR/validation.png``.
+
+``export --controller nanfsmc --params TUNED.toml --out my_preset.hpp`` writes a firmware header with a
+``constexpr`` parameter set that ``Controller::Verified<P>`` checks at compile time (:mod:`nanfsmc.export`).
 
 Every file is written under a temporary name and renamed when complete.
 """
@@ -116,7 +124,66 @@ def build_parser() -> argparse.ArgumentParser:
     ps.add_argument("--tuned", metavar="DIR", default=None,
                     help="robustness: use the optimizer-tuned parameters of a tune run in DIR")
     ps.add_argument("--quick", action="store_true", help="verdict: the coarse grids")
+
+    pi = sub.add_parser("identify", help="identify the plant and the rig from a recording; write rig.toml, a report, a figure",
+                        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    pi.add_argument("recording", metavar="REC.csv|REC.parquet", help="the recording: a time, command and measured columns")
+    pi.add_argument("--time", default="t", help="time column [s] (default: t)")
+    pi.add_argument("--command", default=["u"], type=_columns, help="command column(s), comma-separated (default: u)")
+    pi.add_argument("--output", default=["y"], type=_columns, help="measured column(s), comma-separated (default: y)")
+    pi.add_argument("--measures", default=None, type=_columns,
+                    help="the plant signal each measured column is (y, x1, ...; default: the outputs in order)")
+    pi.add_argument("--plant", default="coupled_tank", help="plant family (default: coupled_tank)")
+    pi.add_argument("--free", default=None, type=_columns,
+                    help="plant parameters to fit, comma-separated (default: C1,C2,Kp_cm3_s_V)")
+    pi.add_argument("--u-min", type=float, default=None, help="lower actuator limit (the command is clipped to it)")
+    pi.add_argument("--u-max", type=float, default=None, help="upper actuator limit")
+    pi.add_argument("--holdout", type=float, default=0.25, help="final share held out for validation (default: 0.25)")
+    pi.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
+    pi.add_argument("--no-figures", action="store_true", help="no figure")
+    pi.add_argument("--quiet", action="store_true", help="do not print the report")
+
+    pe = sub.add_parser("export", help="write a tuned controller as a compile-time-verified firmware preset (C++ header)",
+                        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    pe.add_argument("--controller", choices=("nanfsmc", "ansmc"), default="nanfsmc", help="controller (default: nanfsmc)")
+    pe.add_argument("--params", required=True, metavar="TUNED.toml",
+                    help="controller parameters: a [controller] table or controller.* keys")
+    pe.add_argument("--out", required=True, metavar="HEADER.hpp", help="the header to write")
+    pe.add_argument("--name", default="", help="C++ namespace (default: the header's file name)")
+    pe.add_argument("--scalar", choices=("float", "double"), default="float", help="scalar type (default: float)")
     return p
+
+
+def _columns(s: str) -> List[str]:
+    cols = [c.strip() for c in s.split(",") if c.strip()]
+    if not cols:
+        raise argparse.ArgumentTypeError(f"expected one or more comma-separated names, got {s!r}")
+    return cols
+
+
+def run_identify(args) -> List[str]:
+    """The ``identify`` command: fit, then rig.toml, report.md and validation.png in args.out."""
+    from . import identify as ident
+
+    t0 = time.time()
+    if not os.path.isfile(args.recording):
+        raise ValueError(f"recording {args.recording!r} does not exist")
+    kw = {}
+    if args.free is not None:
+        kw["free"] = args.free
+    res = ident.identify(args.recording, args.plant, time=args.time, command=args.command,
+                         output=args.output if len(args.output) > 1 else args.output[0], measures=args.measures,
+                         u_min=args.u_min, u_max=args.u_max, holdout=args.holdout, **kw)
+    os.makedirs(args.out, exist_ok=True)
+    written = [res.save(os.path.join(args.out, "rig.toml"))]
+    report = ident.report(res)
+    written.append(_write_text(os.path.join(args.out, "report.md"), report))
+    if not args.no_figures and res.validation is not None:
+        written.append(res.validation.figure(os.path.join(args.out, "validation.png")))
+    if not args.quiet:
+        print(report)
+    print(f"identify: {len(written)} files in {args.out}/ in {time.time() - t0:.1f} s", file=sys.stderr)
+    return written
 
 
 def _progress_bar(total: int, desc: str, enabled: bool):
@@ -344,6 +411,12 @@ def _needs(args) -> List[str]:
             need += ["pandas", "pyarrow"] + _extras.toml_modules()
         if args.executor == "dask":
             need += ["dask", "distributed"]
+    if args.command == "identify":
+        need += ["scipy", "pandas"] + ([] if args.no_figures else ["matplotlib"])
+        if args.recording.lower().endswith((".parquet", ".pq")):
+            need += ["pyarrow"]
+    if args.command == "export":
+        need += _extras.toml_modules()
     return need
 
 
@@ -353,6 +426,23 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     it ran but skipped a part that needs a missing package."""
     args = build_parser().parse_args(argv)
     name = args.command if args.command != "study" else f"study {args.spec}"
+    if args.command in ("identify", "export"):
+        try:
+            _extras.require(f"nanfsmc {name}", _needs(args))
+            if args.command == "identify":
+                run_identify(args)
+            else:
+                from . import export
+
+                out = export.write_header(args.controller, args.params, args.out, name=args.name, scalar=args.scalar)
+                print(f"export: {out}", file=sys.stderr)
+        except _extras.MissingExtra as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 2
+        except (ValueError, TypeError) as e:  # a bad recording or parameter: one line naming it
+            print(f"nanfsmc {name}: error: {e}", file=sys.stderr)
+            return 2
+        return 0
     from .study import StudyFileError
 
     try:

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// nanfsmc._core: a recording played through a plant family (studies/recording.hpp), the inner loop of
+// nanfsmc.identify. Private (_simulate_recording etc.): nanfsmc.identify checks the arguments and
+// names the user's columns in its errors; here they arrive as float64 arrays.
+#include <nanfsmc/studies/recording.hpp>
+
+#include "bindings.hpp"
+
+namespace nanfsmc::bindings {
+
+namespace st = nanfsmc::studies;
+using namespace py::literals;
+
+void bind_recording(py::module_& m) {
+  m.def("_recording_signals", &st::recording_signals, "plant"_a,
+        "The signal names of a plant family: y (or y1, y2, ...), then x1, x2, ...");
+  m.def("_recording_inputs", &st::recording_inputs, "plant"_a, "The number of inputs of a plant family.");
+  m.def("_plant_preset", &st::plant_preset, "plant"_a, "The family's preset real parameters by field name.");
+  m.def(
+      "_simulate_recording",
+      [](const std::string& plant, const py::array_t<double, py::array::c_style | py::array::forcecast>& t,
+         const py::array_t<double, py::array::c_style | py::array::forcecast>& command, const std::vector<double>& u_min,
+         const std::vector<double>& u_max,
+         const std::vector<std::tuple<std::vector<std::pair<std::string, double>>, std::vector<double>, double>>& models,
+         double max_step_s, unsigned threads) {
+        st::Recording rec;
+        rec.t_s.assign(t.data(), t.data() + t.size());
+        rec.command.assign(command.data(), command.data() + command.size());
+        rec.inputs = rec.t_s.empty() ? 1 : int(rec.command.size() / rec.t_s.size());
+        rec.u_min = u_min;
+        rec.u_max = u_max;
+        std::vector<st::RecordingModel> ms;
+        ms.reserve(models.size());
+        for (const auto& [params, x0, delay] : models) {
+          st::RecordingModel mm;
+          for (const auto& [k, v] : params) mm.plant.emplace_back(k, st::Value(v));
+          mm.x0 = x0;
+          mm.delay_s = delay;
+          ms.push_back(std::move(mm));
+        }
+        std::vector<st::RecordingSimulation> sims;
+        {
+          py::gil_scoped_release release;
+          sims = st::simulate_recording(plant, rec, ms, max_step_s, threads);
+        }
+        py::list out;
+        for (auto& s : sims) {
+          const py::ssize_t width = s.outputs + s.states;
+          py::array_t<double> a({py::ssize_t(s.ok() ? rec.t_s.size() : 0), width});
+          if (s.ok()) std::copy(s.signals.begin(), s.signals.end(), a.mutable_data());
+          out.append(py::make_tuple(s.error, a));
+        }
+        return out;
+      },
+      "plant"_a, "t_s"_a, "command"_a, "u_min"_a, "u_max"_a, "models"_a, "max_step_s"_a, "threads"_a = 0,
+      "Per model (plant fields, x0, delay_s): (error, signals[stamps, outputs + states]) at t_k - delay_s, "
+      "the command held between stamps and clipped to [u_min, u_max].");
+}
+
+}  // namespace nanfsmc::bindings
