@@ -129,7 +129,7 @@ def build_parser() -> argparse.ArgumentParser:
                         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     pi.add_argument("recording", metavar="REC.csv|REC.parquet", help="the recording: a time, command and measured columns")
     pi.add_argument("--time", default="t", help="time column [s] (default: t)")
-    pi.add_argument("--command", default=["u"], type=_columns, help="command column(s), comma-separated (default: u)")
+    pi.add_argument("--command", dest="command_columns", default=["u"], type=_columns, metavar="COLUMNS", help="command column(s), comma-separated (default: u)")
     pi.add_argument("--output", default=["y"], type=_columns, help="measured column(s), comma-separated (default: y)")
     pi.add_argument("--measures", default=None, type=_columns,
                     help="the plant signal each measured column is (y, x1, ...; default: the outputs in order)")
@@ -171,7 +171,7 @@ def run_identify(args) -> List[str]:
     kw = {}
     if args.free is not None:
         kw["free"] = args.free
-    res = ident.identify(args.recording, args.plant, time=args.time, command=args.command,
+    res = ident.identify(args.recording, args.plant, time=args.time, command=args.command_columns,
                          output=args.output if len(args.output) > 1 else args.output[0], measures=args.measures,
                          u_min=args.u_min, u_max=args.u_max, holdout=args.holdout, **kw)
     os.makedirs(args.out, exist_ok=True)

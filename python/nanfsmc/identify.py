@@ -30,7 +30,7 @@ import numpy as np
 from . import _core, _extras
 
 __all__ = ["identify", "Identification", "Validation", "IdentifiedRig", "load_rig", "signals", "plant_preset",
-           "simulate_recording", "arx_fit", "autocorrelation", "fit_percent", "report", "NotIdentifiableError"]
+           "simulate_recording", "recording_from_trace", "arx_fit", "autocorrelation", "fit_percent", "report", "NotIdentifiableError"]
 
 
 class NotIdentifiableError(ValueError):
@@ -232,6 +232,20 @@ def simulate_recording(plant: str, t_s: Any, command: Any, params: Optional[Mapp
 
 def _default_step(t: np.ndarray) -> float:
     return float(np.median(np.diff(t))) / 4.0 if t.size > 1 else 1.0
+
+
+def recording_from_trace(trace: Any, *, time: str = "t", command: str = "u", output: str = "y") -> Dict[str, np.ndarray]:
+    """A recording (dict of columns) from a :class:`nanfsmc.Trace` of the virtual rig: the stamps, the applied
+    command(s) and the measured output(s) (delayed, noisy), as a rig's logger would have them. Several
+    inputs or outputs get the suffixes 1, 2, ... (``u1``, ``u2``)."""
+    t = np.asarray(trace.t_s, dtype=float)
+    u = np.asarray(trace.command, dtype=float).reshape(t.size, -1)
+    y = np.asarray(trace.output_measured, dtype=float).reshape(t.size, -1)
+    out: Dict[str, np.ndarray] = {time: t}
+    for name, a in ((command, u), (output, y)):
+        for j in range(a.shape[1]):
+            out[name if a.shape[1] == 1 else f"{name}{j + 1}"] = a[:, j].copy()
+    return out
 
 
 # ---- the fit ---------------------------------------------------------------------------------------
