@@ -109,3 +109,14 @@ def test_control_adapter_without_control_names_the_extra(tmp_path):
                        env=hidden_env(tmp_path, ["control"]))
     assert r.returncode != 0
     assert "nanfsmc[control]" in r.stderr, r.stderr
+
+
+def test_identify_without_scipy_names_the_extra(tmp_path):
+    (tmp_path / "rec.csv").write_text("t,u,y\n0,1,2\n1,2,3\n")
+    r = run_cli(tmp_path, ["scipy"], "identify", "rec.csv", "--out", "d", timeout=60)
+    assert r.returncode == 2, r.stderr
+    assert_one_line_hint(r, "identify")
+    assert not (tmp_path / "d").exists()  # checked before the work
+    r = subprocess.run([sys.executable, "-c", "import nanfsmc.identify as i; i.identify({})"], capture_output=True,
+                       text=True, env=hidden_env(tmp_path, ["scipy"]))
+    assert r.returncode != 0 and "nanfsmc[identify]" in r.stderr, r.stderr

@@ -2493,13 +2493,29 @@ def _paper_study(quick: bool, seeds: typing.Any, threads: typing.Any, control: B
     """
     The paper reproduction (nanfsmc.paper_study waits for it).
     """
+def _plant_preset(plant: str) -> list[tuple[str, float]]:
+    """
+    The family's preset real parameters by field name.
+    """
 def _qts_table(seeds: typing.Any, threads: typing.Any, control: BatchControl) -> QtsTable:
     """
     The QTS table over `seeds` (nanfsmc.qts_table waits for it).
     """
+def _recording_inputs(plant: str) -> int:
+    """
+    The number of inputs of a plant family.
+    """
+def _recording_signals(plant: str) -> list[str]:
+    """
+    The signal names of a plant family: y (or y1, y2, ...), then x1, x2, ...
+    """
 def _run_batch(specs: collections.abc.Sequence[RunSpec], threads: typing.Any, control: BatchControl) -> list[RunRow]:
     """
     The rows of the specs, in order (nanfsmc.run_batch makes the specs).
+    """
+def _simulate_recording(plant: str, t_s: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], command: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], u_min: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], u_max: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], models: collections.abc.Sequence[tuple[collections.abc.Sequence[tuple[str, typing.SupportsFloat | typing.SupportsIndex]], collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], typing.SupportsFloat | typing.SupportsIndex]], max_step_s: typing.SupportsFloat | typing.SupportsIndex, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> list:
+    """
+    Per model (plant fields, x0, delay_s): (error, signals[stamps, outputs + states]) at t_k - delay_s, the command held between stamps and clipped to [u_min, u_max].
     """
 def benchmark(which: typing.Any) -> Scenario:
     """
