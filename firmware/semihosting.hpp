@@ -14,3 +14,12 @@ namespace fw {
   }
 }
 }  // namespace fw
+
+namespace fw {
+/// Writes a NUL-terminated string to the debugger's console (SYS_WRITE0).
+inline void write0(const char* s) {
+  register unsigned r0 asm("r0") = 0x04u;  // SYS_WRITE0
+  register const char* r1 asm("r1") = s;
+  asm volatile("bkpt 0xab" : : "r"(r0), "r"(r1) : "memory");
+}
+}  // namespace fw
