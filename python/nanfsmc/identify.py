@@ -697,7 +697,10 @@ def _fit(rec: _Recording, plant: str, *, free: List[str], fixed: Dict[str, float
     if model.x0_free:
         xg = _guess_x0(plant, model.base, rec, sens_off)
         th0 += xg
-        lo += [-np.inf] * len(xg)
+        levels = plant == "coupled_tank" or plant.startswith("quadruple_tank")  # a tank holds no negative level
+        xg[:] = [max(v, 0.0) for v in xg] if levels else xg
+        th0[-len(xg):] = xg
+        lo += [0.0 if levels else -np.inf] * len(xg)
         hi += [np.inf] * len(xg)
         typ += [max(abs(v), 1.0) for v in xg]
     th0a = np.clip(np.asarray(th0, float), np.asarray(lo) + 1e-12 * np.asarray(typ), hi)
