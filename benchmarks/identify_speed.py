@@ -8,7 +8,7 @@ sample) of a plant with hidden C1 = 0.60, C2 = 0.50, Kp = 9.8 from levels (1, 2)
 0.5 cm offset. Prints the median of `repeats` runs of the C++ fit, the Python fit
 (once: it is slow), their ratio and the estimates of both.
 
-    python benchmarks/identify_speed.py [--repeats 3] [--python-max-nfev N]
+    python benchmarks/identify_speed.py [--repeats 3] [--python-max-nfev N] [--markdown FILE]
 
 --python-max-nfev caps the Python fit's residual evaluations (its time is then given per evaluation
 as well, and the ratio is per evaluation: a fit never takes fewer evaluations by being slower).
@@ -75,6 +75,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--python-max-nfev", type=int, default=None)
+    ap.add_argument("--markdown", default=None, help="also write the results as a Markdown table (scripts/bench.sh)")
     a = ap.parse_args()
     rec, rig = recording()
     print(f"recording: {rec['t'].size} samples; truth C1 {TRUTH['C1']}, C2 {TRUTH['C2']}, Kp {TRUTH['Kp_cm3_s_V']}, "
@@ -97,6 +98,19 @@ def main() -> None:
           f"{py / evals:.2f} s per simulation, {'converged' if sol.status > 0 else 'stopped at max_nfev'}")
     print("  estimates " + ", ".join(f"{v:.5g}" for v in sol.x))
     print(f"ratio (solve_ivp fit / C++ fit, same run): {py / med:.0f}x")
+    if a.markdown:
+        names = ("C1", "C2", "Kp_cm3_s_V", "offset", "delay_s", "x1_0", "x2_0")
+        truth = [TRUTH["C1"], TRUTH["C2"], TRUTH["Kp_cm3_s_V"], OFFSET, rig.delay_s, 1.0, 2.0]
+        rows = ["| fit | wall time [s] | simulations | estimates (C1, C2, Kp, offset, delay, x1_0, x2_0) |", "|---|---|---|---|",
+                f"| nanfsmc.identify, C++ plant (median of {a.repeats}) | {med:.2f} | {res.nfev} + Jacobians | "
+                + ", ".join(f"{res.params[k]:.4g}" for k in names) + " |",
+                f"| least_squares + solve_ivp, Python plant | {py:.1f} | {evals} "
+                f"({'converged' if sol.status > 0 else 'capped'}) | " + ", ".join(f"{v:.4g}" for v in sol.x) + " |",
+                f"| truth | | | " + ", ".join(f"{v:.4g}" for v in truth) + " |", "",
+                f"{rec['t'].size} samples; goal: the C++ fit under 10 s: {'met' if med < 10 else 'NOT met'}; "
+                f"solve_ivp fit / C++ fit (same run): **{py / med:.0f}x**."]
+        with open(a.markdown, "w") as f:
+            f.write("\n".join(rows) + "\n")
 
 
 if __name__ == "__main__":

@@ -55,6 +55,10 @@ if [ $firmware_only -eq 0 ]; then
     "$root/.venv/bin/python" benchmarks/python_loop.py --rounds "${BENCH_PY_ROUNDS:-3}" \
       --bench-step "$root/build/${cfg#*:}/benchmarks/bench_step" --markdown "$work/python_loop_${cfg%%:*}.md"
   done
+  # identification of an 80 000-sample recording: the C++ plant in the loop against a solve_ivp Python plant
+  # (BENCH_ID_PY_NFEV caps the Python fit's evaluations; unset: the whole fit, tens of minutes)
+  "$root/.venv/bin/python" benchmarks/identify_speed.py --repeats 3 --markdown "$work/identify_speed.md" \
+    ${BENCH_ID_PY_NFEV:+--python-max-nfev "$BENCH_ID_PY_NFEV"}
 fi
 
 export BENCH_WORK="$work" BENCH_FW_JSON="$fw_json" BENCH_REPS="$reps" BENCH_FIRMWARE_ONLY="$firmware_only"
@@ -243,6 +247,20 @@ if any(os.path.exists(p) for p, _ in pyloops):
         for line in open(pyloop).read().splitlines():
             P(line)
         P("")
+
+ident = os.path.join(work, "identify_speed.md")
+if os.path.exists(ident):
+    P("## Identification: 80 000 samples, C++ plant vs a solve_ivp Python plant")
+    P("")
+    P("`benchmarks/identify_speed.py` (run by this script): nanfsmc.identify fits C1, C2, Kp, the sensor offset, the "
+      "delay and the two initial levels of a PID recording on the paper's rig (800 s at 100 Hz, delay 1.75 s, "
+      "noise 0.55 cm) with the C++ plant in the loop; the same scipy least_squares with Eq. (1) written in Python "
+      "and integrated by solve_ivp (RK45, one sample as the longest step, the command held between stamps) is timed "
+      "in the same run. Wall times on 2 cores.")
+    P("")
+    for line in open(ident).read().splitlines():
+        P(line)
+    P("")
 
 if fw and os.path.exists(fw):
     firmware_section(P, json.load(open(fw)))
