@@ -37,6 +37,11 @@ _PRESET = {"nanfsmc": ("kNanfsmc", "NanfsmcController"), "ansmc": ("kAnsmc", "An
 
 def read_params(path: str) -> Dict[str, float]:
     """The controller keys of a TOML file (without the ``controller.`` prefix)."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"read_params(): argument 'path' must be a path, got {type(path).__name__}")
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise ValueError(f"read_params(): argument 'path': no file {path!r}")
     _extras.require("nanfsmc export", _extras.toml_modules())
     from .study import _toml_load
 

@@ -238,6 +238,8 @@ def recording_from_trace(trace: Any, *, time: str = "t", command: str = "u", out
     """A recording (dict of columns) from a :class:`nanfsmc.Trace` of the virtual rig: the stamps, the applied
     command(s) and the measured output(s) (delayed, noisy), as a rig's logger would have them. Several
     inputs or outputs get the suffixes 1, 2, ... (``u1``, ``u2``)."""
+    if not all(hasattr(trace, a) for a in ("t_s", "command", "output_measured")):
+        raise TypeError(f"recording_from_trace(): argument 'trace' must be a nanfsmc.Trace, got {type(trace).__name__}")
     t = np.asarray(trace.t_s, dtype=float)
     u = np.asarray(trace.command, dtype=float).reshape(t.size, -1)
     y = np.asarray(trace.output_measured, dtype=float).reshape(t.size, -1)
@@ -252,8 +254,10 @@ def recording_from_trace(trace: Any, *, time: str = "t", command: str = "u", out
 
 def fit_percent(y: np.ndarray, y_hat: np.ndarray) -> float:
     """100 (1 - ||y - y_hat|| / ||y - mean(y)||) over the finite samples (MATLAB's ``compare``)."""
-    y = np.asarray(y, dtype=float)
-    y_hat = np.asarray(y_hat, dtype=float)
+    y = np.asarray(y, dtype=float).ravel()
+    y_hat = np.asarray(y_hat, dtype=float).ravel()
+    if y.shape != y_hat.shape:
+        raise ValueError(f"fit_percent(): y and y_hat must have the same length, got {y.size} and {y_hat.size}")
     ok = np.isfinite(y) & np.isfinite(y_hat)
     if ok.sum() < 2:
         return math.nan
@@ -900,6 +904,11 @@ class IdentifiedRig:
 
 def load_rig(path: str) -> IdentifiedRig:
     """Reads a ``rig.toml`` written by :meth:`Identification.save` (or any study file's ``[base]``)."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"load_rig(): argument 'path' must be a path, got {type(path).__name__}")
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise ValueError(f"load_rig(): argument 'path': no file {path!r}")
     _extras.require("load_rig()", _extras.toml_modules())
     from .study import _toml_load
 
@@ -913,13 +922,15 @@ def load_rig(path: str) -> IdentifiedRig:
 def report(res: Identification) -> str:
     """The identification as Markdown: estimates with standard errors (flagged when not identifiable), the
     strongest correlations, the noise, and the held-out validation against the ARX baseline."""
+    if not isinstance(res, Identification):
+        raise TypeError(f"report(): argument 'res' must be an Identification, got {type(res).__name__}")
     lines = [f"# Identification of {res.plant}", "",
              f"{res.samples} readings fitted ({res.outliers_dropped} outliers dropped), {res.nfev} evaluations, "
              f"optimizer {'converged' if res.success else 'did NOT converge'}.", "",
              "| parameter | estimate | standard error | relative | identifiable |", "|---|---|---|---|---|"]
     for k, v in res.params.items():
         se = res.stderr[k]
-        rel = f"{100 * se / abs(v):.3g} %" if v != 0 and math.isfinite(se) else "-"
+        rel = f"{100 * se / abs(v):.3g} %" if abs(v) > se and math.isfinite(se) else "-"
         lines.append(f"| {k} | {v:.6g} | {se:.3g} | {rel} | {'no' if k in res.not_identifiable else 'yes'} |")
     pairs = []
     n = len(res.names)

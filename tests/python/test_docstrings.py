@@ -13,7 +13,8 @@ import pytest
 
 import nanfsmc as nf
 
-SUBMODULES = ["study", "qts", "control", "plots", "study_plots", "tuning", "verdict_plots", "cli", "paper"]
+SUBMODULES = ["study", "qts", "control", "plots", "study_plots", "tuning", "verdict_plots", "cli", "paper", "identify",
+              "export"]
 def _text(doc: str | None, name: str) -> str:
     """The docstring without pybind11's signature lines (`name(...) -> ...`, `(...) -> ...`, also numbered
     overloads) and its overload header."""

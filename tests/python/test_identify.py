@@ -385,3 +385,21 @@ def test_cli_identify_parquet(tmp_path):
     pd.DataFrame(rec).to_parquet(pq)
     res = ident.identify(str(pq), holdout=0.0)
     assert rel(res.params["C2"], TRUTH["C2"]) < 1e-6
+
+
+def test_public_functions_raise_clean_errors_on_odd_arguments():
+    import itertools
+
+    from nanfsmc import export
+
+    odd = [None, 1, -1.5, float("nan"), "x", [], [1.0], {}, {"t": [1, 2]}, object(), True, np.zeros(3)]
+    funcs = [ident.identify, ident.signals, ident.plant_preset, ident.simulate_recording, ident.fit_percent,
+             ident.autocorrelation, ident.load_rig, ident.report, ident.recording_from_trace, ident.arx_fit,
+             export.export_header, export.read_params]
+    for f in funcs:
+        for n in (1, 2):
+            for args in itertools.product(odd, repeat=n):
+                try:
+                    f(*args)
+                except (TypeError, ValueError):
+                    pass
