@@ -361,7 +361,15 @@ def _guess_x0(plant: str, params: Dict[str, float], rec: _Recording, offsets: np
         r = (params["b2_cm2"] * params["C2"]) / (params["b1_cm2"] * params["C1"])
         x = [max(level, 0.0) * r * r, max(level, 0.0)]  # at rest: equal outflows of both tanks
     elif plant.startswith("quadruple_tank"):
+        # the unmeasured (upper) tanks where the first command would settle them: the plant run with it
+        # held for half the recording from the measured levels
         x = [float(np.mean(y0))] * nx
+        span = float(rec.t[-1] - rec.t[0])
+        tt = np.array([0.0, 0.5 * span])
+        uu = np.vstack([rec.u_applied[0], rec.u_applied[0]])
+        out = simulate_recording(plant, tt, uu, params, x0=x, max_step_s=max(span / 2000.0, 1e-3))
+        ny = len([s for s in sig if s.startswith("y")])
+        x = [max(float(v), 0.0) for v in out[-1, ny:]]
     for j, m in enumerate(rec.measures):  # a measured state starts where it was read
         if m.startswith("x"):
             x[int(m[1:]) - 1] = y0[j]

@@ -403,3 +403,21 @@ def test_public_functions_raise_clean_errors_on_odd_arguments():
                     f(*args)
                 except (TypeError, ValueError):
                     pass
+
+
+def test_quadruple_tank_two_commands_two_measured_columns():
+    t = np.arange(0, 600, 0.5)
+    rng = np.random.default_rng(0)
+    u1 = 3 + rng.uniform(-1, 1, t.size // 60 + 1)[(t // 30).astype(int)]
+    u2 = 3 + rng.uniform(-1, 1, t.size // 60 + 1)[(t // 45).astype(int)]
+    truth = {"gamma1": 0.65, "gamma2": 0.6, "k1_cm3_Vs": 3.2}
+    plant = "quadruple_tank_minimum_phase"
+    sig = ident.simulate_recording(plant, t, np.column_stack([u1, u2]), truth, x0=[12.0, 12.0, 1.5, 1.5], delay_s=1.0)
+    rec = {"t": t, "u1": u1, "u2": u2, "h1": sig[:, 0] + 0.3, "h2": sig[:, 1]}
+    res = ident.identify(rec, plant, command=["u1", "u2"], output=["h1", "h2"], free=list(truth), holdout=0.2)
+    for k, v in truth.items():
+        assert rel(res.params[k], v) < 1e-6, (k, res.params)
+    assert res.params["offset_h1"] == pytest.approx(0.3, abs=1e-6) and abs(res.params["offset_h2"]) < 1e-6
+    assert res.params["x3_0"] == pytest.approx(1.5, rel=1e-6)  # an unmeasured upper tank
+    assert res.validation.fit_percent > 99.9
+    assert res.plant_object().params["gamma1"] == pytest.approx(0.65, rel=1e-6)
