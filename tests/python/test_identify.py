@@ -421,3 +421,13 @@ def test_quadruple_tank_two_commands_two_measured_columns():
     assert res.params["x3_0"] == pytest.approx(1.5, rel=1e-6)  # an unmeasured upper tank
     assert res.validation.fit_percent > 99.9
     assert res.plant_object().params["gamma1"] == pytest.approx(0.65, rel=1e-6)
+
+
+def test_noise_colour_from_the_residuals():
+    sc = nf.Scenario(name="id", duration_s=600.0, reference=REFS, initial_state=[1.0, 2.0])
+    rig = nf.Rig(Ts_s=0.1, substeps=4, delay_s=1.0, noise_std=0.3, noise_tau_s=1.0, seed=2, u_min=0.0, u_max=12.0)
+    rec = ident.recording_from_trace(nf.simulate(nf.CoupledTank(**TRUTH), nf.Pid(), sc, rig))
+    res = ident.identify(rec, holdout=0.0)
+    assert res.noise_tau_s == pytest.approx(1.0, rel=0.3)
+    assert res.rig["noise_tau_s"] == res.noise_tau_s
+    assert res.noise_std == pytest.approx(0.3, rel=0.2)
