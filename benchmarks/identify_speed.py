@@ -37,7 +37,7 @@ def recording():
     return r, rig
 
 
-def python_fit(rec, max_nfev=None):
+def python_fit(rec, max_nfev=None, diff_step=None):
     """The hand-written fit: Eq. (1) in Python, solve_ivp (RK45) with the command held between stamps
     (max_step one sample so that no command change is stepped over), the reading at t - delay."""
     from scipy.integrate import solve_ivp
@@ -68,13 +68,18 @@ def python_fit(rec, max_nfev=None):
     lo = [0, 0, 0, -np.inf, 0, -np.inf, -np.inf]
     hi = [np.inf, np.inf, np.inf, np.inf, 80.0, np.inf, np.inf]
     scale = [0.55, 0.55, 10.42, 1.0, dt, 1.0, 1.0]
-    return least_squares(lambda th: y - simulate(th), th0, bounds=(lo, hi), x_scale=scale, max_nfev=max_nfev)
+    sol = least_squares(lambda th: y - simulate(th), th0, bounds=(lo, hi), x_scale=scale, max_nfev=max_nfev,
+                        diff_step=diff_step)
+    return sol, simulate, th0
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--python-max-nfev", type=int, default=None)
+    ap.add_argument("--diff-step", type=float, default=None,
+                    help="relative finite-difference step of the Python fit (default scipy's; solve_ivp's "
+                         "adaptive steps make the default Jacobian noisy: 1e-4 is the careful choice)")
     ap.add_argument("--markdown", default=None, help="also write the results as a Markdown table (scripts/bench.sh)")
     a = ap.parse_args()
     rec, rig = recording()
@@ -91,8 +96,20 @@ def main() -> None:
     for k in ("C1", "C2", "Kp_cm3_s_V", "offset", "delay_s", "x1_0", "x2_0"):
         print(f"  {k:12s} {res.params[k]:.5g} +- {res.stderr[k]:.2g}")
     t0 = time.perf_counter()
-    sol = python_fit(rec, a.python_max_nfev)
+    sol, py_sim, th0 = python_fit(rec, a.python_max_nfev, a.diff_step)
     py = time.perf_counter() - t0
+    # one simulation of each, the same parameters, in this run (medians of 3 for C++, 1 for Python)
+    cpp_sim = []
+    for _ in range(3):
+        t1 = time.perf_counter()
+        ident.simulate_recording("coupled_tank", rec["t"], rec["u"], TRUTH, x0=[1.0, 2.0], delay_s=rig.delay_s,
+                                 max_step_s=rig.Ts_s)
+        cpp_sim.append(time.perf_counter() - t1)
+    t1 = time.perf_counter()
+    py_sim(th0)
+    py_one = time.perf_counter() - t1
+    cpp_one = statistics.median(cpp_sim)
+    print(f"one simulation of the recording: C++ {1e3 * cpp_one:.1f} ms, solve_ivp {py_one:.1f} s: {py_one / cpp_one:.0f}x")
     evals = sol.nfev + sol.njev * sol.x.size  # residual evaluations, the 2-point Jacobian's included
     print(f"solve_ivp in the loop: {py:.1f} s, {sol.nfev} evaluations + {sol.njev} Jacobians ({evals} simulations), "
           f"{py / evals:.2f} s per simulation, {'converged' if sol.status > 0 else 'stopped at max_nfev'}")
@@ -108,7 +125,8 @@ def main() -> None:
                 f"({'converged' if sol.status > 0 else 'capped'}) | " + ", ".join(f"{v:.4g}" for v in sol.x) + " |",
                 f"| truth | | | " + ", ".join(f"{v:.4g}" for v in truth) + " |", "",
                 f"{rec['t'].size} samples; goal: the C++ fit under 10 s: {'met' if med < 10 else 'NOT met'}; "
-                f"solve_ivp fit / C++ fit (same run): **{py / med:.0f}x**."]
+                f"solve_ivp fit / C++ fit (same run): **{py / med:.0f}x**; one simulation of the recording: C++ "
+                f"{1e3 * cpp_one:.1f} ms, solve_ivp {py_one:.1f} s ({py_one / cpp_one:.0f}x)."]
         with open(a.markdown, "w") as f:
             f.write("\n".join(rows) + "\n")
 
