@@ -147,7 +147,13 @@ def write_header(controller: str, params_path: str, out: str, name: str = "", sc
     text = export_header(controller, read_params(params_path), name=name, scalar=scalar)
     d = os.path.dirname(os.path.abspath(out))
     os.makedirs(d, exist_ok=True)
-    with open(out, "w", encoding="utf-8") as f:
-        f.write(text)
+    tmp = f"{out}.tmp-{os.getpid()}"  # written whole or not at all
+    try:
+        with open(tmp, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, out)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
     return out
 

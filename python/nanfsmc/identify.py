@@ -436,18 +436,24 @@ class Identification:
         lines += ["", "[grid]", 'controller = ["nanfsmc", "ansmc", "pid"]', ""]
         d = os.path.dirname(os.path.abspath(path))
         os.makedirs(d, exist_ok=True)
-        with open(path, "w", encoding="utf-8") as f:
-            f.write("\n".join(lines))
+        tmp = f"{path}.tmp-{os.getpid()}"  # written whole or not at all
+        try:
+            with open(tmp, "w", encoding="utf-8") as f:
+                f.write("\n".join(lines))
+            os.replace(tmp, path)
+        finally:
+            if os.path.exists(tmp):
+                os.remove(tmp)
         return path
 
     # -- simulation and validation
-    def simulate(self, recording: Any = None, **columns: Any) -> np.ndarray:
+    def simulate(self, recording: Any = None) -> np.ndarray:
         """The model's prediction of the measured columns (gain and offset applied) at the stamps of the
         fitted recording, or of another ``recording`` with the same column names (its initial state is
         then estimated from it, the other parameters kept)."""
         if recording is None:
             return self._y_sim.copy()
-        return self.validate(recording, **columns).y_sim
+        return self.validate(recording).y_sim
 
     def validate(self, recording: Any = None, figure: Optional[str] = None, lags: int = 25) -> "Validation":
         """The model on the held-out part of the fitted recording (or on another recording: then its initial
