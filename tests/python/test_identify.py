@@ -431,3 +431,15 @@ def test_noise_colour_from_the_residuals():
     assert res.noise_tau_s == pytest.approx(1.0, rel=0.3)
     assert res.rig["noise_tau_s"] == res.noise_tau_s
     assert res.noise_std == pytest.approx(0.3, rel=0.2)
+
+
+def test_study_command_runs_rig_toml(tmp_path):
+    pytest.importorskip("pandas")
+    pytest.importorskip("pyarrow")
+    from nanfsmc import cli
+
+    res = ident.identify(rig_recording(noise=0.3, seed=5), holdout=0.0)
+    path = res.save(str(tmp_path / "rig.toml"))
+    rc = cli.main(["study", path, "--out", str(tmp_path / "study"), "--no-figures", "--quiet", "--no-progress"])
+    assert rc == 0
+    assert (tmp_path / "study" / "results.parquet").is_file()
