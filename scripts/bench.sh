@@ -56,9 +56,9 @@ if [ $firmware_only -eq 0 ]; then
       --bench-step "$root/build/${cfg#*:}/benchmarks/bench_step" --markdown "$work/python_loop_${cfg%%:*}.md"
   done
   # identification of an 80 000-sample recording: the C++ plant in the loop against a solve_ivp Python plant
-  # (BENCH_ID_PY_NFEV caps the Python fit's evaluations; unset: the whole fit, tens of minutes)
+  # (BENCH_ID_PY_NFEV caps the Python fit's evaluations, 2 by default: the whole fit takes tens of minutes)
   "$root/.venv/bin/python" benchmarks/identify_speed.py --repeats 3 --markdown "$work/identify_speed.md" \
-    ${BENCH_ID_PY_NFEV:+--python-max-nfev "$BENCH_ID_PY_NFEV"}
+    --python-max-nfev "${BENCH_ID_PY_NFEV:-2}" --diff-step 1e-4
 fi
 
 export BENCH_WORK="$work" BENCH_FW_JSON="$fw_json" BENCH_REPS="$reps" BENCH_FIRMWARE_ONLY="$firmware_only"
