@@ -268,9 +268,6 @@ static Tr trace_from_columns(const py::dict& cols) {
 }
 
 void bind_sim(py::module_& m) {
-  m.def("_trace_from_columns", &trace_from_columns, py::arg("cols"),
-        "A one-channel Trace (cm, V) from a dict of equal-length columns t_s, reference, output_true,\n"
-        "output_measured, command, status (nanfsmc.pil.run); u_hat, u_sd, S, delta_bar are zeros.");
   auto rig = bind_params<RigP>(
       m, "Rig",
       "The virtual rig: sample time, RK4 sub-steps, measurement delay, sensor noise, actuator limits\n"
@@ -279,6 +276,10 @@ void bind_sim(py::module_& m) {
   rig.def_property_readonly("delay_samples", &RigP::delay_samples, "the delay in whole samples");
   bind_scenario(m);
   bind_trace(m);
+  // after Trace, so that its signature names the returned type
+  m.def("_trace_from_columns", &trace_from_columns, py::arg("cols"),
+        "A one-channel Trace (cm, V) from a dict of equal-length columns t_s, reference, output_true,\n"
+        "output_measured, command, status (nanfsmc.pil.run); u_hat, u_sd, S, delta_bar are zeros.");
 }
 
 /// After the plants and controllers are bound (their Python names then appear in the signatures).
