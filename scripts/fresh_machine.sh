@@ -9,7 +9,8 @@
 #   reproduce  bash scripts/reproduce.sh      (the README's main command)
 #   test       bash scripts/test.sh           (the README's test command)
 #   wheel      the wheel of scripts/build_dist.sh (built here, on the host), installed with pip into a
-#              venv on a root that has only python3-venv (no compiler, no CMake, no Eigen), then
+#              venv on a root that has only python3-venv (no compiler, no CMake, no Eigen), with the
+#              extras the examples use (plots, studies, identify: wheels from PyPI), then
 #              `python -m nanfsmc paper --quick` and the Python examples
 # (wheel --reuse-dist: the wheel already in dist/, from an earlier scripts/build_dist.sh)
 # and prints PASS or FAIL with the wall time. The root differs from the host only in what is
@@ -149,7 +150,7 @@ case "$mode" in
       for tool in cc gcc g++ c++ cmake; do if command -v \$tool >/dev/null; then echo \"fresh_machine: \$tool is on this root\" >&2; exit 1; fi; done
       test ! -e /usr/include/eigen3 || { echo 'fresh_machine: Eigen is on this root' >&2; exit 1; }
       python3 -m venv /root/venv
-      /root/venv/bin/pip install --progress-bar off \"/root/dist/$(basename "$wheel")[plots]\"
+      /root/venv/bin/pip install --progress-bar off \"/root/dist/$(basename "$wheel")[plots,studies,identify]\"
       cd /root
       /root/venv/bin/python -m nanfsmc paper --quick --out /root/quick
       for ex in examples/*.py; do echo \"fresh_machine: running \$ex\"; /root/venv/bin/python \"\$ex\"; done" || rc=$?

@@ -153,6 +153,9 @@ def _trace_to_pandas(self):  # type: ignore[no-untyped-def]
     channels), ``command`` per plant input likewise, the weights as ``w0`` .. ``w14`` (several
     channels: ``w0_0`` .. , channel first), ``status`` as integers.
     """
+    from . import _extras
+
+    _extras.require("Trace.to_pandas()", ["pandas"])
     import pandas as pd
 
     cols = {}

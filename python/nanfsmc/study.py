@@ -34,6 +34,7 @@ import sys
 import uuid
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 
+from . import _extras
 from ._batch import cancel_group, cancel_scope, run_batch
 
 Spec = Dict[str, Any]
@@ -217,6 +218,7 @@ def _write_parquet(df, path: str) -> None:
 
 def load(out: str):
     """Every row already on disk under *out* (the Parquet files of :func:`run`), as one DataFrame."""
+    _extras.require("nanfsmc.study.load()", ["pandas", "pyarrow"])
     import pandas as pd
 
     rows_dir = os.path.join(out, "rows")
@@ -242,6 +244,7 @@ def run(specs: Sequence[Mapping[str, Any]], *, executor: Optional[_futures.Execu
     progress: True for a tqdm bar on stderr, False for none, or a callable ``progress(done, total)``.
     on_batch: called as ``on_batch(done, total)`` after each batch is stored (for tests and logs).
     """
+    _extras.require("nanfsmc.study.run()", ["pandas"] + (["pyarrow"] if out is not None else []))
     import pandas as pd
 
     if out is not None:

@@ -36,8 +36,10 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 try:
+    from . import _extras
     from .verdict_plots import find_program
 except ImportError:  # run as a script: python python/nanfsmc/tuning.py
+    import _extras  # type: ignore[no-redef]
     from verdict_plots import find_program
 
 Spec = Dict[str, object]
@@ -223,6 +225,7 @@ def tune_controller(controller: str, evaluate: Evaluate, *, trials: int = 40, sa
     """Seeded optuna search of controller's SEARCH_SPACES on benchmark 1 (mean measured IAE over
     train_seeds x train_draws). The paper's values are enqueued as the first trial, so the tuned
     result is never worse than the preset on the training set. Returns best params and value."""
+    _extras.require("nanfsmc.tuning.tune_controller()", ["optuna"])
     import optuna  # noqa: PLC0415
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
@@ -322,6 +325,7 @@ def _write_tuning(out: str, res: Dict) -> None:
 
 
 def _plot_tuning(out: str, res: Dict) -> None:
+    _extras.require("the tuning figures", ["matplotlib"])
     import matplotlib
 
     matplotlib.use("Agg")
@@ -412,6 +416,7 @@ def robustness(out: str, evaluate: Optional[Evaluate] = None, *, executor=None, 
 
 
 def _plot_robustness(out: str, records: List[Dict], rigs) -> None:
+    _extras.require("the robustness figures", ["matplotlib"])
     import matplotlib
 
     matplotlib.use("Agg")

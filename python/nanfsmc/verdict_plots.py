@@ -31,6 +31,11 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
+try:
+    from . import _extras
+except ImportError:  # run as a script
+    import _extras  # type: ignore[no-redef]
+
 READINGS = ("mae_cm", "iae_cm_s", "scale_free")
 READING_STYLE = {
     "mae_cm": dict(color="tab:blue", linestyle="-", marker="o", offset=-0.3, label="region: MAE in cm"),
@@ -72,6 +77,7 @@ def improvement(n: np.ndarray, other: np.ndarray) -> np.ndarray:
 
 
 def _pyplot():
+    _extras.require("the verdict figures", ["matplotlib"])
     import matplotlib
 
     matplotlib.use("Agg")

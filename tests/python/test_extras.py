@@ -120,3 +120,27 @@ def test_identify_without_scipy_names_the_extra(tmp_path):
     r = subprocess.run([sys.executable, "-c", "import nanfsmc.identify as i; i.identify({})"], capture_output=True,
                        text=True, env=hidden_env(tmp_path, ["scipy"]))
     assert r.returncode != 0 and "nanfsmc[identify]" in r.stderr, r.stderr
+
+
+_LIBRARY_CALLS = {
+    "study.run": ("pandas", "studies", "import nanfsmc.study as s; s.run([{'plant': 'coupled_tank', 'controller': 'pid', "
+                                       "'scenario': 'benchmark1'}], progress=False)"),
+    "study.run to Parquet": ("pyarrow", "studies", "import nanfsmc.study as s; s.run([], out='d', progress=False)"),
+    "study.load": ("pandas", "studies", "import nanfsmc.study as s; s.load('d')"),
+    "Trace.to_pandas": ("pandas", "studies", "import nanfsmc as nf; nf.simulate(nf.CoupledTank(), nf.Pid(), "
+                                             "nf.Scenario(reference=[(0.0, 10.0)], duration_s=1.0)).to_pandas()"),
+    "tuning.tune_controller": ("optuna", "studies", "import nanfsmc.tuning as t; t.tune_controller('pid', lambda p: 0.0)"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(_LIBRARY_CALLS))
+def test_library_calls_without_their_extra_name_it(tmp_path, name):
+    """Called from a user's script, a function whose optional package is missing raises MissingExtra (an
+    ImportError) naming the extra, before any work."""
+    hide, extra, code = _LIBRARY_CALLS[name]
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=str(tmp_path),
+                       env=hidden_env(tmp_path, [hide]), timeout=120)
+    assert r.returncode != 0
+    last = r.stderr.strip().splitlines()[-1]
+    assert last.startswith("nanfsmc._extras.MissingExtra:") and f"nanfsmc[{extra}]" in last, r.stderr
+    assert not (tmp_path / "d").exists()

@@ -28,6 +28,28 @@ NAMES = {"nanfsmc_paper": nf.Nanfsmc, "ansmc_paper": nf.Ansmc, "pid_paper": lamb
 FAULT = int(nf.Status.measurement_invalid)
 
 
+# FMPy's logger proxy (a C function formatting the printf message) calls ONE Python logger, the one
+# registered last, for every instance of every FMU. So one router is registered, once, and kept alive
+# for the process (a ctypes callback freed while the proxy still points at it crashes the next log
+# call); it files each message under the componentEnvironment of the instance that logged it.
+_MESSAGES = {}
+
+
+def _route(env, instance_name, status, category, message):
+    _MESSAGES.setdefault(env or 0, []).append(message.decode())
+
+
+_ROUTER = fmi2CallbackLoggerTYPE(_route)
+_PROXIED = fmi2CallbackFunctions()
+_PROXIED.logger = _ROUTER
+_PROXIED.allocateMemory = defaultCallbacks.allocateMemory
+_PROXIED.freeMemory = defaultCallbacks.freeMemory
+from fmpy.logging import addLoggerProxy  # noqa: E402
+
+addLoggerProxy(ctypes.byref(_PROXIED))  # now _PROXIED.logger is the proxy, and the proxy calls _route
+_ENVS = iter(range(1, 1 << 30))
+
+
 def fmu_path(name):
     path = FMU_DIR / f"{name}.fmu"
     if not path.is_file():
@@ -46,19 +68,13 @@ class Controller:
             Controller._extracted[name] = (fmpy.read_model_description(str(path)), fmpy.extract(str(path)))
         self.md, unzipdir = Controller._extracted[name]
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.messages = []
-
-        def logger(env, instance_name, status, category, message):
-            self.messages.append(message.decode())
-
-        # FMPy's proxy formats the printf message before it calls the Python logger
+        env = next(_ENVS)
+        self.messages = _MESSAGES.setdefault(env, [])
         self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(logger)
-        self.callbacks.allocateMemory = defaultCallbacks.allocateMemory
-        self.callbacks.freeMemory = defaultCallbacks.freeMemory
-        from fmpy.logging import addLoggerProxy
-
-        addLoggerProxy(ctypes.byref(self.callbacks))
+        self.callbacks.logger = _PROXIED.logger
+        self.callbacks.allocateMemory = _PROXIED.allocateMemory
+        self.callbacks.freeMemory = _PROXIED.freeMemory
+        self.callbacks.componentEnvironment = ctypes.c_void_p(env)
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=unzipdir,
                              modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance)
         self.fmu.instantiate(callbacks=self.callbacks)
