@@ -70,6 +70,11 @@ def export_header(controller: str, params: Mapping[str, Any], name: str = "my_pr
     controller type ``Controller`` and a ``static_assert`` that ``Controller::verify(kParams)`` passes (a bad
     value fails the build, named). Raises ValueError naming an unknown key or a bad value."""
     where = "export_header()"
+    if not isinstance(controller, str):
+        raise TypeError(f"{where}: argument 'controller' must be a str ({', '.join(_PRESET)}), got "
+                        f"{type(controller).__name__}")
+    if not isinstance(scalar, str):
+        raise TypeError(f"{where}: argument 'scalar' must be 'float' or 'double', got {type(scalar).__name__}")
     if controller not in _PRESET:
         raise ValueError(f"{where}: argument 'controller' must be one of {', '.join(_PRESET)} (PID has no constexpr "
                          f"preset), got {controller!r}")

@@ -268,7 +268,14 @@ def fit_percent(y: np.ndarray, y_hat: np.ndarray) -> float:
 def autocorrelation(e: np.ndarray, lags: int = 25) -> Tuple[np.ndarray, float]:
     """The normalized autocorrelation of e at lags 0..lags (NaN samples skipped) and the half-width of its
     99 % confidence band for white noise, 2.58 / sqrt(N) (MATLAB's ``resid``)."""
-    e = np.asarray(e, dtype=float)
+    try:
+        e = np.asarray(e, dtype=float)
+    except (TypeError, ValueError) as err:
+        raise TypeError(f"autocorrelation(): argument 'e' must be a 1-D array of real numbers ({err})") from None
+    if e.ndim != 1:
+        raise ValueError(f"autocorrelation(): argument 'e' must be 1-D, got shape {e.shape}")
+    if isinstance(lags, bool) or not isinstance(lags, numbers.Integral) or lags < 0:
+        raise ValueError(f"autocorrelation(): argument 'lags' must be an integer >= 0, got {lags!r}")
     ok = np.isfinite(e)
     e = np.where(ok, e - (e[ok].mean() if ok.any() else 0.0), 0.0)
     n = int(ok.sum())
@@ -891,6 +898,8 @@ class IdentifiedRig:
     """An identified plant and rig as a study spec (``spec``), read from ``rig.toml`` by :func:`load_rig`."""
 
     def __init__(self, spec: Mapping[str, Any]):
+        if not isinstance(spec, Mapping):
+            raise TypeError(f"IdentifiedRig(): argument 'spec' must be a mapping of study keys, got {type(spec).__name__}")
         self.spec = dict(spec)
 
     def __repr__(self) -> str:

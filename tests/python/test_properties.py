@@ -40,6 +40,8 @@ from hypothesis import strategies as st  # noqa: E402
 
 import nanfsmc as nf  # noqa: E402
 import nanfsmc.study as study  # noqa: E402
+import nanfsmc.export as export  # noqa: E402
+import nanfsmc.identify as identify  # noqa: E402
 import nanfsmc.pil as pil  # noqa: E402
 
 EXAMPLES = int(os.environ.get("NANFSMC_HYPOTHESIS_EXAMPLES", "12"))
@@ -120,17 +122,25 @@ def _is_enum(obj):
     return isinstance(obj, enum.EnumMeta)
 
 
+#: namespaces whose classes are plain Python results (Identification, Validation, ...): their methods
+#: need an instance made by the function that returns it, so the surface holds their constructors
+RESULTS_ONLY_BY_CONSTRUCTOR = {"identify", "export"}
+
+
 def public_targets():
     """Every public callable and property: (id, owner, attribute or None)."""
     out = []
     spaces = [("nf", nf, [n for n in nf.__all__]), ("study", study, list(study.__all__)),
-              ("pil", pil, list(pil.__all__))]
+              ("pil", pil, list(pil.__all__)), ("identify", identify, list(identify.__all__)),
+              ("export", export, list(export.__all__))]
     for prefix, mod, names in spaces:
         for name in sorted(names):
             obj = getattr(mod, name)
             if name in EXEMPT or isinstance(obj, types.ModuleType) or _is_enum(obj) or not callable(obj):
                 continue
             out.append((f"{prefix}.{name}", f"{prefix}.{name}", None))
+            if isinstance(obj, type) and prefix in RESULTS_ONLY_BY_CONSTRUCTOR:
+                continue  # plain Python result classes: a method called on a non-instance is Python's AttributeError
             if isinstance(obj, type):
                 for attr in sorted(dir(obj)):
                     if attr.startswith("_") or attr in EXEMPT:
@@ -146,7 +156,7 @@ TARGETS = public_targets()
 
 def param_names(target: str, attr):
     """The parameter names of a callable (its signature, or the first line of a pybind11 docstring)."""
-    obj = eval(target, {"nf": nf, "study": study, "pil": pil})
+    obj = eval(target, {"nf": nf, "study": study, "pil": pil, "identify": identify, "export": export})
     if attr is not None:
         obj = getattr(obj, attr)
         if isinstance(obj, property) or not callable(obj):
@@ -227,6 +237,8 @@ WORKER = textwrap.dedent(r'''
     import nanfsmc as nf
     import nanfsmc.study as study
     import nanfsmc.pil as pil
+    import nanfsmc.identify as identify
+    import nanfsmc.export as export
     for lazy in ("pandas", "pyarrow", "tqdm.auto", "optuna"):  # imported on first use: not under the alarm
         try:
             __import__(lazy)
@@ -243,7 +255,7 @@ WORKER = textwrap.dedent(r'''
         raise Alarm()
 
     signal.signal(signal.SIGALRM, on_alarm)
-    G = {"nf": nf, "np": np, "study": study, "pil": pil}
+    G = {"nf": nf, "np": np, "study": study, "pil": pil, "identify": identify, "export": export}
 
     def sample(expr):
         if expr.startswith("cached:"):
@@ -404,7 +416,7 @@ def test_every_public_callable_keeps_the_contract(worker, tid):
     _, owner_name, attr = _params(tid)
     params = param_names(owner_name, attr)
     cls_name = owner_name.split(".")[-1]
-    owner_obj = eval(owner_name, {"nf": nf, "study": study, "pil": pil})
+    owner_obj = eval(owner_name, {"nf": nf, "study": study, "pil": pil, "identify": identify, "export": export})
     if attr is None:
         owner, call, invoke = "", owner_name, True
     else:
