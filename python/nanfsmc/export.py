@@ -15,7 +15,6 @@ import os
 import re
 from typing import Any, Dict, List, Mapping
 
-from . import _extras
 
 __all__ = ["export_header", "read_params", "EXPORTABLE"]
 
@@ -37,15 +36,9 @@ _PRESET = {"nanfsmc": ("kNanfsmc", "NanfsmcController"), "ansmc": ("kAnsmc", "An
 
 def read_params(path: str) -> Dict[str, float]:
     """The controller keys of a TOML file (without the ``controller.`` prefix)."""
-    if not isinstance(path, (str, os.PathLike)):
-        raise TypeError(f"read_params(): argument 'path' must be a path, got {type(path).__name__}")
-    path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise ValueError(f"read_params(): argument 'path': no file {path!r}")
-    _extras.require("nanfsmc export", _extras.toml_modules())
-    from .study import _toml_load
+    from .study import _toml_file
 
-    doc, _ = _toml_load(path)
+    doc = _toml_file(path, "read_params()", needed_by="nanfsmc export")
     out: Dict[str, Any] = {}
     for table in (doc, doc.get("base", {}) if isinstance(doc.get("base"), dict) else {}):
         for k, v in table.items():

@@ -927,15 +927,9 @@ class IdentifiedRig:
 
 def load_rig(path: str) -> IdentifiedRig:
     """Reads a ``rig.toml`` written by :meth:`Identification.save` (or any study file's ``[base]``)."""
-    if not isinstance(path, (str, os.PathLike)):
-        raise TypeError(f"load_rig(): argument 'path' must be a path, got {type(path).__name__}")
-    path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise ValueError(f"load_rig(): argument 'path': no file {path!r}")
-    _extras.require("load_rig()", _extras.toml_modules())
-    from .study import _toml_load
+    from .study import _toml_file
 
-    doc, _ = _toml_load(path)
+    doc = _toml_file(path, "load_rig()")
     base = doc.get("base")
     if not isinstance(base, dict) or "plant" not in base:
         raise ValueError(f"load_rig(): {path}: no [base] table with a plant")

@@ -349,6 +349,19 @@ def _line_of(text: str, key: str) -> Optional[int]:
     return None
 
 
+def _toml_file(path: Any, where: str, needed_by: Optional[str] = None) -> Dict[str, Any]:
+    """The TOML document at ``path`` for the function ``where`` (its name leads the errors): TypeError
+    for a non-path, ValueError for no such file, MissingExtra (for ``needed_by``, default ``where``)
+    on a Python without a TOML reader."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"{where}: argument 'path' must be a path, got {type(path).__name__}")
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise ValueError(f"{where}: argument 'path': no file {path!r}")
+    _extras.require(needed_by or where, _extras.toml_modules())
+    return _toml_load(path)[0]
+
+
 def _toml_load(path: str) -> Tuple[Dict[str, Any], str]:
     try:
         import tomllib  # type: ignore[import-not-found]
