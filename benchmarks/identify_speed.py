@@ -5,13 +5,23 @@ scipy.optimize.least_squares. Both fit C1, C2, Kp, the sensor offset, the delay 
 (x1_0, x2_0) from the same start; the recording is the paper's PID (Table II case 1) tracking five level
 steps over 800 s on the paper's rig (Ts = 0.01 s, delay 1.75 s, noise 0.55 cm, one RK4 step per
 sample) of a plant with hidden C1 = 0.60, C2 = 0.50, Kp = 9.8 from levels (1, 2) cm, read with a
-0.5 cm offset. Prints the median of `repeats` runs of the C++ fit, the Python fit
-(once: it is slow), their ratio and the estimates of both.
+0.5 cm offset.
 
-    python benchmarks/identify_speed.py [--repeats 3] [--python-max-nfev N] [--markdown FILE]
+Two parts, both timed in the same run:
 
---python-max-nfev caps the Python fit's residual evaluations (its time is then given per evaluation
-as well, and the ratio is per evaluation: a fit never takes fewer evaluations by being slower).
+1. The 80 000-sample recording: the median of `repeats` C++ fits (the goal: under 10 s), and one
+   simulation of the recording with each plant (C++ RK4 against solve_ivp), as a ratio. The whole
+   hand-written fit of this recording is not run: one of its simulations takes about a minute, and
+   a fit needs some sixty of them.
+2. The whole fit, both ways, to convergence, on the same experiment recorded at a coarser sample
+   period (`--compare-Ts`, 0.2 s by default: 4 000 samples over the same 800 s, the PID running at
+   that period): the C++ fit (median of `repeats`) against the least_squares + solve_ivp fit (once,
+   it is slow), their ratio, their evaluation counts and the estimates of both.
+
+    python benchmarks/identify_speed.py [--repeats 3] [--compare-Ts 0.2] [--python-max-nfev N]
+                                        [--diff-step 1e-4] [--markdown FILE]
+
+--python-max-nfev caps the Python fit's residual evaluations in part 2 (it is then reported as capped).
 """
 import argparse
 import math
@@ -27,8 +37,8 @@ TRUTH = {"C1": 0.60, "C2": 0.50, "Kp_cm3_s_V": 9.8}
 OFFSET = 0.5
 
 
-def recording():
-    rig = nf.Rig(Ts_s=0.01, substeps=1, delay_s=1.75, noise_std=0.55, seed=1, u_min=0.0, u_max=12.0)
+def recording(Ts_s=0.01):
+    rig = nf.Rig(Ts_s=Ts_s, substeps=1, delay_s=1.75, noise_std=0.55, seed=1, u_min=0.0, u_max=12.0)
     sc = nf.Scenario(name="steps", duration_s=800.0, reference=[(0, 8.0), (150, 14.0), (300, 6.0), (450, 12.0), (600, 9.0)],
                      initial_state=[1.0, 2.0])
     tr = nf.simulate(nf.CoupledTank(**TRUTH), nf.Pid(), sc, rig)
@@ -37,11 +47,11 @@ def recording():
     return r, rig
 
 
-def python_fit(rec, max_nfev=None, diff_step=None):
-    """The hand-written fit: Eq. (1) in Python, solve_ivp (RK45) with the command held between stamps
-    (max_step one sample so that no command change is stepped over), the reading at t - delay."""
+def python_simulator(rec):
+    """The hand-written model: Eq. (1) in Python, solve_ivp (RK45) with the command held between stamps
+    (max_step one sample so that no command change is stepped over), the reading at t - delay. Returns
+    the simulation of the reading for (C1, C2, Kp, offset, delay, x1_0, x2_0) and the fit's start."""
     from scipy.integrate import solve_ivp
-    from scipy.optimize import least_squares
 
     p = ident.plant_preset("coupled_tank")
     t, u, y = rec["t"], rec["u"], rec["y"]
@@ -64,69 +74,114 @@ def python_fit(rec, max_nfev=None, diff_step=None):
         out[later] = sol.y[1]
         return out + off
 
-    th0 = np.array([0.55, 0.55, 10.42, 0.0, dt, y[0] * (0.33 / 0.5) ** 2, y[0]])
+    return simulate, np.array([0.55, 0.55, 10.42, 0.0, dt, y[0] * (0.33 / 0.5) ** 2, y[0]])
+
+
+def python_fit(rec, max_nfev=None, diff_step=None):
+    """The hand-written fit: the same least_squares over python_simulator's simulation."""
+    from scipy.optimize import least_squares
+
+    simulate, th0 = python_simulator(rec)
+    y = rec["y"]
+    dt = float(np.median(np.diff(rec["t"])))
     lo = [0, 0, 0, -np.inf, 0, -np.inf, -np.inf]
     hi = [np.inf, np.inf, np.inf, np.inf, 80.0, np.inf, np.inf]
     scale = [0.55, 0.55, 10.42, 1.0, dt, 1.0, 1.0]
     sol = least_squares(lambda th: y - simulate(th), th0, bounds=(lo, hi), x_scale=scale, max_nfev=max_nfev,
                         diff_step=diff_step)
-    return sol, simulate, th0
+    return sol
+
+
+NAMES = ("C1", "C2", "Kp_cm3_s_V", "offset", "delay_s", "x1_0", "x2_0")
+
+
+def cpp_fits(rec, rig, repeats):
+    """The median wall time of `repeats` nanfsmc.identify fits, and the last result."""
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        res = ident.identify(rec, holdout=0.0, max_step_s=rig.Ts_s / rig.substeps)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times), times, res
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--python-max-nfev", type=int, default=None)
-    ap.add_argument("--diff-step", type=float, default=None,
-                    help="relative finite-difference step of the Python fit (default scipy's; solve_ivp's "
-                         "adaptive steps make the default Jacobian noisy: 1e-4 is the careful choice)")
+    ap.add_argument("--compare-Ts", type=float, default=0.2,
+                    help="sample period [s] of the recording on which both whole fits run to convergence")
+    ap.add_argument("--python-max-nfev", type=int, default=None,
+                    help="cap on the Python fit's residual evaluations (default: none, it runs to convergence)")
+    ap.add_argument("--diff-step", type=float, default=1e-4,
+                    help="relative finite-difference step of the Python fit (solve_ivp's adaptive steps make "
+                         "scipy's default Jacobian solver noise: 1e-4 is the careful choice)")
     ap.add_argument("--markdown", default=None, help="also write the results as a Markdown table (scripts/bench.sh)")
     a = ap.parse_args()
+    truth = [TRUTH["C1"], TRUTH["C2"], TRUTH["Kp_cm3_s_V"], OFFSET, 1.75, 1.0, 2.0]
+
+    # 1. the 80 000-sample recording
     rec, rig = recording()
-    print(f"recording: {rec['t'].size} samples; truth C1 {TRUTH['C1']}, C2 {TRUTH['C2']}, Kp {TRUTH['Kp_cm3_s_V']}, "
+    n80 = rec["t"].size
+    print(f"recording: {n80} samples; truth C1 {TRUTH['C1']}, C2 {TRUTH['C2']}, Kp {TRUTH['Kp_cm3_s_V']}, "
           f"offset {OFFSET}, delay {rig.delay_s} s")
-    cpp = []
-    for _ in range(a.repeats):
-        t0 = time.perf_counter()
-        res = ident.identify(rec, holdout=0.0, max_step_s=rig.Ts_s / rig.substeps)
-        cpp.append(time.perf_counter() - t0)
-    med = statistics.median(cpp)
+    med, cpp, res = cpp_fits(rec, rig, a.repeats)
     print(f"nanfsmc.identify (C++ plant): median {med:.2f} s of {a.repeats} ({', '.join(f'{x:.2f}' for x in cpp)}), "
           f"{res.nfev} evaluations + Jacobians")
-    for k in ("C1", "C2", "Kp_cm3_s_V", "offset", "delay_s", "x1_0", "x2_0"):
+    for k in NAMES:
         print(f"  {k:12s} {res.params[k]:.5g} +- {res.stderr[k]:.2g}")
-    t0 = time.perf_counter()
-    sol, py_sim, th0 = python_fit(rec, a.python_max_nfev, a.diff_step)
-    py = time.perf_counter() - t0
-    # one simulation of each, the same parameters, in this run (medians of 3 for C++, 1 for Python)
     cpp_sim = []
     for _ in range(3):
         t1 = time.perf_counter()
         ident.simulate_recording("coupled_tank", rec["t"], rec["u"], TRUTH, x0=[1.0, 2.0], delay_s=rig.delay_s,
                                  max_step_s=rig.Ts_s)
         cpp_sim.append(time.perf_counter() - t1)
+    py_sim, th0 = python_simulator(rec)
     t1 = time.perf_counter()
     py_sim(th0)
     py_one = time.perf_counter() - t1
     cpp_one = statistics.median(cpp_sim)
     print(f"one simulation of the recording: C++ {1e3 * cpp_one:.1f} ms, solve_ivp {py_one:.1f} s: {py_one / cpp_one:.0f}x")
+
+    # 2. the whole fit both ways, to convergence, on the coarser recording of the same experiment
+    rec2, rig2 = recording(a.compare_Ts)
+    n2 = rec2["t"].size
+    med2, cpp2, res2 = cpp_fits(rec2, rig2, a.repeats)
+    print(f"\nrecording at Ts {a.compare_Ts} s: {n2} samples")
+    print(f"nanfsmc.identify (C++ plant): median {med2:.2f} s of {a.repeats} ({', '.join(f'{x:.2f}' for x in cpp2)}), "
+          f"{res2.nfev} evaluations + Jacobians")
+    print("  estimates " + ", ".join(f"{res2.params[k]:.5g}" for k in NAMES))
+    t0 = time.perf_counter()
+    sol = python_fit(rec2, a.python_max_nfev, a.diff_step)
+    py = time.perf_counter() - t0
+    # where each fit stopped, judged by the same cost (1/2 sum of squared residuals, the Python model)
+    sim2, _ = python_simulator(rec2)
+    cost = {k: 0.5 * float(np.sum((rec2["y"] - sim2(np.array(th))) ** 2))
+            for k, th in (("python", sol.x), ("cpp", [res2.params[n] for n in NAMES]), ("truth", truth))}
     evals = sol.nfev + sol.njev * sol.x.size  # residual evaluations, the 2-point Jacobian's included
-    print(f"solve_ivp in the loop: {py:.1f} s, {sol.nfev} evaluations + {sol.njev} Jacobians ({evals} simulations), "
-          f"{py / evals:.2f} s per simulation, {'converged' if sol.status > 0 else 'stopped at max_nfev'}")
+    state = "converged" if sol.status > 0 else "capped at max_nfev"
+    print(f"least_squares + solve_ivp (Python plant): {py:.1f} s, {sol.nfev} evaluations + {sol.njev} Jacobians "
+          f"({evals} simulations), {state}")
     print("  estimates " + ", ".join(f"{v:.5g}" for v in sol.x))
-    print(f"ratio (solve_ivp fit / C++ fit, same run): {py / med:.0f}x")
+    print(f"cost (1/2 sum r^2, Python model): at the solve_ivp fit's end {cost['python']:.1f}, at the C++ fit's "
+          f"{cost['cpp']:.1f}, at the truth {cost['truth']:.1f}")
+    print(f"ratio (solve_ivp fit / C++ fit, same recording, same run): {py / med2:.0f}x")
     if a.markdown:
-        names = ("C1", "C2", "Kp_cm3_s_V", "offset", "delay_s", "x1_0", "x2_0")
-        truth = [TRUTH["C1"], TRUTH["C2"], TRUTH["Kp_cm3_s_V"], OFFSET, rig.delay_s, 1.0, 2.0]
-        rows = ["| fit | wall time [s] | simulations | estimates (C1, C2, Kp, offset, delay, x1_0, x2_0) |", "|---|---|---|---|",
-                f"| nanfsmc.identify, C++ plant (median of {a.repeats}) | {med:.2f} | {res.nfev} + Jacobians | "
-                + ", ".join(f"{res.params[k]:.4g}" for k in names) + " |",
-                f"| least_squares + solve_ivp, Python plant | {py:.1f} | {evals} "
-                f"({'converged' if sol.status > 0 else 'capped'}) | " + ", ".join(f"{v:.4g}" for v in sol.x) + " |",
-                f"| truth | | | " + ", ".join(f"{v:.4g}" for v in truth) + " |", "",
-                f"{rec['t'].size} samples; goal: the C++ fit under 10 s: {'met' if med < 10 else 'NOT met'}; "
-                f"solve_ivp fit / C++ fit (same run): **{py / med:.0f}x**; one simulation of the recording: C++ "
-                f"{1e3 * cpp_one:.1f} ms, solve_ivp {py_one:.1f} s ({py_one / cpp_one:.0f}x)."]
+        est = lambda r: ", ".join(f"{r.params[k]:.4g}" for k in NAMES)  # noqa: E731
+        rows = [f"| fit | recording | wall time [s] | simulations | estimates ({', '.join(NAMES)}) |",
+                "|---|---|---|---|---|",
+                f"| nanfsmc.identify, C++ plant (median of {a.repeats}) | {n80} samples, Ts 0.01 s | {med:.2f} | "
+                f"{res.nfev} + Jacobians | {est(res)} |",
+                f"| nanfsmc.identify, C++ plant (median of {a.repeats}) | {n2} samples, Ts {a.compare_Ts:g} s | "
+                f"{med2:.2f} | {res2.nfev} + Jacobians | {est(res2)} |",
+                f"| least_squares + solve_ivp, Python plant | {n2} samples, Ts {a.compare_Ts:g} s | {py:.1f} | {evals} "
+                f"({state}) | " + ", ".join(f"{v:.4g}" for v in sol.x) + " |",
+                "| truth | | | | " + ", ".join(f"{v:.4g}" for v in truth) + " |", "",
+                f"Goal: the C++ fit of the {n80}-sample recording under 10 s: {'met' if med < 10 else 'NOT met'} "
+                f"({med:.2f} s). The whole fit, solve_ivp / C++, on the {n2}-sample recording (same run): "
+                f"**{py / med2:.0f}x**. One simulation of the {n80}-sample recording: C++ {1e3 * cpp_one:.1f} ms, "
+                f"solve_ivp {py_one:.1f} s ({py_one / cpp_one:.0f}x). The cost (1/2 sum of squared residuals, "
+                f"the Python model) where the solve_ivp fit stopped: {cost['python']:.1f}; at the C++ fit's estimates: "
+                f"{cost['cpp']:.1f}; at the truth: {cost['truth']:.1f}."]
         with open(a.markdown, "w") as f:
             f.write("\n".join(rows) + "\n")
 

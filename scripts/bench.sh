@@ -55,10 +55,11 @@ if [ $firmware_only -eq 0 ]; then
     "$root/.venv/bin/python" benchmarks/python_loop.py --rounds "${BENCH_PY_ROUNDS:-3}" \
       --bench-step "$root/build/${cfg#*:}/benchmarks/bench_step" --markdown "$work/python_loop_${cfg%%:*}.md"
   done
-  # identification of an 80 000-sample recording: the C++ plant in the loop against a solve_ivp Python plant
-  # (BENCH_ID_PY_NFEV caps the Python fit's evaluations, 2 by default: the whole fit takes tens of minutes)
+  # identification of an 80 000-sample recording with the C++ plant in the loop, and the whole fit against
+  # the same fit with a solve_ivp Python plant on a 4 000-sample recording (that one takes about half an
+  # hour; BENCH_ID_PY_NFEV, when set, caps its evaluations)
   "$root/.venv/bin/python" benchmarks/identify_speed.py --repeats 3 --markdown "$work/identify_speed.md" \
-    --python-max-nfev "${BENCH_ID_PY_NFEV:-2}" --diff-step 1e-4
+    ${BENCH_ID_PY_NFEV:+--python-max-nfev "$BENCH_ID_PY_NFEV"}
 fi
 
 export BENCH_WORK="$work" BENCH_FW_JSON="$fw_json" BENCH_REPS="$reps" BENCH_FIRMWARE_ONLY="$firmware_only"
@@ -254,8 +255,9 @@ if os.path.exists(ident):
     P("")
     P("`benchmarks/identify_speed.py` (run by this script): nanfsmc.identify fits C1, C2, Kp, the sensor offset, the "
       "delay and the two initial levels of a PID recording on the paper's rig (800 s at 100 Hz, delay 1.75 s, "
-      "noise 0.55 cm) with the C++ plant in the loop; the same scipy least_squares with Eq. (1) written in Python "
-      "and integrated by solve_ivp (RK45, one sample as the longest step, the command held between stamps) is timed "
+      "noise 0.55 cm) with the C++ plant in the loop. The same scipy least_squares with Eq. (1) written in Python "
+      "and integrated by solve_ivp (RK45, one sample as the longest step, the command held between stamps) runs to "
+      "its end on the same experiment recorded at 5 Hz (4 000 samples), against the C++ fit of that recording, "
       "in the same run. Wall times on 2 cores.")
     P("")
     for line in open(ident).read().splitlines():
