@@ -472,7 +472,8 @@ std::string kwargs_doc(const st::FieldTable<P>& t, const P& defaults) {
   std::string s;
   for (const auto& f : t.fields()) {
     std::string def = f.kind == FieldKind::derived ? "None" : repr_str(get_field(f, defaults));
-    s += "    " + f.name + ": " + f.doc + ". Default: " + (def.size() > 60 ? "the preset" : def) + ".\n";
+    const std::string range = f.bounds.declared ? ". Range: " + f.bounds.text() : "";
+    s += "    " + f.name + ": " + f.doc + range + ". Default: " + (def.size() > 60 ? "the preset" : def) + ".\n";
   }
   return s;
 }

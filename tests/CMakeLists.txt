@@ -30,7 +30,7 @@ nanfsmc_add_gtest(test_plant_sim
   sim/test_trace_csv.cpp)
 nanfsmc_add_gtest(test_closed_loop sim/test_closed_loop.cpp)
 nanfsmc_add_gtest(test_entry_checks sim/test_entry_checks.cpp)
-nanfsmc_add_gtest(test_studies studies/test_engine.cpp studies/test_verdict.cpp)
+nanfsmc_add_gtest(test_studies studies/test_engine.cpp studies/test_verdict.cpp studies/test_field_bounds.cpp)
 target_link_libraries(test_studies PRIVATE nanfsmc::studies)
 nanfsmc_add_gtest(test_recording studies/test_recording.cpp)
 target_link_libraries(test_recording PRIVATE nanfsmc::studies)

@@ -3,10 +3,12 @@
 // The variables of a controller FMU, derived from the controller's field table (studies/params.hpp,
 // the table that gives Python its keywords): every field element is one FMI parameter with its
 // name, description, unit and start value (the preset); a choice is an Enumeration, a flag a
-// Boolean. Around them, per channel: the inputs `reference`, `measurement` and the outputs
+// Boolean; a real one has its field's admissible interval as min / max (its finite ends) and in
+// its description (an open end). Around them, per channel: the inputs `reference`, `measurement` and the outputs
 // `command`, `status` and, for the adaptive controllers, the diagnostics u_hat (Eq. 6), u_sd
 // (Eq. 28) and delta_bar. The same list serves modelDescription.xml (describe.cpp) and the FMI
 // calls (fmu.cpp): the value reference of a variable is its index in the list.
+#include <cmath>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -93,6 +95,18 @@ inline std::string unit_of(const std::string& doc, const std::string& output_uni
   replace_all(u, "command unit", command_unit);
   return u;
 }
+/// A parameter's description: the field's doc and its admissible interval, which FMI's closed
+/// min / max cannot say whole (an open end, "(0, inf)": 0 itself is refused).
+inline std::string described(const std::string& doc, const studies::Bounds& b) {
+  if (!b.declared) return doc;
+  return doc + "; range " + b.text();
+}
+/// min / max of a parameter from its field's interval (a finite end only).
+inline void set_range(Variable& v, const studies::Bounds& b) {
+  if (!b.declared) return;
+  if (std::isfinite(b.lo)) v.min = b.lo;
+  if (std::isfinite(b.hi)) v.max = b.hi;
+}
 }  // namespace detail
 
 /// The model's variables: inputs, outputs, then one parameter per field element of `preset` (a
@@ -139,8 +153,9 @@ std::vector<Variable> variables(const typename C::Params& preset, const std::str
       const std::string unit = real ? detail::unit_of(fd.doc, output_unit, command_unit) : std::string();
       for (int i = 0; i < fd.size; ++i) {
         const int index = fd.size > 1 ? i : -1;
-        Variable p{prefix + (fd.size > 1 ? fd.name + "[" + std::to_string(i) + "]" : fd.name), fd.doc, unit, Type::real,
-                   Causality::parameter, 0, f, index, Signal::none, c};
+        Variable p{prefix + (fd.size > 1 ? fd.name + "[" + std::to_string(i) + "]" : fd.name), detail::described(fd.doc, fd.bounds),
+                   unit, Type::real, Causality::parameter, 0, f, index, Signal::none, c};
+        if (real) detail::set_range(p, fd.bounds);
         const studies::Value x = fd.get(cp, i);
         if (fd.kind == studies::FieldKind::flag) {
           p.type = Type::boolean;

@@ -44,6 +44,8 @@ class StepGuard {
   /// Checks every field; the error names the first bad parameter and its value.
   static constexpr ConfigError validate(const Params& p) {
     if (detail::is_nan(p.measurement_min)) return detail::error("measurement_min", double(p.measurement_min), "must not be NaN");
+    if (!(p.measurement_min < Scalar(0) || detail::finite(p.measurement_min)))  // +inf: no measurement could pass
+      return detail::error("measurement_min", double(p.measurement_min), "must be finite or -inf");
     if (detail::is_nan(p.measurement_max)) return detail::error("measurement_max", double(p.measurement_max), "must not be NaN");
     if (!(p.measurement_max > p.measurement_min))
       return detail::error("measurement_max", double(p.measurement_max), "must be > measurement_min");

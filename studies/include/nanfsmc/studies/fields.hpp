@@ -50,6 +50,42 @@ struct Value {
 /// What a field holds (front-ends convert and type-check by it: Python keywords, stubs).
 enum class FieldKind { real, integer, flag, choice, array, derived };
 
+/// The admissible interval of a real field (each element of an array field), as the owner's
+/// configuration check (validate() / configure(), the ConfigError rules of the core) accepts it
+/// field by field: lo..hi, each end closed or open; an infinite end that is closed admits that
+/// infinity. NaN is never admissible. Rules that tie fields together (u_min < u_max, a product that
+/// must not overflow) stay the owner's whole-configuration check. tests/studies/test_field_bounds.cpp
+/// holds every declared interval against the owner's check.
+struct Bounds {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = true;      ///< lo itself is refused
+  bool hi_open = true;      ///< hi itself is refused
+  bool increasing = false;  ///< array fields: each element must also exceed the one before
+  bool declared = false;    ///< false: no interval declared (the field's doc says what holds)
+
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+  static Bounds of(double lo, bool lo_open, double hi, bool hi_open) { return {lo, hi, lo_open, hi_open, false, true}; }
+  static Bounds positive() { return of(0, true, inf, true); }       ///< (0, inf): finite and > 0
+  static Bounds non_negative() { return of(0, false, inf, true); }  ///< [0, inf): finite and >= 0
+  static Bounds finite() { return of(-inf, true, inf, true); }      ///< (-inf, inf)
+  static Bounds not_nan() { return of(-inf, false, inf, false); }   ///< [-inf, inf]
+  /// The same interval whose array elements must also increase strictly.
+  Bounds strictly_increasing() const {
+    Bounds b = *this;
+    b.increasing = true;
+    return b;
+  }
+  /// True when x lies in the interval (the elements' order aside).
+  bool contains(double x) const {
+    if (std::isnan(x)) return false;
+    return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+  }
+  /// Interval notation, e.g. "(0, inf)", "[0, 1]", "(0, inf]" (", strictly increasing" for an
+  /// ordered array); "" when none is declared.
+  std::string text() const;
+};
+
 template <typename P>
 struct Field {
   std::string name;  ///< spec key within its section (C++ member name)
@@ -64,6 +100,7 @@ struct Field {
   std::vector<std::string> words{};     ///< choice fields: the allowed words
   std::string writes{};                 ///< derived fields: the field it sets (rho2 -> "rho")
   std::string range{};                  ///< integer fields: the values of the member's type, "lo..hi"
+  Bounds bounds{};                      ///< real and array fields: the admissible interval
 };
 
 namespace detail {
@@ -85,9 +122,9 @@ class FieldTable {
   const std::string& owner() const { return owner_; }
   const std::vector<Field<P>>& fields() const { return fields_; }
 
-  /// A real scalar member.
+  /// A real scalar member, admissible within `bounds` (see Bounds).
   template <typename Acc>
-  FieldTable& real(const char* name, const char* doc, Acc acc) {
+  FieldTable& real(const char* name, const char* doc, Acc acc, Bounds bounds = {}) {
     fields_.push_back({name, doc, 1,
                        [acc](P& p, int, const Value& v) -> std::string {
                          if (v.is_word) return "must be a number, got '" + v.word + "'";
@@ -97,7 +134,8 @@ class FieldTable {
                          acc(p) = static_cast<T>(v.number);
                          return {};
                        },
-                       [acc](const P& p, int) { return Value(double(acc(const_cast<P&>(p)))); }, FieldKind::real});
+                       [acc](const P& p, int) { return Value(double(acc(const_cast<P&>(p)))); }, FieldKind::real, 1, {}, {}, {},
+                       bounds});
     return *this;
   }
   /// An integer member (int, std::uint64_t, ...): whole numbers within the type's range only, an
@@ -170,9 +208,9 @@ class FieldTable {
                        }, FieldKind::choice, 1, detail::choice_words(words)});
     return *this;
   }
-  /// A fixed-size real array member (Eigen vector or std::array).
+  /// A fixed-size real array member (Eigen vector or std::array), each element within `bounds`.
   template <typename Acc>
-  FieldTable& array(const char* name, const char* doc, int size, Acc acc) {
+  FieldTable& array(const char* name, const char* doc, int size, Acc acc, Bounds bounds = {}) {
     fields_.push_back({name, doc, size,
                        [acc, size](P& p, int i, const Value& v) -> std::string {
                          if (v.is_word) return "must be a number, got '" + v.word + "'";
@@ -181,12 +219,13 @@ class FieldTable {
                          for (int k = (i < 0 ? 0 : i); k < (i < 0 ? size : i + 1); ++k) a[k] = T(v.number);
                          return {};
                        },
-                       [acc](const P& p, int i) { return Value(double(acc(const_cast<P&>(p))[i])); }, FieldKind::array});
+                       [acc](const P& p, int i) { return Value(double(acc(const_cast<P&>(p))[i])); }, FieldKind::array, 1, {}, {},
+                       {}, bounds});
     return *this;
   }
-  /// A fixed-size real matrix member (Eigen), elements row-major: name[r * cols + c].
+  /// A fixed-size real matrix member (Eigen), elements row-major: name[r * cols + c], each within `bounds`.
   template <typename Acc>
-  FieldTable& matrix(const char* name, const char* doc, int rows, int cols, Acc acc) {
+  FieldTable& matrix(const char* name, const char* doc, int rows, int cols, Acc acc, Bounds bounds = {}) {
     fields_.push_back({name, doc, rows * cols,
                        [acc, rows, cols](P& p, int i, const Value& v) -> std::string {
                          if (v.is_word) return "must be a number, got '" + v.word + "'";
@@ -196,7 +235,7 @@ class FieldTable {
                          return {};
                        },
                        [acc, cols](const P& p, int i) { return Value(double(acc(const_cast<P&>(p))(i / cols, i % cols))); },
-                       FieldKind::array, rows});
+                       FieldKind::array, rows, {}, {}, {}, bounds});
     return *this;
   }
   /// Anything else.
@@ -212,7 +251,7 @@ class FieldTable {
       auto get = f.get;
       fields_.push_back({f.name, f.doc, f.size, [set, acc](P& p, int i, const Value& v) { return set(acc(p), i, v); },
                          [get, acc](const P& p, int i) { return get(acc(const_cast<P&>(p)), i); }, f.kind, f.rows, f.words,
-                         f.writes, f.range});
+                         f.writes, f.range, f.bounds});
     }
     return *this;
   }
