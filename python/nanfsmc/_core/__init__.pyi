@@ -16,21 +16,21 @@ class Rig:
     (defaults: the paper rig, no delay and no noise).
     
     Keyword arguments (defaults: the preset):
-        Ts_s: sample time [s]. Default: 0.01.
+        Ts_s: sample time [s]. Range: (0, inf). Default: 0.01.
         substeps: RK4 steps per sample (>= 1). Default: 1.
-        delay_s: transport delay of the measurement [s]. Default: 0.0.
-        noise_std: standard deviation of the sensor noise [output unit]. Default: 0.0.
+        delay_s: transport delay of the measurement [s]. Range: [0, inf). Default: 0.0.
+        noise_std: standard deviation of the sensor noise [output unit]. Range: [0, inf). Default: 0.0.
         seed: seed of the sensor noise. Default: 1.
-        u_min: lower actuator limit [command unit]. Default: 0.0.
-        u_max: upper actuator limit [command unit]. Default: 12.0.
+        u_min: lower actuator limit [command unit]. Range: (-inf, inf). Default: 0.0.
+        u_max: upper actuator limit [command unit]. Range: (0, inf). Default: 12.0.
         record_every: keep every n-th sample in a trace. Default: 1.
-        sensor_tau_s: time constant of the sensor amplifier's first-order low-pass [s] (0: none). Default: 0.0.
-        noise_tau_s: time constant of the coloured noise's first-order filter [s] (0: white). Default: 0.0.
-        noise_per_output: extra noise std per output unit of the true output. Default: 0.0.
-        noise_per_command: extra noise std per command unit of the applied command [output unit / command unit]. Default: 0.0.
-        quantization: ADC step of the measurement [output unit] (0: none). Default: 0.0.
-        pump_tau_s: time constant of the actuator's first-order lag [s] (0: none). Default: 0.0.
-        pump_dead_zone: actuator dead zone [command unit] (0: none). Default: 0.0.
+        sensor_tau_s: time constant of the sensor amplifier's first-order low-pass [s] (0: none). Range: [0, inf). Default: 0.0.
+        noise_tau_s: time constant of the coloured noise's first-order filter [s] (0: white). Range: [0, inf). Default: 0.0.
+        noise_per_output: extra noise std per output unit of the true output. Range: [0, inf). Default: 0.0.
+        noise_per_command: extra noise std per command unit of the applied command [output unit / command unit]. Range: [0, inf). Default: 0.0.
+        quantization: ADC step of the measurement [output unit] (0: none). Range: [0, inf). Default: 0.0.
+        pump_tau_s: time constant of the actuator's first-order lag [s] (0: none). Range: [0, inf). Default: 0.0.
+        pump_dead_zone: actuator dead zone [command unit] (0: none). Range: [0, inf). Default: 0.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
     def __eq__(self, other: typing.Any) -> typing.Any:
@@ -342,15 +342,15 @@ class CoupledTank:
     output y = x2 [cm].
     
     Keyword arguments (defaults: the preset):
-        A1_cm2: cross section of tank 1 [cm^2], Table I. Default: 16.619.
-        A2_cm2: cross section of tank 2 [cm^2], Table I. Default: 16.619.
-        b1_cm2: outlet area of tank 1 [cm^2], Table I. Default: 0.5.
-        b2_cm2: outlet area of tank 2 [cm^2], Table I. Default: 0.33.
-        C1: discharge coefficient of outlet 1 (the rig's truth). Default: 0.55.
-        C2: discharge coefficient of outlet 2 (the rig's truth). Default: 0.55.
-        g_cm_s2: gravity [cm/s^2]. Default: 981.0.
-        Kp_cm3_s_V: pump gain [cm^3/(s V)], Table I. Default: 10.42.
-        height_cm: tank height, overflow level [cm]. Default: 30.0.
+        A1_cm2: cross section of tank 1 [cm^2], Table I. Range: (0, inf). Default: 16.619.
+        A2_cm2: cross section of tank 2 [cm^2], Table I. Range: (0, inf). Default: 16.619.
+        b1_cm2: outlet area of tank 1 [cm^2], Table I. Range: (0, inf). Default: 0.5.
+        b2_cm2: outlet area of tank 2 [cm^2], Table I. Range: (0, inf). Default: 0.33.
+        C1: discharge coefficient of outlet 1 (the rig's truth). Range: (0, inf). Default: 0.55.
+        C2: discharge coefficient of outlet 2 (the rig's truth). Range: (0, inf). Default: 0.55.
+        g_cm_s2: gravity [cm/s^2]. Range: (0, inf). Default: 981.0.
+        Kp_cm3_s_V: pump gain [cm^3/(s V)], Table I. Range: (0, inf). Default: 10.42.
+        height_cm: tank height, overflow level [cm]. Range: (0, inf). Default: 30.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
     input_dim: typing.ClassVar[int] = 1
@@ -462,20 +462,20 @@ class DcMotorArm:
     armature voltage u [V], output y = theta [deg].
     
     Keyword arguments (defaults: the preset):
-        R_ohm: armature resistance [ohm]. Default: 2.6.
-        kt_Nm_A: torque constant [N m/A]. Default: 0.00768.
-        km_Vs_rad: back-EMF constant [V s/rad]. Default: 0.00768.
-        Kg: gear ratio. Default: 70.0.
-        eta_g: gearbox efficiency. Default: 0.9.
-        eta_m: motor efficiency. Default: 0.69.
-        J_kgm2: inertia at the load side [kg m^2]. Default: 0.003.
-        B_Nms_rad: viscous friction [N m s/rad]. Default: 0.015.
-        m_kg: arm mass [kg]. Default: 0.1.
-        l_m: pivot to centre of mass [m]. Default: 0.1.
-        g_m_s2: gravity [m/s^2]. Default: 9.81.
-        tau_c_Nm: Coulomb friction [N m]. Default: 0.01.
-        omega_s_rad_s: smoothing speed of the Coulomb friction [rad/s]. Default: 0.05.
-        theta_stop_deg: mechanical stops [deg]. Default: 170.0.
+        R_ohm: armature resistance [ohm]. Range: (0, inf). Default: 2.6.
+        kt_Nm_A: torque constant [N m/A]. Range: (0, inf). Default: 0.00768.
+        km_Vs_rad: back-EMF constant [V s/rad]. Range: [0, inf). Default: 0.00768.
+        Kg: gear ratio. Range: (0, inf). Default: 70.0.
+        eta_g: gearbox efficiency. Range: (0, 1]. Default: 0.9.
+        eta_m: motor efficiency. Range: (0, 1]. Default: 0.69.
+        J_kgm2: inertia at the load side [kg m^2]. Range: (0, inf). Default: 0.003.
+        B_Nms_rad: viscous friction [N m s/rad]. Range: [0, inf). Default: 0.015.
+        m_kg: arm mass [kg]. Range: [0, inf). Default: 0.1.
+        l_m: pivot to centre of mass [m]. Range: [0, inf). Default: 0.1.
+        g_m_s2: gravity [m/s^2]. Range: [0, inf). Default: 9.81.
+        tau_c_Nm: Coulomb friction [N m]. Range: [0, inf). Default: 0.01.
+        omega_s_rad_s: smoothing speed of the Coulomb friction [rad/s]. Range: (0, inf). Default: 0.05.
+        theta_stop_deg: mechanical stops [deg]. Range: (0, inf). Default: 170.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
     input_dim: typing.ClassVar[int] = 1
@@ -602,21 +602,21 @@ class QuadrupleTank:
     Defaults: Johansson's geometry with the minimum-phase setting P-.
     
     Keyword arguments (defaults: the preset):
-        A1_cm2: cross section of tank 1 [cm^2]. Default: 28.0.
-        A2_cm2: cross section of tank 2 [cm^2]. Default: 32.0.
-        A3_cm2: cross section of tank 3 [cm^2]. Default: 28.0.
-        A4_cm2: cross section of tank 4 [cm^2]. Default: 32.0.
-        outlet1_cm2: outlet area of tank 1 [cm^2]. Default: 0.071.
-        outlet2_cm2: outlet area of tank 2 [cm^2]. Default: 0.057.
-        outlet3_cm2: outlet area of tank 3 [cm^2]. Default: 0.071.
-        outlet4_cm2: outlet area of tank 4 [cm^2]. Default: 0.057.
-        k1_cm3_Vs: pump 1 gain [cm^3/(V s)]. Default: 3.33.
-        k2_cm3_Vs: pump 2 gain [cm^3/(V s)]. Default: 3.35.
-        gamma1: valve 1: share of pump 1 into tank 1. Default: 0.7.
-        gamma2: valve 2: share of pump 2 into tank 2. Default: 0.6.
-        kc_V_cm: level sensor gain [V/cm] (linearization only). Default: 0.5.
-        g_cm_s2: gravity [cm/s^2]. Default: 981.0.
-        height_cm: tank height, overflow level [cm]. Default: 20.0.
+        A1_cm2: cross section of tank 1 [cm^2]. Range: (0, inf). Default: 28.0.
+        A2_cm2: cross section of tank 2 [cm^2]. Range: (0, inf). Default: 32.0.
+        A3_cm2: cross section of tank 3 [cm^2]. Range: (0, inf). Default: 28.0.
+        A4_cm2: cross section of tank 4 [cm^2]. Range: (0, inf). Default: 32.0.
+        outlet1_cm2: outlet area of tank 1 [cm^2]. Range: (0, inf). Default: 0.071.
+        outlet2_cm2: outlet area of tank 2 [cm^2]. Range: (0, inf). Default: 0.057.
+        outlet3_cm2: outlet area of tank 3 [cm^2]. Range: (0, inf). Default: 0.071.
+        outlet4_cm2: outlet area of tank 4 [cm^2]. Range: (0, inf). Default: 0.057.
+        k1_cm3_Vs: pump 1 gain [cm^3/(V s)]. Range: (0, inf). Default: 3.33.
+        k2_cm3_Vs: pump 2 gain [cm^3/(V s)]. Range: (0, inf). Default: 3.35.
+        gamma1: valve 1: share of pump 1 into tank 1. Range: [0, 1]. Default: 0.7.
+        gamma2: valve 2: share of pump 2 into tank 2. Range: [0, 1]. Default: 0.6.
+        kc_V_cm: level sensor gain [V/cm] (linearization only). Range: (0, inf). Default: 0.5.
+        g_cm_s2: gravity [cm/s^2]. Range: (0, inf). Default: 981.0.
+        height_cm: tank height, overflow level [cm]. Range: (0, inf). Default: 20.0.
     """
     __signature__: typing.ClassVar[inspect.Signature]
     input_dim: typing.ClassVar[int] = 2
@@ -901,41 +901,41 @@ class Nanfsmc:
     (15 RBF neurons, 16-breakpoint TS table).
     
     Keyword arguments (defaults: the paper preset):
-        k1: slope k1 of S = e_bar_dot + k1 e_bar, Eq. (16) [1/s]. Default: 0.1.
-        k_e2: normalization gain of e2 [1/output unit]. Default: 0.03333333333333333.
-        k_e2dot: normalization gain of e2_dot [s/output unit]. Default: 0.03333333333333333.
+        k1: slope k1 of S = e_bar_dot + k1 e_bar, Eq. (16) [1/s]. Range: (0, inf). Default: 0.1.
+        k_e2: normalization gain of e2 [1/output unit]. Range: (0, inf). Default: 0.03333333333333333.
+        k_e2dot: normalization gain of e2_dot [s/output unit]. Range: (0, inf). Default: 0.03333333333333333.
         clip_normalized: clip e_bar, e_bar_dot to [-1, 1]. Default: False.
-        centres: RBF centres c_i, one column per neuron: row 0 e_bar, row 1 e_bar_dot [normalized units], Fig. 5. Default: the preset.
-        rho: RBF widths rho_i, Eq. (8) [normalized units]. Default: the preset.
+        centres: RBF centres c_i, one column per neuron: row 0 e_bar, row 1 e_bar_dot [normalized units], Fig. 5. Range: (-inf, inf). Default: the preset.
+        rho: RBF widths rho_i, Eq. (8) [normalized units]. Range: (0, inf). Default: the preset.
         rho2: squared RBF widths rho_i^2 (every neuron). Default: None.
-        derivative_tau_s: time constant of the filtered derivative of e2 [s] (0: raw difference). Default: 1.0.
-        Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Default: 0.012.
+        derivative_tau_s: time constant of the filtered derivative of e2 [s] (0: raw difference). Range: [0, inf). Default: 1.0.
+        Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Range: (0, inf). Default: 0.012.
         form: discrete form of Eq. (26). Default: <AdaptationForm.per_sample: 'per_sample'>.
-        w_max: bound |w_i| <= w_max (inf: the paper's law). Default: inf.
-        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
-        nu: e-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
-        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Default: 0.0.
-        gamma: gamma of Eq. (28). Default: 0.0.
-        b_lower: lower bound of b(x) in Eq. (28). Default: 1.0.
-        boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Default: 0.0.
-        startup_duration_s: length of the start-up schedule [s]. Default: 11.0.
-        startup_Q_inv: Q^-1 during the start-up. Default: 0.046.
-        startup_delta_bar: delta_bar during the start-up. Default: 0.3.
-        u_min: lower command limit [command unit]. Default: 0.0.
-        u_max: upper command limit [command unit]. Default: 12.0.
+        w_max: bound |w_i| <= w_max (inf: the paper's law). Range: (0, inf]. Default: inf.
+        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Range: [0, inf). Default: 0.0.
+        nu: e-modification leakage of the adaptive law (0: the paper's law). Range: [0, inf). Default: 0.0.
+        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Range: [0, inf). Default: 0.0.
+        gamma: gamma of Eq. (28). Range: [0, inf). Default: 0.0.
+        b_lower: lower bound of b(x) in Eq. (28). Range: (0, inf). Default: 1.0.
+        boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Range: [0, inf). Default: 0.0.
+        startup_duration_s: length of the start-up schedule [s]. Range: [0, inf). Default: 11.0.
+        startup_Q_inv: Q^-1 during the start-up. Range: (0, inf). Default: 0.046.
+        startup_delta_bar: delta_bar during the start-up. Range: [0, inf). Default: 0.3.
+        u_min: lower command limit [command unit]. Range: [-inf, inf). Default: 0.0.
+        u_max: upper command limit [command unit]. Range: (-inf, inf]. Default: 12.0.
         order: order of the weight update and the output in a step. Default: <UpdateOrder.update_then_output: 'update_then_output'>.
         freeze_adaptation_when_saturated: skip the weight update while clipped in its direction. Default: False.
-        e: breakpoints e_0 = 0 < e_1 < ... of the fuzzy gain table on |e2| [output unit], Sec. III.B. Default: the preset.
-        delta_bar: singleton outputs delta_bar_i of the fuzzy table [command unit], Eq. (30). Default: the preset.
+        e: breakpoints e_0 = 0 < e_1 < ... of the fuzzy gain table on |e2| [output unit], Sec. III.B. Range: [0, inf), strictly increasing. Default: the preset.
+        delta_bar: singleton outputs delta_bar_i of the fuzzy table [command unit], Eq. (30). Range: [0, inf). Default: the preset.
         delta_bar_scale: multiplies every delta_bar_i of the fuzzy table (a scale of the table). Default: None.
-        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
-        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
-        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
-        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
-        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
-        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
-        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
-        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Range: [-inf, inf). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Range: (-inf, inf]. Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Range: (0, inf]. Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Range: (0, inf]. Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Range: (-inf, inf). Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Range: (0, inf]. Default: 3600.0.
     """
     __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     __signature__: typing.ClassVar[inspect.Signature]
@@ -1030,39 +1030,39 @@ class Ansmc:
     ANSMC: adaptive neural sliding-mode control with a fixed robustness gain delta_bar.
     
     Keyword arguments (defaults: the paper preset):
-        k1: slope k1 of S = e_bar_dot + k1 e_bar, Eq. (16) [1/s]. Default: 0.1.
-        k_e2: normalization gain of e2 [1/output unit]. Default: 0.03333333333333333.
-        k_e2dot: normalization gain of e2_dot [s/output unit]. Default: 0.03333333333333333.
+        k1: slope k1 of S = e_bar_dot + k1 e_bar, Eq. (16) [1/s]. Range: (0, inf). Default: 0.1.
+        k_e2: normalization gain of e2 [1/output unit]. Range: (0, inf). Default: 0.03333333333333333.
+        k_e2dot: normalization gain of e2_dot [s/output unit]. Range: (0, inf). Default: 0.03333333333333333.
         clip_normalized: clip e_bar, e_bar_dot to [-1, 1]. Default: False.
-        centres: RBF centres c_i, one column per neuron: row 0 e_bar, row 1 e_bar_dot [normalized units], Fig. 5. Default: the preset.
-        rho: RBF widths rho_i, Eq. (8) [normalized units]. Default: the preset.
+        centres: RBF centres c_i, one column per neuron: row 0 e_bar, row 1 e_bar_dot [normalized units], Fig. 5. Range: (-inf, inf). Default: the preset.
+        rho: RBF widths rho_i, Eq. (8) [normalized units]. Range: (0, inf). Default: the preset.
         rho2: squared RBF widths rho_i^2 (every neuron). Default: None.
-        derivative_tau_s: time constant of the filtered derivative of e2 [s] (0: raw difference). Default: 1.0.
-        Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Default: 0.012.
+        derivative_tau_s: time constant of the filtered derivative of e2 [s] (0: raw difference). Range: [0, inf). Default: 1.0.
+        Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Range: (0, inf). Default: 0.012.
         form: discrete form of Eq. (26). Default: <AdaptationForm.per_sample: 'per_sample'>.
-        w_max: bound |w_i| <= w_max (inf: the paper's law). Default: inf.
-        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
-        nu: e-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
-        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Default: 0.0.
-        gamma: gamma of Eq. (28). Default: 0.0.
-        b_lower: lower bound of b(x) in Eq. (28). Default: 1.0.
-        boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Default: 0.0.
-        startup_duration_s: length of the start-up schedule [s]. Default: 11.0.
-        startup_Q_inv: Q^-1 during the start-up. Default: 0.046.
-        startup_delta_bar: delta_bar during the start-up. Default: 0.3.
-        u_min: lower command limit [command unit]. Default: 0.0.
-        u_max: upper command limit [command unit]. Default: 12.0.
+        w_max: bound |w_i| <= w_max (inf: the paper's law). Range: (0, inf]. Default: inf.
+        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Range: [0, inf). Default: 0.0.
+        nu: e-modification leakage of the adaptive law (0: the paper's law). Range: [0, inf). Default: 0.0.
+        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Range: [0, inf). Default: 0.0.
+        gamma: gamma of Eq. (28). Range: [0, inf). Default: 0.0.
+        b_lower: lower bound of b(x) in Eq. (28). Range: (0, inf). Default: 1.0.
+        boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Range: [0, inf). Default: 0.0.
+        startup_duration_s: length of the start-up schedule [s]. Range: [0, inf). Default: 11.0.
+        startup_Q_inv: Q^-1 during the start-up. Range: (0, inf). Default: 0.046.
+        startup_delta_bar: delta_bar during the start-up. Range: [0, inf). Default: 0.3.
+        u_min: lower command limit [command unit]. Range: [-inf, inf). Default: 0.0.
+        u_max: upper command limit [command unit]. Range: (-inf, inf]. Default: 12.0.
         order: order of the weight update and the output in a step. Default: <UpdateOrder.update_then_output: 'update_then_output'>.
         freeze_adaptation_when_saturated: skip the weight update while clipped in its direction. Default: False.
-        delta_bar: fixed robustness gain delta_bar of Eq. (28) after the start-up [command unit]. Default: 0.1.
-        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
-        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
-        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
-        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
-        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
-        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
-        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
-        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
+        delta_bar: fixed robustness gain delta_bar of Eq. (28) after the start-up [command unit]. Range: [0, inf). Default: 0.1.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Range: [-inf, inf). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Range: (-inf, inf]. Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Range: (0, inf]. Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Range: (0, inf]. Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Range: (-inf, inf). Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Range: (0, inf]. Default: 3600.0.
     """
     __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     __signature__: typing.ClassVar[inspect.Signature]
@@ -1157,23 +1157,23 @@ class Pid:
     PID of Eq. (31) with a filtered derivative. case: the Table II case 1..7 whose kp, ki, kd are the defaults.
     
     Keyword arguments (defaults: the paper preset):
-        kp: proportional gain, Eq. (31). Default: 1.0.
-        ki: integral gain, Eq. (31). Default: 0.0458.
-        kd: derivative gain, Eq. (31). Default: 1.2.
-        derivative_tau_s: time constant of the filtered derivative [s]. Default: 1.0.
-        u_min: lower command limit. Default: 0.0.
-        u_max: upper command limit. Default: 12.0.
+        kp: proportional gain, Eq. (31). Range: [0, inf). Default: 1.0.
+        ki: integral gain, Eq. (31). Range: [0, inf). Default: 0.0458.
+        kd: derivative gain, Eq. (31). Range: [0, inf). Default: 1.2.
+        derivative_tau_s: time constant of the filtered derivative [s]. Range: [0, inf). Default: 1.0.
+        u_min: lower command limit. Range: [-inf, inf). Default: 0.0.
+        u_max: upper command limit. Range: (-inf, inf]. Default: 12.0.
         anti_windup: anti-windup of the integrator. Default: <AntiWindup.none: 'none'>.
-        kt: back-calculation tracking gain [1/s]. Default: 1.0.
+        kt: back-calculation tracking gain [1/s]. Range: (0, inf). Default: 1.0.
         derivative_on: what the derivative acts on. Default: <DerivativeOn.error: 'error'>.
-        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
-        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
-        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
-        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
-        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
-        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
-        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
-        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Range: [-inf, inf). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Range: (-inf, inf]. Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Range: (0, inf]. Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Range: (0, inf]. Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Range: (-inf, inf). Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Range: (0, inf]. Default: 3600.0.
     """
     __hash__: typing.ClassVar[None]  # type: ignore[assignment]
     __signature__: typing.ClassVar[inspect.Signature]
@@ -1250,41 +1250,41 @@ class MimoNanfsmc:
     MIMO NANFSMC: one NANFSMC channel per output (defaults: the QTS preset of `setting`).
     
     Keywords: channel (a dict of channel keywords, or one per channel:
-        k1: slope k1 of S = e_bar_dot + k1 e_bar, Eq. (16) [1/s]. Default: 0.8.
-        k_e2: normalization gain of e2 [1/output unit]. Default: 0.05.
-        k_e2dot: normalization gain of e2_dot [s/output unit]. Default: 0.2.
+        k1: slope k1 of S = e_bar_dot + k1 e_bar, Eq. (16) [1/s]. Range: (0, inf). Default: 0.8.
+        k_e2: normalization gain of e2 [1/output unit]. Range: (0, inf). Default: 0.05.
+        k_e2dot: normalization gain of e2_dot [s/output unit]. Range: (0, inf). Default: 0.2.
         clip_normalized: clip e_bar, e_bar_dot to [-1, 1]. Default: False.
-        centres: RBF centres c_i, one column per neuron: row 0 e_bar, row 1 e_bar_dot [normalized units], Fig. 5. Default: the preset.
-        rho: RBF widths rho_i, Eq. (8) [normalized units]. Default: the preset.
+        centres: RBF centres c_i, one column per neuron: row 0 e_bar, row 1 e_bar_dot [normalized units], Fig. 5. Range: (-inf, inf). Default: the preset.
+        rho: RBF widths rho_i, Eq. (8) [normalized units]. Range: (0, inf). Default: the preset.
         rho2: squared RBF widths rho_i^2 (every neuron). Default: None.
-        derivative_tau_s: time constant of the filtered derivative of e2 [s] (0: raw difference). Default: 2.0.
-        Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Default: 0.024.
+        derivative_tau_s: time constant of the filtered derivative of e2 [s] (0: raw difference). Range: [0, inf). Default: 2.0.
+        Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Range: (0, inf). Default: 0.024.
         form: discrete form of Eq. (26). Default: <AdaptationForm.per_sample: 'per_sample'>.
-        w_max: bound |w_i| <= w_max (inf: the paper's law). Default: inf.
-        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
-        nu: e-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
-        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Default: 0.0.
-        gamma: gamma of Eq. (28). Default: 0.0.
-        b_lower: lower bound of b(x) in Eq. (28). Default: 1.0.
-        boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Default: 0.0.
-        startup_duration_s: length of the start-up schedule [s]. Default: 11.0.
-        startup_Q_inv: Q^-1 during the start-up. Default: 0.046.
-        startup_delta_bar: delta_bar during the start-up. Default: 0.3.
-        u_min: lower command limit [command unit]. Default: 0.0.
-        u_max: upper command limit [command unit]. Default: 10.0.
+        w_max: bound |w_i| <= w_max (inf: the paper's law). Range: (0, inf]. Default: inf.
+        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Range: [0, inf). Default: 0.0.
+        nu: e-modification leakage of the adaptive law (0: the paper's law). Range: [0, inf). Default: 0.0.
+        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Range: [0, inf). Default: 0.0.
+        gamma: gamma of Eq. (28). Range: [0, inf). Default: 0.0.
+        b_lower: lower bound of b(x) in Eq. (28). Range: (0, inf). Default: 1.0.
+        boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Range: [0, inf). Default: 0.0.
+        startup_duration_s: length of the start-up schedule [s]. Range: [0, inf). Default: 11.0.
+        startup_Q_inv: Q^-1 during the start-up. Range: (0, inf). Default: 0.046.
+        startup_delta_bar: delta_bar during the start-up. Range: [0, inf). Default: 0.3.
+        u_min: lower command limit [command unit]. Range: [-inf, inf). Default: 0.0.
+        u_max: upper command limit [command unit]. Range: (-inf, inf]. Default: 10.0.
         order: order of the weight update and the output in a step. Default: <UpdateOrder.update_then_output: 'update_then_output'>.
         freeze_adaptation_when_saturated: skip the weight update while clipped in its direction. Default: True.
-        e: breakpoints e_0 = 0 < e_1 < ... of the fuzzy gain table on |e2| [output unit], Sec. III.B. Default: the preset.
-        delta_bar: singleton outputs delta_bar_i of the fuzzy table [command unit], Eq. (30). Default: the preset.
+        e: breakpoints e_0 = 0 < e_1 < ... of the fuzzy gain table on |e2| [output unit], Sec. III.B. Range: [0, inf), strictly increasing. Default: the preset.
+        delta_bar: singleton outputs delta_bar_i of the fuzzy table [command unit], Eq. (30). Range: [0, inf). Default: the preset.
         delta_bar_scale: multiplies every delta_bar_i of the fuzzy table (a scale of the table). Default: None.
-        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
-        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
-        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
-        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
-        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
-        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
-        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
-        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Range: [-inf, inf). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Range: (-inf, inf]. Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Range: (0, inf]. Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Range: (0, inf]. Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Range: (-inf, inf). Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Range: (0, inf]. Default: 3600.0.
     ), pairing (plant input per channel).
     """
     __hash__: typing.ClassVar[None]  # type: ignore[assignment]
@@ -1359,39 +1359,39 @@ class MimoAnsmc:
     MIMO ANSMC: one ANSMC channel per output (defaults: the QTS preset of `setting`).
     
     Keywords: channel (a dict of channel keywords, or one per channel:
-        k1: slope k1 of S = e_bar_dot + k1 e_bar, Eq. (16) [1/s]. Default: 0.8.
-        k_e2: normalization gain of e2 [1/output unit]. Default: 0.05.
-        k_e2dot: normalization gain of e2_dot [s/output unit]. Default: 0.2.
+        k1: slope k1 of S = e_bar_dot + k1 e_bar, Eq. (16) [1/s]. Range: (0, inf). Default: 0.8.
+        k_e2: normalization gain of e2 [1/output unit]. Range: (0, inf). Default: 0.05.
+        k_e2dot: normalization gain of e2_dot [s/output unit]. Range: (0, inf). Default: 0.2.
         clip_normalized: clip e_bar, e_bar_dot to [-1, 1]. Default: False.
-        centres: RBF centres c_i, one column per neuron: row 0 e_bar, row 1 e_bar_dot [normalized units], Fig. 5. Default: the preset.
-        rho: RBF widths rho_i, Eq. (8) [normalized units]. Default: the preset.
+        centres: RBF centres c_i, one column per neuron: row 0 e_bar, row 1 e_bar_dot [normalized units], Fig. 5. Range: (-inf, inf). Default: the preset.
+        rho: RBF widths rho_i, Eq. (8) [normalized units]. Range: (0, inf). Default: the preset.
         rho2: squared RBF widths rho_i^2 (every neuron). Default: None.
-        derivative_tau_s: time constant of the filtered derivative of e2 [s] (0: raw difference). Default: 2.0.
-        Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Default: 0.024.
+        derivative_tau_s: time constant of the filtered derivative of e2 [s] (0: raw difference). Range: [0, inf). Default: 2.0.
+        Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Range: (0, inf). Default: 0.024.
         form: discrete form of Eq. (26). Default: <AdaptationForm.per_sample: 'per_sample'>.
-        w_max: bound |w_i| <= w_max (inf: the paper's law). Default: inf.
-        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
-        nu: e-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
-        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Default: 0.0.
-        gamma: gamma of Eq. (28). Default: 0.0.
-        b_lower: lower bound of b(x) in Eq. (28). Default: 1.0.
-        boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Default: 0.0.
-        startup_duration_s: length of the start-up schedule [s]. Default: 11.0.
-        startup_Q_inv: Q^-1 during the start-up. Default: 0.046.
-        startup_delta_bar: delta_bar during the start-up. Default: 0.3.
-        u_min: lower command limit [command unit]. Default: 0.0.
-        u_max: upper command limit [command unit]. Default: 10.0.
+        w_max: bound |w_i| <= w_max (inf: the paper's law). Range: (0, inf]. Default: inf.
+        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Range: [0, inf). Default: 0.0.
+        nu: e-modification leakage of the adaptive law (0: the paper's law). Range: [0, inf). Default: 0.0.
+        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Range: [0, inf). Default: 0.0.
+        gamma: gamma of Eq. (28). Range: [0, inf). Default: 0.0.
+        b_lower: lower bound of b(x) in Eq. (28). Range: (0, inf). Default: 1.0.
+        boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Range: [0, inf). Default: 0.0.
+        startup_duration_s: length of the start-up schedule [s]. Range: [0, inf). Default: 11.0.
+        startup_Q_inv: Q^-1 during the start-up. Range: (0, inf). Default: 0.046.
+        startup_delta_bar: delta_bar during the start-up. Range: [0, inf). Default: 0.3.
+        u_min: lower command limit [command unit]. Range: [-inf, inf). Default: 0.0.
+        u_max: upper command limit [command unit]. Range: (-inf, inf]. Default: 10.0.
         order: order of the weight update and the output in a step. Default: <UpdateOrder.update_then_output: 'update_then_output'>.
         freeze_adaptation_when_saturated: skip the weight update while clipped in its direction. Default: True.
-        delta_bar: fixed robustness gain delta_bar of Eq. (28) after the start-up [command unit]. Default: 0.1.
-        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
-        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
-        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
-        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
-        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
-        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
-        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
-        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
+        delta_bar: fixed robustness gain delta_bar of Eq. (28) after the start-up [command unit]. Range: [0, inf). Default: 0.1.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Range: [-inf, inf). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Range: (-inf, inf]. Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Range: (0, inf]. Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Range: (0, inf]. Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Range: (-inf, inf). Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Range: (0, inf]. Default: 3600.0.
     ), pairing (plant input per channel).
     """
     __hash__: typing.ClassVar[None]  # type: ignore[assignment]
@@ -1466,23 +1466,23 @@ class DecentralizedPid:
     Decentralized PID: one Eq. (31) loop per output (defaults: the QTS preset).
     
     Keywords: channel (a dict of channel keywords, or one per channel:
-        kp: proportional gain, Eq. (31). Default: 2.0.
-        ki: integral gain, Eq. (31). Default: 0.12.
-        kd: derivative gain, Eq. (31). Default: 0.0.
-        derivative_tau_s: time constant of the filtered derivative [s]. Default: 2.0.
-        u_min: lower command limit. Default: 0.0.
-        u_max: upper command limit. Default: 10.0.
+        kp: proportional gain, Eq. (31). Range: [0, inf). Default: 2.0.
+        ki: integral gain, Eq. (31). Range: [0, inf). Default: 0.12.
+        kd: derivative gain, Eq. (31). Range: [0, inf). Default: 0.0.
+        derivative_tau_s: time constant of the filtered derivative [s]. Range: [0, inf). Default: 2.0.
+        u_min: lower command limit. Range: [-inf, inf). Default: 0.0.
+        u_max: upper command limit. Range: (-inf, inf]. Default: 10.0.
         anti_windup: anti-windup of the integrator. Default: <AntiWindup.clamping: 'clamping'>.
-        kt: back-calculation tracking gain [1/s]. Default: 1.0.
+        kt: back-calculation tracking gain [1/s]. Range: (0, inf). Default: 1.0.
         derivative_on: what the derivative acts on. Default: <DerivativeOn.error: 'error'>.
-        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
-        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
-        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
-        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
-        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
-        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
-        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
-        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Range: [-inf, inf). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Range: (-inf, inf]. Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Range: (0, inf]. Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Range: (0, inf]. Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Range: (-inf, inf). Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Range: (0, inf]. Default: 3600.0.
     ), pairing (plant input per channel).
     """
     __hash__: typing.ClassVar[None]  # type: ignore[assignment]
@@ -1553,41 +1553,41 @@ class MimoNanfsmcCross:
     MIMO NANFSMC whose channels also see the other channel's e_bar (3 RBF inputs, 45 neurons).
     
     Keywords: channel (a dict of channel keywords, or one per channel:
-        k1: slope k1 of S = e_bar_dot + k1 e_bar, Eq. (16) [1/s]. Default: 0.8.
-        k_e2: normalization gain of e2 [1/output unit]. Default: 0.05.
-        k_e2dot: normalization gain of e2_dot [s/output unit]. Default: 0.2.
+        k1: slope k1 of S = e_bar_dot + k1 e_bar, Eq. (16) [1/s]. Range: (0, inf). Default: 0.8.
+        k_e2: normalization gain of e2 [1/output unit]. Range: (0, inf). Default: 0.05.
+        k_e2dot: normalization gain of e2_dot [s/output unit]. Range: (0, inf). Default: 0.2.
         clip_normalized: clip e_bar, e_bar_dot to [-1, 1]. Default: False.
-        centres: RBF centres c_i, one column per neuron: row 0 e_bar, row 1 e_bar_dot [normalized units], Fig. 5. Default: the preset.
-        rho: RBF widths rho_i, Eq. (8) [normalized units]. Default: the preset.
+        centres: RBF centres c_i, one column per neuron: row 0 e_bar, row 1 e_bar_dot [normalized units], Fig. 5. Range: (-inf, inf). Default: the preset.
+        rho: RBF widths rho_i, Eq. (8) [normalized units]. Range: (0, inf). Default: the preset.
         rho2: squared RBF widths rho_i^2 (every neuron). Default: None.
-        derivative_tau_s: time constant of the filtered derivative of e2 [s] (0: raw difference). Default: 2.0.
-        Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Default: 0.012.
+        derivative_tau_s: time constant of the filtered derivative of e2 [s] (0: raw difference). Range: [0, inf). Default: 2.0.
+        Q_inv: adaptation gain Q^-1 of Eq. (26) after the start-up. Range: (0, inf). Default: 0.012.
         form: discrete form of Eq. (26). Default: <AdaptationForm.per_sample: 'per_sample'>.
-        w_max: bound |w_i| <= w_max (inf: the paper's law). Default: inf.
-        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
-        nu: e-modification leakage of the adaptive law (0: the paper's law). Default: 0.0.
-        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Default: 0.0.
-        gamma: gamma of Eq. (28). Default: 0.0.
-        b_lower: lower bound of b(x) in Eq. (28). Default: 1.0.
-        boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Default: 0.0.
-        startup_duration_s: length of the start-up schedule [s]. Default: 11.0.
-        startup_Q_inv: Q^-1 during the start-up. Default: 0.023.
-        startup_delta_bar: delta_bar during the start-up. Default: 0.3.
-        u_min: lower command limit [command unit]. Default: 0.0.
-        u_max: upper command limit [command unit]. Default: 10.0.
+        w_max: bound |w_i| <= w_max (inf: the paper's law). Range: (0, inf]. Default: inf.
+        sigma: sigma-modification leakage of the adaptive law (0: the paper's law). Range: [0, inf). Default: 0.0.
+        nu: e-modification leakage of the adaptive law (0: the paper's law). Range: [0, inf). Default: 0.0.
+        dead_zone: no adaptation while |S| <= dead_zone (0: the paper's law). Range: [0, inf). Default: 0.0.
+        gamma: gamma of Eq. (28). Range: [0, inf). Default: 0.0.
+        b_lower: lower bound of b(x) in Eq. (28). Range: (0, inf). Default: 1.0.
+        boundary_layer: boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28)). Range: [0, inf). Default: 0.0.
+        startup_duration_s: length of the start-up schedule [s]. Range: [0, inf). Default: 11.0.
+        startup_Q_inv: Q^-1 during the start-up. Range: (0, inf). Default: 0.023.
+        startup_delta_bar: delta_bar during the start-up. Range: [0, inf). Default: 0.3.
+        u_min: lower command limit [command unit]. Range: [-inf, inf). Default: 0.0.
+        u_max: upper command limit [command unit]. Range: (-inf, inf]. Default: 10.0.
         order: order of the weight update and the output in a step. Default: <UpdateOrder.update_then_output: 'update_then_output'>.
         freeze_adaptation_when_saturated: skip the weight update while clipped in its direction. Default: True.
-        e: breakpoints e_0 = 0 < e_1 < ... of the fuzzy gain table on |e2| [output unit], Sec. III.B. Default: the preset.
-        delta_bar: singleton outputs delta_bar_i of the fuzzy table [command unit], Eq. (30). Default: the preset.
+        e: breakpoints e_0 = 0 < e_1 < ... of the fuzzy gain table on |e2| [output unit], Sec. III.B. Range: [0, inf), strictly increasing. Default: the preset.
+        delta_bar: singleton outputs delta_bar_i of the fuzzy table [command unit], Eq. (30). Range: [0, inf). Default: the preset.
         delta_bar_scale: multiplies every delta_bar_i of the fuzzy table (a scale of the table). Default: None.
-        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Default: -inf.
-        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Default: inf.
-        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Default: inf.
-        guard_reference_min: lowest allowed reference [output unit] (clamped). Default: -inf.
-        guard_reference_max: highest allowed reference [output unit] (clamped). Default: inf.
-        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Default: inf.
-        guard_safe_command: command after a hold time-out or before configuration [command unit]. Default: 0.0.
-        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Default: 3600.0.
+        guard_measurement_min: lowest plausible measurement [output unit] (-inf: no guard). Range: [-inf, inf). Default: -inf.
+        guard_measurement_max: highest plausible measurement [output unit] (inf: no guard). Range: (-inf, inf]. Default: inf.
+        guard_measurement_rate_max: highest plausible |dy/dt| [output unit/s] (inf: no guard). Range: (0, inf]. Default: inf.
+        guard_reference_min: lowest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: -inf.
+        guard_reference_max: highest allowed reference [output unit] (clamped). Range: [-inf, inf]. Default: inf.
+        guard_hold_timeout_s: longest hold of the last command [s] before the safe command (inf: forever). Range: (0, inf]. Default: inf.
+        guard_safe_command: command after a hold time-out or before configuration [command unit]. Range: (-inf, inf). Default: 0.0.
+        guard_dt_max_s: longest plausible dt_s [s]; a longer one is rejected as dt_invalid (inf: no bound). Range: (0, inf]. Default: 3600.0.
     ), pairing (plant input per channel), cross (the channels whose e_bar feed each RBF).
     """
     __hash__: typing.ClassVar[None]  # type: ignore[assignment]
