@@ -23,9 +23,9 @@ endif()
 option(NANFSMC_BUILD_TESTS "Build the GoogleTest suite" ${_nanfsmc_tests_default})
 option(NANFSMC_BUILD_EXAMPLES "Build the example programs" ${NANFSMC_TOP_LEVEL})
 option(NANFSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${NANFSMC_TOP_LEVEL})
-# FMI 2.0 co-simulation FMUs of the controllers (fmu/, cmake/nanfsmc_fmu.cmake); they need the
+# FMI 2.0 and 3.0 co-simulation FMUs of the controllers and plants (fmu/, cmake/nanfsmc_fmu.cmake); they need the
 # study layer's field tables, so they follow NANFSMC_BUILD_STUDIES.
-option(NANFSMC_BUILD_FMUS "Build the FMI 2.0 co-simulation FMUs of the controllers" ${NANFSMC_TOP_LEVEL})
+option(NANFSMC_BUILD_FMUS "Build the FMI 2.0 and 3.0 co-simulation FMUs of the controllers and plants" ${NANFSMC_TOP_LEVEL})
 # The Python module is on by default only when top-level *and* the interpreter (NANFSMC_PYTHON, or
 # the python3 on PATH) has pybind11 and its C headers: a plain C++ build never fails for lack of
 # them. pip install . (scikit-build-core) turns it on explicitly.

@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # nanfsmc_add_fmu(<name> CONTROLLER <nanfsmc|ansmc|pid|C++ type> [PRESET <C++ expression>]
 #                 [INCLUDE <header>] [DESCRIPTION <text>] [OUTPUT_UNIT <unit>] [COMMAND_UNIT <unit>]
-#                 [STEP_SIZE <s>] [STOP_TIME <s>] [OUTPUT_DIRECTORY <dir>])
-# Builds <dir>/<name>.fmu (default dir: ${CMAKE_BINARY_DIR}/fmu), an FMI 2.0 co-simulation FMU of
-# one SISO controller with binaries for this platform. CONTROLLER nanfsmc / ansmc / pid take the
+#                 [STEP_SIZE <s>] [STOP_TIME <s>] [OUTPUT_DIRECTORY <dir>] [FMI_VERSION <2|3>])
+# Builds <dir>/<name>.fmu (default dir: ${CMAKE_BINARY_DIR}/fmu), a co-simulation FMU of one
+# controller (SISO, or MIMO for a MimoController type) with binaries for this platform, for FMI 2.0
+# (FMI_VERSION 2, the default) or FMI 3.0 (FMI_VERSION 3) from the same source. CONTROLLER nanfsmc / ansmc / pid take the
 # paper's controller type and preset (presets/paper.hpp); any other CONTROLLER is a C++ controller
 # type (nanfsmc::Nanfsmc<double, N, B>, nanfsmc::Ansmc<double, N>, nanfsmc::Pid<double>) and then
 # PRESET (an expression of its Params type) and INCLUDE (the header declaring it) are required.
@@ -14,7 +15,7 @@ set(_NANFSMC_FMU_SOURCE_DIR "${CMAKE_CURRENT_LIST_DIR}/../fmu" CACHE INTERNAL ""
 set(_NANFSMC_FMU_VERSION "${PROJECT_VERSION}" CACHE INTERNAL "")
 
 function(nanfsmc_add_fmu name)
-  cmake_parse_arguments(F "" "CONTROLLER;PRESET;INCLUDE;DESCRIPTION;OUTPUT_UNIT;COMMAND_UNIT;STEP_SIZE;STOP_TIME;OUTPUT_DIRECTORY" "" ${ARGN})
+  cmake_parse_arguments(F "" "CONTROLLER;PRESET;INCLUDE;DESCRIPTION;OUTPUT_UNIT;COMMAND_UNIT;STEP_SIZE;STOP_TIME;OUTPUT_DIRECTORY;FMI_VERSION" "" ${ARGN})
   if(NOT F_CONTROLLER)
     message(FATAL_ERROR "nanfsmc_add_fmu(${name}): CONTROLLER is required")
   endif()
@@ -60,11 +61,12 @@ endfunction()
 
 # nanfsmc_add_plant_fmu(<name> PLANT <coupled_tank|quadruple_tank|dc_motor_arm|C++ type> [PRESET <expr>]
 #                       [INCLUDE <header>] [DESCRIPTION <text>] [STEP_SIZE <s>] [STOP_TIME <s>]
-#                       [OUTPUT_DIRECTORY <dir>])
-# Builds <dir>/<name>.fmu, an FMI 2.0 co-simulation FMU of a plant (input u, outputs y and x, the
-# plant's field-table parameters, x0, substeps): with a controller FMU, the rig's closed loop.
+#                       [OUTPUT_DIRECTORY <dir>] [FMI_VERSION <2|3>])
+# Builds <dir>/<name>.fmu, a co-simulation FMU of a plant (inputs u and disturbance, outputs y and
+# x, the plant's field-table parameters, x0, substeps): with a controller FMU, the rig's closed
+# loop, disturbance events included.
 function(nanfsmc_add_plant_fmu name)
-  cmake_parse_arguments(F "" "PLANT;PRESET;INCLUDE;DESCRIPTION;STEP_SIZE;STOP_TIME;OUTPUT_DIRECTORY" "" ${ARGN})
+  cmake_parse_arguments(F "" "PLANT;PRESET;INCLUDE;DESCRIPTION;STEP_SIZE;STOP_TIME;OUTPUT_DIRECTORY;FMI_VERSION" "" ${ARGN})
   if(F_PLANT STREQUAL "coupled_tank")
     set(_plant "nanfsmc::CoupledTank<double>")
     set(_include "nanfsmc/plants/coupled_tank.hpp")
@@ -110,22 +112,49 @@ macro(_nanfsmc_fmu_targets name _config_in _source)
   if(NOT _out)
     set(_out "${CMAKE_BINARY_DIR}/fmu")
   endif()
-  # The FMI platform folder (FMI 2.0, Sec. 2.4.1).
+  set(_fmi_version "${F_FMI_VERSION}")
+  if(NOT _fmi_version)
+    set(_fmi_version 2)
+  endif()
+  if(NOT _fmi_version MATCHES "^[23]$")
+    message(FATAL_ERROR "${name}: FMI_VERSION ${_fmi_version}: must be 2 (FMI 2.0) or 3 (FMI 3.0)")
+  endif()
   if(CMAKE_SYSTEM_NAME STREQUAL "Windows")
-    set(_platform win)
+    set(_os windows)
   elseif(CMAKE_SYSTEM_NAME STREQUAL "Darwin")
-    set(_platform darwin)
+    set(_os darwin)
   else()
-    set(_platform linux)
+    set(_os linux)
   endif()
-  if(CMAKE_SIZEOF_VOID_P EQUAL 8)
-    string(APPEND _platform 64)
+  if(_fmi_version EQUAL 3)
+    # The platform tuple <arch>-<os> (FMI 3.0, Sec. 2.5.1.1).
+    string(TOLOWER "${CMAKE_SYSTEM_PROCESSOR}" _arch)
+    if(_arch MATCHES "^(x86_64|amd64)$")
+      set(_arch x86_64)
+    elseif(_arch MATCHES "^(aarch64|arm64)$")
+      set(_arch aarch64)
+    elseif(_arch MATCHES "^(i.86|x86)$")
+      set(_arch x86)
+    endif()
+    set(_platform "${_arch}-${_os}")
   else()
-    string(APPEND _platform 32)
+    # The platform folder (FMI 2.0, Sec. 2.4.1).
+    string(REPLACE "windows" "win" _platform "${_os}")
+    if(CMAKE_SIZEOF_VOID_P EQUAL 8)
+      string(APPEND _platform 64)
+    else()
+      string(APPEND _platform 32)
+    endif()
   endif()
-  # A name-based UUID: the same FMU definition gets the same GUID in every build.
+  set(_headers "${_NANFSMC_FMU_SOURCE_DIR}/third_party/fmi${_fmi_version}")
+  # A name-based UUID: the same FMU definition gets the same GUID (FMI 3.0: instantiation token)
+  # in every build.
+  set(_standard "")
+  if(_fmi_version EQUAL 3)
+    set(_standard ";fmi3")
+  endif()
   string(UUID _guid NAMESPACE 6ba7b811-9dad-11d1-80b4-00c04fd430c8
-         NAME "nanfsmc;${_NANFSMC_FMU_VERSION};${name};${_what};${_preset}" TYPE SHA1)
+         NAME "nanfsmc;${_NANFSMC_FMU_VERSION};${name};${_what};${_preset}${_standard}" TYPE SHA1)
   set(PROJECT_VERSION "${_NANFSMC_FMU_VERSION}")
   set(_gen "${CMAKE_CURRENT_BINARY_DIR}/${name}_fmu")
   set(_stage "${_gen}/stage")
@@ -136,11 +165,11 @@ macro(_nanfsmc_fmu_targets name _config_in _source)
   add_executable(${name}_describe "${_src}/describe.cpp")
   foreach(_t ${name} ${name}_describe)
     target_include_directories(${_t} PRIVATE "${_gen}" "${_src}")
-    target_include_directories(${_t} SYSTEM PRIVATE "${_NANFSMC_FMU_SOURCE_DIR}/third_party/fmi2")
+    target_include_directories(${_t} SYSTEM PRIVATE "${_headers}")
     target_link_libraries(${_t} PRIVATE nanfsmc::studies)
     target_compile_options(${_t} PRIVATE ${NANFSMC_WARNINGS})
   endforeach()
-  # <modelIdentifier>.so with only the fmi2* functions exported.
+  # <modelIdentifier>.so with only the fmi2* (fmi3*) functions exported.
   set_target_properties(${name} PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                         LIBRARY_OUTPUT_DIRECTORY "${_stage}/binaries/${_platform}"
                         RUNTIME_OUTPUT_DIRECTORY "${_stage}/binaries/${_platform}")
@@ -152,8 +181,8 @@ macro(_nanfsmc_fmu_targets name _config_in _source)
   add_custom_command(OUTPUT "${_out}/${name}.fmu"
     COMMAND "$<TARGET_FILE:${name}_describe>" "${_stage}/modelDescription.xml"
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${_out}" "${_stage}/documentation"
-    COMMAND "${CMAKE_COMMAND}" -E copy "${_NANFSMC_FMU_SOURCE_DIR}/third_party/fmi2/LICENSE.txt"
-            "${_stage}/documentation/fmi2_headers_LICENSE.txt"
+    COMMAND "${CMAKE_COMMAND}" -E copy "${_headers}/LICENSE.txt"
+            "${_stage}/documentation/fmi${_fmi_version}_headers_LICENSE.txt"
     COMMAND "${CMAKE_COMMAND}" -E chdir "${_stage}" "${CMAKE_COMMAND}" -E tar cf "${_out}/${name}.fmu" --format=zip
             modelDescription.xml binaries documentation
     DEPENDS ${name} ${name}_describe

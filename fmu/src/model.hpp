@@ -22,7 +22,7 @@ namespace nanfsmc::fmu {
 /// The FMI type of a variable.
 enum class Type { real, integer, boolean, enumeration };
 /// The FMI causality of a variable.
-enum class Causality { parameter, input, output };
+enum class Causality { parameter, input, output, independent };
 /// What an input or output carries.
 enum class Signal { none, reference, measurement, command, status, u_hat, u_sd, delta_bar, pairing };
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// The variables of a plant FMU (plant_fmu.cpp): inputs u (the plant's inputs), outputs y and the
+// The variables of a plant FMU (plant_fmu.cpp): inputs u (the plant's inputs) and disturbance
+// (instantaneous changes of the state, as a scenario's disturbance events), outputs y and the
 // state x, then the plant's parameters from its field table (studies/params.hpp), the initial
 // state x0 and the RK4 sub-steps per communication step. Same Variable list as model.hpp: the
 // value reference is the index.
@@ -25,7 +26,7 @@ const auto& plant_table() {
 }
 
 /// Signals of a plant FMU (Variable::signal holds them cast to Signal; Variable::index the element).
-enum class PlantSignal { u = 100, y, x, x0, substeps };
+enum class PlantSignal { u = 100, y, x, x0, substeps, disturbance };
 
 template <typename P>
 std::vector<Variable> plant_variables(const typename P::Params& preset) {
@@ -36,6 +37,13 @@ std::vector<Variable> plant_variables(const typename P::Params& preset) {
   for (int i = 0; i < P::input_dim; ++i)
     v.push_back({at("u", i, P::input_dim), "plant input u (held over the communication step) [" + uu + "]", uu, Type::real,
                  Causality::input, 0, -1, i, sig(PlantSignal::u), 0});
+  for (int k = 0; k < P::state_dim; ++k)
+    v.push_back({"disturbance[" + std::to_string(k) + "]",
+                 "total instantaneous change of the state x[" + std::to_string(k) +
+                     "] since the start (a tank: the level poured in): its change since the previous step is added to x[" +
+                     std::to_string(k) + "] at the end of the next step, then x is projected to the physical range (the disturbance "
+                     "events of a scenario, e.g. benchmark 2's water poured into the tank)",
+                 "", Type::real, Causality::input, 0, -1, k, sig(PlantSignal::disturbance), 0});
   for (int j = 0; j < P::output_dim; ++j)
     v.push_back({at("y", j, P::output_dim), "plant output y = h(x) [" + yu + "]", yu, Type::real, Causality::output, 0, -1, j,
                  sig(PlantSignal::y), 0});
@@ -44,8 +52,9 @@ std::vector<Variable> plant_variables(const typename P::Params& preset) {
   const auto& fields = plant_table<P>().fields();
   for (int f = 0; f < int(fields.size()); ++f) {
     const auto& fd = fields[std::size_t(f)];
-    v.push_back({fd.name, fd.doc, detail::unit_of(fd.doc, yu, uu), Type::real, Causality::parameter, fd.get(preset, 0).number, f, -1,
-                 Signal::none, 0});
+    v.push_back({fd.name, detail::described(fd.doc, fd.bounds), detail::unit_of(fd.doc, yu, uu), Type::real, Causality::parameter,
+                 fd.get(preset, 0).number, f, -1, Signal::none, 0});
+    detail::set_range(v.back(), fd.bounds);
   }
   for (int k = 0; k < P::state_dim; ++k)
     v.push_back({"x0[" + std::to_string(k) + "]", "initial state x(0) (projected to the physical range)", "", Type::real,

@@ -19,6 +19,9 @@
 
 #include "../../fmu/src/fmu.cpp"
 
+using namespace nanfsmc;
+using namespace nanfsmc::fmu;
+
 namespace {
 void check(bool ok) {
   if (!ok) __builtin_trap();
@@ -47,11 +50,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fmi2CallbackFunctions cb{quiet_logger, nullptr, nullptr, nullptr, nullptr};
   fmi2Component c = fmi2Instantiate("fuzz", fmi2CoSimulation, config::kGuid, "", &cb, fmi2False, fmi2False);
   check(c != nullptr);
-  const auto n_vars = fmi2ValueReference(vars().size());
+  const auto& vars = FmuModel::vars();
+  const auto n_vars = fmi2ValueReference(vars.size());
   const fmi2ValueReference command = 2;  // model.hpp's order: reference, measurement, command
   fmi2ValueReference status_vr = 0;
   for (fmi2ValueReference k = 0; k < n_vars; ++k)
-    if (vars()[k].signal == Signal::status) status_vr = k;
+    if (vars[k].signal == Signal::status) status_vr = k;
   std::vector<fmi2FMUstate> states;
   bool running = false;
   double t = 0;
@@ -112,7 +116,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (!states.empty()) {
           fmi2FMUstate s = states[fdp.ConsumeIntegralInRange<std::size_t>(0, states.size() - 1)];
           ok_or_error(fmi2SetFMUstate(c, s));
-          Data* d = static_cast<Data*>(s);
+          const auto* d = static_cast<const fmi2::Api::Snapshot*>(s);
           running = d->mode == Mode::step_complete || d->mode == Mode::terminated;
         }
         break;

@@ -10,6 +10,7 @@ import ctypes
 import math
 import os
 import pathlib
+import re
 
 import numpy as np
 import pytest
@@ -148,6 +149,48 @@ def test_every_keyword_is_a_parameter_with_the_preset_as_start(name):
             else:
                 assert float(var.start) == float(x) or (math.isnan(float(x)) and math.isnan(float(var.start))), n
     assert len(params) == sum(np.size(np.asarray(v, dtype=object)) for v in preset.values())
+
+
+_RANGE = re.compile(r"[Rr]ange:? ([\[(])(-?inf|[-+0-9.e]+), (-?inf|[-+0-9.e]+)([\])])")
+
+
+def _declared_range(text):
+    """(lo, lo_open, hi, hi_open) of the "range (0, inf)" in a description or docstring line, or None."""
+    m = _RANGE.search(text)
+    if not m:
+        return None
+    return float(m.group(2)), m.group(1) == "(", float(m.group(3)), m.group(4) == ")"
+
+
+def _keyword_docs(cls):
+    """keyword -> its line in the class docstring (generated from the same field table)."""
+    return {line.split(":")[0].strip(): line for line in (cls.__doc__ or "").splitlines() if ": " in line}
+
+
+@pytest.mark.parametrize("name", sorted(NAMES) + ["coupled_tank", "quadruple_tank", "dc_motor_arm"])
+def test_every_real_parameter_has_the_field_tables_range(name):
+    """Every Real parameter of a field table carries its admissible interval: the finite ends as
+    min / max, the whole interval (open ends too) in the description, the same interval as the
+    Python keyword's docstring shows, and the start value inside it. (That the intervals are the
+    ones configure() / validate() enforce: tests/studies/test_field_bounds.cpp.)"""
+    md = fmpy.read_model_description(str(fmu_path(name)))
+    cls = {**NAMES, "coupled_tank": nf.CoupledTank, "quadruple_tank": nf.QuadrupleTank, "dc_motor_arm": nf.DcMotorArm}[name]
+    docs = _keyword_docs(cls if isinstance(cls, type) else nf.Pid)
+    checked = 0
+    for v in md.modelVariables:
+        if v.causality != "parameter" or v.type != "Real" or v.name.startswith("x0["):
+            continue
+        declared = _declared_range(v.description)
+        assert declared, f"{name}: {v.name} has no range in its description"
+        lo, lo_open, hi, hi_open = declared
+        assert (v.min is None) == (not math.isfinite(lo)) and (v.min is None or float(v.min) == lo), (v.name, v.min)
+        assert (v.max is None) == (not math.isfinite(hi)) and (v.max is None or float(v.max) == hi), (v.name, v.max)
+        x = float(v.start)
+        assert (x > lo if lo_open else x >= lo) and (x < hi if hi_open else x <= hi), (v.name, x, declared)
+        keyword = v.name.split("[")[0]
+        assert _declared_range(docs[keyword]) == declared, (v.name, docs[keyword])
+        checked += 1
+    assert checked >= 9
 
 
 def _replay(name, trace, **params):
@@ -448,47 +491,98 @@ def test_fmpy_validates_the_plant_fmu(name):
     assert set(plant.params) <= params
 
 
-def test_controller_fmu_and_plant_fmu_close_the_loop_of_simulate():
-    """The NANFSMC FMU and the coupled-tank FMU connected in FMPy (y -> measurement, command -> u)
-    over benchmark 1 on the paper rig (no delay, no noise, 1 RK4 step) give nf.simulate's commands
+def _poured(disturbances, state_dim, t_next):
+    """The plant FMU's `disturbance` inputs before the step to t_next: the total change of each
+    state due by then (simulate applies an event at the end of the first sample reaching its time)."""
+    total = [0.0] * state_dim
+    for t_s, index, delta in disturbances:
+        if t_s <= t_next + 1e-9:
+            total[index] += delta
+    return total
+
+
+@pytest.mark.parametrize("benchmark", [1, 2])
+def test_controller_fmu_and_plant_fmu_close_the_loop_of_simulate(benchmark):
+    """The NANFSMC FMU and the coupled-tank FMU connected in FMPy (y -> measurement, command -> u,
+    benchmark 2's water poured into tank 2 through the plant's `disturbance` inputs) over each
+    paper benchmark on the paper rig (no delay, no noise, 1 RK4 step) give nf.simulate's commands
     and levels to 1e-12."""
-    trace = nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), nf.benchmark(1), nf.paper_rig())
+    scenario = nf.benchmark(benchmark)
+    trace = nf.simulate(nf.CoupledTank(), nf.Nanfsmc(), scenario, nf.paper_rig())
     c, p = Controller("nanfsmc_paper"), Plant("coupled_tank")
     y_vr, u_vr = [p.vr["y"]], [p.vr["u"]]
+    d_vr = [p.vr["disturbance[0]"], p.vr["disturbance[1]"]]
+    events = list(scenario.disturbances)
+    assert (len(events) > 0) == (benchmark == 2)
     u, y = np.empty(len(trace.t_s)), np.empty(len(trace.t_s))
     for k, r in enumerate(trace.reference):
         y[k] = p.fmu.getReal(y_vr)[0]
         u[k] = c.step(r, y[k])
-        p.fmu.setReal(u_vr, [u[k]])
+        p.fmu.setReal(u_vr + d_vr, [u[k]] + _poured(events, 2, (k + 1) * 0.01))
         p.fmu.doStep(k * 0.01, 0.01)
     np.testing.assert_allclose(u, trace.command, rtol=0, atol=1e-12)
     np.testing.assert_allclose(y, trace.output_true, rtol=0, atol=1e-12)
+    if benchmark == 2:  # the pour at the end of the step to t = 300 s: the level jumps (to at most the 30 cm rim)
+        k = int(round(300 / 0.01)) - 1
+        assert y[k + 1] - y[k] > 5
 
 
 def test_mimo_fmu_and_quadruple_tank_fmu_close_the_loop_of_simulate():
     """The MIMO NANFSMC FMU and the quadruple-tank FMU in FMPy over the QTS benchmark (time scale
-    0.25, no delay or noise) give nf.simulate's pump commands to 1e-12."""
+    0.25, no delay or noise; its water poured into tank 3 through the plant's `disturbance`
+    inputs) give nf.simulate's pump commands to 1e-12."""
     rig = nf.Rig(Ts_s=0.01, substeps=1, delay_s=0.0, noise_std=0.0, seed=1, u_min=0.0, u_max=10.0, record_every=1)
     scenario = nf.qts_benchmark(time_scale=0.25)
     trace = nf.simulate(nf.QuadrupleTank(), nf.MimoNanfsmc(), scenario, rig)
     c, p = Controller("mimo_nanfsmc_qts"), Plant("quadruple_tank")
     cin = [c.vr[n] for n in ("reference[0]", "reference[1]", "measurement[0]", "measurement[1]")]
     cout = [c.vr["command[0]"], c.vr["command[1]"]]
-    pin, pout = [p.vr["u[0]"], p.vr["u[1]"]], [p.vr["y[0]"], p.vr["y[1]"]]
+    pin = [p.vr["u[0]"], p.vr["u[1]"]] + [p.vr[f"disturbance[{i}]"] for i in range(4)]
+    pout = [p.vr["y[0]"], p.vr["y[1]"]]
+    events = list(scenario.disturbances)
+    assert events
     u = np.empty((len(trace.t_s), 2))
     for k, r in enumerate(trace.reference):
         y = p.fmu.getReal(pout)
         c.fmu.setReal(cin, [r[0], r[1], y[0], y[1]])
         c.fmu.doStep(k * 0.01, 0.01)
         u[k] = c.fmu.getReal(cout)
-        p.fmu.setReal(pin, list(u[k]))
+        p.fmu.setReal(pin, list(u[k]) + _poured(events, 4, (k + 1) * 0.01))
         p.fmu.doStep(k * 0.01, 0.01)
-    # up to the benchmark's disturbance (water poured into tank 3), which the plant FMU has no input for
-    (t_d, _, _), = scenario.disturbances
-    before = np.asarray(trace.t_s) < t_d
-    assert before.sum() == 37500
-    np.testing.assert_allclose(u[before], trace.command[before], rtol=0, atol=1e-12)
-    assert np.ptp(u[before, 0]) > 1
+    np.testing.assert_allclose(u, trace.command, rtol=0, atol=1e-12)
+    (t_d, _, _), = events
+    after = np.asarray(trace.t_s) > t_d
+    assert after.sum() > 0 and np.ptp(u[after, 0]) > 0  # the loop answered the disturbance
+    assert np.ptp(u[:, 0]) > 1
+
+
+def test_plant_fmu_state_get_set_and_serialize():
+    """A plant FMU's state (x, the inputs, the disturbance already applied) restores by
+    fmi2SetFMUstate and through its serialized bytes in another instance: the same levels after."""
+    p = Plant("coupled_tank")
+    vr_in = [p.vr["u"], p.vr["disturbance[1]"]]
+
+    def run(plant, ks):
+        out = []
+        for k in ks:
+            plant.fmu.setReal(vr_in, [6.0, 3.0 if k >= 150 else 0.0])
+            plant.fmu.doStep(k * 0.01, 0.01)
+            out.append(plant.fmu.getReal([plant.vr["y"]])[0])
+        return out
+
+    run(p, range(100))
+    state = p.fmu.getFMUstate()
+    first = run(p, range(100, 300))
+    p.fmu.setFMUstate(state)
+    assert run(p, range(100, 300)) == first
+    data = p.fmu.serializeFMUstate(state)
+    other = Plant("coupled_tank", "other")
+    other.fmu.setFMUstate(other.fmu.deSerializeFMUstate(data))
+    assert run(other, range(100, 300)) == first
+    assert first[60] - first[40] > 2  # the 3 cm poured at k = 150
+    with pytest.raises(FMICallException):
+        other.fmu.deSerializeFMUstate(bytes(data[:-8]))
+    p.fmu.freeFMUstate(state)
 
 
 def test_plant_fmu_refuses_bad_input():
@@ -500,7 +594,11 @@ def test_plant_fmu_refuses_bad_input():
     assert p.fmu.getReal([p.vr["x[0]"], p.vr["x[1]"]]) == x  # untouched
     with pytest.raises(FMICallException):
         p.fmu.setReal([p.vr["A1_cm2"]], [1.0])  # fixed after initialization
-    p.fmu.setReal([p.vr["u"]], [5.0])
+    p.fmu.setReal([p.vr["u"], p.vr["disturbance[0]"]], [5.0, math.inf])
+    with pytest.raises(FMICallException):
+        p.fmu.doStep(0.0, 0.01)
+    assert p.fmu.getReal([p.vr["x[0]"], p.vr["x[1]"]]) == x  # untouched
+    p.fmu.setReal([p.vr["disturbance[0]"]], [0.0])
     p.fmu.doStep(0.0, 0.01)
     assert p.fmu.getReal([p.vr["x[0]"]])[0] > 0
     bad = FMU2Slave(guid=p.md.guid, unzipDirectory=fmpy.extract(str(fmu_path("coupled_tank"))),
