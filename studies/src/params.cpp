@@ -94,7 +94,8 @@ const FieldTable<DcMotorArm<double>::Params>& dc_motor_arm_fields() {
         .real("l_m", "pivot to centre of mass [m]", [](P& p) -> double& { return p.l_m; }, Bounds::non_negative())
         .real("g_m_s2", "gravity [m/s^2]", [](P& p) -> double& { return p.g_m_s2; }, Bounds::non_negative())
         .real("tau_c_Nm", "Coulomb friction [N m]", [](P& p) -> double& { return p.tau_c_Nm; }, Bounds::non_negative())
-        .real("omega_s_rad_s", "smoothing speed of the Coulomb friction [rad/s]", [](P& p) -> double& { return p.omega_s_rad_s; }, Bounds::positive())
+        .real("omega_s_rad_s", "smoothing speed of the Coulomb friction [rad/s]", [](P& p) -> double& { return p.omega_s_rad_s; },
+              Bounds::positive())
         .real("theta_stop_deg", "mechanical stops [deg]", [](P& p) -> double& { return p.theta_stop_deg; }, Bounds::positive());
     return k;
   }();
@@ -108,7 +109,8 @@ const FieldTable<RigConfig<double>>& rig_fields() {
     k.real("Ts_s", "sample time [s]", [](P& r) -> double& { return r.Ts_s; }, Bounds::positive())
         .integer("substeps", "RK4 steps per sample (>= 1)", [](P& r) -> int& { return r.substeps; })
         .real("delay_s", "transport delay of the measurement [s]", [](P& r) -> double& { return r.delay_s; }, Bounds::non_negative())
-        .real("noise_std", "standard deviation of the sensor noise [output unit]", [](P& r) -> double& { return r.noise_std; }, Bounds::non_negative())
+        .real("noise_std", "standard deviation of the sensor noise [output unit]", [](P& r) -> double& { return r.noise_std; },
+              Bounds::non_negative())
         .integer("seed", "seed of the sensor noise", [](P& r) -> std::uint64_t& { return r.seed; })
         .real("u_min", "lower actuator limit [command unit]", [](P& r) -> double& { return r.u_min; }, Bounds::finite())
         .real("u_max", "upper actuator limit [command unit]", [](P& r) -> double& { return r.u_max; }, Bounds::positive())
@@ -121,10 +123,12 @@ const FieldTable<RigConfig<double>>& rig_fields() {
               [](P& r) -> double& { return r.noise_per_output; }, Bounds::non_negative())
         .real("noise_per_command", "extra noise std per command unit of the applied command [output unit / command unit]",
               [](P& r) -> double& { return r.noise_per_command; }, Bounds::non_negative())
-        .real("quantization", "ADC step of the measurement [output unit] (0: none)", [](P& r) -> double& { return r.quantization; }, Bounds::non_negative())
+        .real("quantization", "ADC step of the measurement [output unit] (0: none)", [](P& r) -> double& { return r.quantization; },
+              Bounds::non_negative())
         .real("pump_tau_s", "time constant of the actuator's first-order lag [s] (0: none)",
               [](P& r) -> double& { return r.pump_tau_s; }, Bounds::non_negative())
-        .real("pump_dead_zone", "actuator dead zone [command unit] (0: none)", [](P& r) -> double& { return r.pump_dead_zone; }, Bounds::non_negative());
+        .real("pump_dead_zone", "actuator dead zone [command unit] (0: none)", [](P& r) -> double& { return r.pump_dead_zone; },
+              Bounds::non_negative());
     return k;
   }();
   return t;
@@ -137,7 +141,8 @@ const FieldTable<Pid<double>::Params>& pid_fields() {
     k.real("kp", "proportional gain, Eq. (31)", [](P& p) -> double& { return p.kp; }, Bounds::non_negative())
         .real("ki", "integral gain, Eq. (31)", [](P& p) -> double& { return p.ki; }, Bounds::non_negative())
         .real("kd", "derivative gain, Eq. (31)", [](P& p) -> double& { return p.kd; }, Bounds::non_negative())
-        .real("derivative_tau_s", "time constant of the filtered derivative [s]", [](P& p) -> double& { return p.derivative.tau_s; }, Bounds::non_negative())
+        .real("derivative_tau_s", "time constant of the filtered derivative [s]", [](P& p) -> double& { return p.derivative.tau_s; },
+              Bounds::non_negative())
         .real("u_min", "lower command limit", [](P& p) -> double& { return p.u_min; }, Bounds::of(-Bounds::inf, false, Bounds::inf, true))
         .real("u_max", "upper command limit", [](P& p) -> double& { return p.u_max; }, Bounds::of(-Bounds::inf, true, Bounds::inf, false))
         .choice<AntiWindup>("anti_windup", "anti-windup of the integrator", [](P& p) -> AntiWindup& { return p.anti_windup; },

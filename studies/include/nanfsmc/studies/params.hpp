@@ -45,8 +45,10 @@ void add_guard_fields(FieldTable<P>& t) {
             [](P& p) -> auto& { return p.guard.measurement_max; }, Bounds::of(-Bounds::inf, true, Bounds::inf, false))
       .real("guard_measurement_rate_max", "highest plausible |dy/dt| [output unit/s] (inf: no guard)",
             [](P& p) -> auto& { return p.guard.measurement_rate_max; }, Bounds::of(0, true, Bounds::inf, false))
-      .real("guard_reference_min", "lowest allowed reference [output unit] (clamped)", [](P& p) -> auto& { return p.guard.reference_min; }, Bounds::not_nan())
-      .real("guard_reference_max", "highest allowed reference [output unit] (clamped)", [](P& p) -> auto& { return p.guard.reference_max; }, Bounds::not_nan())
+      .real("guard_reference_min", "lowest allowed reference [output unit] (clamped)", [](P& p) -> auto& { return p.guard.reference_min; },
+            Bounds::not_nan())
+      .real("guard_reference_max", "highest allowed reference [output unit] (clamped)", [](P& p) -> auto& { return p.guard.reference_max; },
+            Bounds::not_nan())
       .real("guard_hold_timeout_s", "longest hold of the last command [s] before the safe command (inf: forever)",
             [](P& p) -> auto& { return p.guard.hold_timeout_s; }, Bounds::of(0, true, Bounds::inf, false))
       .real("guard_safe_command", "command after a hold time-out or before configuration [command unit]",
@@ -62,8 +64,7 @@ void add_gain_fields(FieldTable<P>& t, const FixedGain<double>*) {
 template <typename P, int B>
 void add_gain_fields(FieldTable<P>& t, const FuzzyGain<double, B>*) {
   t.array("e", "breakpoints e_0 = 0 < e_1 < ... of the fuzzy gain table on |e2| [output unit], Sec. III.B", B,
-          [](P& p) -> auto& { return p.gain.e; },
-             Bounds::non_negative().strictly_increasing())
+          [](P& p) -> auto& { return p.gain.e; }, Bounds::non_negative().strictly_increasing())
       .array("delta_bar", "singleton outputs delta_bar_i of the fuzzy table [command unit], Eq. (30)", B,
              [](P& p) -> auto& { return p.gain.delta_bar; }, Bounds::non_negative())
       .custom({"delta_bar_scale", "multiplies every delta_bar_i of the fuzzy table (a scale of the table)", 1,
@@ -84,11 +85,13 @@ const FieldTable<typename Controller::Params>& adaptive_fields() {
     FieldTable<P> t("adaptive controller");
     t.real("k1", "slope k1 of S = e_bar_dot + k1 e_bar, Eq. (16) [1/s]", [](P& p) -> double& { return p.surface.k1; }, Bounds::positive())
         .real("k_e2", "normalization gain of e2 [1/output unit]", [](P& p) -> double& { return p.surface.k_e2; }, Bounds::positive())
-        .real("k_e2dot", "normalization gain of e2_dot [s/output unit]", [](P& p) -> double& { return p.surface.k_e2dot; }, Bounds::positive())
+        .real("k_e2dot", "normalization gain of e2_dot [s/output unit]", [](P& p) -> double& { return p.surface.k_e2dot; },
+              Bounds::positive())
         .flag("clip_normalized", "clip e_bar, e_bar_dot to [-1, 1]", [](P& p) -> bool& { return p.surface.clip_normalized; })
         .matrix("centres", "RBF centres c_i, one column per neuron: row 0 e_bar, row 1 e_bar_dot [normalized units], Fig. 5",
                 Controller::Inputs, Controller::Neurons, [](P& p) -> auto& { return p.rbf.centres; }, Bounds::finite())
-        .array("rho", "RBF widths rho_i, Eq. (8) [normalized units]", Controller::Neurons, [](P& p) -> auto& { return p.rbf.rho; }, Bounds::positive())
+        .array("rho", "RBF widths rho_i, Eq. (8) [normalized units]", Controller::Neurons, [](P& p) -> auto& { return p.rbf.rho; },
+              Bounds::positive())
         .custom({"rho2", "squared RBF widths rho_i^2 (every neuron)", 1,
                  [](P& p, int, const Value& v) -> std::string {
                    if (v.is_word || !(v.number > 0) || !std::isfinite(v.number)) return "must be finite and > 0";
@@ -98,22 +101,31 @@ const FieldTable<typename Controller::Params>& adaptive_fields() {
                  [](const P& p, int) { return Value(double(p.rbf.rho(0) * p.rbf.rho(0))); }, FieldKind::derived, 1, {}, "rho"})
         .real("derivative_tau_s", "time constant of the filtered derivative of e2 [s] (0: raw difference)",
               [](P& p) -> double& { return p.derivative.tau_s; }, Bounds::non_negative())
-        .real("Q_inv", "adaptation gain Q^-1 of Eq. (26) after the start-up", [](P& p) -> double& { return p.law.Q_inv; }, Bounds::positive())
+        .real("Q_inv", "adaptation gain Q^-1 of Eq. (26) after the start-up", [](P& p) -> double& { return p.law.Q_inv; },
+              Bounds::positive())
         .template choice<AdaptationForm>("form", "discrete form of Eq. (26)", [](P& p) -> AdaptationForm& { return p.law.form; },
                                          {{"per_sample", AdaptationForm::per_sample}, {"continuous", AdaptationForm::continuous}})
-        .real("w_max", "bound |w_i| <= w_max (inf: the paper's law)", [](P& p) -> double& { return p.law.w_max; }, Bounds::of(0, true, Bounds::inf, false))
-        .real("sigma", "sigma-modification leakage of the adaptive law (0: the paper's law)", [](P& p) -> double& { return p.law.sigma; }, Bounds::non_negative())
-        .real("nu", "e-modification leakage of the adaptive law (0: the paper's law)", [](P& p) -> double& { return p.law.nu; }, Bounds::non_negative())
-        .real("dead_zone", "no adaptation while |S| <= dead_zone (0: the paper's law)", [](P& p) -> double& { return p.law.dead_zone; }, Bounds::non_negative())
+        .real("w_max", "bound |w_i| <= w_max (inf: the paper's law)", [](P& p) -> double& { return p.law.w_max; },
+              Bounds::of(0, true, Bounds::inf, false))
+        .real("sigma", "sigma-modification leakage of the adaptive law (0: the paper's law)", [](P& p) -> double& { return p.law.sigma; },
+              Bounds::non_negative())
+        .real("nu", "e-modification leakage of the adaptive law (0: the paper's law)", [](P& p) -> double& { return p.law.nu; },
+              Bounds::non_negative())
+        .real("dead_zone", "no adaptation while |S| <= dead_zone (0: the paper's law)", [](P& p) -> double& { return p.law.dead_zone; },
+              Bounds::non_negative())
         .real("gamma", "gamma of Eq. (28)", [](P& p) -> double& { return p.smc.gamma; }, Bounds::non_negative())
         .real("b_lower", "lower bound of b(x) in Eq. (28)", [](P& p) -> double& { return p.smc.b_lower; }, Bounds::positive())
         .real("boundary_layer", "boundary layer phi of sat(S/phi) (0: sgn S, Eq. (28))",
               [](P& p) -> double& { return p.smc.boundary_layer; }, Bounds::non_negative())
-        .real("startup_duration_s", "length of the start-up schedule [s]", [](P& p) -> double& { return p.startup.duration_s; }, Bounds::non_negative())
+        .real("startup_duration_s", "length of the start-up schedule [s]", [](P& p) -> double& { return p.startup.duration_s; },
+              Bounds::non_negative())
         .real("startup_Q_inv", "Q^-1 during the start-up", [](P& p) -> double& { return p.startup.Q_inv; }, Bounds::positive())
-        .real("startup_delta_bar", "delta_bar during the start-up", [](P& p) -> double& { return p.startup.delta_bar; }, Bounds::non_negative())
-        .real("u_min", "lower command limit [command unit]", [](P& p) -> double& { return p.u_min; }, Bounds::of(-Bounds::inf, false, Bounds::inf, true))
-        .real("u_max", "upper command limit [command unit]", [](P& p) -> double& { return p.u_max; }, Bounds::of(-Bounds::inf, true, Bounds::inf, false))
+        .real("startup_delta_bar", "delta_bar during the start-up", [](P& p) -> double& { return p.startup.delta_bar; },
+              Bounds::non_negative())
+        .real("u_min", "lower command limit [command unit]", [](P& p) -> double& { return p.u_min; },
+              Bounds::of(-Bounds::inf, false, Bounds::inf, true))
+        .real("u_max", "upper command limit [command unit]", [](P& p) -> double& { return p.u_max; },
+              Bounds::of(-Bounds::inf, true, Bounds::inf, false))
         .template choice<UpdateOrder>("order", "order of the weight update and the output in a step",
                                       [](P& p) -> UpdateOrder& { return p.order; },
                                       {{"update_then_output", UpdateOrder::update_then_output},
