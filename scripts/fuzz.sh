@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Builds the libFuzzer harnesses with clang++ (ASan + UBSan) and runs each for a bounded time:
 # tests/fuzz/fuzz_step.cpp (the controllers' configure and step) on a copy of the committed seed
-# corpus tests/fuzz/corpus, then tests/fuzz/fuzz_fmu.cpp (the FMU's C API, fmu/src/fmu.cpp) for a
-# third of that time (at least 10 s) from an empty corpus.
+# corpus tests/fuzz/corpus, then tests/fuzz/fuzz_fmu.cpp and tests/fuzz/fuzz_fmu3.cpp (the FMU's
+# FMI 2.0 and FMI 3.0 C API, fmu/src/fmu.cpp) for a third of that time each (at least 10 s) from
+# an empty corpus.
 #   bash scripts/fuzz.sh [seconds=60]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -34,3 +35,14 @@ mkdir -p "$work_fmu"
 "$out/fuzz_fmu" -max_total_time="$secs_fmu" -print_final_stats=1 -artifact_prefix="$out/fmu-" "$work_fmu" 2>&1 |
   tee "$out/fuzz_fmu.log" | grep -E "^(stat::|==|SUMMARY|Done)" || true
 grep -q "^Done" "$out/fuzz_fmu.log"
+
+# The same FMU built for FMI 3.0 (tests/fuzz/fmu3/fmu_config.hpp), its C API.
+"$cxx" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+  -Iinclude -Istudies/include -Itests/fuzz/fmu3 -Ifmu/src -isystem fmu/third_party/fmi3 -isystem "$eigen" \
+  tests/fuzz/fuzz_fmu3.cpp studies/src/params.cpp -o "$out/fuzz_fmu3"
+work_fmu3="$out/corpus_fmu3"
+rm -rf "$work_fmu3"
+mkdir -p "$work_fmu3"
+"$out/fuzz_fmu3" -max_total_time="$secs_fmu" -print_final_stats=1 -artifact_prefix="$out/fmu3-" "$work_fmu3" 2>&1 |
+  tee "$out/fuzz_fmu3.log" | grep -E "^(stat::|==|SUMMARY|Done)" || true
+grep -q "^Done" "$out/fuzz_fmu3.log"

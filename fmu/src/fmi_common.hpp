@@ -223,7 +223,7 @@ struct Fmu {
     return guard(c, [&](Instance& in) {
       if (!in.allowed(fn, bit(Mode::step_complete))) return CallStatus::error;
       if (const std::string e = M::do_step(in.s.d, h); !e.empty()) return in.error(std::string(fn) + ": " + e);
-      in.s.time = t + h;
+      in.s.time = std::isfinite(h) && h > 0 ? t + h : t;  // a bad h (the controller's to flag) does not move the clock
       return CallStatus::ok;
     });
   }

@@ -4,10 +4,11 @@
 // the table that gives Python its keywords): every field element is one FMI parameter with its
 // name, description, unit and start value (the preset); a choice is an Enumeration, a flag a
 // Boolean; a real one has its field's admissible interval as min / max (its finite ends) and in
-// its description (an open end). Around them, per channel: the inputs `reference`, `measurement` and the outputs
-// `command`, `status` and, for the adaptive controllers, the diagnostics u_hat (Eq. 6), u_sd
-// (Eq. 28) and delta_bar. The same list serves modelDescription.xml (describe.cpp) and the FMI
-// calls (fmu.cpp): the value reference of a variable is its index in the list.
+// its description (an open end too). Around them, per channel: the inputs `reference`,
+// `measurement` and the outputs `command`, `status` and, for the adaptive controllers, the
+// diagnostics u_hat (Eq. 6), u_sd (Eq. 28) and delta_bar. The same list serves
+// modelDescription.xml (describe.cpp) and the FMI calls (fmu.cpp): the value reference of a
+// variable is its index in the list.
 #include <cmath>
 #include <limits>
 #include <string>
