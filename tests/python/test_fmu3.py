@@ -271,3 +271,20 @@ def test_fmi3_two_instances_are_independent():
     assert ub == [s_alone(15.0, y) for y in ys] and ua != ub
     for f in (a, b, alone):
         f.free()
+
+
+@pytest.mark.parametrize("h", [0.0, -0.01, math.nan, math.inf])
+def test_fmi3_bad_step_size_holds_the_command_and_the_clock(h):
+    """A bad communication step is the controller's to reject (held command, dt_invalid, fmi3OK);
+    the FMU's clock (lastSuccessfulTime, `time`) stays where it was."""
+    c = Fmu3("pid_paper")
+    step = Stepper(c, ["reference", "measurement"], ["command"])
+    for k in range(100):
+        step(10.0, 0.05 * k)
+    held, clock = c.real("command"), c._last.value
+    assert clock == pytest.approx(1.0)
+    (u,) = step(10.0, 6.0, h=h)
+    assert u == held
+    assert c.fmu.getInt32([c.vr["status"]])[0] & int(nf.Status.dt_invalid)
+    assert c._last.value == clock and c.real("time") == clock
+    c.free()
