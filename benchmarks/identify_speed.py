@@ -158,7 +158,9 @@ def main() -> None:
     cost = {k: 0.5 * float(np.sum((rec2["y"] - sim2(np.array(th))) ** 2))
             for k, th in (("python", sol.x), ("cpp", [res2.params[n] for n in NAMES]), ("truth", truth))}
     evals = sol.nfev + sol.njev * sol.x.size  # residual evaluations, the 2-point Jacobian's included
-    state = "converged" if sol.status > 0 else "capped at max_nfev"
+    # scipy's ending: 1 gtol, 2 ftol, 3 xtol, 4 ftol and xtol (a local end, right or wrong), 0 max_nfev
+    state = {0: "capped at max_nfev", 1: "ended on gtol", 2: "ended on ftol", 3: "ended on xtol",
+             4: "ended on ftol and xtol"}.get(sol.status, sol.message)
     print(f"least_squares + solve_ivp (Python plant): {py:.1f} s, {sol.nfev} evaluations + {sol.njev} Jacobians "
           f"({evals} simulations), {state}")
     print("  estimates " + ", ".join(f"{v:.5g}" for v in sol.x))
