@@ -188,4 +188,4 @@ foreach(_example 00_quick_start 01_single_step 03_warm_start 04_closed_loop 07_m
 endforeach()
 
 # SIMD lanes (include/nanfsmc/lanes/): N loops per batch against N scalar runs, bit for bit.
-nanfsmc_add_gtest(test_lanes lanes/test_lane_controller.cpp)
+nanfsmc_add_gtest(test_lanes lanes/test_lane_controller.cpp lanes/test_lane_closed_loop.cpp)
