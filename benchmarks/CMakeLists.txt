@@ -6,6 +6,9 @@ if(NOT benchmark_FOUND)
 endif()
 add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE nanfsmc::nanfsmc benchmark::benchmark)
+# N closed loops on SIMD lanes against N scalar runs (include/nanfsmc/lanes/).
+add_executable(bench_lanes bench_lanes.cpp)
+target_link_libraries(bench_lanes PRIVATE nanfsmc::nanfsmc benchmark::benchmark)
 # fuzzylite 6 (Debian libfuzzylite-dev) is an optional peer of the TS table stage.
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)

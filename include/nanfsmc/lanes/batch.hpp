@@ -31,6 +31,15 @@
 
 #include "nanfsmc/core/status.hpp"
 
+// The lane code's hot functions are flattened: every call inside them (the batch operators of the
+// fixed_size ABI, which libstdc++ declares inline but not always_inline) is inlined into them;
+// as calls, each operation goes through memory (measured: 4x slower lane step).
+#if defined(__GNUC__)
+#define NANFSMC_LANES_FLATTEN __attribute__((flatten))
+#else
+#define NANFSMC_LANES_FLATTEN
+#endif
+
 /// SIMD lanes: N closed loops per batch (see lanes/batch.hpp).
 namespace nanfsmc::lanes {
 
@@ -38,7 +47,7 @@ namespace stdx = std::experimental;
 
 /// A batch of N values of T, one per lane.
 template <typename T, int N>
-using Batch = stdx::fixed_size_simd<T, N>;
+using Batch = stdx::simd<T, stdx::simd_abi::deduce_t<T, N>>;
 /// The mask of a comparison of two Batch<T, N>.
 template <typename T, int N>
 using Mask = typename Batch<T, N>::mask_type;

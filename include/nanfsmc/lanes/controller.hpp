@@ -141,7 +141,7 @@ class LaneSmc {
 
   /// One control step of every lane: references y_d, measurements y [output unit], dt since the
   /// last step [s], one per lane.
-  Result step(V reference, const V& measurement, const V& dt) noexcept {
+  NANFSMC_LANES_FLATTEN Result step(V reference, const V& measurement, const V& dt) noexcept {
     Result out;
     if (!configured_) {
       out.command = safe_;
@@ -210,33 +210,40 @@ class LaneSmc {
     flag<N>(st, ok && high, Status::saturated_high);
     flag<N>(st, ok && low, Status::saturated_low);
 
-    // Commit the accepted lanes (derivative filter, guard, weights, clock, command, diagnostics).
-    x_prev_ = select(ok, e2, x_prev_);
-    d_ = select(ok, e2_dot, d_);
+    // Commit the accepted lanes (derivative filter, guard, weights, clock, command, diagnostics);
+    // when every lane is accepted (the usual step) by plain copies.
+    const bool all_ok = all(ok);
+    auto take = [&](V& dst, const V& src) { dst = all_ok ? src : select(ok, src, dst); };
+    take(x_prev_, e2);
+    take(d_, e2_dot);
     d_primed_ = d_primed_ || ok;
-    y_acc_ = select(ok, measurement, y_acc_);
-    since_ = select(ok, V(0), since_);
-    held_ = select(ok, V(0), held_);
-    last_dt_ = select(ok, dt, last_dt_);
+    take(y_acc_, measurement);
+    take(since_, V(0));
+    take(held_, V(0));
+    take(last_dt_, dt);
     g_primed_ = g_primed_ || ok;
     const M take_w = ok && !frozen;
-    for (std::size_t i = 0; i < kSlots; ++i) w_[i] = select(take_w, w[i], w_[i]);
+    if (all(take_w)) {
+      for (std::size_t i = 0; i < kSlots; ++i) w_[i] = w[i];
+    } else if (any(take_w)) {
+      for (std::size_t i = 0; i < kSlots; ++i) w_[i] = select(take_w, w[i], w_[i]);
+    }
     const V y = dt - carry_;  // compensated (Kahan) sum of dt
     const V t = elapsed_ + y;
-    carry_ = select(ok, (t - elapsed_) - y, carry_);
-    elapsed_ = select(ok, t, elapsed_);
-    u_last_ = select(ok, u, u_last_);
-    e2_ = select(ok, e2, e2_);
-    e2_dot_ = select(ok, e2_dot, e2_dot_);
-    S_ = select(ok, S, S_);
-    u_hat_ = select(ok, u_hat, u_hat_);
-    u_sd_ = select(ok, u_sd, u_sd_);
-    delta_bar_ = select(ok, delta_bar, delta_bar_);
-    Q_used_ = select(ok, Q_inv, Q_used_);
+    take(carry_, (t - elapsed_) - y);
+    take(elapsed_, t);
+    take(u_last_, u);
+    take(e2_, e2);
+    take(e2_dot_, e2_dot);
+    take(S_, S);
+    take(u_hat_, u_hat);
+    take(u_sd_, u_sd);
+    take(delta_bar_, delta_bar);
+    take(Q_used_, Q_inv);
 
     // Reject the others (StepGuard::reject): the hold grows by dt (the last valid dt when dt is bad).
     const M held = !ok;
-    if (any(held)) {
+    if (!all_ok) {
       constexpr double kMax = std::numeric_limits<double>::max();
       const V dt_hold = select(dt_ok, dt, last_dt_);
       const V since = since_ + dt_hold, held_s = held_ + dt_hold;

@@ -12,20 +12,27 @@ namespace nanfsmc::lanes {
 
 /// e^x per lane for x <= 0 (0 below the normal range, NaN stays NaN), as detail::lane_exp.
 template <int N>
-Batch<double, N> exp_nonpositive(const Batch<double, N>& x) {
+NANFSMC_LANES_FLATTEN inline Batch<double, N> exp_nonpositive(const Batch<double, N>& x) {
   using V = Batch<double, N>;
   using U = Batch<std::uint64_t, N>;
   constexpr double log2e = 1.4426950408889634074;
   constexpr double shifter = 6755399441055744.0;  // 1.5 * 2^52
   constexpr double ln2_hi = 6.93147180369123816490e-01;
   constexpr double ln2_lo = 1.90821492927058770002e-10;
-  constexpr double lowest = -708.39;  // 2^n stays normal above this
   constexpr std::uint64_t shifter_bits = 0x4338000000000000ull;
   constexpr std::uint64_t bias = 1023;
 
-  const auto below = x < V(lowest);
-  const V xc = select(below, V(lowest), x);  // NaN stays NaN
-  const V keep = select(below, V(0), V(1));  // 0 below the normal range
+  // below = x < lowest (false for NaN), from the bits without a mask: a comparison's mask of the
+  // fixed_size ABI is a bitset, and turning it back into a vector costs more than this exp's
+  // polynomial. x < lowest < 0 <=> sign set and lowest's magnitude < |x| <= inf.
+  constexpr std::uint64_t lowest_bits = __builtin_bit_cast(std::uint64_t, -708.39);  // 2^n stays normal above it
+  constexpr std::uint64_t abs_lowest = lowest_bits & ~(1ull << 63), inf_bits = 0x7FF0000000000000ull;
+  const U xb = stdx::__proposed::simd_bit_cast<U>(x);
+  const U a = xb & U(~(1ull << 63));
+  const U below = (xb >> 63) & ((U(abs_lowest) - a) >> 63) & ((a - U(inf_bits + 1)) >> 63);  // 1 or 0
+  const U all = U(0) - below;  // all ones where below
+  const V xc = stdx::__proposed::simd_bit_cast<V>((xb & ~all) | (U(lowest_bits) & all));  // NaN stays NaN
+  const V keep = stdx::__proposed::simd_bit_cast<V>(U(0x3FF0000000000000ull) & ~all);   // 0 below the normal range
   const V t = xc * V(log2e) + V(shifter);
   const V n = t - V(shifter);
   const V r = (xc - n * V(ln2_hi)) - n * V(ln2_lo);

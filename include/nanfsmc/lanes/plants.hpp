@@ -73,7 +73,7 @@ class LaneCoupledTank {
 
 /// One classical RK4 step of length h of lane plants from x with input u held (sim/rk4.hpp, per lane).
 template <typename LanePlant>
-typename LanePlant::State rk4_step(const LanePlant& plant, const typename LanePlant::State& x,
+NANFSMC_LANES_FLATTEN typename LanePlant::State rk4_step(const LanePlant& plant, const typename LanePlant::State& x,
                                    const typename LanePlant::V& u, double h) {
   using V = typename LanePlant::V;
   using State = typename LanePlant::State;
