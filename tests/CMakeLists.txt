@@ -189,3 +189,5 @@ endforeach()
 
 # SIMD lanes (include/nanfsmc/lanes/): N loops per batch against N scalar runs, bit for bit.
 nanfsmc_add_gtest(test_lanes lanes/test_lane_controller.cpp lanes/test_lane_closed_loop.cpp)
+nanfsmc_add_gtest(test_lane_engine studies/test_lane_engine.cpp)
+target_link_libraries(test_lane_engine PRIVATE nanfsmc::studies)

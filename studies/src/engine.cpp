@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 #include <type_traits>
 
 #include "nanfsmc/metrics/error_indices.hpp"
@@ -18,6 +19,7 @@
 #include "nanfsmc/presets/dc_motor_arm.hpp"
 #include "nanfsmc/presets/paper.hpp"
 #include "nanfsmc/presets/quadruple_tank.hpp"
+#include "nanfsmc/lanes/closed_loop.hpp"
 #include "nanfsmc/sim/closed_loop.hpp"
 #include "nanfsmc/studies/params.hpp"
 
@@ -76,57 +78,84 @@ double max_abs_weight(const Controller& c) {
   }
 }
 
+/// The streaming metrics of one run (and its trace when asked): the observer of its closed loop,
+/// called after each sample; finish() writes the row. The scalar runner and each lane of the lane
+/// runner (lanes/closed_loop.hpp) feed it the same samples, so their rows are the same.
+template <typename Plant, typename Controller>
+class RowMetrics {
+  static constexpr int ny = Plant::output_dim, nu = Plant::input_dim;
+
+ public:
+  RowMetrics(const Plant& plant, const Controller& controller, const Scenario<double>& sc, const RigConfig<double>& rig,
+             double band, bool keep_trace)
+      : events_(event_times(sc)),
+        truth_(ny, ErrorIndexAccumulator(rig.Ts_s)),
+        measured_(ny, ErrorIndexAccumulator(rig.Ts_s)),
+        tr_(ny, TransientAccumulator(events_, band, true)),
+        tv_(nu),
+        w_max_(has_weights<Controller>::value || has_channel_weights<Controller>::value ? 0.0 : kNaN),
+        keep_trace_(keep_trace),
+        recorder_(plant, rig) {
+    for (int c = 0; c < ny; ++c) input_of_[std::size_t(c)] = c < nu ? c : 0;  // the plant input channel c drives (for its transients' TV)
+    if constexpr (has_pairing<Controller>::value)
+      for (int c = 0; c < ny; ++c) input_of_[std::size_t(c)] = controller.params().pairing[std::size_t(c)];
+    (void)controller;
+    if (keep_trace) recorder_.reserve(sc);
+  }
+  void operator()(const LoopSample<Plant>& s, const Controller& c) {
+    const double t = double(s.t_s);
+    for (int ch = 0; ch < ny; ++ch) {
+      const double r = double(s.reference(ch)), y = double(s.output_true(ch));
+      truth_[std::size_t(ch)].add(t, r - y);
+      measured_[std::size_t(ch)].add(t, r - double(s.output_measured(ch)));
+      tr_[std::size_t(ch)].add(t, r, y, double(s.command(input_of_[std::size_t(ch)])));
+    }
+    for (int i = 0; i < nu; ++i) tv_[std::size_t(i)].add(double(s.command(i)));
+    if (!std::isnan(w_max_)) w_max_ = std::max(w_max_, max_abs_weight(c));
+    ++samples_;
+    faults_ += is_fault(s.status);
+    saturated_ += has(s.status, Status::saturated_high) || has(s.status, Status::saturated_low);
+    if (keep_trace_) recorder_(s, c);
+  }
+  void finish(RunRow& row) {
+    row.channels.resize(ny);
+    for (int ch = 0; ch < ny; ++ch) {
+      auto& out = row.channels[std::size_t(ch)];
+      out.truth = truth_[std::size_t(ch)].result();
+      out.measured = measured_[std::size_t(ch)].result();
+      out.transients = tr_[std::size_t(ch)].result();
+    }
+    for (int i = 0; i < nu; ++i) row.tv.push_back(tv_[std::size_t(i)].result());
+    row.max_abs_w = w_max_;
+    row.samples = samples_;
+    row.faults = faults_;
+    row.saturated = saturated_;
+    if (keep_trace_) row.trace = recorder_.take();
+  }
+
+ private:
+  std::vector<double> events_;
+  std::array<int, ny> input_of_{};
+  std::vector<ErrorIndexAccumulator> truth_, measured_;
+  std::vector<TransientAccumulator> tr_;
+  std::vector<TotalVariationAccumulator> tv_;
+  double w_max_;
+  std::size_t samples_ = 0, faults_ = 0, saturated_ = 0;
+  bool keep_trace_;
+  TraceRecorder<Plant, Controller> recorder_;
+};
+
 /// One run with streaming metrics (and the trace when asked).
 template <typename Plant, typename Controller>
 void simulate(RunRow& row, const Plant& plant, Controller& controller, const Scenario<double>& sc,
               const RigConfig<double>& rig, double band, bool keep_trace, Cancel cancel) {
-  constexpr int ny = Plant::output_dim, nu = Plant::input_dim;
   validate_run(plant, sc, rig);
-  std::array<int, ny> input_of{};  // the plant input channel c drives (for its transients' TV)
-  for (int c = 0; c < ny; ++c) input_of[std::size_t(c)] = c < nu ? c : 0;
-  if constexpr (has_pairing<Controller>::value)
-    for (int c = 0; c < ny; ++c) input_of[std::size_t(c)] = controller.params().pairing[std::size_t(c)];
-  const auto events = event_times(sc);
-  std::vector<ErrorIndexAccumulator> truth(ny, ErrorIndexAccumulator(rig.Ts_s)), measured(ny, ErrorIndexAccumulator(rig.Ts_s));
-  std::vector<TransientAccumulator> tr(ny, TransientAccumulator(events, band, true));
-  std::vector<TotalVariationAccumulator> tv(nu);
-  double w_max = has_weights<Controller>::value || has_channel_weights<Controller>::value ? 0.0 : kNaN;
-  std::size_t samples = 0, faults = 0, saturated = 0;
-  TraceRecorder<Plant, Controller> recorder(plant, rig);
-  if (keep_trace) recorder.reserve(sc);
-
+  RowMetrics<Plant, Controller> metrics(plant, controller, sc, rig, band, keep_trace);
   // the cancel flag, read between two RK4 sub-steps: a batch stops within one of them
   const auto stop = [cancel] { return cancel != nullptr && cancel->load(std::memory_order_relaxed); };
-  const bool completed = run_closed_loop(plant, controller, sc, rig, [&](const LoopSample<Plant>& s, const Controller& c) {
-    const double t = double(s.t_s);
-    for (int ch = 0; ch < ny; ++ch) {
-      const double r = double(s.reference(ch)), y = double(s.output_true(ch));
-      truth[std::size_t(ch)].add(t, r - y);
-      measured[std::size_t(ch)].add(t, r - double(s.output_measured(ch)));
-      tr[std::size_t(ch)].add(t, r, y, double(s.command(input_of[std::size_t(ch)])));
-    }
-    for (int i = 0; i < nu; ++i) tv[std::size_t(i)].add(double(s.command(i)));
-    if (!std::isnan(w_max)) w_max = std::max(w_max, max_abs_weight(c));
-    ++samples;
-    faults += is_fault(s.status);
-    saturated += has(s.status, Status::saturated_high) || has(s.status, Status::saturated_low);
-    if (keep_trace) recorder(s, c);
-  }, stop);
+  const bool completed = run_closed_loop(plant, controller, sc, rig, [&](const LoopSample<Plant>& s, const Controller& c) { metrics(s, c); }, stop);
   if (!completed) throw SpecError("cancelled");
-
-  row.channels.resize(ny);
-  for (int ch = 0; ch < ny; ++ch) {
-    auto& out = row.channels[std::size_t(ch)];
-    out.truth = truth[std::size_t(ch)].result();
-    out.measured = measured[std::size_t(ch)].result();
-    out.transients = tr[std::size_t(ch)].result();
-  }
-  for (int i = 0; i < nu; ++i) row.tv.push_back(tv[std::size_t(i)].result());
-  row.max_abs_w = w_max;
-  row.samples = samples;
-  row.faults = faults;
-  row.saturated = saturated;
-  if (keep_trace) row.trace = recorder.take();
+  metrics.finish(row);
 }
 
 struct Common {
@@ -201,17 +230,16 @@ void run_validated(RunRow& row, const typename Plant::Params& pp, const typename
 
 // ---- plant families ------------------------------------------------------------------------------
 
-/// A SISO plant family: the plant's params, its controllers' presets, its scenarios and rig.
-template <typename Plant, typename Family>
-RunRow run_siso(const RunSpec& spec, Family family, Cancel cancel) {
+/// A SISO plant family: the plant's params, its controllers' presets, its scenarios and rig. Calls
+/// f(plant params, controller params, common, scenario, Tag<Controller>) with the spec applied.
+template <typename Plant, typename Family, typename F>
+void with_parsed(const RunSpec& spec, Family family, F&& f) {
   using PlantParams = typename Plant::Params;
   PlantParams pp = family.plant_params();
   Common common{family.rig(), 0.5, 1};
   Scenario<double> sc = family.scenario(spec.scenario);
-  RunRow row;
 
   auto with_controller = [&](auto controller_params, const auto& table, auto tag) {
-    using C = typename decltype(tag)::type;
     auto cp = controller_params;
     for (const auto& [key, v] : spec.params) {
       const auto [section, k] = split_section(key);
@@ -219,9 +247,19 @@ RunRow run_siso(const RunSpec& spec, Family family, Cancel cancel) {
       else if (section == "controller") apply_channel(table, &cp, 1, k, v);
       else if (!apply_common(common, section, k, v)) throw SpecError("unknown section '" + section + "' in '" + key + "'");
     }
-    run_validated<Plant, C>(row, pp, cp, common, sc, spec.keep_trace, cancel);
+    f(pp, cp, common, sc, tag);
   };
   family.dispatch(spec.controller, with_controller);
+}
+
+/// A SISO plant family's run of the spec.
+template <typename Plant, typename Family>
+RunRow run_siso(const RunSpec& spec, Family family, Cancel cancel) {
+  RunRow row;
+  with_parsed<Plant>(spec, family, [&](const auto& pp, const auto& cp, const Common& common, const Scenario<double>& sc, auto tag) {
+    using C = typename decltype(tag)::type;
+    run_validated<Plant, C>(row, pp, cp, common, sc, spec.keep_trace, cancel);
+  });
   return row;
 }
 
@@ -402,15 +440,180 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, unsi
   for (auto& th : pool) th.join();
 }
 
+namespace {
+
+// ---- runs on SIMD lanes (include/nanfsmc/lanes/) ----------------------------------------------------
+// Coupled-tank runs of NANFSMC or ANSMC that share the sample time, the sub-steps and the number of
+// samples are run kLaneCount at a time by the lane runner: the same arithmetic per lane, so the
+// same rows (tests/studies/test_lane_engine.cpp). Everything else runs alone.
+
+/// Lanes per batch: 8 where the target's native batch of doubles has 8 (AVX-512), else 4.
+constexpr int kLaneCount = lanes::stdx::native_simd<double>::size() >= 8 ? 8 : 4;
+
+/// One spec, parsed and validated, for a lane batch.
+struct LaneJob {
+  std::size_t index = 0;  ///< in the batch's specs
+  bool nanfsmc = true;    ///< else ANSMC
+  CoupledTank<double>::Params pp{};
+  paper::NanfsmcController<double>::Params nanfsmc_params{};
+  paper::AnsmcController<double>::Params ansmc_params{};
+  Common common{};
+  Scenario<double> sc;  ///< times scaled
+  bool keep_trace = false;
+  long samples = 0;
+};
+
+/// The spec as a LaneJob, or false when it cannot join a lane batch (another plant or controller,
+/// or any error: the scalar path then makes the row with its message).
+bool prepare_lane(const RunSpec& spec, std::size_t index, LaneJob& job) {
+  if (spec.plant != "coupled_tank" || (spec.controller != "nanfsmc" && spec.controller != "ansmc")) return false;
+  bool ok = false;
+  try {
+    with_parsed<CoupledTank<double>>(spec, CoupledTankFamily{}, [&](const auto& pp, const auto& cp, const Common& common,
+                                                                     const Scenario<double>& sc, auto tag) {
+      using C = typename decltype(tag)::type;
+      constexpr bool n = std::is_same_v<C, paper::NanfsmcController<double>>, a = std::is_same_v<C, paper::AnsmcController<double>>;
+      if constexpr (n || a) {
+        if (!CoupledTank<double>::validate(pp).ok() || !RigConfig<double>::validate(common.rig).ok() || !C::verify(cp).ok()) return;
+        job.index = index;
+        job.nanfsmc = n;
+        job.pp = pp;
+        if constexpr (n) job.nanfsmc_params = cp;
+        else job.ansmc_params = cp;
+        job.common = common;
+        job.sc = common.time_scale == 1 ? sc : scale_time(sc, common.time_scale);
+        job.keep_trace = spec.keep_trace;
+        job.samples = validate_run(CoupledTank<double>(pp), job.sc, common.rig);
+        ok = true;
+      }
+    });
+  } catch (...) {
+    return false;
+  }
+  return ok;
+}
+
+/// Runs up to kLaneCount jobs (padded with copies of the last) as one lane batch into their rows.
+/// False when the batch was cancelled.
+template <typename C>
+bool run_lane_batch(const std::vector<const LaneJob*>& jobs, std::vector<RunRow>& rows, Cancel cancel) {
+  constexpr int N = kLaneCount;
+  using Plant = CoupledTank<double>;
+  using LC = lanes::LaneSmc<C, N>;
+  using View = lanes::LaneView<LC>;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::array<typename C::Params, N> cp;
+  std::array<Plant::Params, N> pp;
+  std::array<Plant, N> plants;
+  std::array<Scenario<double>, N> sc;
+  std::array<RigConfig<double>, N> rig;
+  for (int l = 0; l < N; ++l) {
+    const LaneJob& j = *jobs[std::min(std::size_t(l), jobs.size() - 1)];
+    const auto i = std::size_t(l);
+    if constexpr (std::is_same_v<C, paper::NanfsmcController<double>>) cp[i] = j.nanfsmc_params;
+    else cp[i] = j.ansmc_params;
+    pp[i] = j.pp;
+    plants[i] = Plant(j.pp);
+    sc[i] = j.sc;
+    rig[i] = j.common.rig;
+  }
+  LC controller;
+  throw_if_error(controller.configure(cp));
+  const lanes::LaneCoupledTank<N> plant(pp);
+  std::vector<RowMetrics<Plant, View>> metrics;
+  metrics.reserve(std::size_t(N));
+  for (int l = 0; l < N; ++l) {
+    const LaneJob& j = *jobs[std::min(std::size_t(l), jobs.size() - 1)];
+    metrics.emplace_back(plants[std::size_t(l)], View(controller, l), j.sc, j.common.rig, j.common.band, j.keep_trace && std::size_t(l) < jobs.size());
+  }
+  const auto stop = [cancel] { return cancel != nullptr && cancel->load(std::memory_order_relaxed); };
+  const bool completed = lanes::run_closed_loop_lanes(
+      plant, plants, controller, sc, rig, [&](int l, const LoopSample<Plant>& s, const View& v) { metrics[std::size_t(l)](s, v); }, stop);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (std::size_t l = 0; l < jobs.size(); ++l) {
+    RunRow& row = rows[jobs[l]->index];
+    row = RunRow{};
+    if (completed) metrics[l].finish(row);
+    else row.error = "cancelled";
+    row.wall_s = wall / double(jobs.size());  // the batch's time per run
+  }
+  return completed;
+}
+
+/// The work of a batch: lane batches of jobs, then the specs that run alone.
+struct Work {
+  std::vector<const LaneJob*> lanes;  ///< a lane batch, or empty
+  std::size_t single = 0;             ///< the spec that runs alone (when lanes is empty)
+};
+
+}  // namespace
+
 std::vector<RunRow> run_batch(const std::vector<RunSpec>& specs, const BatchOptions& options) {
   std::vector<RunRow> rows(specs.size());
   std::vector<char> ran(specs.size(), 0);
   std::atomic<std::size_t> done{0};
-  parallel_for(specs.size(), [&](std::size_t i) {
-    rows[i] = run(specs[i], options.cancel);
-    ran[i] = 1;
-    const std::size_t d = done.fetch_add(1) + 1;
-    if (options.on_done) options.on_done(d);
+  std::vector<Work> work;
+  std::vector<LaneJob> jobs;
+  std::vector<char> in_lanes(specs.size(), 0);
+  if (options.lanes) {
+    // group the jobs by what the lanes must share: controller, samples, sample time, sub-steps
+    jobs.reserve(specs.size());
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      LaneJob j;
+      if (prepare_lane(specs[i], i, j)) jobs.push_back(std::move(j));
+    }
+    std::vector<const LaneJob*> order;
+    for (const auto& j : jobs) order.push_back(&j);
+    std::stable_sort(order.begin(), order.end(), [](const LaneJob* a, const LaneJob* b) {
+      return std::make_tuple(a->nanfsmc, a->samples, a->common.rig.Ts_s, a->common.rig.substeps) <
+             std::make_tuple(b->nanfsmc, b->samples, b->common.rig.Ts_s, b->common.rig.substeps);
+    });
+    auto same = [](const LaneJob* a, const LaneJob* b) {
+      return a->nanfsmc == b->nanfsmc && a->samples == b->samples && a->common.rig.Ts_s == b->common.rig.Ts_s &&
+             a->common.rig.substeps == b->common.rig.substeps;
+    };
+    for (std::size_t g = 0; g < order.size();) {
+      std::size_t e = g;
+      while (e < order.size() && same(order[g], order[e])) ++e;
+      for (std::size_t b = g; b < e; b += std::size_t(kLaneCount)) {
+        const std::size_t m = std::min(std::size_t(kLaneCount), e - b);
+        if (m < 2) break;  // one run alone: the scalar path
+        Work w;
+        w.lanes.assign(order.begin() + std::ptrdiff_t(b), order.begin() + std::ptrdiff_t(b + m));
+        for (const auto* j : w.lanes) in_lanes[j->index] = 1;
+        work.push_back(std::move(w));
+      }
+      g = e;
+    }
+  }
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    if (!in_lanes[i]) work.push_back(Work{{}, i});
+
+  parallel_for(work.size(), [&](std::size_t k) {
+    const Work& w = work[k];
+    std::vector<std::size_t> idx;
+    if (!w.lanes.empty()) {
+      bool lanes_ok = false;
+      try {
+        lanes_ok = w.lanes.front()->nanfsmc ? run_lane_batch<paper::NanfsmcController<double>>(w.lanes, rows, options.cancel)
+                                            : run_lane_batch<paper::AnsmcController<double>>(w.lanes, rows, options.cancel);
+        for (const auto* j : w.lanes) idx.push_back(j->index);
+      } catch (...) {  // not expected (the jobs were validated): each spec runs alone and reports
+        for (const auto* j : w.lanes) {
+          rows[j->index] = run(specs[j->index], options.cancel);
+          idx.push_back(j->index);
+        }
+      }
+      (void)lanes_ok;
+    } else {
+      rows[w.single] = run(specs[w.single], options.cancel);
+      idx.push_back(w.single);
+    }
+    for (std::size_t i : idx) {
+      ran[i] = 1;
+      const std::size_t d = done.fetch_add(1) + 1;
+      if (options.on_done) options.on_done(d);
+    }
   }, options.threads, options.cancel);
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (!ran[i]) rows[i].error = "cancelled";

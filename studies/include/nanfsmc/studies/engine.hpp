@@ -26,6 +26,10 @@ struct BatchOptions {
   /// Called after each finished spec with the number done so far, from a worker thread.
   std::function<void(std::size_t done)> on_done{};
   const std::atomic<bool>* cancel = nullptr;  ///< set to true to stop early
+  /// Run compatible specs (coupled tank, NANFSMC or ANSMC, the same sample time, sub-steps and
+  /// number of samples) 4 or 8 at a time on SIMD lanes (include/nanfsmc/lanes/): the same rows,
+  /// less time. false: every spec alone (the scalar path).
+  bool lanes = true;
 };
 
 std::vector<RunRow> run_batch(const std::vector<RunSpec>& specs, const BatchOptions& options = {});
