@@ -447,8 +447,9 @@ namespace {
 // samples are run kLaneCount at a time by the lane runner: the same arithmetic per lane, so the
 // same rows (tests/studies/test_lane_engine.cpp). Everything else runs alone.
 
-/// Lanes per batch: 8 where the target's native batch of doubles has 8 (AVX-512), else 4.
-constexpr int kLaneCount = lanes::stdx::native_simd<double>::size() >= 8 ? 8 : 4;
+/// Lanes per batch: 8 (bench_lanes: of 2, 4 and 8 lanes, 8 gives the most runs/s both in the
+/// portable SSE2 build and with AVX-512; docs/explanation/lanes.md).
+constexpr int kLaneCount = 8;
 
 /// One spec, parsed and validated, for a lane batch.
 struct LaneJob {

@@ -10,7 +10,7 @@
 // C++26 standardizes as std::simd. Optional: nothing in the core includes this header, so the
 // firmware and the scalar step never see a SIMD type.
 //
-// The helpers here are the whole vocabulary of the lane code:
+// The functions here are the whole vocabulary of the lane code:
 //   select(m, a, b)   the per-lane conditional; for a scalar, the plain m ? a : b
 //   any(m) / all(m)   reductions of a mask; for a bool, the bool
 //   lane_count<V>     N for a batch, 1 for a scalar

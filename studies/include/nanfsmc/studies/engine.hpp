@@ -27,7 +27,7 @@ struct BatchOptions {
   std::function<void(std::size_t done)> on_done{};
   const std::atomic<bool>* cancel = nullptr;  ///< set to true to stop early
   /// Run compatible specs (coupled tank, NANFSMC or ANSMC, the same sample time, sub-steps and
-  /// number of samples) 4 or 8 at a time on SIMD lanes (include/nanfsmc/lanes/): the same rows,
+  /// number of samples) 8 at a time on SIMD lanes (include/nanfsmc/lanes/): the same rows,
   /// less time. false: every spec alone (the scalar path).
   bool lanes = true;
 };
