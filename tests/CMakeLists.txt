@@ -152,6 +152,10 @@ foreach(_cxx g++ clang++)
     COMMAND ${_exe} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Werror
             -I${PROJECT_SOURCE_DIR}/include ${_isys} ${CMAKE_CURRENT_SOURCE_DIR}/warnings/strict_warnings.cpp)
   set_tests_properties(strict_warnings_${_cxx} PROPERTIES LABELS warnings)
+  add_test(NAME strict_warnings_lanes_${_cxx}
+    COMMAND ${_exe} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Werror
+            -I${PROJECT_SOURCE_DIR}/include ${_isys} ${CMAKE_CURRENT_SOURCE_DIR}/warnings/strict_lanes.cpp)
+  set_tests_properties(strict_warnings_lanes_${_cxx} PROPERTIES LABELS warnings)
 endforeach()
 
 # Readable compile errors: a plant that lacks a member, or a controller whose scalar type differs

@@ -47,7 +47,7 @@ namespace stdx = std::experimental;
 
 /// A batch of N values of T, one per lane.
 template <typename T, int N>
-using Batch = stdx::simd<T, stdx::simd_abi::deduce_t<T, N>>;
+using Batch = stdx::simd<T, stdx::simd_abi::deduce_t<T, std::size_t(N)>>;
 /// The mask of a comparison of two Batch<T, N>.
 template <typename T, int N>
 using Mask = typename Batch<T, N>::mask_type;
