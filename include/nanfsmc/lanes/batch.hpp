@@ -43,6 +43,7 @@
 /// SIMD lanes: N closed loops per batch (see lanes/batch.hpp).
 namespace nanfsmc::lanes {
 
+/// The Parallelism TS 2 namespace of the batch type.
 namespace stdx = std::experimental;
 
 /// A batch of N values of T, one per lane.
@@ -55,6 +56,7 @@ using Mask = typename Batch<T, N>::mask_type;
 /// Lanes of V: N for a batch, 1 for a scalar.
 template <typename V, typename = void>
 struct lane_count_of : std::integral_constant<int, 1> {};
+/// Lanes of a batch V: its size.
 template <typename V>
 struct lane_count_of<V, std::enable_if_t<stdx::is_simd_v<V>>> : std::integral_constant<int, int(V::size())> {};
 /// Lanes of V: N for a batch, 1 for a scalar.

@@ -47,8 +47,10 @@ class LaneSmc {
   using M = Mask<double, N>;
   /// One lane's parameters.
   using Params = typename Controller::Params;
-  /// The scalar controller each lane reproduces.
+  /// The scalar type of every lane.
   using Scalar = double;
+  /// The scalar controller each lane reproduces.
+  using ScalarController = Controller;
   /// The RBF network type of one lane (its layout fixes the summation order of Eq. 6).
   using Rbf = typename Controller::Rbf;
   /// The gain policy of one lane.
@@ -65,6 +67,7 @@ class LaneSmc {
     Statuses<N> status{};   ///< per lane
   };
 
+  /// Unconfigured: step() returns not_configured in every lane until configure() succeeds.
   LaneSmc() = default;
 
   /// Checks every lane's parameters with Controller::verify (the scalar controller's checks) and
