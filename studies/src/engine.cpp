@@ -65,9 +65,16 @@ struct has_pairing : std::false_type {};
 template <typename C>
 struct has_pairing<C, std::void_t<decltype(std::declval<const C&>().params().pairing)>> : std::true_type {};
 
+template <typename C, typename = void>
+struct has_max_abs_weight : std::false_type {};
+template <typename C>
+struct has_max_abs_weight<C, std::void_t<decltype(std::declval<const C&>().max_abs_weight())>> : std::true_type {};
+
 template <typename Controller>
 double max_abs_weight(const Controller& c) {
-  if constexpr (has_channel_weights<Controller>::value) {
+  if constexpr (has_max_abs_weight<Controller>::value) {
+    return c.max_abs_weight();  // a lane of a lane batch
+  } else if constexpr (has_channel_weights<Controller>::value) {
     double m = 0;
     for (int ch = 0; ch < Controller::channels; ++ch) m = std::max(m, double(c.weights(ch).cwiseAbs().maxCoeff()));
     return m;

@@ -123,6 +123,7 @@ void compare(std::uint64_t seed, bool options, int steps) {
         EXPECT_EQ(StatusBits(a.status), StatusBits(b.status));
         const auto wa = scalar[i].weights(), wb = lane.weights(l);
         for (int j = 0; j < C::Neurons; ++j) EXPECT_SAME_BITS(wa(j), wb(j), "w");
+        EXPECT_SAME_BITS(wa.cwiseAbs().maxCoeff(), lane.max_abs_weight()[i], "max |w|");
       }
     }
   }

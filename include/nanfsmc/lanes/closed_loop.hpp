@@ -45,6 +45,8 @@ class LaneView {
   ChannelDiagnostics<double> diagnostics() const { return c_->diagnostics(l_); }
   /// The lane's weights.
   auto weights() const { return c_->weights(l_); }
+  /// max_i |w_i| of the lane (the same number as weights().cwiseAbs().maxCoeff(), without the copy).
+  double max_abs_weight() const { return c_->max_abs_weight()[std::size_t(l_)]; }
   /// The lane index.
   int lane() const { return l_; }
   /// The lane controller.

@@ -140,6 +140,7 @@ class LaneSmc {
     u_last_ = clamp(V(0), u_min_, u_max_);
     e2_ = e2_dot_ = S_ = u_hat_ = u_sd_ = delta_bar_ = Q_used_ = V(0);
     status_ = Statuses<N>{};
+    abs_w_max_ = V(0);
   }
 
   /// One control step of every lane: references y_d, measurements y [output unit], dt since the
@@ -257,6 +258,8 @@ class LaneSmc {
       u_last_ = select(timeout, safe_, u_last_);
     }
     status_ = st;
+    abs_w_max_ = stdx::abs(w_[0]);  // max_i |w_i| per lane, for the observers (one pass, not one per lane)
+    for (std::size_t i = 1; i < std::size_t(Neurons); ++i) abs_w_max_ = stdx::max(abs_w_max_, stdx::abs(w_[i]));
     out.command = u_last_;
     return out;
   }
@@ -272,12 +275,8 @@ class LaneSmc {
     for (int i = 0; i < Neurons; ++i) w(i) = w_[std::size_t(i)][std::size_t(l)];
     return w;
   }
-  /// max_i |w_i| of every lane.
-  V max_abs_weight() const {
-    V m = stdx::abs(w_[0]);
-    for (std::size_t i = 1; i < std::size_t(Neurons); ++i) m = stdx::max(m, stdx::abs(w_[i]));
-    return m;
-  }
+  /// max_i |w_i| of every lane after the last step (0 before the first).
+  const V& max_abs_weight() const { return abs_w_max_; }
   /// The last command of every lane (the one held after a rejected sample).
   const V& last_command() const { return u_last_; }
   /// The statuses of the last step.
@@ -349,6 +348,7 @@ class LaneSmc {
   // Diagnostics of the last step.
   V e2_{}, e2_dot_{}, S_{}, u_hat_{}, u_sd_{}, delta_bar_{}, Q_used_{};
   Statuses<N> status_{};
+  V abs_w_max_{};
   bool configured_ = false;
 };
 
