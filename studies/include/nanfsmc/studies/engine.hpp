@@ -2,9 +2,10 @@
 #pragma once
 // The study engine: run specs -> result rows, on a pool of threads.
 //  - run(spec): one run; never throws for a bad spec (the row carries the error).
-//  - run_batch(specs, options): every spec, rows in spec order. Workers take the next spec from a
-//    shared counter, so the split between threads changes nothing but the wall time: each row
-//    depends on its spec alone. A cancel flag stops the batch at once: the runs in progress stop
+//  - run_batch(specs, options): every spec, rows in spec order. Workers take the next spec (or the
+//    next lane batch of up to 8 compatible specs, BatchOptions::lanes) from a shared counter, so the
+//    split between threads and lanes changes nothing but the wall time: each row depends on its
+//    spec alone (a lane batch's rows carry its wall time per run). A cancel flag stops the batch at once: the runs in progress stop
 //    inside their closed loop (between two RK4 sub-steps), the others do not start; their rows
 //    carry the error "cancelled".
 #include <atomic>
