@@ -152,6 +152,10 @@ foreach(_cxx g++ clang++)
     COMMAND ${_exe} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Werror
             -I${PROJECT_SOURCE_DIR}/include ${_isys} ${CMAKE_CURRENT_SOURCE_DIR}/warnings/strict_warnings.cpp)
   set_tests_properties(strict_warnings_${_cxx} PROPERTIES LABELS warnings)
+  add_test(NAME strict_warnings_lanes_${_cxx}
+    COMMAND ${_exe} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Werror
+            -I${PROJECT_SOURCE_DIR}/include ${_isys} ${CMAKE_CURRENT_SOURCE_DIR}/warnings/strict_lanes.cpp)
+  set_tests_properties(strict_warnings_lanes_${_cxx} PROPERTIES LABELS warnings)
 endforeach()
 
 # Readable compile errors: a plant that lacks a member, or a controller whose scalar type differs
@@ -186,3 +190,8 @@ foreach(_example 00_quick_start 01_single_step 03_warm_start 04_closed_loop 07_m
     add_test(NAME example_${_example} COMMAND ${_example})
   endif()
 endforeach()
+
+# SIMD lanes (include/nanfsmc/lanes/): N loops per batch against N scalar runs, bit for bit.
+nanfsmc_add_gtest(test_lanes lanes/test_lane_controller.cpp lanes/test_lane_closed_loop.cpp)
+nanfsmc_add_gtest(test_lane_engine studies/test_lane_engine.cpp)
+target_link_libraries(test_lane_engine PRIVATE nanfsmc::studies)
