@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Cost of the control step and of its stages (Google Benchmark). Run by scripts/bench.sh, which
-// builds Release at -O3 -march=native and at -O2, repeats, and turns the medians into the ratio
-// table of docs/benchmarks.md. Compare as ratios within one run; quote medians.
+// builds Release at -O3 -march=native and with CMake's default Release flags, repeats, and turns
+// the medians into the ratio tables of docs/benchmarks.md. Compare as ratios within one run; quote
+// medians.
 //
 // Inputs are like a closed loop and rule out subnormals: one recording of benchmark 2 on the
 // calibrated rig (sensor noise 0.55 cm, 1.75 s delay; NANFSMC in double) gives the reference and
@@ -10,12 +11,14 @@
 //  - throughput: the next sample does not depend on the command;
 //  - latency: the next measurement carries a data dependence on the command (y + z * u with a z = 0
 //    the compiler cannot see through), so steps cannot overlap.
-// Peers in the same binary: the straightforward step (reference_step.hpp), the hand floor
-// (hand_floor.hpp), and fuzzylite 6 configured to the same TS table (checked to 1e-12 first).
+// Peers in the same binary: the straightforward step (reference_step.hpp), the floor
+// (floor_kernel.hpp: checked against the library's step on the recording first), and fuzzylite 6
+// configured to the same TS table (checked to 1e-12 first).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 #if defined(__SSE__)
@@ -24,7 +27,7 @@
 
 #include <nanfsmc/simulation.hpp>
 
-#include "hand_floor.hpp"
+#include "floor_kernel.hpp"
 #include "reference_step.hpp"
 #if NANFSMC_HAVE_FUZZYLITE
 #include <fl/Headers.h>
@@ -110,7 +113,7 @@ template <typename S, bool Latency> void bm_nanfsmc_max_min(benchmark::State& st
 template <typename S, bool Latency> void bm_ansmc(benchmark::State& st) { typename Ctl<S>::Ansmc c(paper::ansmc<S>()); run_steps<S, Latency>(st, c); }
 template <typename S, bool Latency> void bm_pid(benchmark::State& st) { Pid<S> c(paper::pid<S>(1)); run_steps<S, Latency>(st, c); }
 template <typename S, bool Latency> void bm_straightforward(benchmark::State& st) { bench::ReferenceStep<S, 15, 16> c(paper::nanfsmc<S>()); run_steps<S, Latency>(st, c); }
-template <typename S, bool Latency> void bm_hand_floor(benchmark::State& st) { bench::HandFloor<S, 15, 16> c(paper::nanfsmc<S>()); run_steps<S, Latency>(st, c); }
+template <typename S, bool Latency> void bm_floor(benchmark::State& st) { bench::FloorKernel<S> c; run_steps<S, Latency>(st, c); }
 
 // ---- stages ---------------------------------------------------------------------------------
 template <typename S, RbfExp E> void bm_rbf(benchmark::State& st) {  // Eq. (8) and (6): h(x), h^T w
@@ -285,6 +288,34 @@ void bm_closed_loop_commands(benchmark::State& st) {
   }
 }
 
+// ---- the floor computes the library's step -------------------------------------------------
+// The floor kernel and the library's paper controller on the whole recording, command by command.
+// The floor performs the library's operations in the library's order, but the compiler may fuse a
+// different product into an add (FMA contraction) where the floor's constants are visible to it:
+// a command may differ in its last bits. Tolerance: 1e-12 V in double, 1e-4 V in float (the
+// weights integrate the rounding differences of 80 000 samples); the count of commands that are
+// not bit-equal is printed too.
+template <typename S>
+bool floor_agrees() {
+  const auto& in = recording<S>();
+  typename Ctl<S>::Nanfsmc c(paper::nanfsmc<S>());
+  bench::FloorKernel<S> f;
+  constexpr double tol = sizeof(S) == 8 ? 1e-12 : 1e-4;
+  std::size_t differ = 0;
+  double worst = 0;
+  for (std::size_t k = 0; k < in.reference.size(); ++k) {
+    const S a = c.step(in.reference[k], in.measured[k], S(kTs)).command;
+    const S b = f.step(in.reference[k], in.measured[k], S(kTs));
+    differ += std::memcmp(&a, &b, sizeof a) != 0;
+    const double d = std::fabs(double(a) - double(b));
+    worst = d > worst || d != d ? d : worst;  // NaN sticks
+  }
+  const bool ok = worst <= tol;
+  std::printf("floor kernel vs library step (%s): max |command difference| %.3g V (tolerance %.0e V: %s), %zu of %zu commands not bit-equal\n",
+              sizeof(S) == 8 ? "double" : "float", worst, tol, ok ? "ok" : "FAILED", differ, in.reference.size());
+  return ok;
+}
+
 // ---- subnormal check --------------------------------------------------------------------------
 template <typename S>
 bool is_subnormal(S x) { return std::fpclassify(x) == FP_SUBNORMAL; }
@@ -323,6 +354,10 @@ int main(int argc, char** argv) {
   const long sub = subnormals_on_recording<double>() + subnormals_on_recording<float>();
   std::printf("subnormal values in controller state/outputs on the recording: %ld (FTZ %s, DAZ %s)\n", sub, ftz ? "on" : "off", daz ? "on" : "off");
   if (sub != 0) return 1;
+  if (!floor_agrees<double>() || !floor_agrees<float>()) {
+    std::fprintf(stderr, "bench_step: the floor kernel does not compute the library's step; no timing\n");
+    return 1;
+  }
 #if NANFSMC_HAVE_FUZZYLITE
   if (!fuzzylite_agrees()) return 1;
   benchmark::AddCustomContext("fuzzylite", fl::fuzzylite::version());
@@ -335,10 +370,10 @@ int main(int argc, char** argv) {
   RegisterBenchmark("step/nanfsmc/float/throughput", bm_nanfsmc<float, false>);
   RegisterBenchmark("step/nanfsmc/float/latency", bm_nanfsmc<float, true>);
   RegisterBenchmark("step/nanfsmc_max_min/double/throughput", bm_nanfsmc_max_min<double, false>);
-  RegisterBenchmark("step/hand_floor/double/throughput", bm_hand_floor<double, false>);
-  RegisterBenchmark("step/hand_floor/double/latency", bm_hand_floor<double, true>);
-  RegisterBenchmark("step/hand_floor/float/throughput", bm_hand_floor<float, false>);
-  RegisterBenchmark("step/hand_floor/float/latency", bm_hand_floor<float, true>);
+  RegisterBenchmark("step/floor/double/throughput", bm_floor<double, false>);
+  RegisterBenchmark("step/floor/double/latency", bm_floor<double, true>);
+  RegisterBenchmark("step/floor/float/throughput", bm_floor<float, false>);
+  RegisterBenchmark("step/floor/float/latency", bm_floor<float, true>);
   RegisterBenchmark("step/straightforward/double/throughput", bm_straightforward<double, false>);
   RegisterBenchmark("step/straightforward/double/latency", bm_straightforward<double, true>);
   RegisterBenchmark("step/straightforward/float/throughput", bm_straightforward<float, false>);
