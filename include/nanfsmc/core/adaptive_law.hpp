@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <limits>
 
+#include "nanfsmc/core/always_inline.hpp"
 #include "nanfsmc/core/config_error.hpp"
 
 #if defined(__GNUC__)
@@ -83,7 +84,7 @@ struct AdaptiveLaw {
   /// h = 0 and w = 0 stay 0).
   /// Plain fixed-length loops, so that the default law (no option on) vectorizes inline.
   template <std::size_t N>
-  static void update(const Params& p, Scalar Q_inv, Scalar* NANFSMC_RESTRICT w, const Scalar* NANFSMC_RESTRICT h, Scalar S, Scalar dt_s) {
+  NANFSMC_STEP_INLINE static void update(const Params& p, Scalar Q_inv, Scalar* NANFSMC_RESTRICT w, const Scalar* NANFSMC_RESTRICT h, Scalar S, Scalar dt_s) {
     const Scalar abs_s = std::fabs(S);
     if (abs_s <= p.dead_zone && p.dead_zone > Scalar(0)) return;  // dead zone
     const Scalar gain = p.form == AdaptationForm::continuous ? Q_inv * dt_s : Q_inv;

@@ -353,7 +353,7 @@ class AdaptiveNeuralSmc {
   /// or none, with no copy of any channel's state.
   struct Pending {
     Diagnostics diag;                        ///< what the step computed; diag.status, diag.command: its result
-    Scalar w[Rbf::kLanes];                   ///< w after Eq. (26), on lanes
+    alignas(sizeof(Scalar) * Rbf::Packet) Scalar w[Rbf::kLanes];  ///< w after Eq. (26), on lanes (aligned as the network's)
     ///@{
     /// The measurement [output unit] and dt [s] of the prepared step.
     Scalar measurement = 0, dt_s = 0;
@@ -387,19 +387,19 @@ class AdaptiveNeuralSmc {
     const bool startup = elapsed_s_ < p_.startup.duration_s;
     const Scalar Q_inv = startup ? p_.startup.Q_inv : p_.law.Q_inv;
 
-    const bool output_first = p_.order == UpdateOrder::output_then_update;
-    Scalar u_hat = output_first ? Rbf::lane_output(h, s.w) : Scalar(0);
     AdaptiveLaw<Scalar>::template update<Rbf::kLanes>(p_.law, Q_inv, s.w, h, sv.S, dt_s);  // Eq. (26)
     // h^T w after the update: non-finite whenever some w_i is (h_i >= 0, and 0 times inf is NaN),
-    // so one check of it covers w. Update then output: it is u_hat, Eq. (6).
+    // so one check of it covers w. Update then output: it is u_hat, Eq. (6); output then update:
+    // u_hat is h^T w of the weights before the update (w_old: the update changed the copy s.w).
     const Scalar hw = Rbf::lane_output(h, s.w);
-    if (!output_first) u_hat = hw;
+    const Scalar u_hat = p_.order == UpdateOrder::output_then_update ? Rbf::lane_output(h, w_old) : hw;
 
     const Scalar delta_bar = startup ? p_.startup.delta_bar : gain_.delta_bar(e2);  // Eq. (30)
     const Scalar u_sd = SmcTerm<Scalar>::evaluate(p_.smc, delta_bar, sv.S);          // Eq. (28)
     Scalar u = u_hat + u_sd;                                                         // Eq. (13)
     // Checks of the results only: u (covers h, S, u_hat, u_sd), h^T w (covers w), e2_dot (the filter's).
-    if (!std::isfinite(u) || !std::isfinite(hw) || !std::isfinite(e2_dot)) { s.diag.status = Status::internal_fault; return; }
+    // x - x is 0 for a finite x and NaN otherwise: one test of the three.
+    if (!((u - u) + (hw - hw) + (e2_dot - e2_dot) == Scalar(0))) { s.diag.status = Status::internal_fault; return; }
 
     if (u > p_.u_max) { u = p_.u_max; st |= Status::saturated_high; }
     if (u < p_.u_min) { u = p_.u_min; st |= Status::saturated_low; }

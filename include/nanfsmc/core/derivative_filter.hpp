@@ -5,6 +5,7 @@
 // tau_s = 0 gives the raw backward difference (x_k - x_{k-1}) / dt. The paper does not say how
 // e2_dot is formed; on a noisy level a raw difference at 100 Hz amplifies 0.1 cm of noise to
 // ~14 cm/s, so the presets use tau_s = 1 s.
+#include "nanfsmc/core/always_inline.hpp"
 #include "nanfsmc/core/config_error.hpp"
 
 namespace nanfsmc {
@@ -30,12 +31,12 @@ class DerivativeFilter {
   const Params& params() const { return p_; }
 
   /// The derivative that `commit` would store for input x after dt_s; pure.
-  Scalar peek(Scalar x, Scalar dt_s) const {
+  NANFSMC_STEP_INLINE Scalar peek(Scalar x, Scalar dt_s) const {
     if (!primed_) return Scalar(0);
     return (p_.tau_s * d_ + (x - x_prev_)) / (p_.tau_s + dt_s);
   }
   /// Stores input x and its derivative d (from peek) as the last sample.
-  void commit(Scalar x, Scalar d) {
+  NANFSMC_STEP_INLINE void commit(Scalar x, Scalar d) {
     x_prev_ = x;
     d_ = d;
     primed_ = true;

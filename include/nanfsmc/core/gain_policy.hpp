@@ -9,6 +9,7 @@
 //                the code; `interpolation` / `max_min`: only that path, e.g. in a firmware image);
 //                configure() refuses a table that the fixed inference cannot evaluate.
 // A policy is a small value type with `Params`, `validate`, and `delta_bar(e2)`.
+#include "nanfsmc/core/always_inline.hpp"
 #include "nanfsmc/core/config_error.hpp"
 #include "nanfsmc/fuzzy/ts_gain_table.hpp"
 
@@ -36,7 +37,7 @@ class FixedGain {
     return {};
   }
   /// The robustness gain delta_bar of Eq. (28) [input unit]: the constant, whatever e2.
-  Scalar delta_bar(Scalar /*e2*/) const { return p_.delta_bar; }
+  NANFSMC_STEP_INLINE Scalar delta_bar(Scalar /*e2*/) const { return p_.delta_bar; }
   /// The parameters.
   const Params& params() const { return p_; }
 
@@ -77,7 +78,7 @@ class FuzzyGain {
     }
   }
   /// delta_bar for error e2 [output unit], Eq. (30) [input unit].
-  Scalar delta_bar(Scalar e2) const {
+  NANFSMC_STEP_INLINE Scalar delta_bar(Scalar e2) const {
     if constexpr (Inference == FuzzyInference::interpolation) return table_.evaluate_interpolation(e2);
     else if constexpr (Inference == FuzzyInference::max_min) return table_.evaluate_max_min(e2);
     else return table_.evaluate(e2);

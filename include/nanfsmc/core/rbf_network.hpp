@@ -23,6 +23,7 @@
 #include <cmath>
 #include <vector>
 
+#include "nanfsmc/core/always_inline.hpp"
 #include "nanfsmc/core/config_error.hpp"
 #include "nanfsmc/core/lane_exp.hpp"
 
@@ -136,7 +137,7 @@ class RbfNetwork {
 
   /// h(x), Eq. (8), on all lanes (padding lanes are 0).
   template <RbfExp E = RbfExp::lanes>
-  void lane_activations(const Input& x, Scalar (&h)[kLanes]) const {
+  NANFSMC_STEP_INLINE void lane_activations(const Input& x, Scalar (&h)[kLanes]) const {
     Scalar arg[kLanes];
     for (int i = 0; i < Lanes; ++i) {
       const Scalar d = c_[0][i] - x(0);
@@ -179,7 +180,7 @@ class RbfNetwork {
   }
   /// u_hat = h^T w, Eq. (6), on lanes: a fixed summation order (Packet partial sums, then a
   /// halving tree), so that the loops vectorize without -ffast-math.
-  static Scalar lane_output(const Scalar (&h)[kLanes], const Scalar (&w)[kLanes]) {
+  NANFSMC_STEP_INLINE static Scalar lane_output(const Scalar (&h)[kLanes], const Scalar (&w)[kLanes]) {
     constexpr std::size_t P = std::size_t(Packet);
     Scalar acc[P];
     for (std::size_t j = 0; j < P; ++j) acc[j] = h[j] * w[j];
@@ -190,7 +191,7 @@ class RbfNetwork {
   /// w on lanes (padding lanes 0), as stored: what the step reads and writes whole.
   const Scalar (&lane_weights() const)[kLanes] { return w_; }
   /// Sets w from lanes; the padding lanes must be 0 (as the step's update leaves them: h = 0 there).
-  void set_lane_weights(const Scalar (&w)[kLanes]) {
+  NANFSMC_STEP_INLINE void set_lane_weights(const Scalar (&w)[kLanes]) {
     for (int i = 0; i < Lanes; ++i) w_[i] = w[i];
   }
   /// u_hat = h^T w, Eq. (6).
@@ -261,7 +262,7 @@ class RbfNetwork {
   }
   static constexpr Mask kPadMask = pad_mask();  ///< 1 on the Neurons real lanes, 0 on padding
   template <std::size_t P>
-  static Scalar fold(Scalar (&a)[P]) {
+  NANFSMC_STEP_INLINE static Scalar fold(Scalar (&a)[P]) {
     if constexpr (P == 1) {
       return a[0];
     } else {

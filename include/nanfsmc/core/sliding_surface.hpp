@@ -8,6 +8,7 @@
 // signed, optionally clipped to [-1, 1].
 #include <algorithm>
 
+#include "nanfsmc/core/always_inline.hpp"
 #include "nanfsmc/core/config_error.hpp"
 
 namespace nanfsmc {
@@ -39,7 +40,7 @@ struct SlidingSurface {
     ///@}
   };
   /// Normalizes e2 [output unit] and e2_dot [output unit/s] and evaluates S, Eq. (16).
-  static Value evaluate(const Params& p, Scalar e2, Scalar e2_dot) {
+  NANFSMC_STEP_INLINE static Value evaluate(const Params& p, Scalar e2, Scalar e2_dot) {
     Scalar eb = p.k_e2 * e2, ebd = p.k_e2dot * e2_dot;
     if (p.clip_normalized) {
       eb = std::clamp(eb, Scalar(-1), Scalar(1));

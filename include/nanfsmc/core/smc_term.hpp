@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nanfsmc/core/always_inline.hpp"
 #include "nanfsmc/core/config_error.hpp"
 
 namespace nanfsmc {
@@ -35,14 +36,14 @@ struct SmcTerm {
     return {};
   }
   /// sgn(S), or sat(S / phi) with a boundary layer phi > 0.
-  static Scalar switching(const Params& p, Scalar S) {
+  NANFSMC_STEP_INLINE static Scalar switching(const Params& p, Scalar S) {
     if (p.boundary_layer > Scalar(0)) return std::clamp(S / p.boundary_layer, Scalar(-1), Scalar(1));
     return Scalar(int(S > Scalar(0)) - int(S < Scalar(0)));  // sgn: set-on-compare, no branch on a noisy sign
   }
   /// The coefficient gamma / (2 b_lower^2) of |S| in Eq. (28).
   static constexpr Scalar gain(const Params& p) { return p.gamma / (Scalar(2) * p.b_lower * p.b_lower); }
   /// u_sd [input unit], Eq. (28).
-  static Scalar evaluate(const Params& p, Scalar delta_bar, Scalar S) {
+  NANFSMC_STEP_INLINE static Scalar evaluate(const Params& p, Scalar delta_bar, Scalar S) {
     const Scalar abs_s = std::fabs(S);
     return (delta_bar + p.gamma / (Scalar(2) * p.b_lower * p.b_lower) * abs_s) * switching(p, S);
   }

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nanfsmc/core/always_inline.hpp"
 #include "nanfsmc/core/config_error.hpp"
 #include "nanfsmc/core/status.hpp"
 
@@ -66,7 +67,7 @@ class StepGuard {
   };
 
   /// Checks one sample; pure.
-  Screened screen(const Params& p, Scalar reference, Scalar measurement, Scalar dt_s) const {
+  NANFSMC_STEP_INLINE Screened screen(const Params& p, Scalar reference, Scalar measurement, Scalar dt_s) const {
     Status st = Status::ok;
     const bool dt_ok = dt_valid(p, dt_s);
     if (!dt_ok) st |= Status::dt_invalid;
@@ -88,7 +89,7 @@ class StepGuard {
   }
 
   /// The sample was used: it becomes the reference point of the rate check.
-  void accept(Scalar measurement, Scalar dt_s) {
+  NANFSMC_STEP_INLINE void accept(Scalar measurement, Scalar dt_s) {
     y_accepted_ = measurement;
     since_accepted_s_ = Scalar(0);
     held_s_ = Scalar(0);
@@ -104,9 +105,9 @@ class StepGuard {
     return timed_out(p);
   }
   /// True when the current hold has lasted hold_timeout_s or longer.
-  bool timed_out(const Params& p) const { return held_s_ >= p.hold_timeout_s; }
+  NANFSMC_STEP_INLINE bool timed_out(const Params& p) const { return held_s_ >= p.hold_timeout_s; }
   /// dt_s finite, > 0 and <= dt_max_s.
-  static bool dt_valid(const Params& p, Scalar dt_s) { return std::isfinite(dt_s) && dt_s > Scalar(0) && dt_s <= p.dt_max_s; }
+  NANFSMC_STEP_INLINE static bool dt_valid(const Params& p, Scalar dt_s) { return std::isfinite(dt_s) && dt_s > Scalar(0) && dt_s <= p.dt_max_s; }
   /// Length of the current hold [s].
   Scalar held_s() const { return held_s_; }
   /// The safe command clipped to [u_min, u_max].

@@ -33,6 +33,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nanfsmc/core/always_inline.hpp"
 #include "nanfsmc/core/config_error.hpp"
 #include "nanfsmc/fuzzy/membership.hpp"
 
@@ -106,12 +107,12 @@ class TsGainTable {
   }
 
   /// delta_bar(e), Eq. (30), by the configured inference. A non-finite e gives delta_bar_{N-1}.
-  Scalar evaluate(Scalar e) const {
+  NANFSMC_STEP_INLINE Scalar evaluate(Scalar e) const {
     return mode_ == FuzzyInference::interpolation ? evaluate_interpolation(e) : evaluate_max_min(e);
   }
 
   /// Piecewise-linear interpolation in |e| between the neighbouring breakpoints.
-  constexpr Scalar evaluate_interpolation(Scalar e) const {
+  NANFSMC_STEP_INLINE constexpr Scalar evaluate_interpolation(Scalar e) const {
     const Scalar x = detail::abs(e);  // a sign mask, not a branch on the sign of a noisy error
     if (!(x < p_.e[Breakpoints - 1])) return p_.delta_bar[Breakpoints - 1];  // also NaN
     if (inv_h_ > Scalar(0)) {  // equal spacing h: i = floor(x / h), no search, no division
