@@ -15,34 +15,28 @@ mkdir -p "$out"
 cxx="${CLANGXX:-clang++}"
 eigen="$(pkg-config --cflags-only-I eigen3 2>/dev/null | sed -e 's/-I//' -e 's/[[:space:]]*$//' || true)"
 [ -n "$eigen" ] || eigen=/usr/include/eigen3
-"$cxx" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-  -Iinclude -isystem "$eigen" tests/fuzz/fuzz_step.cpp -o "$out/fuzz_step"
-work="$out/corpus"
-rm -rf "$work"
-mkdir -p "$work"
-"$out/fuzz_step" -max_total_time="$secs" -print_final_stats=1 -artifact_prefix="$out/" "$work" tests/fuzz/corpus 2>&1 |
-  tee "$out/fuzz.log" | grep -E "^(stat::|==|SUMMARY|Done)" || true
-grep -q "^Done" "$out/fuzz.log"
 
-# The FMU's C API: fmu/src/fmu.cpp compiled into the harness with the field tables (studies).
+# fuzz NAME SECONDS "SEED DIRS" SOURCES AND FLAGS...: builds $out/NAME from the sources, runs it for
+# SECONDS on a fresh working corpus (plus the seed dirs), and fails unless libFuzzer ended with Done.
+fuzz() {
+  local name="$1" t="$2" seeds="$3"
+  shift 3
+  "$cxx" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+    -Iinclude -isystem "$eigen" "$@" -o "$out/$name"
+  local work="$out/corpus_$name"
+  rm -rf "$work"
+  mkdir -p "$work"
+  # shellcheck disable=SC2086 # the seed dirs are words
+  "$out/$name" -max_total_time="$t" -print_final_stats=1 -artifact_prefix="$out/$name-" "$work" $seeds 2>&1 |
+    tee "$out/$name.log" | grep -E "^(stat::|==|SUMMARY|Done)" || true
+  grep -q "^Done" "$out/$name.log"
+}
+
+fuzz fuzz_step "$secs" tests/fuzz/corpus tests/fuzz/fuzz_step.cpp
+# The FMU's C API: fmu/src/fmu.cpp compiled into the harness with the field tables (studies), for
+# FMI 2.0 (tests/fuzz/fmu/fmu_config.hpp) and FMI 3.0 (tests/fuzz/fmu3/fmu_config.hpp).
 secs_fmu=$(( secs / 3 > 10 ? secs / 3 : 10 ))
-"$cxx" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-  -Iinclude -Istudies/include -Itests/fuzz/fmu -Ifmu/src -isystem fmu/third_party/fmi2 -isystem "$eigen" \
-  tests/fuzz/fuzz_fmu.cpp studies/src/params.cpp -o "$out/fuzz_fmu"
-work_fmu="$out/corpus_fmu"
-rm -rf "$work_fmu"
-mkdir -p "$work_fmu"
-"$out/fuzz_fmu" -max_total_time="$secs_fmu" -print_final_stats=1 -artifact_prefix="$out/fmu-" "$work_fmu" 2>&1 |
-  tee "$out/fuzz_fmu.log" | grep -E "^(stat::|==|SUMMARY|Done)" || true
-grep -q "^Done" "$out/fuzz_fmu.log"
-
-# The same FMU built for FMI 3.0 (tests/fuzz/fmu3/fmu_config.hpp), its C API.
-"$cxx" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-  -Iinclude -Istudies/include -Itests/fuzz/fmu3 -Ifmu/src -isystem fmu/third_party/fmi3 -isystem "$eigen" \
-  tests/fuzz/fuzz_fmu3.cpp studies/src/params.cpp -o "$out/fuzz_fmu3"
-work_fmu3="$out/corpus_fmu3"
-rm -rf "$work_fmu3"
-mkdir -p "$work_fmu3"
-"$out/fuzz_fmu3" -max_total_time="$secs_fmu" -print_final_stats=1 -artifact_prefix="$out/fmu3-" "$work_fmu3" 2>&1 |
-  tee "$out/fuzz_fmu3.log" | grep -E "^(stat::|==|SUMMARY|Done)" || true
-grep -q "^Done" "$out/fuzz_fmu3.log"
+fuzz fuzz_fmu "$secs_fmu" "" -Istudies/include -Itests/fuzz/fmu -Ifmu/src -isystem fmu/third_party/fmi2 \
+  tests/fuzz/fuzz_fmu.cpp studies/src/params.cpp
+fuzz fuzz_fmu3 "$secs_fmu" "" -Istudies/include -Itests/fuzz/fmu3 -Ifmu/src -isystem fmu/third_party/fmi3 \
+  tests/fuzz/fuzz_fmu3.cpp studies/src/params.cpp

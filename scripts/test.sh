@@ -42,6 +42,6 @@ stage_soft docs "the documentation site: Doxygen, Sphinx (-W), doctests, interna
 export NANFSMC_CPP_REPRODUCTION="$build/examples/02_paper_reproduction"
 export NANFSMC_FMU_DIR="$build/fmu"  # the controller FMUs of the C++ build (tests/python/test_fmu.py)
 stage_soft pytest "the Python suite (pytest)" \
-  "$py" -m pytest -q tests/python || status=1
+  "$py" -m pytest -q --durations=15 tests/python || status=1
 stage_summary
 exit $status

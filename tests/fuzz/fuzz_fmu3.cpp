@@ -19,31 +19,15 @@
 #include <vector>
 
 #include "../../fmu/src/fmu.cpp"
+#include "fuzz_values.hpp"
 
 using namespace nanfsmc;
 using namespace nanfsmc::fmu;
+using fuzz::any_double;
+using fuzz::check;
 
 namespace {
-void check(bool ok) {
-  if (!ok) __builtin_trap();
-}
 void quiet_logger(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String) {}
-
-double any_double(FuzzedDataProvider& fdp) {
-  switch (fdp.ConsumeIntegralInRange<int>(0, 5)) {
-    case 0: return std::nan("");
-    case 1: return fdp.ConsumeBool() ? HUGE_VAL : -HUGE_VAL;
-    case 2: return fdp.ConsumeFloatingPointInRange<double>(-50, 50);
-    case 3: {
-      const std::uint64_t bits = fdp.ConsumeIntegral<std::uint64_t>();
-      double x;
-      std::memcpy(&x, &bits, sizeof x);
-      return x;
-    }
-    case 4: return double(fdp.ConsumeIntegralInRange<int>(-3, 3));
-    default: return fdp.ConsumeFloatingPoint<double>();
-  }
-}
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

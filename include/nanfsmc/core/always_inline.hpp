@@ -7,7 +7,10 @@
 // (bench_step, the Python module: the step measured 1.6x slower there, docs/benchmarks.md).
 // Without SIMD (a Cortex-M4 image) the compiler decides: forced inlining there measured more
 // instructions per step (scripts/firmware_size.sh).
-#if defined(__GNUC__) && (defined(__SSE2__) || defined(__AVX__) || defined(__ARM_NEON))
+// Under AddressSanitizer the compiler decides too: forced inlining of instrumented code multiplies
+// the sanitizer build's compile time, and there speed is not the point.
+#if defined(__GNUC__) && (defined(__SSE2__) || defined(__AVX__) || defined(__ARM_NEON)) && \
+    !defined(__SANITIZE_ADDRESS__)
 #define NANFSMC_STEP_INLINE inline __attribute__((always_inline))
 #else
 #define NANFSMC_STEP_INLINE inline

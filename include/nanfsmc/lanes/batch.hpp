@@ -34,7 +34,9 @@
 // The lane code's hot functions are flattened: every call inside them (the batch operators of the
 // fixed_size ABI, which libstdc++ declares inline but not always_inline) is inlined into them;
 // as calls, each operation goes through memory (measured: 4x slower lane step).
-#if defined(__GNUC__)
+// Not under AddressSanitizer: an instrumented flattened step takes GCC about 25 min to compile at
+// -O1 (the sanitizer build, scripts/sanitize.sh), and there speed is not the point.
+#if defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
 #define NANFSMC_LANES_FLATTEN __attribute__((flatten))
 #else
 #define NANFSMC_LANES_FLATTEN
