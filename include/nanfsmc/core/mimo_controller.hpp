@@ -23,8 +23,10 @@
 #include <cmath>
 #include <optional>
 #include <type_traits>
+#include <utility>
 
 #include "nanfsmc/core/adaptive_neural_smc.hpp"
+#include "nanfsmc/core/always_inline.hpp"
 #include "nanfsmc/core/config_error.hpp"
 #include "nanfsmc/core/diagnostics.hpp"
 #include "nanfsmc/core/pid.hpp"
@@ -181,20 +183,14 @@ class MimoController : public detail::neurons_of<Channel_> {
     if constexpr (has_two_phase_step<Channel>::value) {
       // All or nothing without copying any state: every channel prepares its step from its current
       // state (changing nothing), and all commit only when none faulted.
+      // The channels are unrolled at compile time, not looped over: inside a loop the channel's
+      // lane loops (Eqs. 8, 26, 6) would be inner loops, which GCC unrolls completely before its
+      // loop vectorizer runs, leaving them to the weaker straight-line vectorizer (measured: 25 %
+      // more instructions per channel than the SISO step).
       std::array<typename Channel::Pending, Size> pending;
-      for (int c = 0; c < channels; ++c) {
-        auto& s = pending[std::size_t(c)];
-        if constexpr (ExtraInputs > 0) {
-          channels_[std::size_t(c)].prepare(s, reference(c), measurement(c), dt_s, cross_inputs(e_bar, c));
-        } else {
-          channels_[std::size_t(c)].prepare(s, reference(c), measurement(c), dt_s);
-        }
-        r.channel_status[std::size_t(c)] = s.diag.status;
-        r.command(p_.pairing[std::size_t(c)]) = s.diag.command;
-        st |= s.diag.status;
-      }
+      prepare_channels(pending, r, st, reference, measurement, dt_s, e_bar, std::make_index_sequence<Size>{});
       if (is_fault(st)) return reject(st, r.channel_status);
-      for (int c = 0; c < channels; ++c) channels_[std::size_t(c)].commit(pending[std::size_t(c)]);
+      commit_channels(pending, std::make_index_sequence<Size>{});
     } else {
       // Channels without the two-phase step (Pid): each channel's step is itself atomic (a fault
       // leaves that channel untouched), so the channels are stepped in place; a channel is saved
@@ -307,6 +303,31 @@ class MimoController : public detail::neurons_of<Channel_> {
     }
     rejected_ = true;
     return r;
+  }
+  // Prepares channel C's step into pending[C] (AdaptiveNeuralSmc::prepare), its status and command into r.
+  template <std::size_t C, typename Pendings>
+  NANFSMC_STEP_INLINE void prepare_channel(Pendings& pending, Result& r, Status& st, const Vector& reference,
+                                           const Vector& measurement, Scalar dt_s, const Vector& e_bar) const noexcept {
+    auto& s = pending[C];
+    if constexpr (ExtraInputs > 0) {
+      channels_[C].prepare(s, reference(int(C)), measurement(int(C)), dt_s, cross_inputs(e_bar, int(C)));
+    } else {
+      (void)e_bar;
+      channels_[C].prepare(s, reference(int(C)), measurement(int(C)), dt_s);
+    }
+    r.channel_status[C] = s.diag.status;
+    r.command(p_.pairing[C]) = s.diag.command;
+    st |= s.diag.status;
+  }
+  template <typename Pendings, std::size_t... C>
+  NANFSMC_STEP_INLINE void prepare_channels(Pendings& pending, Result& r, Status& st, const Vector& reference,
+                                            const Vector& measurement, Scalar dt_s, const Vector& e_bar,
+                                            std::index_sequence<C...>) const noexcept {
+    (prepare_channel<C>(pending, r, st, reference, measurement, dt_s, e_bar), ...);
+  }
+  template <typename Pendings, std::size_t... C>
+  NANFSMC_STEP_INLINE void commit_channels(const Pendings& pending, std::index_sequence<C...>) noexcept {
+    (channels_[C].commit(pending[C]), ...);
   }
   // Extra RBF inputs of channel c: the e_bar of the channels cross[c][j].
   template <typename C = Channel>
