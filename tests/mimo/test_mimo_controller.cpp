@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "nanfsmc/core/mimo_controller.hpp"
 #include "nanfsmc/plants/quadruple_tank.hpp"
@@ -48,6 +49,57 @@ TEST(MimoController, OneChannelIsTheSisoController) {
   }
   EXPECT_EQ(mimo.weights(0), siso.weights());
   EXPECT_EQ(mimo.diagnostics(0).S, siso.diagnostics().S);
+}
+
+// The channels are stepped unrolled at compile time (not in a loop): four channels with their own
+// parameters and a permuted pairing are four SISO controllers, bit for bit; a step rejected for one
+// channel's NaN leaves all four as their twins that never saw that sample.
+TEST(MimoController, FourChannelsAreFourSisoControllersBitwise) {
+  using Nan4 = MimoNanfsmc<double, 4>;
+  Nan4::Params p;
+  for (int c = 0; c < 4; ++c) {
+    p.channel[std::size_t(c)] = paper::nanfsmc<double>();
+    p.channel[std::size_t(c)].surface.k_e2 = 1.0 / (20.0 + 5.0 * c);
+    p.channel[std::size_t(c)].smc.gamma *= 1.0 + 0.25 * c;
+  }
+  p.pairing = {2, 0, 3, 1};
+  Nan4 mimo(p);
+  std::vector<paper::NanfsmcController<double>> siso;
+  for (int c = 0; c < 4; ++c) siso.emplace_back(p.channel[std::size_t(c)]);
+  GaussianNoise rng(11);
+  int rejected = 0;
+  for (int k = 0; k < 2500; ++k) {
+    Nan4::Vector yd, y;
+    for (int c = 0; c < 4; ++c) {
+      yd(c) = 10 + 2 * c + 4 * (k > 1300);
+      y(c) = 6 + c + rng(0.4) + 0.002 * k;
+    }
+    const bool bad = k % 397 == 200;  // now and then a NaN on channel 3
+    if (bad) y(3) = kNaN;
+    const auto r = mimo.step(yd, y, 0.01);
+    if (bad) {
+      ++rejected;
+      ASSERT_FALSE(r.ok()) << k;
+      ASSERT_TRUE(has(r.channel_status[3], Status::measurement_invalid)) << k;
+      for (int c = 0; c < 3; ++c) ASSERT_FALSE(is_fault(r.channel_status[std::size_t(c)])) << k;
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(r.command(p.pairing[std::size_t(c)]), siso[std::size_t(c)].last_command()) << k;
+      continue;
+    }
+    Status st = Status::ok;
+    for (int c = 0; c < 4; ++c) {
+      const auto rs = siso[std::size_t(c)].step(yd(c), y(c), 0.01);
+      ASSERT_EQ(r.command(p.pairing[std::size_t(c)]), rs.command) << k << " channel " << c;  // bitwise
+      ASSERT_EQ(r.channel_status[std::size_t(c)], rs.status) << k << " channel " << c;
+      st |= rs.status;
+    }
+    ASSERT_EQ(r.status, st) << k;
+  }
+  EXPECT_GT(rejected, 0);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_EQ(mimo.weights(c), siso[std::size_t(c)].weights()) << c;
+    EXPECT_EQ(mimo.diagnostics(c).S, siso[std::size_t(c)].diagnostics().S) << c;
+    EXPECT_EQ(mimo.channel(c).elapsed_s(), siso[std::size_t(c)].elapsed_s()) << c;
+  }
 }
 
 TEST(MimoController, PairingRoutesChannelsToInputs) {
