@@ -185,8 +185,9 @@ class MimoController : public detail::neurons_of<Channel_> {
       // state (changing nothing), and all commit only when none faulted.
       // The channels are unrolled at compile time, not looped over: inside a loop the channel's
       // lane loops (Eqs. 8, 26, 6) would be inner loops, which GCC unrolls completely before its
-      // loop vectorizer runs, leaving them to the weaker straight-line vectorizer (measured: 25 %
-      // more instructions per channel than the SISO step).
+      // loop vectorizer runs, leaving them to the weaker straight-line vectorizer (callgrind,
+      // portable build: 25 % more instructions per channel than the SISO step; unrolled, none more).
+      // The price is code size: one inlined channel step per channel.
       std::array<typename Channel::Pending, Size> pending;
       prepare_channels(pending, r, st, reference, measurement, dt_s, e_bar, std::make_index_sequence<Size>{});
       if (is_fault(st)) return reject(st, r.channel_status);
