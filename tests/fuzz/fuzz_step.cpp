@@ -18,14 +18,12 @@
 
 #include "nanfsmc/presets/paper_benchmarks.hpp"
 #include "nanfsmc/presets/robust.hpp"
+#include "fuzz_values.hpp"
 
 using namespace nanfsmc;
+using fuzz::check;
 
 namespace {
-void check(bool ok) {
-  if (!ok) __builtin_trap();
-}
-
 template <typename T>
 T value(FuzzedDataProvider& fdp, T typical) {
   using L = std::numeric_limits<T>;

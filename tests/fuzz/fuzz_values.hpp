@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// What the FMU harnesses (fuzz_fmu.cpp for FMI 2.0, fuzz_fmu3.cpp for FMI 3.0) share: the invariant
-// check and the values they feed the C API.
+// What the libFuzzer harnesses share: the invariant check (all three) and the values the FMU
+// harnesses (fuzz_fmu.cpp for FMI 2.0, fuzz_fmu3.cpp for FMI 3.0) feed the C API.
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cmath>
