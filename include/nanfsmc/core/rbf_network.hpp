@@ -138,17 +138,19 @@ class RbfNetwork {
   /// h(x), Eq. (8), on all lanes (padding lanes are 0).
   template <RbfExp E = RbfExp::lanes>
   NANFSMC_STEP_INLINE void lane_activations(const Input& x, Scalar (&h)[kLanes]) const {
+    // One pass over the lanes, the inputs innermost (a constant count, unrolled): the argument
+    // stays in registers. As a loop per input, GCC peeled the second loop into partial stores of
+    // the argument that the next vector load could not forward (measured in the step).
     Scalar arg[kLanes];
     for (int i = 0; i < Lanes; ++i) {
-      const Scalar d = c_[0][i] - x(0);
-      arg[i] = d * d;
-    }
-    for (int j = 1; j < Inputs; ++j)
-      for (int i = 0; i < Lanes; ++i) {
+      const Scalar d0 = c_[0][i] - x(0);
+      Scalar q = d0 * d0;  // ||x - c_i||^2, summed input by input
+      for (int j = 1; j < Inputs; ++j) {
         const Scalar d = c_[j][i] - x(j);
-        arg[i] += d * d;
+        q += d * d;
       }
-    for (int i = 0; i < Lanes; ++i) arg[i] = -arg[i] * inv_two_rho2_[i];
+      arg[i] = -q * inv_two_rho2_[i];
+    }
     Scalar e[kLanes];
     if constexpr (E == RbfExp::lanes) {
       detail::lane_exp(arg, e);
@@ -192,7 +194,14 @@ class RbfNetwork {
   const Scalar (&lane_weights() const)[kLanes] { return w_; }
   /// Sets w from lanes; the padding lanes must be 0 (as the step's update leaves them: h = 0 there).
   NANFSMC_STEP_INLINE void set_lane_weights(const Scalar (&w)[kLanes]) {
-    for (int i = 0; i < Lanes; ++i) w_[i] = w[i];
+    if constexpr (Packet > 1) {
+      // By whole packets (Eigen's packet loads and stores): as a loop, GCC made it a memcpy of
+      // 16-byte moves, and the next step's vector loads of w could not be forwarded from them.
+      Eigen::Map<LaneArray, Eigen::Aligned> to(w_);
+      to = Eigen::Map<const LaneArray, Eigen::Aligned>(w);
+    } else {
+      for (int i = 0; i < Lanes; ++i) w_[i] = w[i];
+    }
   }
   /// u_hat = h^T w, Eq. (6).
   Scalar output(const Activations& h) const { return h.dot(weights()); }
