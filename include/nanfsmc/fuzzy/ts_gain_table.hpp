@@ -121,13 +121,7 @@ class TsGainTable {
       return p_.delta_bar[i] + (x - p_.e[i]) * inv_h_ * (p_.delta_bar[i + 1] - p_.delta_bar[i]);
     }
     // The largest i <= N-2 with e_i <= x (e_0 = 0 <= x): branch-free binary search, log2(N) steps.
-    std::size_t i = 0;
-#pragma GCC unroll 8
-    for (std::size_t n = kN - 1; n > 1;) {
-      const std::size_t half = n / 2;
-      i += p_.e[i + half] <= x ? half : 0u;
-      n -= half;
-    }
+    const std::size_t i = search<kN - 1>(0, x);
     return p_.delta_bar[i] + (x - p_.e[i]) * (p_.delta_bar[i + 1] - p_.delta_bar[i]) / (p_.e[i + 1] - p_.e[i]);
   }
   /// 1 / h when the breakpoints are equally spaced (e_i = i h to a few ulp), else 0: then
@@ -183,6 +177,19 @@ class TsGainTable {
     }
     const Scalar inv_h = Scalar(Breakpoints - 1) / last;
     return detail::finite(inv_h) ? inv_h : Scalar(0);
+  }
+  // One step of the binary search for the segment of x among the n segments from e_i on, then
+  // the rest: the step sizes are template arguments, so the search is unrolled at every -O level
+  // (as a loop whose sizes were computed at run time, GCC kept the loop and its counter).
+  template <std::size_t n>
+  NANFSMC_STEP_INLINE constexpr std::size_t search(std::size_t i, Scalar x) const {
+    if constexpr (n > 1) {
+      constexpr std::size_t half = n / 2;
+      i += p_.e[i + half] <= x ? half : 0u;
+      return search<n - half>(i, x);
+    } else {
+      return i;
+    }
   }
   Params p_{};
   Scalar inv_h_ = 0;  ///< equal spacing: 1 / h (see uniform_inv_h), else 0
