@@ -362,8 +362,7 @@ class AdaptiveNeuralSmc {
   };
   /// First phase of step(): computes the step into s from the current state, changes nothing.
   NANFSMC_ALWAYS_INLINE void prepare(Pending& s, Scalar reference, Scalar measurement, Scalar dt_s, const Extra& extra = Extra::Zero()) const noexcept {
-    const auto& w_old = rbf_.lane_weights();  // the working copy of w, written on every path
-    for (std::size_t i = 0; i < Rbf::kLanes; ++i) s.w[i] = w_old[i];
+    const auto& w_old = rbf_.lane_weights();  // Eq. (26) writes s.w from it (commit reads s.w only without a fault)
     if (!configured_) { s.diag.status = Status::not_configured; return; }
     const auto screened = guard_.screen(p_.guard, reference, measurement, dt_s);
     Status st = screened.status;
@@ -377,6 +376,12 @@ class AdaptiveNeuralSmc {
     // Back after a timed-out hold: e2_dot restarts (as from a reset filter: 0).
     const Scalar e2_dot = guard_.timed_out(p_.guard) ? Scalar(0) : derivative_.peek(e2, dt_s);
     const auto sv = SlidingSurface<Scalar>::evaluate(p_.surface, e2, e2_dot);  // Eq. (16)
+    // The filter's next state (e2, e2_dot) is stored here, as soon as it is known, apart from the
+    // results of the step's end: stored with them in one vector write, the next step's filter
+    // (the start of its every equation) waited for this step's u_hat (the steps did not overlap).
+    s.diag.e2 = e2;
+    s.diag.e2_dot = e2_dot;
+    s.diag.S = sv.S;
     typename Rbf::Input x;
     x(0) = sv.e_bar;
     x(1) = sv.e_bar_dot;
@@ -387,7 +392,7 @@ class AdaptiveNeuralSmc {
     const bool startup = elapsed_s_ < p_.startup.duration_s;
     const Scalar Q_inv = startup ? p_.startup.Q_inv : p_.law.Q_inv;
 
-    AdaptiveLaw<Scalar>::template update<Rbf::kLanes>(p_.law, Q_inv, s.w, h, sv.S, dt_s);  // Eq. (26)
+    AdaptiveLaw<Scalar>::template update<Rbf::kLanes>(p_.law, Q_inv, w_old, s.w, h, sv.S, dt_s);  // Eq. (26)
     // h^T w after the update: non-finite whenever some w_i is (h_i >= 0, and 0 times inf is NaN),
     // so one check of it covers w. Update then output: it is u_hat, Eq. (6); output then update:
     // u_hat is h^T w of the weights before the update (w_old: the update changed the copy s.w).
@@ -407,7 +412,12 @@ class AdaptiveNeuralSmc {
                ((has(st, Status::saturated_high) && sv.S > 0) || (has(st, Status::saturated_low) && sv.S < 0));
     s.measurement = measurement;
     s.dt_s = dt_s;
-    s.diag = Diagnostics{e2, e2_dot, sv.S, u_hat, u_sd, delta_bar, Q_inv, u, st};
+    s.diag.u_hat = u_hat;
+    s.diag.u_sd = u_sd;
+    s.diag.delta_bar = delta_bar;
+    s.diag.Q_inv = Q_inv;
+    s.diag.command = u;
+    s.diag.status = st;
   }
   /// Applies a prepared step without a fault (prepared from the current state). Both phases are
   /// always inlined: as calls, the prepared step goes through memory (measured ~20 % of the step).

@@ -78,8 +78,13 @@ class DerivativeFilter {
 
  private:
   Params p_{};
-  Scalar x_prev_ = 0, d_ = 0;
+  // primed_ sits between x_prev_ and d_ (in the padding before d_, no extra byte): adjacent, the
+  // compiler stored both in one 16-byte write, and the next step's 8-byte read of d_ (its upper
+  // half) could not be forwarded from it, so that every step waited for the last one to retire
+  // (the steps did not overlap at all: throughput = latency, measured in bench_step).
+  Scalar x_prev_ = 0;
   bool primed_ = false;
+  Scalar d_ = 0;
 };
 
 }  // namespace nanfsmc
