@@ -121,7 +121,18 @@ class TsGainTable {
       return p_.delta_bar[i] + (x - p_.e[i]) * inv_h_ * (p_.delta_bar[i + 1] - p_.delta_bar[i]);
     }
     // The largest i <= N-2 with e_i <= x (e_0 = 0 <= x): branch-free binary search, log2(N) steps.
-    const std::size_t i = search<kN - 1>(0, x);
+    // With a constant trip count (kSearchSteps) GCC unrolls the loop, folding n and half into
+    // constants (over n -= n / 2 alone it could not count the steps and kept the loop and its
+    // counter); optimizing for size (-Os), the loop without a step counter is smaller.
+    std::size_t i = 0, n = kN - 1;
+#if defined(__OPTIMIZE_SIZE__)
+    for (; n > 1; n -= n / 2) {
+#else
+    for (int k = 0; k < kSearchSteps; ++k, n -= n / 2) {
+#endif
+      const std::size_t half = n / 2;
+      i += p_.e[i + half] <= x ? half : 0u;
+    }
     return p_.delta_bar[i] + (x - p_.e[i]) * (p_.delta_bar[i + 1] - p_.delta_bar[i]) / (p_.e[i + 1] - p_.e[i]);
   }
   /// 1 / h when the breakpoints are equally spaced (e_i = i h to a few ulp), else 0: then
@@ -178,19 +189,13 @@ class TsGainTable {
     const Scalar inv_h = Scalar(Breakpoints - 1) / last;
     return detail::finite(inv_h) ? inv_h : Scalar(0);
   }
-  // One step of the binary search for the segment of x among the n segments from e_i on, then
-  // the rest: the step sizes are template arguments, so the search is unrolled at every -O level
-  // (as a loop whose sizes were computed at run time, GCC kept the loop and its counter).
-  template <std::size_t n>
-  NANFSMC_STEP_INLINE constexpr std::size_t search(std::size_t i, Scalar x) const {
-    if constexpr (n > 1) {
-      constexpr std::size_t half = n / 2;
-      i += p_.e[i + half] <= x ? half : 0u;
-      return search<n - half>(i, x);
-    } else {
-      return i;
-    }
+  // The steps of the binary search over the N - 1 segments: n = N - 1, then n - n / 2 while n > 1.
+  static constexpr int search_steps() {
+    int steps = 0;
+    for (std::size_t n = kN - 1; n > 1; n -= n / 2) ++steps;
+    return steps;
   }
+  static constexpr int kSearchSteps = search_steps();
   Params p_{};
   Scalar inv_h_ = 0;  ///< equal spacing: 1 / h (see uniform_inv_h), else 0
   FuzzyInference mode_ = FuzzyInference::max_min;
