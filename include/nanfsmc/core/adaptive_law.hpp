@@ -110,18 +110,22 @@ struct AdaptiveLaw {
       return;
     }
     const Scalar gain = p.form == AdaptationForm::continuous ? Q_inv * dt_s : Q_inv;
+    Scalar f = Scalar(1);  // the leakage factor (1: none)
     bool leaked = false;
     if (p.sigma > Scalar(0) || p.nu > Scalar(0)) {  // tested on the parameters: folds away when they are constants 0
       const Scalar leak = p.sigma + p.nu * abs_s;
       if (leak > Scalar(0)) {
-        const Scalar f = std::fmax(Scalar(1) - gain * leak, Scalar(0));  // never past zero
-        for (std::size_t i = 0; i < N; ++i) w[i] = w_old[i] * f;
+        f = std::fmax(Scalar(1) - gain * leak, Scalar(0));  // never past zero
         leaked = true;
       }
     }
     const Scalar g = gain * S;
     if (leaked) {
-      for (std::size_t i = 0; i < N; ++i) w[i] += g * h[i];
+      for (std::size_t i = 0; i < N; ++i) {
+        Scalar v = w_old[i] * f;  // leakage first, then the step: the in-place order
+        v += g * h[i];
+        w[i] = v;
+      }
     } else {
       for (std::size_t i = 0; i < N; ++i) w[i] = w_old[i] + g * h[i];
     }
