@@ -378,7 +378,7 @@ class AdaptiveNeuralSmc {
     const auto sv = SlidingSurface<Scalar>::evaluate(p_.surface, e2, e2_dot);  // Eq. (16)
     // The filter's next state (e2, e2_dot) is stored here, as soon as it is known, apart from the
     // results of the step's end: stored with them in one vector write, the next step's filter
-    // (the start of its every equation) waited for this step's u_hat (the steps did not overlap).
+    // (the start of its every equation) waited for this step's u_hat.
     s.diag.e2 = e2;
     s.diag.e2_dot = e2_dot;
     s.diag.S = sv.S;

@@ -78,10 +78,10 @@ class DerivativeFilter {
 
  private:
   Params p_{};
-  // primed_ sits between x_prev_ and d_ (in the padding before d_, no extra byte): adjacent, the
-  // compiler stored both in one 16-byte write, and the next step's 8-byte read of d_ (its upper
-  // half) could not be forwarded from it, so that every step waited for the last one to retire
-  // (the steps did not overlap at all: throughput = latency, measured in bench_step).
+  // primed_ sits between x_prev_ and d_ (in the padding before d_, no extra byte): adjacent, GCC
+  // stored both in one 16-byte write, of which the next step reads d_, its upper half, with an
+  // 8-byte load (a load a store cannot always forward). Apart, bench_step's double step measured
+  // 1.56 against 1.67 times the floor (interleaved runs at -O3 -march=native).
   Scalar x_prev_ = 0;
   bool primed_ = false;
   Scalar d_ = 0;
