@@ -100,3 +100,22 @@ TEST(Rig, ReferenceProfilesOfTheBenchmarks) {
   EXPECT_EQ(b2.disturbances[1].delta, 7);
   EXPECT_TRUE(b1.disturbances.empty());
 }
+
+// The runners read the reference through a cursor: the same value as at(t) for times that never
+// decrease, before the first step, on a step's time, between steps, repeated and past the last.
+TEST(Rig, ReferenceCursorEqualsAtForTimesThatNeverDecrease) {
+  ReferenceProfile<double> p;
+  p.steps = {{5.0, 1.0}, {10.0, -2.0}, {10.5, 3.0}, {20.0, 4.0}};
+  ReferenceProfile<double>::Cursor c(p);
+  const double times[] = {0.0, 4.999, 5.0, 5.0, 7.0, 10.0, 10.25, 10.5, 10.5, 19.99, 20.0, 1e9};
+  for (double t : times) EXPECT_EQ(c.at(t), p.at(t)) << "t = " << t;
+  // Sampled as a run samples it, t = k Ts: every step of the benchmark's profile, value for value.
+  const auto b1 = paper::benchmark1<double>();
+  ReferenceProfile<double>::Cursor run(b1.reference[0]);
+  for (long k = 0; k < 80000; ++k) {
+    const double t = double(k) * 0.01;
+    ASSERT_EQ(run.at(t), b1.reference[0].at(t)) << "k = " << k;
+  }
+  ReferenceProfile<double> empty;
+  EXPECT_EQ(ReferenceProfile<double>::Cursor(empty).at(3.0), empty.at(3.0));
+}

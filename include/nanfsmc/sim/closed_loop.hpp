@@ -219,12 +219,15 @@ bool run_closed_loop(const Plant& plant, Controller& controller, const Scenario<
   auto disturbances = scenario.disturbances;
   std::stable_sort(disturbances.begin(), disturbances.end(), [](const auto& a, const auto& b) { return a.t_s < b.t_s; });
   std::size_t next_dist = 0;
+  std::vector<typename ReferenceProfile<Scalar>::Cursor> reference;
+  reference.reserve(std::size_t(ny));
+  for (int c = 0; c < ny; ++c) reference.emplace_back(scenario.reference[std::size_t(c)]);
 
   for (long k = 0; k < n; ++k) {
     if (stop()) return false;
     const Scalar t = Scalar(k) * rig.Ts_s;
     Output yd, y_meas;
-    for (int c = 0; c < ny; ++c) yd(c) = scenario.reference[std::size_t(c)].at(t);
+    for (int c = 0; c < ny; ++c) yd(c) = reference[std::size_t(c)].at(t);
     const Output y_true = plant.output(x);
     y_meas = sensor.measure(delay.push(y_true), y_true, u_applied_prev);
 

@@ -3,6 +3,7 @@
 // A closed-loop experiment: piecewise-constant reference per output channel, disturbance events
 // (an instantaneous change of one state, e.g. water equal to 7 cm of level poured into a tank),
 // the initial state and the duration.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,23 @@ struct ReferenceProfile {
       if (s.t_s <= t_s) v = s.value;
     return v;
   }
+  /// at(t) for times that never decrease from one call to the next, without a search: the closed-loop
+  /// runners read the reference once per sample, so each step of the profile is passed once per run.
+  class Cursor {
+   public:
+    /// A cursor at the start of p (p must outlive it, its steps in increasing t_s).
+    explicit Cursor(const ReferenceProfile& p) : p_(&p), v_(p.steps.empty() ? Scalar(0) : p.steps.front().value) {}
+    /// The same value as p.at(t_s), for t_s not below the last call's.
+    Scalar at(Scalar t_s) {
+      while (next_ < p_->steps.size() && p_->steps[next_].t_s <= t_s) v_ = p_->steps[next_++].value;
+      return v_;
+    }
+
+   private:
+    const ReferenceProfile* p_;
+    Scalar v_;
+    std::size_t next_ = 0;
+  };
   /// Checks the profile (at least one step, finite values, increasing times).
   static ConfigError validate(const ReferenceProfile& p) {
     if (p.steps.empty()) return detail::error("reference.steps.size", 0.0, "needs at least one step");
