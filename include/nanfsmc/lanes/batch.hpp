@@ -132,6 +132,7 @@ using Statuses = std::array<Status, std::size_t(N)>;
 /// Adds `bit` to the statuses of the lanes set in m.
 template <int N, typename M>
 void flag(Statuses<N>& st, const M& m, Status bit) {
+  if (!any(m)) return;  // the usual case: no lane has it
   for (int l = 0; l < N; ++l)
     if (m[std::size_t(l)]) st[std::size_t(l)] |= bit;
 }

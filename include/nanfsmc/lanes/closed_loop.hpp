@@ -63,7 +63,7 @@ class LaneView {
 /// Throws std::invalid_argument naming the parameter (and the lane) when a lane's run is invalid
 /// (validate_run) or the lanes differ in Ts_s, substeps or the number of samples.
 template <typename LanePlant, typename LaneController, typename Observer, typename Stop>
-bool run_closed_loop_lanes(const LanePlant& plant, const std::array<typename LanePlant::Plant, std::size_t(LanePlant::lanes)>& scalar_plants,
+NANFSMC_LANES_FLATTEN bool run_closed_loop_lanes(const LanePlant& plant, const std::array<typename LanePlant::Plant, std::size_t(LanePlant::lanes)>& scalar_plants,
                            LaneController& controller, const std::array<Scenario<double>, std::size_t(LanePlant::lanes)>& scenario,
                            const std::array<RigConfig<double>, std::size_t(LanePlant::lanes)>& rig, Observer&& observe, Stop&& stop) {
   constexpr int N = LanePlant::lanes;
@@ -120,6 +120,9 @@ bool run_closed_loop_lanes(const LanePlant& plant, const std::array<typename Lan
     dist[i] = scenario[i].disturbances;
     std::stable_sort(dist[i].begin(), dist[i].end(), [](const auto& a, const auto& b) { return a.t_s < b.t_s; });
   }
+  std::vector<ReferenceProfile<double>::Cursor> reference;
+  reference.reserve(std::size_t(N));
+  for (int l = 0; l < N; ++l) reference.emplace_back(scenario[std::size_t(l)].reference[0]);
   std::array<double, std::size_t(N)> u_applied_prev{};
   const V dt(Ts);
 
@@ -131,7 +134,7 @@ bool run_closed_loop_lanes(const LanePlant& plant, const std::array<typename Lan
     std::array<Output, std::size_t(N)> yd_l, yt_l, ym_l;
     for (int l = 0; l < N; ++l) {
       const auto i = std::size_t(l);
-      yd_l[i](0) = scenario[i].reference[0].at(t);
+      yd_l[i](0) = reference[i].at(t);
       yt_l[i](0) = y_true[i];
       ym_l[i] = sensor[i].measure(delay[i].push(yt_l[i]), yt_l[i], u_applied_prev[i]);
       yd[i] = yd_l[i](0);

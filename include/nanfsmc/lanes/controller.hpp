@@ -207,10 +207,11 @@ class LaneSmc {
     u = select(low, u_min_, u);
     const M ok = !rejected && !internal;
     const M frozen = freeze_ && ((high && S > V(0)) || (low && S < V(0)));
-    for (int l = 0; l < N; ++l) {
-      const auto k = std::size_t(l);
-      if (internal[k]) st[k] = Status::internal_fault;  // as the scalar step: the step is discarded
-    }
+    if (any(internal))
+      for (int l = 0; l < N; ++l) {
+        const auto k = std::size_t(l);
+        if (internal[k]) st[k] = Status::internal_fault;  // as the scalar step: the step is discarded
+      }
     flag<N>(st, ok && high, Status::saturated_high);
     flag<N>(st, ok && low, Status::saturated_low);
 
