@@ -1,4 +1,10 @@
 # SPDX-License-Identifier: BSD-3-Clause
+# The study engine's runs on lanes or alone, for wall time and instruction counts (no Google Benchmark:
+# it is one call of run_batch, run under valgrind for the counts; docs/explanation/lanes.md).
+if(TARGET nanfsmc_studies)
+  add_executable(engine_runs engine_runs.cpp)
+  target_link_libraries(engine_runs PRIVATE nanfsmc::studies)
+endif()
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "nanfsmc: Google Benchmark not found, benchmarks skipped")
