@@ -454,10 +454,9 @@ namespace {
 // samples are run kLaneCount at a time by the lane runner: the same arithmetic per lane, so the
 // same rows (tests/studies/test_lane_engine.cpp). Everything else runs alone.
 
-/// Lanes per batch: one register of 4 doubles with AVX2, else 8 (SSE2: four registers; AVX-512:
-/// one). Measured with bench_lanes and the engine's instruction counts (docs/explanation/lanes.md):
-/// with AVX2 a batch of 8 is two registers whose masks are bitsets, and 4 lanes run faster.
-constexpr int kLaneCount = lanes::stdx::native_simd<double>::size() == 4 ? 4 : 8;
+/// Lanes per batch: 8 (bench_lanes: of 2, 4 and 8 lanes, 8 gives the most runs/s in the portable
+/// SSE2 build and with AVX-512; with AVX2 the engine runs 4 and 8 lanes equally fast; docs/explanation/lanes.md).
+constexpr int kLaneCount = 8;
 
 /// One spec, parsed and validated, for a lane batch.
 struct LaneJob {
