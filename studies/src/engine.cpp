@@ -454,8 +454,8 @@ namespace {
 // samples are run kLaneCount at a time by the lane runner: the same arithmetic per lane, so the
 // same rows (tests/studies/test_lane_engine.cpp). Everything else runs alone.
 
-/// Lanes per batch: 8 (bench_lanes: of 2, 4 and 8 lanes, 8 gives the most runs/s both in the
-/// portable SSE2 build and with AVX-512; docs/explanation/lanes.md).
+/// Lanes per batch: 8 (bench_lanes: of 2, 4 and 8 lanes, 8 gives the most runs/s in the portable
+/// SSE2 build and with AVX-512; with AVX2 the engine runs 4 and 8 lanes equally fast; docs/explanation/lanes.md).
 constexpr int kLaneCount = 8;
 
 /// One spec, parsed and validated, for a lane batch.
