@@ -74,9 +74,11 @@ fi
 export BENCH_WORK="$work" BENCH_FW_JSON="$fw_json" BENCH_REPS="$reps" BENCH_FIRMWARE_ONLY="$firmware_only" BENCH_STEP_ONLY="$step_only"
 export BENCH_CXX="$(c++ --version | head -1)"
 export BENCH_ARM_CXX="$(arm-none-eabi-g++ --version 2>/dev/null | head -1 || true)"
+lscpu_field() { lscpu | sed -n "s/^$1: *//p" | head -1; }
+cpu_name="$(lscpu_field 'Model name')" cpu_family="$(lscpu_field 'CPU family')" cpu_model="$(lscpu_field 'Model')"
 # one section per CPU model: the model name with its family and model (one name covers several generations)
-export BENCH_CPU_MODEL="$(lscpu | sed -n 's/^Model name: *//p' | head -1) (family $(lscpu | sed -n 's/^CPU family: *//p' | head -1) model $(lscpu | sed -n 's/^Model: *//p' | head -1))"
-export BENCH_CPU="$(lscpu | sed -n 's/^Model name: *//p' | head -1) ($(lscpu | sed -n 's/^Vendor ID: *//p' | head -1), family $(lscpu | sed -n 's/^CPU family: *//p' | head -1) model $(lscpu | sed -n 's/^Model: *//p' | head -1)$(grep -qw avx512f /proc/cpuinfo && echo ', AVX-512')), $(nproc) cores"
+export BENCH_CPU_MODEL="$cpu_name (family $cpu_family model $cpu_model)"
+export BENCH_CPU="$cpu_name ($(lscpu_field 'Vendor ID'), family $cpu_family model $cpu_model$(grep -qw avx512f /proc/cpuinfo && echo ', AVX-512')), $(nproc) cores"
 export BENCH_VERSIONS="$(for p in libbenchmark-dev libeigen3-dev libfuzzylite-dev libnewlib-arm-none-eabi qemu-system-arm; do printf '%s %s; ' "$p" "$(dpkg-query -W -f='${Version}' "$p" 2>/dev/null || echo absent)"; done)"
 python3 - <<'PY'
 import json, os, datetime

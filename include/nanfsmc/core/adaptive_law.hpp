@@ -79,28 +79,11 @@ struct AdaptiveLaw {
                                    : "Q_inv * sigma must be < 1 in the per-sample form");
     return {};
   }
-  /// One update of w with gain Q_inv (which may come from the start-up schedule), on N contiguous
-  /// weights and activations that do not overlap (padded lanes: padding h = 0 and w = 0 stay 0).
-  /// Plain fixed-length loops, so that the default law (no option on) vectorizes inline.
-  template <std::size_t N>
-  NANFSMC_STEP_INLINE static void update(const Params& p, Scalar Q_inv, Scalar* NANFSMC_RESTRICT w, const Scalar* NANFSMC_RESTRICT h, Scalar S, Scalar dt_s) {
-    const Scalar abs_s = std::fabs(S);
-    if (abs_s <= p.dead_zone && p.dead_zone > Scalar(0)) return;  // dead zone
-    const Scalar gain = p.form == AdaptationForm::continuous ? Q_inv * dt_s : Q_inv;
-    if (p.sigma > Scalar(0) || p.nu > Scalar(0)) {  // tested on the parameters: folds away when they are constants 0
-      const Scalar leak = p.sigma + p.nu * abs_s;
-      if (leak > Scalar(0)) {
-        const Scalar f = std::fmax(Scalar(1) - gain * leak, Scalar(0));  // never past zero
-        for (std::size_t i = 0; i < N; ++i) w[i] *= f;
-      }
-    }
-    const Scalar g = gain * S;
-    for (std::size_t i = 0; i < N; ++i) w[i] += g * h[i];
-    project<N>(p, w);
-  }
-  /// The same update from w_old into w (the controller's step: w_old is the stored w, w the
-  /// step's result; none of the three overlap): the same operations in the same order, without a
-  /// copy of w_old first (w_old + g h is one pass over the lanes).
+  /// One update of w with gain Q_inv (which may come from the start-up schedule), from w_old into
+  /// w, on N contiguous weights and activations; none of the three overlap (the controller's step:
+  /// w_old is the stored w, w the step's result, padded lanes: padding h = 0 and w = 0 stay 0).
+  /// Plain fixed-length loops, so that the default law (no option on) vectorizes inline, and
+  /// w_old + g h is one pass over the lanes.
   template <std::size_t N>
   NANFSMC_STEP_INLINE static void update(const Params& p, Scalar Q_inv, const Scalar* NANFSMC_RESTRICT w_old, Scalar* NANFSMC_RESTRICT w,
                                          const Scalar* NANFSMC_RESTRICT h, Scalar S, Scalar dt_s) {
@@ -122,7 +105,7 @@ struct AdaptiveLaw {
     const Scalar g = gain * S;
     if (leaked) {
       for (std::size_t i = 0; i < N; ++i) {
-        Scalar v = w_old[i] * f;  // leakage first, then the step: the in-place order
+        Scalar v = w_old[i] * f;  // leakage first, then the step
         v += g * h[i];
         w[i] = v;
       }
@@ -131,12 +114,13 @@ struct AdaptiveLaw {
     }
     project<N>(p, w);
   }
-  /// The same on fixed-size Eigen vectors.
+  /// The same in place, on fixed-size Eigen vectors.
   template <typename Weights, typename Activations>
   static void update(const Params& p, Scalar Q_inv, Weights& w, const Activations& h, Scalar S, Scalar dt_s) {
     static_assert(Weights::SizeAtCompileTime > 0 && Activations::SizeAtCompileTime == Weights::SizeAtCompileTime,
                   "AdaptiveLaw::update: fixed, equal sizes");
-    update<std::size_t(Weights::SizeAtCompileTime)>(p, Q_inv, w.data(), h.data(), S, dt_s);
+    const Weights w_old = w;
+    update<std::size_t(Weights::SizeAtCompileTime)>(p, Q_inv, w_old.data(), w.data(), h.data(), S, dt_s);
   }
 
  private:
