@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <vector>
 
 #include "nanfsmc/presets/robust.hpp"
 #include "../sim/soak_loop.hpp"
@@ -115,6 +117,49 @@ TYPED_TEST(Guards, DefaultsKeepThePapersBehaviour) {
   for (int k = 0; k < 100000; ++k) c.step(T(15), nan, T(0.01));  // 1000 s: held, never timed out
   EXPECT_EQ(c.step(T(15), nan, T(0.01)).command, held);
 }
+
+// screen() accepts the usual sample by one combined test and hands the others to classify(): the
+// two must agree on every sample, at the edges of each range, for NaN, infinities and dt at 0 and
+// at dt_max_s, primed or not, with the guards off and on.
+template <typename T>
+void expect_screen_equals_classify() {
+  using G = StepGuard<T>;
+  constexpr T inf = std::numeric_limits<T>::infinity(), big = std::numeric_limits<T>::max();
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  const T values[] = {nan, -inf, inf, -big, big, T(-1), T(0), T(-0.0), T(1e-30), T(2), std::nextafter(T(2), T(3)),
+                      std::nextafter(T(2), T(1)), T(10), std::nextafter(T(10), T(11)), T(30), T(3600),
+                      std::nextafter(T(3600), T(4000))};
+  std::vector<typename G::Params> params(4);
+  params[1].measurement_min = T(2);
+  params[1].measurement_max = T(10);
+  params[1].reference_min = T(2);
+  params[1].reference_max = T(10);
+  params[2] = params[1];
+  params[2].measurement_rate_max = T(100);
+  params[2].dt_max_s = inf;
+  params[3].measurement_max = T(10);
+  params[3].reference_min = T(-1);
+  params[3].dt_max_s = T(2);
+  long checked = 0;
+  for (const auto& p : params) {
+    ASSERT_TRUE(G::validate(p).ok());
+    for (int primed = 0; primed < 2; ++primed) {
+      G g;
+      if (primed) g.accept(T(2), T(0.01));
+      for (T r : values)
+        for (T y : values)
+          for (T dt : values) {
+            const auto a = g.screen(p, r, y, dt), b = g.classify(p, r, y, dt);
+            ASSERT_EQ(a.status, b.status) << "r " << r << " y " << y << " dt " << dt;
+            ASSERT_TRUE(std::memcmp(&a.reference, &b.reference, sizeof(T)) == 0) << "r " << r << " y " << y << " dt " << dt;
+            ++checked;
+          }
+    }
+  }
+  EXPECT_EQ(checked, 4L * 2 * 17 * 17 * 17);
+}
+TEST(GuardsScreen, CombinedTestEqualsTheChecksOneByOneFloat) { expect_screen_equals_classify<float>(); }
+TEST(GuardsScreen, CombinedTestEqualsTheChecksOneByOneDouble) { expect_screen_equals_classify<double>(); }
 
 // ---- closed loop on the calibrated rig (double) ------------------------------------------------
 namespace {

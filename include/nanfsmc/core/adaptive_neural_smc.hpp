@@ -427,7 +427,23 @@ class AdaptiveNeuralSmc {
     if (!s.freeze) rbf_.set_lane_weights(s.w);
     advance_clock(s.dt_s);
     u_last_ = s.diag.command;
+#if NANFSMC_STEP_SPEED
+    // Field by field: as one aggregate copy, GCC reads s.diag in 32-byte loads that the scalar
+    // stores which wrote it cannot forward, so the step waited for them to reach the cache
+    // (bench_step, double, -O3 -march=native: 1.45 against 1.57 times the floor, interleaved runs).
+    static_assert(sizeof(Diagnostics) == 9 * sizeof(Scalar), "commit() copies each field of ChannelDiagnostics: add the new one");
+    diag_.e2 = s.diag.e2;
+    diag_.e2_dot = s.diag.e2_dot;
+    diag_.S = s.diag.S;
+    diag_.u_hat = s.diag.u_hat;
+    diag_.u_sd = s.diag.u_sd;
+    diag_.delta_bar = s.diag.delta_bar;
+    diag_.Q_inv = s.diag.Q_inv;
+    diag_.command = s.diag.command;
+    diag_.status = s.diag.status;
+#else
     diag_ = s.diag;
+#endif
   }
 
   /// Everything a step changes (see the header comment).

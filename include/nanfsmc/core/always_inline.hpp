@@ -15,3 +15,17 @@
 #else
 #define NANFSMC_STEP_INLINE inline
 #endif
+
+// NANFSMC_STEP_SPEED (1 or 0) and NANFSMC_STEP_COLD. With SIMD (a CPU with out-of-order cores),
+// 1: the step's code is shaped for speed there. The guard's screen accepts the usual sample by one
+// combined test (every comparison joined by `&`) and classifies the others out of line
+// (NANFSMC_STEP_COLD: a cold, never inlined function); commit copies the diagnostics field by
+// field. Without SIMD (a Cortex-M4 image), 0: the checks one by one, inline as the compiler
+// decides, and the diagnostics as one struct: fewer bytes (scripts/firmware_size.sh).
+#if defined(__GNUC__) && (defined(__SSE2__) || defined(__AVX__) || defined(__ARM_NEON))
+#define NANFSMC_STEP_SPEED 1
+#define NANFSMC_STEP_COLD __attribute__((noinline, cold))
+#else
+#define NANFSMC_STEP_SPEED 0
+#define NANFSMC_STEP_COLD inline
+#endif

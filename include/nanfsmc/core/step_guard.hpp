@@ -26,6 +26,7 @@ namespace nanfsmc {
 template <typename Scalar>
 class StepGuard {
   static constexpr Scalar kInf = std::numeric_limits<Scalar>::infinity();
+  static constexpr Scalar kMax = std::numeric_limits<Scalar>::max();
 
  public:
   /// The guard settings (+-inf: off). Plant-scaled: ranges and rate in the plant's output unit.
@@ -68,8 +69,25 @@ class StepGuard {
     Scalar reference;  ///< the reference, clamped to its range
   };
 
-  /// Checks one sample; pure.
+  /// Checks one sample; pure. With NANFSMC_STEP_SPEED, a sample that passes every check is
+  /// accepted by one combined test; the others are classified by classify(), out of line.
   NANFSMC_STEP_INLINE Screened screen(const Params& p, Scalar reference, Scalar measurement, Scalar dt_s) const {
+#if NANFSMC_STEP_SPEED
+    // x within [lo, hi] and finite: x within [max(lo, -kMax), min(hi, kMax)] (NaN fails both).
+    // The tests are ints joined by `&`: evaluated all, no branch between them.
+    const auto within = [](Scalar x, Scalar lo, Scalar hi) { return int(x >= std::max(lo, -kMax)) & int(x <= std::min(hi, kMax)); };
+    const int usual = within(dt_s, Scalar(0), p.dt_max_s) & int(dt_s > Scalar(0)) &
+                      within(measurement, p.measurement_min, p.measurement_max) &
+                      within(reference, p.reference_min, p.reference_max);
+    const bool rate_checked = primed_ && p.measurement_rate_max < kInf;
+    if (__builtin_expect(usual && !(rate_checked && std::fabs(measurement - y_accepted_) >
+                                                       p.measurement_rate_max * (since_accepted_s_ + dt_s)), 1))
+      return {Status::ok, reference};
+    return classify(p, reference, measurement, dt_s);
+  }
+  /// screen(), check by check: every fault bit, and the reference clamped to its range.
+  NANFSMC_STEP_COLD Screened classify(const Params& p, Scalar reference, Scalar measurement, Scalar dt_s) const {
+#endif
     Status st = Status::ok;
     const bool dt_ok = dt_valid(p, dt_s);
     if (!dt_ok) st |= Status::dt_invalid;
@@ -89,6 +107,10 @@ class StepGuard {
     }
     return {st, reference};
   }
+#if !NANFSMC_STEP_SPEED
+  /// screen() itself: the checks one by one.
+  Screened classify(const Params& p, Scalar reference, Scalar measurement, Scalar dt_s) const { return screen(p, reference, measurement, dt_s); }
+#endif
 
   /// The sample was used: it becomes the reference point of the rate check.
   NANFSMC_STEP_INLINE void accept(Scalar measurement, Scalar dt_s) {
