@@ -140,6 +140,27 @@ TEST(MimoController, CrossInputIsTheOtherChannelsNormalizedError) {
   EXPECT_NE(ra.command(0), rb.command(0));
 }
 
+// With cross inputs, a non-finite sample of one channel is flagged on that channel alone: it is
+// screened before any channel sees it as its partner's error.
+TEST(MimoController, NonFiniteSampleIsFlaggedOnItsOwnChannelWithCrossInputs) {
+  Nan2x::Params p;
+  p.channel[0] = p.channel[1] = nanfsmc3();
+  Nan2x mimo(p);
+  const Nan2x::Vector yd(10, 14), y(6, 9);
+  ASSERT_TRUE(mimo.step(yd, y, 0.01).ok());
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double bad : {kNaN, inf, -inf}) {
+    auto r = mimo.step(Nan2x::Vector(bad, 14), y, 0.01);
+    EXPECT_TRUE(has(r.channel_status[0], Status::reference_invalid)) << bad;
+    EXPECT_EQ(r.channel_status[1] & kFaultMask, Status::ok) << bad;
+    r = mimo.step(yd, Nan2x::Vector(6, bad), 0.01);
+    EXPECT_TRUE(has(r.channel_status[1], Status::measurement_invalid)) << bad;
+    EXPECT_EQ(r.channel_status[0] & kFaultMask, Status::ok) << bad;
+    EXPECT_FALSE(r.ok());
+  }
+  EXPECT_TRUE(mimo.step(yd, y, 0.01).ok());
+}
+
 TEST(MimoController, NanSampleFaultsAndLeavesStateUntouched) {
   const auto p = qts::nanfsmc<double>(QtsSetting::minimum_phase);
   Nan2 a(p), b(p);
@@ -162,6 +183,14 @@ TEST(MimoController, NanSampleFaultsAndLeavesStateUntouched) {
   EXPECT_TRUE(has(a.diagnostics(1).status, Status::measurement_invalid));
   r = a.step(Nan2::Vector(kNaN, 11), y, 0.01);
   EXPECT_TRUE(has(r.status, Status::reference_invalid));
+  EXPECT_TRUE(has(r.channel_status[0], Status::reference_invalid));  // only y1's channel, no fault from it on the other
+  EXPECT_EQ(r.channel_status[1] & kFaultMask, Status::ok);
+  r = a.step(yd, Nan2::Vector(std::numeric_limits<double>::infinity(), 9.5), 0.01);
+  EXPECT_TRUE(has(r.channel_status[0], Status::measurement_invalid));
+  EXPECT_EQ(r.channel_status[1] & kFaultMask, Status::ok);
+  r = a.step(yd, y, kNaN);
+  EXPECT_TRUE(has(r.channel_status[0], Status::dt_invalid));
+  EXPECT_TRUE(has(r.channel_status[1], Status::dt_invalid));
   r = a.step(yd, y, 0.0);
   EXPECT_TRUE(has(r.status, Status::dt_invalid));
   r = a.step(yd, y, std::numeric_limits<double>::infinity());

@@ -163,15 +163,21 @@ class MimoController : public detail::neurons_of<Channel_> {
   Result step(const Vector& reference, const Vector& measurement, Scalar dt_s) noexcept {
     Status st = Status::ok;
     std::array<Status, Size> ch_st{};
-    const Status dt_st = std::isfinite(dt_s) && dt_s > Scalar(0) ? Status::ok : Status::dt_invalid;
-    for (int c = 0; c < channels; ++c) {
-      Status& s = ch_st[std::size_t(c)];
-      s = dt_st;
-      if (!std::isfinite(measurement(c))) s |= Status::measurement_invalid;
-      if (!std::isfinite(reference(c))) s |= Status::reference_invalid;
-      st |= s;
+    // The usual sample has nothing to flag: one test of all of it (x - x is 0 for a finite x and
+    // NaN otherwise), and the per-channel statuses only when it fails.
+    Scalar finite = dt_s - dt_s;
+    for (int c = 0; c < channels; ++c) finite += (measurement(c) - measurement(c)) + (reference(c) - reference(c));
+    if (!(finite == Scalar(0) && dt_s > Scalar(0))) {
+      const Status dt_st = std::isfinite(dt_s) && dt_s > Scalar(0) ? Status::ok : Status::dt_invalid;
+      for (int c = 0; c < channels; ++c) {
+        Status& s = ch_st[std::size_t(c)];
+        s = dt_st;
+        if (!std::isfinite(measurement(c))) s |= Status::measurement_invalid;
+        if (!std::isfinite(reference(c))) s |= Status::reference_invalid;
+        st |= s;
+      }
+      if (is_fault(st)) return reject(st, ch_st);
     }
-    if (is_fault(st)) return reject(st, ch_st);
 
     Vector e_bar = Vector::Zero();
     if constexpr (ExtraInputs > 0)
