@@ -76,7 +76,7 @@ class StepGuard {
     // x within [lo, hi] and finite: x within [max(lo, -kMax), min(hi, kMax)] (NaN fails both).
     // The tests are ints joined by `&`: evaluated all, no branch between them.
     const auto within = [](Scalar x, Scalar lo, Scalar hi) { return int(x >= std::max(lo, -kMax)) & int(x <= std::min(hi, kMax)); };
-    const int usual = within(dt_s, Scalar(0), p.dt_max_s) & int(dt_s > Scalar(0)) &
+    const int usual = int(dt_s > Scalar(0)) & int(dt_s <= std::min(p.dt_max_s, kMax)) &
                       within(measurement, p.measurement_min, p.measurement_max) &
                       within(reference, p.reference_min, p.reference_max);
     const bool rate_checked = primed_ && p.measurement_rate_max < kInf;
